@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.20)
+# C is enabled because PCL's exported VTK targets need MPI::MPI_C (see README, Build).
+project(mot3d VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MOT3D_WITH_VIEWER "Build the VTK/OSMesa renderer (viewer/)" ON)
+set(MOT3D_GL "OSMESA" CACHE STRING "Headless GL context for the viewer: OSMESA or EGL")
+set_property(CACHE MOT3D_GL PROPERTY STRINGS OSMESA EGL)
+option(MOT3D_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(MOT3D_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+  set(CMAKE_C_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# Warnings for our own targets only (never -ffast-math: the evaluator reproduces
+# floating-point behaviour of the reference exactly).
+add_library(mot3d_warnings INTERFACE)
+target_compile_options(mot3d_warnings INTERFACE -Wall -Wextra)
+
+# Where tests and benchmarks look for the shared real data (skipped when absent).
+set(MOT3D_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Folder with data/ and reference/")
+
+add_subdirectory(src/core)
+add_subdirectory(src/io)
+add_subdirectory(src/eval)
+add_subdirectory(src/sim)
+if(MOT3D_WITH_VIEWER)
+  add_subdirectory(viewer)
+endif()
+add_subdirectory(src/cli)
+
+if(MOT3D_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MOT3D_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,12 @@
+find_package(benchmark REQUIRED)
+# One Google Benchmark program per bench/*_bench.cpp file.
+file(GLOB _benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+foreach(src ${_benches})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE mot3d_eval mot3d_sim mot3d_io mot3d_core benchmark::benchmark mot3d_warnings)
+  target_compile_definitions(${name} PRIVATE MOT3D_SHARED_DIR="${MOT3D_SHARED_DIR}")
+  if(MOT3D_WITH_VIEWER AND name MATCHES "^render")
+    target_link_libraries(${name} PRIVATE mot3d_viewer)
+  endif()
+endforeach()

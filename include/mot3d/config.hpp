@@ -1,0 +1,106 @@
+// Tracker configuration: plain structs carrying the paper's / seed code's defaults.
+// YAML loading lives in src/io (config_yaml), never in the core.
+#pragma once
+
+#include "mot3d/types.hpp"
+
+#include <array>
+#include <string>
+
+namespace mot3d {
+
+/// Which motion model a class uses.
+enum class MotionModelKind { CTRV, CV };
+/// Linear assignment solver used by both association stages.
+enum class LapSolverKind { Hungarian, Greedy };
+/// Cost of terminating a low-confidence tracklet in the global association (block B).
+enum class TerminationCost {
+  Paper,     ///< -log(1 - conf)                 (paper eq. 5)
+  SeedCode,  ///< -log(max(c - conf, 1e-20)), c = ClassConfig::termination_constant
+};
+/// Score written to result files for each reported box.
+enum class ReportScore { Detection, Confidence, Product };
+
+/// Process noise, continuous-time spectral densities. Discretised per step with dt.
+struct ProcessNoise {
+  double accel = 2.0;         ///< longitudinal (CTRV) or planar per-axis (CV) acceleration, m/s^2
+  double yaw_accel = 1.0;     ///< yaw acceleration, rad/s^2
+  double vertical_accel = 0.5;///< vertical acceleration, m/s^2
+  double position = 0.05;     ///< extra position random walk, m/sqrt(s) (model mismatch)
+  double yaw = 0.05;          ///< extra yaw random walk, rad/sqrt(s)
+};
+
+/// Measurement noise of z = [x, y, z, yaw] (standard deviations).
+struct MeasurementNoise {
+  double xy = 0.3;   ///< metres
+  double z = 0.3;    ///< metres
+  double yaw = 0.3;  ///< radians
+};
+
+/// Initial standard deviations of the unmeasured states at birth.
+struct InitialUncertainty {
+  double speed = 10.0;     ///< m/s (CTRV v, CV vx and vy)
+  double yaw_rate = 1.0;   ///< rad/s
+  double vertical = 1.0;   ///< m/s
+};
+
+/// Everything that may differ between object classes.
+struct ClassConfig {
+  MotionModelKind motion = MotionModelKind::CTRV;
+  ProcessNoise process;
+  MeasurementNoise measurement;
+  InitialUncertainty initial;
+  double beta = 5.35;                  ///< confidence decay with missed/length (eq. 2)
+  double tau_c = 0.45;                 ///< high/low confidence split
+  double gate_log_affinity = -6.5;     ///< pairs with affinity <= gate are infeasible
+  int size_window = 15;                ///< size = mean of the last N associated sizes
+  double termination_constant = 0.6;   ///< c of TerminationCost::SeedCode
+  double birth_confidence_factor = 0.9;///< a newborn tracklet starts at this * tau_c (low)
+  double min_report_confidence = 0.0;  ///< OutputPolicy: per-class minimum confidence
+  double max_missed_seconds = 5.0;     ///< hard cap: tracklets unseen longer are dropped (memory bound)
+};
+
+/// Which tracklets are reported in a FrameResult / written to result files.
+struct OutputPolicy {
+  bool skip_newborn = true;        ///< do not report a tracklet born this frame
+  bool only_associated = true;     ///< report only tracklets that got a detection this frame
+  bool only_high = false;          ///< report only high-confidence tracklets
+  ReportScore score = ReportScore::Product;
+};
+
+/// Switches of the paper's table-3 ablation study.
+struct Ablation {
+  bool reidentification = true;  ///< global-association merge of low into high tracklets (block A)
+  bool local_stage = true;       ///< false: global association only (every tracklet is "low")
+  bool force_cv = false;         ///< constant velocity for every class
+  bool size_affinity = true;     ///< add the size term to the affinity
+};
+
+struct TrackerConfig {
+  std::array<ClassConfig, kNumCategories> classes{};  ///< indexed by Category
+  LapSolverKind solver = LapSolverKind::Greedy;
+  TerminationCost termination = TerminationCost::SeedCode;
+  OutputPolicy output;
+  Ablation ablation;
+  int history_length = 32;        ///< bounded per-tracklet history (states kept)
+  double max_dt = 10.0;           ///< seconds; larger gaps reset prediction (treated as this)
+  bool report_prediction = true;  ///< fill TrackReport::predicted_* (one step ahead)
+  double predict_dt = 0.1;        ///< seconds, horizon of that prediction
+
+  const ClassConfig& of(Category c) const { return classes[static_cast<int>(c)]; }
+  ClassConfig& of(Category c) { return classes[static_cast<int>(c)]; }
+};
+
+/// Paper / seed-code values for KITTI (10 Hz): beta 5.35, tau_c 0.45, gate -6.5,
+/// size window 15, termination constant 0.6; CTRV for Car/Cyclist, CV for Pedestrian.
+TrackerConfig kitti_preset();
+/// Paper / seed-code values for nuScenes (2 Hz keyframes): beta 1.35, tau_c 0.45,
+/// gate -4.5, size window 5, termination constant 0.05.
+TrackerConfig nuscenes_preset();
+/// Preset by name ("kitti" or "nuscenes"); throws std::invalid_argument otherwise.
+TrackerConfig preset(const std::string& name);
+
+/// Throws std::invalid_argument naming the first field that is out of range.
+void validate(const TrackerConfig& config);
+
+}  // namespace mot3d

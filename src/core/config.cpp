@@ -1,0 +1,96 @@
+#include "mot3d/config.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace mot3d {
+
+namespace {
+
+ClassConfig vehicle_defaults() {
+  ClassConfig c;
+  c.motion = MotionModelKind::CTRV;
+  c.process = {/*accel*/ 3.0, /*yaw_accel*/ 1.5, /*vertical_accel*/ 0.5, /*position*/ 0.1, /*yaw*/ 0.1};
+  c.measurement = {/*xy*/ 0.25, /*z*/ 0.25, /*yaw*/ 0.3};
+  c.initial = {/*speed*/ 10.0, /*yaw_rate*/ 1.0, /*vertical*/ 1.0};
+  return c;
+}
+
+ClassConfig pedestrian_defaults() {
+  ClassConfig c;
+  c.motion = MotionModelKind::CV;
+  c.process = {/*accel*/ 2.0, /*yaw_accel*/ 3.0, /*vertical_accel*/ 0.5, /*position*/ 0.1, /*yaw*/ 0.3};
+  c.measurement = {/*xy*/ 0.2, /*z*/ 0.2, /*yaw*/ 0.8};
+  c.initial = {/*speed*/ 2.0, /*yaw_rate*/ 1.0, /*vertical*/ 0.5};
+  return c;
+}
+
+}  // namespace
+
+TrackerConfig kitti_preset() {
+  TrackerConfig t;
+  t.classes[static_cast<int>(Category::Car)] = vehicle_defaults();
+  t.classes[static_cast<int>(Category::Pedestrian)] = pedestrian_defaults();
+  ClassConfig cyc = vehicle_defaults();
+  cyc.process.accel = 2.0;
+  cyc.initial.speed = 5.0;
+  t.classes[static_cast<int>(Category::Cyclist)] = cyc;
+  for (auto& c : t.classes) {
+    c.beta = 5.35;
+    c.tau_c = 0.45;
+    c.gate_log_affinity = -6.5;
+    c.size_window = 15;
+    c.termination_constant = 0.6;
+  }
+  t.predict_dt = 0.1;
+  return t;
+}
+
+TrackerConfig nuscenes_preset() {
+  TrackerConfig t = kitti_preset();
+  for (auto& c : t.classes) {
+    c.beta = 1.35;
+    c.tau_c = 0.45;
+    c.gate_log_affinity = -4.5;
+    c.size_window = 5;
+    c.termination_constant = 0.05;
+  }
+  t.predict_dt = 0.5;
+  return t;
+}
+
+TrackerConfig preset(const std::string& name) {
+  if (name == "kitti") return kitti_preset();
+  if (name == "nuscenes") return nuscenes_preset();
+  throw std::invalid_argument("unknown preset '" + name + "' (kitti or nuscenes)");
+}
+
+void validate(const TrackerConfig& t) {
+  auto need = [](bool ok, const std::string& what) {
+    if (!ok) throw std::invalid_argument("invalid configuration: " + what);
+  };
+  for (int i = 0; i < kNumCategories; ++i) {
+    const ClassConfig& c = t.classes[static_cast<std::size_t>(i)];
+    const std::string p = std::string(to_string(static_cast<Category>(i))) + ".";
+    need(std::isfinite(c.beta) && c.beta >= 0, p + "beta must be >= 0");
+    need(c.tau_c > 0 && c.tau_c < 1, p + "tau_c must be in (0, 1)");
+    need(std::isfinite(c.gate_log_affinity) && c.gate_log_affinity < 0, p + "gate_log_affinity must be < 0");
+    need(c.size_window >= 1, p + "size_window must be >= 1");
+    need(c.termination_constant > 0, p + "termination_constant must be > 0");
+    need(c.birth_confidence_factor > 0 && c.birth_confidence_factor <= 1,
+         p + "birth_confidence_factor must be in (0, 1]");
+    need(c.measurement.xy > 0 && c.measurement.z > 0 && c.measurement.yaw > 0,
+         p + "measurement noise must be > 0");
+    need(c.process.accel >= 0 && c.process.yaw_accel >= 0 && c.process.vertical_accel >= 0 &&
+             c.process.position >= 0 && c.process.yaw >= 0,
+         p + "process noise must be >= 0");
+    need(c.initial.speed > 0 && c.initial.yaw_rate > 0 && c.initial.vertical > 0,
+         p + "initial uncertainty must be > 0");
+    need(c.max_missed_seconds > 0, p + "max_missed_seconds must be > 0");
+  }
+  need(t.history_length >= 2, "history_length must be >= 2");
+  need(t.max_dt > 0, "max_dt must be > 0");
+  need(t.predict_dt > 0, "predict_dt must be > 0");
+}
+
+}  // namespace mot3d

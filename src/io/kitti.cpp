@@ -1,0 +1,242 @@
+#include "mot3d/io/kitti.hpp"
+
+#include "mot3d/angles.hpp"
+#include "mot3d/io/atomic_file.hpp"
+#include "mot3d/io/errors.hpp"
+#include "text_fields.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+namespace mot3d::io {
+
+using detail::to_double;
+using detail::to_long;
+
+Box3D camera_to_ground(const CameraBox& c) {
+  Box3D g;
+  g.x = c.z;
+  g.y = -c.x;
+  g.z = -c.y + 0.5 * c.h;  // bottom face centre -> geometric centre
+  g.l = c.l;
+  g.w = c.w;
+  g.h = c.h;
+  g.yaw = wrap_angle(-c.ry - 0.5 * kPi);
+  return g;
+}
+
+CameraBox ground_to_camera(const Box3D& g) {
+  CameraBox c;
+  c.x = -g.y;
+  c.y = -(g.z - 0.5 * g.h);
+  c.z = g.x;
+  c.l = g.l;
+  c.w = g.w;
+  c.h = g.h;
+  c.ry = wrap_angle(-g.yaw - 0.5 * kPi);
+  return c;
+}
+
+namespace {
+
+void check_size(const CameraBox& b, const std::string& path, std::size_t line) {
+  if (b.h < 0 || b.w < 0 || b.l < 0)
+    throw ParseError(path, line, "negative box size (h w l must be >= 0)");
+}
+
+}  // namespace
+
+std::vector<KittiObject> parse_kitti_tracking(const std::string& text, const std::string& name) {
+  std::vector<KittiObject> out;
+  int last_frame = -1;
+  detail::for_each_line(text, [&](std::size_t ln, std::string_view line) {
+    const auto f = detail::split_fields(line, ' ');
+    if (f.size() != 17 && f.size() != 18)
+      throw ParseError(name, ln, "expected 17 or 18 fields, got " + std::to_string(f.size()));
+    KittiObject o;
+    o.frame = static_cast<int>(to_long(f[0], name, ln, "frame"));
+    o.track_id = static_cast<int>(to_long(f[1], name, ln, "track_id"));
+    o.type = std::string(f[2]);
+    o.truncated = to_double(f[3], name, ln, "truncated");
+    o.occluded = static_cast<int>(to_double(f[4], name, ln, "occluded"));
+    o.alpha = to_double(f[5], name, ln, "alpha");
+    o.image_box = {to_double(f[6], name, ln, "x1"), to_double(f[7], name, ln, "y1"),
+                   to_double(f[8], name, ln, "x2"), to_double(f[9], name, ln, "y2")};
+    o.box.h = to_double(f[10], name, ln, "h");
+    o.box.w = to_double(f[11], name, ln, "w");
+    o.box.l = to_double(f[12], name, ln, "l");
+    o.box.x = to_double(f[13], name, ln, "x");
+    o.box.y = to_double(f[14], name, ln, "y");
+    o.box.z = to_double(f[15], name, ln, "z");
+    o.box.ry = to_double(f[16], name, ln, "rotation_y");
+    if (f.size() == 18) o.score = to_double(f[17], name, ln, "score");
+    if (o.frame < 0) throw ParseError(name, ln, "negative frame index");
+    if (o.frame < last_frame)
+      throw ParseError(name, ln, "frames not sorted: frame " + std::to_string(o.frame) +
+                                     " after frame " + std::to_string(last_frame));
+    // DontCare lines carry the -1000 placeholder sizes of the KITTI devkit.
+    if (o.type != "DontCare") check_size(o.box, name, ln);
+    last_frame = o.frame;
+    out.push_back(std::move(o));
+  });
+  return out;
+}
+
+std::vector<KittiObject> read_kitti_tracking(const std::string& path) {
+  return parse_kitti_tracking(detail::read_text_file(path), path);
+}
+
+std::string format_kitti_object(const KittiObject& o) {
+  char buf[512];
+  int n = std::snprintf(buf, sizeof buf,
+                        "%d %d %s %g %d %.6f %.4f %.4f %.4f %.4f %.6f %.6f %.6f %.6f %.6f %.6f %.6f",
+                        o.frame, o.track_id, o.type.c_str(), o.truncated, o.occluded, o.alpha,
+                        o.image_box.x1, o.image_box.y1, o.image_box.x2, o.image_box.y2, o.box.h,
+                        o.box.w, o.box.l, o.box.x, o.box.y, o.box.z, o.box.ry);
+  std::string s(buf, static_cast<std::size_t>(std::max(n, 0)));
+  if (o.score) {
+    std::snprintf(buf, sizeof buf, " %.6f", *o.score);
+    s += buf;
+  }
+  return s;
+}
+
+void write_kitti_tracking(const std::string& path, const std::vector<KittiObject>& objects) {
+  AtomicFile f(path);
+  for (const auto& o : objects) f.stream() << format_kitti_object(o) << '\n';
+  f.commit();
+}
+
+Category category_from_kitti_type_id(int id) {
+  switch (id) {
+    case 1: return Category::Pedestrian;
+    case 2: return Category::Car;
+    case 3: return Category::Cyclist;
+    default: return Category::Unknown;
+  }
+}
+
+std::vector<KittiDetection> parse_kitti_detections(const std::string& text, const std::string& name) {
+  std::vector<KittiDetection> out;
+  int last_frame = -1;
+  detail::for_each_line(text, [&](std::size_t ln, std::string_view line) {
+    const auto f = detail::split_fields(line, ',');
+    if (f.size() != 15)
+      throw ParseError(name, ln, "expected 15 comma-separated fields, got " + std::to_string(f.size()));
+    KittiDetection d;
+    d.frame = static_cast<int>(to_long(f[0], name, ln, "frame"));
+    const int type_id = static_cast<int>(to_long(f[1], name, ln, "type_id"));
+    d.detection.category = category_from_kitti_type_id(type_id);
+    if (d.detection.category == Category::Unknown)
+      throw ParseError(name, ln, "unknown type_id " + std::to_string(type_id) + " (1 Pedestrian, 2 Car, 3 Cyclist)");
+    Box2D ib{to_double(f[2], name, ln, "x1"), to_double(f[3], name, ln, "y1"),
+             to_double(f[4], name, ln, "x2"), to_double(f[5], name, ln, "y2")};
+    d.detection.image_box = ib;
+    d.detection.score = to_double(f[6], name, ln, "score");
+    CameraBox c;
+    c.h = to_double(f[7], name, ln, "h");
+    c.w = to_double(f[8], name, ln, "w");
+    c.l = to_double(f[9], name, ln, "l");
+    c.x = to_double(f[10], name, ln, "x");
+    c.y = to_double(f[11], name, ln, "y");
+    c.z = to_double(f[12], name, ln, "z");
+    c.ry = to_double(f[13], name, ln, "rotation_y");
+    d.alpha = to_double(f[14], name, ln, "alpha");
+    check_size(c, name, ln);
+    if (d.frame < 0) throw ParseError(name, ln, "negative frame index");
+    if (d.frame < last_frame)
+      throw ParseError(name, ln, "frames not sorted: frame " + std::to_string(d.frame) +
+                                     " after frame " + std::to_string(last_frame));
+    last_frame = d.frame;
+    d.detection.box = camera_to_ground(c);
+    out.push_back(std::move(d));
+  });
+  return out;
+}
+
+std::vector<KittiDetection> read_kitti_detections(const std::string& path) {
+  return parse_kitti_detections(detail::read_text_file(path), path);
+}
+
+KittiCalib read_kitti_calib(const std::string& path) {
+  const std::string text = detail::read_text_file(path);
+  KittiCalib c;
+  bool have_p2 = false;
+  detail::for_each_line(text, [&](std::size_t ln, std::string_view line) {
+    const auto f = detail::split_fields(line, ' ');
+    if (f.empty()) return;
+    std::string key(f[0]);
+    if (!key.empty() && key.back() == ':') key.pop_back();
+    auto values = [&](std::size_t n) {
+      if (f.size() != n + 1)
+        throw ParseError(path, ln, key + ": expected " + std::to_string(n) + " values, got " +
+                                       std::to_string(f.size() - 1));
+      std::vector<double> v;
+      for (std::size_t i = 1; i <= n; ++i) v.push_back(to_double(f[i], path, ln, key.c_str()));
+      return v;
+    };
+    if (key == "P2") {
+      auto v = values(12);
+      for (int r = 0; r < 3; ++r)
+        for (int k = 0; k < 4; ++k) c.P2(r, k) = v[static_cast<std::size_t>(r * 4 + k)];
+      have_p2 = true;
+    } else if (key == "R_rect" || key == "R0_rect") {
+      auto v = values(9);
+      for (int r = 0; r < 3; ++r)
+        for (int k = 0; k < 3; ++k) c.R_rect(r, k) = v[static_cast<std::size_t>(r * 3 + k)];
+    } else if (key == "Tr_velo_cam" || key == "Tr_velo_to_cam") {
+      auto v = values(12);
+      for (int r = 0; r < 3; ++r)
+        for (int k = 0; k < 4; ++k) c.Tr_velo_cam(r, k) = v[static_cast<std::size_t>(r * 4 + k)];
+    }
+  });
+  if (!have_p2) throw ParseError(path, 0, "no P2 line");
+  return c;
+}
+
+std::optional<Box2D> project_to_image(const CameraBox& b, const KittiCalib& calib, double width,
+                                      double height) {
+  const double c = std::cos(b.ry), s = std::sin(b.ry);
+  double x1 = 1e18, y1 = 1e18, x2 = -1e18, y2 = -1e18;
+  int in_front = 0;
+  for (int i = 0; i < 8; ++i) {
+    const double u = ((i & 1) ? 0.5 : -0.5) * b.l;
+    const double v = ((i & 2) ? 0.5 : -0.5) * b.w;
+    const double yy = (i & 4) ? -b.h : 0.0;
+    Eigen::Vector4d p(b.x + c * u + s * v, b.y + yy, b.z - s * u + c * v, 1.0);
+    Eigen::Vector3d q = calib.P2 * p;
+    if (q.z() <= 0.1) continue;
+    ++in_front;
+    x1 = std::min(x1, q.x() / q.z());
+    x2 = std::max(x2, q.x() / q.z());
+    y1 = std::min(y1, q.y() / q.z());
+    y2 = std::max(y2, q.y() / q.z());
+  }
+  if (in_front == 0) return std::nullopt;
+  Box2D r{std::clamp(x1, 0.0, width - 1), std::clamp(y1, 0.0, height - 1),
+          std::clamp(x2, 0.0, width - 1), std::clamp(y2, 0.0, height - 1)};
+  return r;
+}
+
+double observation_angle(const CameraBox& b) { return wrap_angle(b.ry - std::atan2(b.x, b.z)); }
+
+Eigen::Vector3d velo_to_camera(const Eigen::Vector3d& p, const KittiCalib& calib) {
+  return calib.R_rect * (calib.Tr_velo_cam.leftCols<3>() * p + calib.Tr_velo_cam.col(3));
+}
+
+std::vector<std::string> list_sequences(const std::string& dir) {
+  std::vector<std::string> out;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
+    if (!e.is_regular_file()) continue;
+    const auto p = e.path();
+    if (p.extension() == ".txt") out.push_back(p.stem().string());
+  }
+  if (ec) throw ParseError(dir, 0, "cannot list directory: " + ec.message());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace mot3d::io

@@ -1,0 +1,36 @@
+// Small helpers shared by the line-oriented readers: split a line into fields and
+// convert them with file:line errors.
+#pragma once
+
+#include "mot3d/io/errors.hpp"
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace mot3d::io::detail {
+
+/// Splits on `sep` (any whitespace when sep == ' '); empty fields are kept for ','.
+std::vector<std::string_view> split_fields(std::string_view line, char sep);
+/// Strict conversions: the whole field must parse and be finite.
+double to_double(std::string_view f, const std::string& path, std::size_t line, const char* what);
+long to_long(std::string_view f, const std::string& path, std::size_t line, const char* what);
+/// Reads a whole file; throws ParseError(path, 0, ...) if it cannot be opened.
+std::string read_text_file(const std::string& path);
+/// Calls fn(line_number, line) for every non-empty line (CR stripped).
+template <class Fn>
+void for_each_line(const std::string& text, Fn&& fn) {
+  std::size_t pos = 0, number = 0;
+  while (pos <= text.size()) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
+    ++number;
+    std::string_view line(text.data() + pos, end - pos);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    if (line.find_first_not_of(" \t") != std::string_view::npos) fn(number, line);
+    if (end == text.size()) break;
+    pos = end + 1;
+  }
+}
+
+}  // namespace mot3d::io::detail

@@ -1,0 +1,29 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test executable per module folder (tests/<module>/*.cpp), discovered by ctest.
+function(mot3d_add_test_suite name)
+  file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+  if(NOT _srcs)
+    return()
+  endif()
+  add_executable(test_${name} ${_srcs})
+  target_include_directories(test_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common
+                             ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(test_${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main mot3d_warnings)
+  target_compile_definitions(test_${name} PRIVATE
+    MOT3D_SHARED_DIR="${MOT3D_SHARED_DIR}"
+    MOT3D_BINARY="$<TARGET_FILE:mot3d>"
+    MOT3D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(test_${name} mot3d)
+  gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+mot3d_add_test_suite(core mot3d_core)
+mot3d_add_test_suite(io mot3d_io mot3d_core)
+mot3d_add_test_suite(eval mot3d_eval mot3d_io mot3d_core)
+mot3d_add_test_suite(sim mot3d_sim mot3d_io mot3d_core)
+mot3d_add_test_suite(cli mot3d_io mot3d_core)
+if(MOT3D_WITH_VIEWER)
+  mot3d_add_test_suite(viewer mot3d_viewer mot3d_io mot3d_core)
+endif()
