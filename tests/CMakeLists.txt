@@ -15,7 +15,6 @@ function(mot3d_add_test_suite name)
     MOT3D_SHARED_DIR="${MOT3D_SHARED_DIR}"
     MOT3D_BINARY="$<TARGET_FILE:mot3d>"
     MOT3D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  add_dependencies(test_${name} mot3d)
   gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
