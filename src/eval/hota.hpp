@@ -1,0 +1,21 @@
+// HOTA (Luiten et al., IJCV 2020) with 3D IoU as the similarity, computed like
+// TrackEval's HOTA class; see docs/readme-eval.md for the exact definition.
+#pragma once
+
+#include "prepared.hpp"
+
+#include <vector>
+
+namespace mot3d::eval::detail {
+
+/// HOTA of one sequence on the boxes kept by pass 0 (non-ignored GT; results not
+/// matched to ignored GT and not ignored as unmatched). Needs pass 0 to have run.
+Hota hota_sequence(const PreparedSequence& seq);
+
+/// Combines sequences: TP/FN/FP summed, AssA/AssRe/AssPr/LocA averaged weighted by TP.
+Hota hota_combine(const std::vector<Hota>& sequences);
+
+/// The 19 alpha values 0.05 + 0.05 i.
+double hota_alpha(int i);
+
+}  // namespace mot3d::eval::detail

@@ -1,0 +1,126 @@
+// Folder-level entry point: seqmap / sequence list, reading label and result files.
+#include "mot3d/eval.hpp"
+
+#include "mot3d/io/errors.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace mot3d::eval {
+
+namespace {
+
+bool all_digits(const std::string& s) {
+  return !s.empty() && std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); });
+}
+
+// "2" and "0002" both name sequence 0002, as the reference's "%04d" % int(name).
+std::string normalise_name(const std::string& s) {
+  if (!all_digits(s) || s.size() > 9) return s;
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "%04d", std::stoi(s));
+  return buf;
+}
+
+int parse_frame_field(const std::string& f, const std::string& path, std::size_t ln, const char* what) {
+  if (!all_digits(f) || f.size() > 9)
+    throw io::ParseError(path, ln, std::string("seqmap: ") + what + " must be a non-negative integer, got '" + f + "'");
+  return std::stoi(f);
+}
+
+}  // namespace
+
+std::vector<SeqmapEntry> read_seqmap(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw io::ParseError(path, 0, "cannot open seqmap file");
+  std::vector<SeqmapEntry> out;
+  std::string line;
+  std::size_t ln = 0;
+  while (std::getline(in, line)) {
+    ++ln;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream ss(line);
+    std::vector<std::string> f;
+    for (std::string w; ss >> w;) f.push_back(w);
+    if (f.empty()) continue;
+    if (f.size() != 4)
+      throw io::ParseError(path, ln, "seqmap: expected 'SSSS empty FIRST LAST', got " + std::to_string(f.size()) + " fields");
+    SeqmapEntry e;
+    e.name = normalise_name(f[0]);
+    e.first_frame = parse_frame_field(f[2], path, ln, "first frame");
+    e.last_frame = parse_frame_field(f[3], path, ln, "frame count");
+    if (e.last_frame < e.first_frame) throw io::ParseError(path, ln, "seqmap: last frame before first frame");
+    out.push_back(e);
+  }
+  if (out.empty()) throw io::ParseError(path, 0, "seqmap lists no sequences");
+  return out;
+}
+
+std::vector<SequenceData> load_kitti_sequences(const KittiEvalRequest& req, std::vector<std::string>* warnings) {
+  namespace fs = std::filesystem;
+  if (!fs::is_directory(req.gt_dir)) throw io::ParseError(req.gt_dir, 0, "ground-truth folder not found");
+  if (!fs::is_directory(req.results_dir)) throw io::ParseError(req.results_dir, 0, "results folder not found");
+  std::vector<SeqmapEntry> entries;
+  bool from_seqmap = false;
+  if (!req.seqmap.empty()) {
+    if (!req.sequences.empty()) throw std::invalid_argument("give either a sequence list or a seqmap, not both");
+    entries = read_seqmap(req.seqmap);
+    from_seqmap = true;
+  } else {
+    std::vector<std::string> names = req.sequences;
+    if (names.empty()) names = io::list_sequences(req.gt_dir);
+    if (names.empty()) throw io::ParseError(req.gt_dir, 0, "no SSSS.txt ground-truth files");
+    for (const auto& n : names) entries.push_back({normalise_name(n), 0, 0});
+  }
+  std::vector<SequenceData> out;
+  for (const auto& e : entries) {
+    SequenceData s;
+    s.name = e.name;
+    const std::string gt_path = (fs::path(req.gt_dir) / (e.name + ".txt")).string();
+    if (!fs::exists(gt_path)) throw io::ParseError(gt_path, 0, "ground-truth file not found");
+    s.gt = io::read_kitti_tracking(gt_path);
+    if (from_seqmap) {
+      s.first_frame = e.first_frame;
+      s.last_frame = e.last_frame;
+    } else {
+      // N = max GT frame + 1, read like a seqmap entry (frames 0..N, the last empty).
+      int max_frame = -1;
+      for (const auto& o : s.gt) max_frame = std::max(max_frame, o.frame);
+      s.first_frame = 0;
+      s.last_frame = max_frame + 1;
+    }
+    const std::string res_path = (fs::path(req.results_dir) / (e.name + ".txt")).string();
+    s.results_source = res_path;
+    if (fs::exists(res_path)) {
+      s.results = io::read_kitti_tracking(res_path);
+    } else if (warnings) {
+      warnings->push_back(res_path + ": result file missing, sequence counted as empty");
+    }
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+EvalReport evaluate_kitti(const KittiEvalRequest& req) {
+  EvalReport rep;
+  rep.iou_threshold = req.iou_threshold;
+  const auto data = load_kitti_sequences(req, &rep.warnings);
+  for (const auto& s : data) rep.sequences.push_back(s.name);
+  for (Category c : req.categories) {
+    EvalOptions opt;
+    opt.category = c;
+    opt.iou_threshold = req.iou_threshold;
+    opt.compute_hota = req.compute_hota;
+    opt.record_matches = req.record_matches;
+    opt.reproduce_score_drift = req.reproduce_score_drift;
+    rep.classes.push_back(evaluate_class(data, opt));
+  }
+  if (rep.classes.size() > 1) rep.overall = overall_row(rep.classes);
+  return rep;
+}
+
+}  // namespace mot3d::eval
