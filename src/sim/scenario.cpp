@@ -1,0 +1,156 @@
+#include "mot3d/sim/scenario.hpp"
+
+#include "mot3d/angles.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace mot3d::sim {
+
+namespace {
+
+// Advances a state by dt at constant speed and yaw rate (exact CTRV step).
+void ctrv_step(MotionState& s, double dt) {
+  const double v = s.speed, w = s.yaw_rate, th = s.pose.yaw;
+  if (std::abs(w) < 1e-9) {
+    s.pose.x += v * std::cos(th) * dt;
+    s.pose.y += v * std::sin(th) * dt;
+  } else {
+    s.pose.x += v / w * (std::sin(th + w * dt) - std::sin(th));
+    s.pose.y += v / w * (std::cos(th) - std::cos(th + w * dt));
+  }
+  s.pose.yaw = wrap_angle(th + w * dt);
+}
+
+// Advances through (part of) a segment. With acceleration there is no closed form, so
+// small sub-steps use the mid-step speed (error ~ (a dt)^2, far below a millimetre).
+void advance(MotionState& s, double accel, double dt) {
+  if (accel == 0) {
+    ctrv_step(s, dt);
+    return;
+  }
+  const double sub = 0.01;  // seconds
+  double done = 0;
+  while (done < dt) {
+    const double h = std::min(sub, dt - done);
+    const double v0 = s.speed;
+    const double v1 = std::max(0.0, v0 + accel * h);
+    s.speed = 0.5 * (v0 + v1);
+    ctrv_step(s, h);
+    s.speed = v1;
+    done += h;
+  }
+}
+
+}  // namespace
+
+std::optional<MotionState> motion_state(const Motion& m, double t) {
+  if (t < m.spawn_time - 1e-9 || t > m.despawn_time + 1e-9) return std::nullopt;
+  MotionState s;
+  s.pose = m.start;
+  s.speed = m.speed;
+  double remaining = std::max(0.0, t - m.spawn_time);
+  for (const auto& seg : m.segments) {
+    if (seg.speed) s.speed = *seg.speed;
+    if (seg.heading) s.pose.yaw = wrap_angle(*seg.heading);
+    s.yaw_rate = seg.yaw_rate;
+    const double dt = std::min(remaining, seg.duration);
+    advance(s, seg.accel, dt);
+    remaining -= dt;
+    if (remaining <= 0) return s;
+  }
+  s.yaw_rate = 0;
+  ctrv_step(s, remaining);
+  return s;
+}
+
+const char* to_string(ActorType t) {
+  switch (t) {
+    case ActorType::Car: return "Car";
+    case ActorType::Truck: return "Truck";
+    case ActorType::Pedestrian: return "Pedestrian";
+    case ActorType::Cyclist: return "Cyclist";
+  }
+  return "Car";
+}
+
+std::optional<Category> detected_category(ActorType t) {
+  switch (t) {
+    case ActorType::Car: return Category::Car;
+    case ActorType::Pedestrian: return Category::Pedestrian;
+    case ActorType::Cyclist: return Category::Cyclist;
+    case ActorType::Truck: return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+int LidarConfig::columns() const {
+  return std::max(1, static_cast<int>(std::lround(2.0 * kPi / azimuth_step)));
+}
+
+int Scenario::num_frames() const {
+  return std::max(1, static_cast<int>(std::floor(duration * frame_rate + 1e-9)));
+}
+
+namespace {
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument(what);
+}
+
+void validate_motion(const Motion& m, const std::string& who) {
+  require(std::isfinite(m.start.x) && std::isfinite(m.start.y) && std::isfinite(m.start.yaw),
+          who + ": start pose must be finite");
+  require(m.speed >= 0 && std::isfinite(m.speed), who + ": speed must be >= 0");
+  require(m.despawn_time >= m.spawn_time, who + ": despawn time before spawn time");
+  for (const auto& s : m.segments) {
+    require(s.duration > 0 && std::isfinite(s.duration), who + ": segment duration must be > 0");
+    require(!s.speed || *s.speed >= 0, who + ": segment speed must be >= 0");
+  }
+}
+
+}  // namespace
+
+void validate(const Scenario& s) {
+  require(s.duration > 0, "duration must be > 0");
+  require(s.frame_rate > 0 && s.frame_rate <= 1000, "frame rate must be in (0, 1000] Hz");
+  require(s.num_frames() <= 100000, "too many frames (duration x frame rate > 100000)");
+  validate_motion(s.ego, "ego");
+  for (const auto& a : s.actors) {
+    require(a.l > 0 && a.w > 0 && a.h > 0, "actor " + a.name + ": size must be > 0");
+    validate_motion(a.motion, "actor " + a.name);
+  }
+  for (const auto& o : s.statics)
+    require(o.l > 0 && o.w > 0 && o.h > 0, "static " + o.name + ": size must be > 0");
+  const auto& L = s.lidar;
+  require(L.beams >= 1 && L.beams <= 512, "lidar beams must be in [1, 512]");
+  require(L.elevation_max >= L.elevation_min, "lidar elevation max < min");
+  require(L.elevation_min > -kPi / 2 && L.elevation_max < kPi / 2, "lidar elevations within +-90 deg");
+  require(L.azimuth_step > 1e-4 && L.azimuth_step <= kPi, "lidar azimuth step out of range");
+  require(L.max_range > L.min_range && L.min_range >= 0, "lidar ranges: need 0 <= min < max");
+  require(L.height > 0, "lidar height must be > 0");
+  require(L.range_noise >= 0, "lidar range noise must be >= 0");
+  require(L.dropout >= 0 && L.dropout <= 1, "lidar dropout must be in [0, 1]");
+  const auto& C = s.camera;
+  require(C.fov > 0 && C.fov < kPi, "camera fov must be in (0, 180) deg");
+  require(C.focal > 0 && C.width > 0 && C.height > 0, "camera focal, width, height must be > 0");
+  require(s.labels.max_range > 0, "labels max range must be > 0");
+  require(s.detector.fp_range_max >= s.detector.fp_range_min && s.detector.fp_range_min >= 0,
+          "detector false positive range: need 0 <= min <= max");
+  for (const auto& d : s.detector.classes) {
+    require(d.p_max >= 0 && d.p_max <= 1, "detector p_max must be in [0, 1]");
+    require(d.points_half > 0, "detector points_half must be > 0");
+    require(d.min_points >= 0, "detector min_points must be >= 0");
+    require(d.position_sigma >= 0 && d.position_sigma_per_m >= 0 && d.size_sigma_rel >= 0 &&
+                d.yaw_sigma >= 0 && d.yaw_sigma_per_m >= 0 && d.score_noise >= 0,
+            "detector noise levels must be >= 0");
+    require(d.flip_probability >= 0 && d.flip_probability <= 1, "detector flip probability in [0, 1]");
+    require(d.false_positives_per_frame >= 0 && d.false_positives_per_frame <= 100,
+            "detector false positives per frame in [0, 100]");
+    require(d.fp_score_min <= d.fp_score_max, "detector false positive score: min > max");
+    require(d.score_error_scale > 0, "detector score error scale must be > 0");
+  }
+}
+
+}  // namespace mot3d::sim

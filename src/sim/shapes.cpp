@@ -1,0 +1,43 @@
+// Simple shapes made of a few boxes: they give LiDAR returns a recognisable outline
+// (wheels, bonnet below the cabin) at almost no cost.
+#include "mot3d/sim/raycast.hpp"
+
+namespace mot3d::sim {
+
+namespace {
+
+// A part given as fractions [0, 1] of the bounding box along x (rear to front), y
+// (right to left) and z (bottom to top).
+Part frac(double l, double w, double h, double x0, double x1, double y0, double y1, double z0,
+          double z1) {
+  return {Eigen::Vector3d((x0 - 0.5) * l, (y0 - 0.5) * w, (z0 - 0.5) * h),
+          Eigen::Vector3d((x1 - 0.5) * l, (y1 - 0.5) * w, (z1 - 0.5) * h)};
+}
+
+}  // namespace
+
+std::vector<Part> make_parts(Shape shape, double l, double w, double h) {
+  switch (shape) {
+    case Shape::Box:
+      return {frac(l, w, h, 0, 1, 0, 1, 0, 1)};
+    case Shape::Car:
+      return {frac(l, w, h, 0, 1, 0, 1, 0.2, 0.6),         // body
+              frac(l, w, h, 0.2, 0.72, 0.05, 0.95, 0.6, 1),  // cabin
+              frac(l, w, h, 0.1, 0.28, 0, 0.15, 0, 0.2),     // wheels
+              frac(l, w, h, 0.1, 0.28, 0.85, 1, 0, 0.2),
+              frac(l, w, h, 0.72, 0.9, 0, 0.15, 0, 0.2),
+              frac(l, w, h, 0.72, 0.9, 0.85, 1, 0, 0.2)};
+    case Shape::Truck:
+      return {frac(l, w, h, 0, 0.74, 0, 1, 0.15, 1),         // box body
+              frac(l, w, h, 0.76, 1, 0.03, 0.97, 0.15, 0.8), // cab
+              frac(l, w, h, 0.05, 0.16, 0, 0.12, 0, 0.15),   // wheels
+              frac(l, w, h, 0.05, 0.16, 0.88, 1, 0, 0.15),
+              frac(l, w, h, 0.55, 0.66, 0, 0.12, 0, 0.15),
+              frac(l, w, h, 0.55, 0.66, 0.88, 1, 0, 0.15),
+              frac(l, w, h, 0.82, 0.93, 0, 0.12, 0, 0.15),
+              frac(l, w, h, 0.82, 0.93, 0.88, 1, 0, 0.15)};
+  }
+  return {frac(l, w, h, 0, 1, 0, 1, 0, 1)};
+}
+
+}  // namespace mot3d::sim
