@@ -9,7 +9,7 @@ function(mot3d_add_test_suite name)
   endif()
   add_executable(test_${name} ${_srcs})
   target_include_directories(test_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common
-                             ${PROJECT_SOURCE_DIR}/src)
+                             ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/src/core)
   target_link_libraries(test_${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main mot3d_warnings)
   target_compile_definitions(test_${name} PRIVATE
     MOT3D_SHARED_DIR="${MOT3D_SHARED_DIR}"

@@ -1,0 +1,39 @@
+// Runs a Tracker over one KITTI-format sequence and turns its reports into result
+// lines: the glue between the readers, the core and the writers.
+#pragma once
+
+#include "mot3d/io/kitti.hpp"
+#include "mot3d/io/poses.hpp"
+#include "mot3d/io/state_export.hpp"
+#include "mot3d/tracker.hpp"
+
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace mot3d::io {
+
+struct SequenceInput {
+  std::string name;                       ///< e.g. "0000"
+  std::vector<KittiDetection> detections; ///< sorted by frame
+  int num_frames = 0;                     ///< frames 0 .. num_frames-1 are stepped
+  std::optional<KittiCalib> calib;        ///< for 2D boxes of coasting tracks
+  std::map<int, StampedPose> poses;       ///< empty: no ego motion, time = frame / frame_rate
+  double frame_rate = 10.0;               ///< Hz
+};
+
+struct SequenceOutput {
+  std::vector<KittiObject> results;  ///< reported boxes, KITTI camera frame
+  int frames = 0;
+  int tracks = 0;                    ///< distinct reported track IDs
+};
+
+/// Steps `tracker` (reset first) through every frame. `on_frame` (optional) sees each
+/// frame's result and detections in the tracking frame, e.g. for a state export.
+SequenceOutput track_sequence(
+    Tracker& tracker, const SequenceInput& in,
+    const std::function<void(const FrameResult&, const std::vector<Detection>&)>& on_frame = {});
+
+}  // namespace mot3d::io

@@ -1,0 +1,66 @@
+#include "affinity.hpp"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+
+namespace mot3d {
+
+using motion::MeasMat;
+using motion::MeasVec;
+
+double size_affinity(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  double p = 1.0;
+  for (int i = 0; i < 3; ++i) {
+    const double s = a(i) + b(i);
+    p *= s > 0 ? std::abs(a(i) - b(i)) / s : 0.0;
+  }
+  return -p;
+}
+
+namespace {
+
+double half_mahalanobis(const MeasVec& y, const MeasMat& S) {
+  const Eigen::LLT<MeasMat> llt(S);
+  return -0.5 * y.dot(llt.solve(y));
+}
+
+}  // namespace
+
+double position_affinity(const motion::Ekf& predicted, const MeasVec& z, const MeasMat& R) {
+  return half_mahalanobis(motion::innovation(z, predicted.measurement()), predicted.innovation_covariance(R));
+}
+
+AffinityTerms detection_affinity(const Tracklet& t, const Detection& d, const MeasMat& R, bool use_size) {
+  AffinityTerms a;
+  a.position = position_affinity(t.predicted, MeasVec(d.box.x, d.box.y, d.box.z, d.box.yaw), R);
+  if (use_size) a.size = size_affinity(t.size, Eigen::Vector3d(d.box.l, d.box.w, d.box.h));
+  return a;
+}
+
+bool time_compatible(const Tracklet& a, const Tracklet& b) {
+  return a.tail_frame < b.head_frame || b.tail_frame < a.head_frame;
+}
+
+AffinityTerms tracklet_affinity(const Tracklet& a, const Tracklet& b, const ProcessNoise& q, bool use_size) {
+  const Tracklet& first = a.tail_frame < b.head_frame ? a : b;
+  const Tracklet& later = a.tail_frame < b.head_frame ? b : a;
+  const double gap = later.head_time - first.tail_time;  // seconds, > 0
+  const motion::Ekf forward = first.tail.predicted(gap, q);
+  const motion::Ekf backward = later.head.predicted(-gap, q);
+  const MeasMat S_fwd = forward.P().topLeftCorner<4, 4>() + later.head.P().topLeftCorner<4, 4>();
+  const MeasMat S_bwd = backward.P().topLeftCorner<4, 4>() + first.tail.P().topLeftCorner<4, 4>();
+  AffinityTerms t;
+  t.position = half_mahalanobis(motion::innovation(later.head.measurement(), forward.measurement()), S_fwd) +
+               half_mahalanobis(motion::innovation(first.tail.measurement(), backward.measurement()), S_bwd);
+  if (use_size) t.size = size_affinity(first.size, later.head_size);
+  return t;
+}
+
+bool may_pass_gate(const motion::Ekf& predicted, const MeasMat& R, double dx, double dy, double gate) {
+  const MeasMat S = predicted.innovation_covariance(R);
+  const double a = S(0, 0), b = S(0, 1), c = S(1, 1);
+  const double lambda_max = 0.5 * (a + c) + std::sqrt(0.25 * (a - c) * (a - c) + b * b);
+  return -0.5 * (dx * dx + dy * dy) / lambda_max > gate;
+}
+
+}  // namespace mot3d

@@ -1,0 +1,43 @@
+// Affinity Lambda between a tracklet and a detection or another tracklet
+// (paper eq. 7-11): position term (log-likelihood-like, -d^2/2 with the Mahalanobis
+// distance under S = H P H' + R) plus size term. Both terms are <= 0.
+#pragma once
+
+#include "mot3d/types.hpp"
+#include "motion/ekf.hpp"
+#include "tracklet.hpp"
+
+namespace mot3d {
+
+struct AffinityTerms {
+  double position = 0;
+  double size = 0;
+  double total() const { return position + size; }
+};
+
+/// -(|dl|/(l+l')) * (|dw|/(w+w')) * (|dh|/(h+h')) for sizes (l, w, h) in metres.
+double size_affinity(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
+
+/// -d^2/2 of measurement z against the predicted estimate, S = H P H' + R.
+double position_affinity(const motion::Ekf& predicted, const motion::MeasVec& z, const motion::MeasMat& R);
+
+/// Tracklet (already predicted to the detection time) vs detection.
+AffinityTerms detection_affinity(const Tracklet& t, const Detection& d, const motion::MeasMat& R,
+                                 bool use_size);
+
+/// Whether `a` ends strictly before `b` starts or vice versa (a pair that overlaps in
+/// time cannot be one object).
+bool time_compatible(const Tracklet& a, const Tracklet& b);
+
+/// Tracklet vs tracklet (time compatible): the earlier one's tail propagated forward to
+/// the later one's head, plus the later one's head propagated backward to the earlier
+/// one's tail, each compared under the sum of both covariances; plus tail-vs-head size.
+AffinityTerms tracklet_affinity(const Tracklet& a, const Tracklet& b, const ProcessNoise& q,
+                                bool use_size);
+
+/// Cheap exact pre-gate: false when the planar distance alone already puts the pair
+/// below `gate` (Mahalanobis d^2 >= |dxy|^2 / lambda_max(S_xy)).
+bool may_pass_gate(const motion::Ekf& predicted, const motion::MeasMat& R, double dx, double dy,
+                   double gate);
+
+}  // namespace mot3d

@@ -1,0 +1,82 @@
+#include "association/association.hpp"
+#include "association/candidate_pairs.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mot3d {
+
+double termination_cost(double conf, const ClassConfig& cfg, TerminationCost kind) {
+  if (kind == TerminationCost::Paper) return -std::log(std::max(1.0 - conf, 1e-20));
+  return -std::log(std::max(cfg.termination_constant - conf, 1e-20));
+}
+
+GlobalDecisions global_association(const std::vector<Tracklet*>& low, const std::vector<Tracklet*>& high,
+                                   const std::vector<const Detection*>& leftovers,
+                                   const ClassConfig& cfg, const motion::MeasMat& R,
+                                   const TrackerConfig& tc, TraceMatrix* trace) {
+  const int l = static_cast<int>(low.size()), h = static_cast<int>(high.size());
+  const int d = static_cast<int>(leftovers.size());
+  lap::SparseCost cost;
+  cost.clear(l + d, h + l);
+  std::vector<AffinityTerms> terms;
+  std::vector<char> blocks;
+  auto add = [&](int r, int c, AffinityTerms a, double value, char block) {
+    cost.add(r, c, value);
+    terms.push_back(a);
+    blocks.push_back(block);
+  };
+  // A: low tracklet i <-> high tracklet j (re-identification / merge).
+  if (tc.ablation.reidentification) {
+    for (int i = 0; i < l; ++i)
+      for (int j = 0; j < h; ++j) {
+        const Tracklet& a = *low[static_cast<std::size_t>(i)];
+        const Tracklet& b = *high[static_cast<std::size_t>(j)];
+        if (!time_compatible(a, b)) continue;  // overlapping in time: infinite cost
+        const AffinityTerms t = tracklet_affinity(a, b, cfg.process, tc.ablation.size_affinity);
+        if (t.total() > cfg.gate_log_affinity) add(i, j, t, -t.total(), 'A');
+      }
+  }
+  // B: terminate low tracklet i (diagonal only).
+  for (int i = 0; i < l; ++i)
+    add(i, h + i, {}, termination_cost(low[static_cast<std::size_t>(i)]->confidence, cfg, tc.termination), 'B');
+  // C: left-over detection k extends low tracklet i.
+  for_each_candidate(low, leftovers, R, cfg.gate_log_affinity, [&](int i, int k) {
+    const AffinityTerms t = detection_affinity(*low[static_cast<std::size_t>(i)],
+                                               *leftovers[static_cast<std::size_t>(k)], R,
+                                               tc.ablation.size_affinity);
+    if (t.total() > cfg.gate_log_affinity) add(l + k, h + i, t, -t.total(), 'C');
+  });
+
+  const lap::Assignment asg = lap::solve(tc.solver, cost, -cfg.gate_log_affinity);
+
+  GlobalDecisions out;
+  for (std::size_t e = 0; e < cost.entries.size(); ++e) {
+    const auto& ce = cost.entries[e];
+    if (asg.row_to_col[static_cast<std::size_t>(ce.row)] != ce.col) continue;
+    if (blocks[e] == 'A') out.merges.push_back({ce.row, ce.col, terms[e]});
+    else if (blocks[e] == 'B') out.terminations.push_back(ce.row);
+    else out.extensions.push_back({ce.col - h, ce.row - l, terms[e]});
+  }
+  for (int k = 0; k < d; ++k)
+    if (asg.row_to_col[static_cast<std::size_t>(l + k)] < 0) out.births.push_back(k);
+
+  if (trace) {
+    trace->row_labels.clear();
+    trace->col_labels.clear();
+    for (const Tracklet* t : low) trace->row_labels.push_back(t->id);
+    for (int k = 0; k < d; ++k) trace->row_labels.push_back(-1 - k);
+    for (const Tracklet* t : high) trace->col_labels.push_back(t->id);
+    for (const Tracklet* t : low) trace->col_labels.push_back(t->id);
+    for (std::size_t e = 0; e < cost.entries.size(); ++e) {
+      const auto& ce = cost.entries[e];
+      trace->entries.push_back({ce.row, ce.col, terms[e].position, terms[e].size, ce.cost, blocks[e]});
+      if (asg.row_to_col[static_cast<std::size_t>(ce.row)] == ce.col) trace->assignment.emplace_back(ce.row, ce.col);
+    }
+    const long full = static_cast<long>(l) * h + static_cast<long>(d) * l;  // A and C blocks
+    trace->gated_out = static_cast<int>(full - static_cast<long>(cost.entries.size()) + l);
+  }
+  return out;
+}
+
+}  // namespace mot3d

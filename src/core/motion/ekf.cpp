@@ -1,0 +1,98 @@
+#include "motion/ekf.hpp"
+
+#include "mot3d/angles.hpp"
+#include "motion/ctrv_model.hpp"
+#include "motion/cv_model.hpp"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+
+namespace mot3d::motion {
+
+MeasMat measurement_covariance(const MeasurementNoise& r) {
+  MeasMat R = MeasMat::Zero();
+  R(MX, MX) = R(MY, MY) = r.xy * r.xy;
+  R(MZ, MZ) = r.z * r.z;
+  R(MYAW, MYAW) = r.yaw * r.yaw;
+  return R;
+}
+
+MeasVec innovation(const MeasVec& z, const MeasVec& z_pred) {
+  MeasVec y = z - z_pred;
+  double dyaw = wrap_angle(y(MYAW));
+  if (dyaw > 0.5 * kPi) dyaw -= kPi;
+  else if (dyaw < -0.5 * kPi) dyaw += kPi;
+  y(MYAW) = dyaw;
+  return y;
+}
+
+Ekf::Ekf(MotionModelKind kind, const MeasVec& z, const ClassConfig& cfg) : kind_(kind) {
+  MeasVec z0 = z;
+  z0(MYAW) = wrap_angle(z0(MYAW));
+  if (kind == MotionModelKind::CTRV) Ctrv::initialise(z0, cfg.measurement, cfg.initial, x_, P_);
+  else Cv::initialise(z0, cfg.measurement, cfg.initial, x_, P_);
+}
+
+void Ekf::predict(double dt, const ProcessNoise& q) {
+  if (dt == 0) return;
+  StateMat F, Q;
+  if (kind_ == MotionModelKind::CTRV) {
+    F = Ctrv::jacobian(x_, dt);
+    Q = Ctrv::process_noise(x_, dt, q);
+    x_ = Ctrv::transition(x_, dt);
+  } else {
+    F = Cv::jacobian(x_, dt);
+    Q = Cv::process_noise(x_, dt, q);
+    x_ = Cv::transition(x_, dt);
+  }
+  P_ = F * P_ * F.transpose() + Q;
+  P_ = 0.5 * (P_ + P_.transpose()).eval();
+}
+
+void Ekf::update(const MeasVec& z, const MeasMat& R) {
+  const int n = static_cast<int>(x_.size());
+  const MeasVec y = innovation(z, measurement());
+  const MeasMat S = innovation_covariance(R);
+  // K = P H' S^-1 via Cholesky of S (SPD).
+  const Eigen::LLT<MeasMat> llt(S);
+  const Eigen::Matrix<double, Eigen::Dynamic, 4, 0, kMaxStates, 4> PHt = P_.leftCols<4>();
+  const Eigen::Matrix<double, Eigen::Dynamic, 4, 0, kMaxStates, 4> K =
+      llt.solve(PHt.transpose()).transpose();
+  x_ += K * y;
+  x_(MYAW) = wrap_angle(x_(MYAW));
+  StateMat IKH = StateMat::Identity(n, n);
+  IKH.leftCols<4>() -= K;
+  P_ = IKH * P_ * IKH.transpose() + K * R * K.transpose();
+  P_ = 0.5 * (P_ + P_.transpose()).eval();
+}
+
+double Ekf::speed() const { return velocity_xy().norm(); }
+
+Eigen::Vector2d Ekf::velocity_xy() const {
+  if (kind_ == MotionModelKind::CTRV)
+    return {x_(Ctrv::V) * std::cos(x_(Ctrv::YAW)), x_(Ctrv::V) * std::sin(x_(Ctrv::YAW))};
+  return {x_(Cv::VX), x_(Cv::VY)};
+}
+
+void Ekf::transform(double yaw, const Eigen::Vector3d& t) {
+  const int n = static_cast<int>(x_.size());
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  StateMat T = StateMat::Identity(n, n);
+  T(0, 0) = c;
+  T(0, 1) = -s;
+  T(1, 0) = s;
+  T(1, 1) = c;
+  if (kind_ == MotionModelKind::CV) {  // planar velocity rotates too
+    T(Cv::VX, Cv::VX) = c;
+    T(Cv::VX, Cv::VY) = -s;
+    T(Cv::VY, Cv::VX) = s;
+    T(Cv::VY, Cv::VY) = c;
+  }
+  x_ = (T * x_).eval();
+  x_.head<3>() += t;
+  x_(MYAW) = wrap_angle(x_(MYAW) + yaw);
+  P_ = (T * P_ * T.transpose()).eval();
+  P_ = 0.5 * (P_ + P_.transpose()).eval();
+}
+
+}  // namespace mot3d::motion

@@ -1,0 +1,53 @@
+// Extended Kalman filter over either motion model, with z = [x, y, z, yaw] = H x,
+// H = [I4 0]. Covariances are kept symmetric positive definite: Joseph-form update
+// and explicit symmetrisation after every step.
+#pragma once
+
+#include "mot3d/config.hpp"
+#include "motion/state.hpp"
+
+namespace mot3d::motion {
+
+/// R = diag(xy^2, xy^2, z^2, yaw^2).
+MeasMat measurement_covariance(const MeasurementNoise& r);
+
+/// z - z_pred with the yaw component wrapped to (-pi, pi] and, because detectors cannot
+/// tell front from back, folded to [-pi/2, pi/2]: a detection facing backwards is read
+/// as facing forwards, so it never drags the heading through pi.
+MeasVec innovation(const MeasVec& z, const MeasVec& z_pred);
+
+class Ekf {
+ public:
+  Ekf() = default;
+  Ekf(MotionModelKind kind, const MeasVec& z, const ClassConfig& cfg);
+
+  /// In place: x <- f(x, dt), P <- F P F' + Q(|dt|). dt in seconds, may be negative.
+  void predict(double dt, const ProcessNoise& q);
+  Ekf predicted(double dt, const ProcessNoise& q) const {
+    Ekf e = *this;
+    e.predict(dt, q);
+    return e;
+  }
+  /// Joseph-form update with measurement z and covariance R.
+  void update(const MeasVec& z, const MeasMat& R);
+
+  MeasVec measurement() const { return x_.head<4>(); }
+  /// Innovation covariance H P H' + R.
+  MeasMat innovation_covariance(const MeasMat& R) const { return P_.topLeftCorner<4, 4>() + R; }
+
+  MotionModelKind kind() const { return kind_; }
+  const StateVec& x() const { return x_; }
+  const StateMat& P() const { return P_; }
+  /// Ground speed in m/s and planar velocity (m/s, ground-plane frame).
+  double speed() const;
+  Eigen::Vector2d velocity_xy() const;
+  /// Rigid planar transform of the estimate: rotate by `yaw` (radians) then translate.
+  void transform(double yaw, const Eigen::Vector3d& translation);
+
+ private:
+  MotionModelKind kind_ = MotionModelKind::CTRV;
+  StateVec x_;
+  StateMat P_;
+};
+
+}  // namespace mot3d::motion

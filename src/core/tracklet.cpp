@@ -1,0 +1,51 @@
+#include "tracklet.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mot3d {
+
+namespace {
+motion::MeasVec measurement_of(const Box3D& b) { return {b.x, b.y, b.z, b.yaw}; }
+}  // namespace
+
+Tracklet::Tracklet(std::int64_t id_, Category category_, const Detection& det, std::int64_t frame,
+                   double time, const ClassConfig& cfg, MotionModelKind kind, int history_length)
+    : id(id_),
+      category(category_),
+      head(kind, measurement_of(det.box), cfg),
+      tail(head),
+      head_frame(frame),
+      tail_frame(frame),
+      head_time(time),
+      tail_time(time),
+      head_size(det.box.l, det.box.w, det.box.h),
+      size(head_size),
+      sizes(static_cast<std::size_t>(cfg.size_window)),
+      history(static_cast<std::size_t>(history_length)),
+      confidence(cfg.birth_confidence_factor * cfg.tau_c),
+      last_score(det.score),
+      predicted(head) {
+  sizes.push(size);
+  history.push({frame, time, det.box});
+}
+
+Box3D Tracklet::box_of(const motion::Ekf& e) const {
+  Box3D b;
+  b.x = e.x()(0);
+  b.y = e.x()(1);
+  b.z = e.x()(2);
+  b.yaw = e.x()(3);
+  b.l = size.x();
+  b.w = size.y();
+  b.h = size.z();
+  return b;
+}
+
+double tracklet_confidence(double sum_exp_affinity, int L, int W, double beta) {
+  if (L <= 0) return 0;
+  const double c = (sum_exp_affinity / L) * std::exp(-beta * std::max(W, 0) / static_cast<double>(L));
+  return std::clamp(c, 0.0, 1.0);
+}
+
+}  // namespace mot3d

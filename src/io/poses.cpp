@@ -1,0 +1,48 @@
+#include "mot3d/io/poses.hpp"
+
+#include "mot3d/io/atomic_file.hpp"
+#include "text_fields.hpp"
+
+#include <cstdio>
+
+namespace mot3d::io {
+
+std::map<int, StampedPose> read_poses(const std::string& path) {
+  const std::string text = detail::read_text_file(path);
+  std::map<int, StampedPose> out;
+  int last_frame = -1;
+  double last_time = 0;
+  detail::for_each_line(text, [&](std::size_t ln, std::string_view line) {
+    if (line.find_first_not_of(" \t") != std::string_view::npos && line[line.find_first_not_of(" \t")] == '#')
+      return;
+    const auto f = detail::split_fields(line, ' ');
+    if (f.size() != 6) throw ParseError(path, ln, "expected 6 fields (frame time x y z yaw), got " + std::to_string(f.size()));
+    const int frame = static_cast<int>(detail::to_long(f[0], path, ln, "frame"));
+    StampedPose p;
+    p.time = detail::to_double(f[1], path, ln, "time");
+    p.pose.x = detail::to_double(f[2], path, ln, "x");
+    p.pose.y = detail::to_double(f[3], path, ln, "y");
+    p.pose.z = detail::to_double(f[4], path, ln, "z");
+    p.pose.yaw = detail::to_double(f[5], path, ln, "yaw");
+    if (frame <= last_frame) throw ParseError(path, ln, "frames must increase");
+    if (!out.empty() && p.time <= last_time) throw ParseError(path, ln, "times must increase");
+    last_frame = frame;
+    last_time = p.time;
+    out[frame] = p;
+  });
+  return out;
+}
+
+void write_poses(const std::string& path, const std::map<int, StampedPose>& poses) {
+  AtomicFile f(path);
+  f.stream() << "# frame time_s x_m y_m z_m yaw_rad (world <- ego)\n";
+  char buf[256];
+  for (const auto& [frame, p] : poses) {
+    std::snprintf(buf, sizeof buf, "%d %.6f %.6f %.6f %.6f %.8f\n", frame, p.time, p.pose.x, p.pose.y, p.pose.z,
+                  p.pose.yaw);
+    f.stream() << buf;
+  }
+  f.commit();
+}
+
+}  // namespace mot3d::io

@@ -1,0 +1,111 @@
+// LAP solvers: Hungarian against brute force on random sparse matrices, greedy order.
+#include "lap/lap.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+
+using namespace mot3d::lap;
+
+namespace {
+
+// Best (max cardinality, then min cost) by enumerating every injective row->col map.
+std::pair<int, double> brute_force(const SparseCost& m, double max_cost) {
+  std::vector<std::vector<double>> c(static_cast<std::size_t>(m.rows),
+                                     std::vector<double>(static_cast<std::size_t>(m.cols), INFINITY));
+  for (const auto& e : m.entries)
+    if (e.cost <= max_cost) c[static_cast<std::size_t>(e.row)][static_cast<std::size_t>(e.col)] = e.cost;
+  int best_n = 0;
+  double best_cost = 0;
+  std::vector<char> used(static_cast<std::size_t>(m.cols), 0);
+  std::function<void(int, int, double)> rec = [&](int r, int n, double cost) {
+    if (r == m.rows) {
+      if (n > best_n || (n == best_n && cost < best_cost - 1e-12)) {
+        best_n = n;
+        best_cost = cost;
+      }
+      return;
+    }
+    rec(r + 1, n, cost);  // row unassigned
+    for (int k = 0; k < m.cols; ++k)
+      if (!used[static_cast<std::size_t>(k)] && std::isfinite(c[static_cast<std::size_t>(r)][static_cast<std::size_t>(k)])) {
+        used[static_cast<std::size_t>(k)] = 1;
+        rec(r + 1, n + 1, cost + c[static_cast<std::size_t>(r)][static_cast<std::size_t>(k)]);
+        used[static_cast<std::size_t>(k)] = 0;
+      }
+  };
+  rec(0, 0, 0.0);
+  return {best_n, best_cost};
+}
+
+void check_consistent(const Assignment& a, const SparseCost& m) {
+  for (int r = 0; r < m.rows; ++r) {
+    const int c = a.row_to_col[static_cast<std::size_t>(r)];
+    if (c >= 0) {
+      ASSERT_EQ(a.col_to_row[static_cast<std::size_t>(c)], r);
+    }
+  }
+}
+
+}  // namespace
+
+TEST(Hungarian, MatchesBruteForceOnRandomSparseMatrices) {
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> cost(0.0, 10.0), u(0.0, 1.0);
+  for (int trial = 0; trial < 400; ++trial) {
+    SparseCost m;
+    m.clear(1 + static_cast<int>(rng() % 8), 1 + static_cast<int>(rng() % 8));
+    const double density = 0.2 + 0.8 * u(rng);
+    for (int r = 0; r < m.rows; ++r)
+      for (int c = 0; c < m.cols; ++c)
+        if (u(rng) < density) m.add(r, c, std::round(cost(rng) * 4) / 4);  // ties on purpose
+    const double limit = (trial % 3 == 0) ? 6.0 : kNoLimit;
+    const Assignment a = solve_hungarian(m, limit);
+    check_consistent(a, m);
+    const auto [n, best] = brute_force(m, limit);
+    ASSERT_EQ(a.size(), n) << "trial " << trial;
+    ASSERT_NEAR(a.total_cost, best, 1e-9) << "trial " << trial;
+  }
+}
+
+TEST(Hungarian, PrefersGlobalOptimumOverGreedy) {
+  // Greedy takes (0,0)=1 then must take (1,1)=10; optimum is (0,1)+(1,0) = 2+2.
+  SparseCost m;
+  m.clear(2, 2);
+  m.add(0, 0, 1);
+  m.add(0, 1, 2);
+  m.add(1, 0, 2);
+  m.add(1, 1, 10);
+  EXPECT_DOUBLE_EQ(solve_hungarian(m).total_cost, 4.0);
+  const Assignment g = solve_greedy(m);
+  EXPECT_EQ(g.row_to_col[0], 0);
+  EXPECT_EQ(g.row_to_col[1], 1);
+  EXPECT_DOUBLE_EQ(g.total_cost, 11.0);
+}
+
+TEST(Greedy, RespectsThresholdAndTies) {
+  SparseCost m;
+  m.clear(2, 3);
+  m.add(1, 0, 1.0);
+  m.add(0, 0, 1.0);  // tie: lower row wins
+  m.add(0, 2, 7.0);  // above threshold
+  m.add(1, 1, 3.0);
+  const Assignment g = solve_greedy(m, 5.0);
+  EXPECT_EQ(g.row_to_col[0], 0);
+  EXPECT_EQ(g.row_to_col[1], 1);
+  EXPECT_EQ(g.col_to_row[2], -1);
+}
+
+TEST(Hungarian, LargeSparseMatrixIsCheap) {
+  // 2000 x 2000 with ~3 entries per row: per-component solving keeps this fast.
+  SparseCost m;
+  m.clear(2000, 2000);
+  for (int r = 0; r < 2000; ++r)
+    for (int k = 0; k < 3; ++k) m.add(r, (r / 4) * 4 + (r + k) % 4, 1.0 + k);
+  const Assignment a = solve_hungarian(m);
+  check_consistent(a, m);
+  EXPECT_EQ(a.size(), 2000);
+}

@@ -1,0 +1,221 @@
+// Scenario tests of the whole tracker on small synthetic sequences built here.
+#include "mot3d/angles.hpp"
+#include "mot3d/trace.hpp"
+#include "mot3d/tracker.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <random>
+#include <set>
+
+using namespace mot3d;
+
+namespace {
+
+constexpr double kDt = 0.1;  // seconds, 10 Hz
+
+struct Truth {
+  double x, y, yaw;
+};
+
+Detection car_at(const Truth& t, std::mt19937& rng, double sigma = 0.05) {
+  std::normal_distribution<double> n(0.0, sigma);
+  Detection d;
+  d.category = Category::Car;
+  d.box = {t.x + n(rng), t.y + n(rng), 0.8, 4.2 + n(rng), 1.8, 1.6, wrap_angle(t.yaw + 0.2 * n(rng))};
+  d.score = 5.0;
+  return d;
+}
+
+// For each truth object, the set of reported IDs of the tracks nearest to it (< 1.5 m).
+std::map<int, std::set<std::int64_t>> ids_per_object(
+    const std::vector<std::vector<Truth>>& truth, Tracker& tracker,
+    const std::function<bool(int frame, int object)>& visible, std::mt19937& rng) {
+  std::map<int, std::set<std::int64_t>> ids;
+  for (std::size_t f = 0; f < truth.size(); ++f) {
+    std::vector<Detection> dets;
+    for (std::size_t o = 0; o < truth[f].size(); ++o)
+      if (visible(static_cast<int>(f), static_cast<int>(o))) dets.push_back(car_at(truth[f][o], rng));
+    const FrameResult r = tracker.step(static_cast<std::int64_t>(f), f * kDt, dets);
+    for (const auto& t : r.tracks) {
+      if (!t.reported) continue;
+      for (std::size_t o = 0; o < truth[f].size(); ++o)
+        if (std::hypot(t.box.x - truth[f][o].x, t.box.y - truth[f][o].y) < 1.5) ids[static_cast<int>(o)].insert(t.id);
+    }
+  }
+  return ids;
+}
+
+}  // namespace
+
+TEST(TrackerScenario, TwoCrossingCarsKeepTheirIds) {
+  // Car 0 drives north, car 1 drives east; they pass the origin 0.4 s apart.
+  std::vector<std::vector<Truth>> truth;
+  for (int f = 0; f < 60; ++f) {
+    const double t = f * kDt;
+    truth.push_back({{0.0, -20 + 10 * t, kPi / 2}, {-24 + 10 * t, 0.0, 0.0}});
+  }
+  std::mt19937 rng(1);
+  Tracker tracker(kitti_preset());
+  const auto ids = ids_per_object(truth, tracker, [](int, int) { return true; }, rng);
+  ASSERT_EQ(ids.size(), 2u);
+  EXPECT_EQ(ids.at(0).size(), 1u);
+  EXPECT_EQ(ids.at(1).size(), 1u);
+  EXPECT_NE(*ids.at(0).begin(), *ids.at(1).begin());
+}
+
+TEST(TrackerScenario, OccludedCarKeepsItsIdThroughFiveMissedFrames) {
+  std::vector<std::vector<Truth>> truth;
+  for (int f = 0; f < 80; ++f) truth.push_back({{5 + 8 * f * kDt, 3.0, 0.0}});
+  std::mt19937 rng(2);
+  Tracker tracker(kitti_preset());
+  const auto ids = ids_per_object(truth, tracker, [](int f, int) { return f < 40 || f >= 45; }, rng);
+  ASSERT_EQ(ids.count(0), 1u);
+  EXPECT_EQ(ids.at(0).size(), 1u) << "the ID changed across the occlusion";
+}
+
+TEST(TrackerScenario, TrackThatDroppedToLowConfidenceIsExtendedByTheGlobalStage) {
+  // A young track (20 frames) misses 3 frames: its confidence falls below tau_c, so on
+  // reappearance the local stage does not see it; the global stage's C block extends
+  // it with the left-over detection and the ID survives.
+  std::vector<std::vector<Truth>> truth;
+  for (int f = 0; f < 50; ++f) truth.push_back({{5 + 8 * f * kDt, 3.0, 0.0}});
+  std::mt19937 rng(3);
+  Tracker tracker(kitti_preset());
+  FrameTrace trace;
+  std::set<std::int64_t> ids;
+  bool extended_globally = false, was_low = false;
+  for (int f = 0; f < 50; ++f) {
+    std::vector<Detection> dets;
+    if (f < 20 || f >= 23) dets.push_back(car_at(truth[static_cast<std::size_t>(f)][0], rng, 0.02));
+    const FrameResult r = tracker.step(f, f * kDt, dets, std::nullopt, &trace);
+    if (f == 23)
+      for (const auto& t : trace.tracklets) was_low |= !t.high;
+    for (const auto& d : trace.decisions) extended_globally |= (f == 23 && d.event == TraceEvent::Extend);
+    for (const auto& t : r.tracks)
+      if (t.reported) ids.insert(t.id);
+  }
+  EXPECT_TRUE(was_low);
+  EXPECT_TRUE(extended_globally);
+  EXPECT_EQ(ids.size(), 1u);
+}
+
+TEST(TrackerScenario, CtrvPredictsATurningCarBetterThanCv) {
+  // v = 10 m/s, yaw rate 0.5 rad/s.
+  auto run = [](bool force_cv) {
+    TrackerConfig cfg = kitti_preset();
+    cfg.ablation.force_cv = force_cv;
+    Tracker tracker(cfg);
+    std::mt19937 rng(4);
+    double err = 0;
+    int n = 0;
+    Eigen::Vector2d pred(0, 0);
+    for (int f = 0; f < 80; ++f) {
+      const double t = f * kDt, w = 0.5, v = 10;
+      const Truth truth{v / w * std::sin(w * t), v / w * (1 - std::cos(w * t)), wrap_angle(w * t)};
+      if (f >= 40) {
+        err += std::hypot(pred.x() - truth.x, pred.y() - truth.y);
+        ++n;
+      }
+      const FrameResult r = tracker.step(f, t, {car_at(truth, rng, 0.05)});
+      for (const auto& tr : r.tracks)
+        if (tr.associated) pred = tr.predicted_xy;
+    }
+    return err / n;
+  };
+  const double ctrv = run(false), cv = run(true);
+  EXPECT_LT(ctrv, cv) << "CTRV " << ctrv << " m vs CV " << cv << " m";
+  EXPECT_LT(ctrv, 0.15);
+}
+
+TEST(TrackerScenario, EgoMotionGivesTheSameWorldTrack) {
+  // One car seen (a) in the world frame without poses and (b) from a moving, turning
+  // ego with poses: the reported boxes, mapped to the world, agree.
+  Tracker world_tracker(kitti_preset()), ego_tracker(kitti_preset());
+  std::mt19937 rng(5);
+  for (int f = 0; f < 40; ++f) {
+    const double t = f * kDt;
+    Detection d = car_at({20 + 6 * t, 4 - 2 * t, -0.3}, rng);
+    const EgoPose pose{3 * t, 1 * t, 0.2, 0.02 * f};
+    Detection e = d;  // into the ego frame: inverse of the pose
+    const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
+    const double dx = d.box.x - pose.x, dy = d.box.y - pose.y;
+    e.box.x = c * dx + s * dy;
+    e.box.y = -s * dx + c * dy;
+    e.box.z = d.box.z - pose.z;
+    e.box.yaw = wrap_angle(d.box.yaw - pose.yaw);
+    const FrameResult a = world_tracker.step(f, t, {d});
+    const FrameResult b = ego_tracker.step(f, t, {e}, pose);
+    ASSERT_EQ(a.tracks.size(), b.tracks.size());
+    const Box3D& wb = a.tracks[0].box;
+    const Box3D& eb = b.tracks[0].box;
+    EXPECT_NEAR(pose.x + c * eb.x - s * eb.y, wb.x, 1e-6);
+    EXPECT_NEAR(pose.y + s * eb.x + c * eb.y, wb.y, 1e-6);
+    EXPECT_NEAR(wrap_angle(eb.yaw + pose.yaw), wb.yaw, 1e-6);
+    EXPECT_NEAR(a.tracks[0].confidence, b.tracks[0].confidence, 1e-9);
+  }
+}
+
+TEST(TrackerScenario, LargeAndVariableTimeStepsStayFinite) {
+  Tracker tracker(kitti_preset());
+  std::mt19937 rng(6);
+  double t = 0;
+  for (int f = 0; f < 50; ++f) {
+    t += (f % 10 == 9) ? 3.0 : 0.05 + 0.1 * (f % 3);
+    const FrameResult r = tracker.step(f, t, {car_at({2.0 * t, 0, 0}, rng)});
+    for (const auto& tr : r.tracks) {
+      ASSERT_TRUE(tr.state.allFinite());
+      ASSERT_TRUE(tr.covariance.allFinite());
+      ASSERT_GE(tr.confidence, 0.0);
+      ASSERT_LE(tr.confidence, 1.0);
+    }
+  }
+}
+
+TEST(TrackerInput, RejectsBadFramesAndBoxes) {
+  Tracker tracker(kitti_preset());
+  std::mt19937 rng(7);
+  tracker.step(0, 0.0, {car_at({0, 0, 0}, rng)});
+  EXPECT_THROW(tracker.step(0, 0.0, {}), std::invalid_argument);    // not increasing
+  EXPECT_THROW(tracker.step(1, -1.0, {}), std::invalid_argument);   // time backwards
+  Detection nan = car_at({1, 0, 0}, rng);
+  nan.box.x = std::nan("");
+  EXPECT_THROW(tracker.step(2, 0.2, {nan}), std::invalid_argument);
+  Detection inf = car_at({1, 0, 0}, rng);
+  inf.box.yaw = INFINITY;
+  EXPECT_THROW(tracker.step(3, 0.3, {inf}), std::invalid_argument);
+  Detection neg = car_at({1, 0, 0}, rng);
+  neg.box.w = -1;
+  EXPECT_THROW(tracker.step(4, 0.4, {neg}), std::invalid_argument);
+  EXPECT_THROW(tracker.step(5, std::nan(""), {}), std::invalid_argument);
+  EXPECT_NO_THROW(tracker.step(6, 0.6, {}));  // an empty frame is fine
+}
+
+TEST(TrackerOutput, NewbornTracksAreNotReportedByDefault) {
+  Tracker tracker(kitti_preset());
+  std::mt19937 rng(8);
+  FrameResult r = tracker.step(0, 0.0, {car_at({0, 0, 0}, rng)});
+  ASSERT_EQ(r.tracks.size(), 1u);
+  EXPECT_FALSE(r.tracks[0].reported);
+  EXPECT_FALSE(r.tracks[0].high_confidence);
+  r = tracker.step(1, 0.1, {car_at({1, 0, 0}, rng)});
+  ASSERT_EQ(r.tracks.size(), 1u);
+  EXPECT_TRUE(r.tracks[0].reported);
+  EXPECT_EQ(r.tracks[0].num_associated, 2);
+}
+
+TEST(TrackerOutput, ClassesNeverAssociateAcrossCategories) {
+  Tracker tracker(kitti_preset());
+  std::mt19937 rng(9);
+  for (int f = 0; f < 10; ++f) {
+    Detection d = car_at({0.5 * f, 0, 0}, rng);
+    if (f % 2) d.category = Category::Pedestrian;
+    const FrameResult r = tracker.step(f, f * kDt, {d});
+    for (const auto& t : r.tracks)
+      if (t.associated) {
+        EXPECT_EQ(t.category, d.category);
+      }
+  }
+}
