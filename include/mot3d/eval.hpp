@@ -104,7 +104,8 @@ struct FrameMatches {
 struct SequenceResult {
   std::string name;
   ClearMot clear;   ///< final pass restricted to this sequence
-  Hota hota;
+  Hota hota;        ///< all result boxes
+  Hota hota_at_best;  ///< result tracks at or above the best-MOTA threshold
   std::vector<FrameMatches> frames;  ///< only with EvalOptions::record_matches
 };
 
@@ -116,7 +117,8 @@ struct ClassResult {
   std::vector<ClearMot> recall_points;      ///< passes 1..K in order
   double best_threshold = -10000, best_recall_point = 1;
   ClearMot best;                            ///< final pass at the best-MOTA threshold
-  Hota hota;
+  Hota hota;                                ///< all result boxes (no score threshold)
+  Hota hota_at_best;                        ///< tracks at or above best_threshold
   long gt_total = 0;                        ///< GT boxes loaded for the class family
   long gt_trajectories = 0, tracker_total = 0, tracker_trajectories = 0;
   std::vector<SequenceResult> sequences;

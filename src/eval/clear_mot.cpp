@@ -123,7 +123,7 @@ void update_tracks(PreparedSequence& seq, double threshold, bool drift) {
 }  // namespace
 
 PassResult run_pass(std::vector<PreparedSequence>& seqs, double threshold, double recall_point,
-                    const EvalOptions& options, bool first,
+                    const EvalOptions& options, bool first, int hota_set,
                     std::vector<std::vector<FrameMatches>>* record) {
   PassResult out;
   Sums all;
@@ -192,10 +192,12 @@ PassResult run_pass(std::vector<PreparedSequence>& seqs, double threshold, doubl
           ++fn;
         }
       }
-      if (first) {
+      if (hota_set >= 0) {
+        // HOTA drops what CLEAR MOT ignores: results below the threshold, results
+        // matched to ignored GT, unmatched neutral/small/DontCare results.
         for (int t = 0; t < T; ++t) {
           const int g = g_of_t[t];
-          f.trk[t].hota_excluded = g >= 0 ? f.gt[g].ignored : f.trk[t].ignorable;
+          f.trk[t].hota_excluded[hota_set] = !active[t] || (g >= 0 ? f.gt[g].ignored : f.trk[t].ignorable);
         }
       }
       const long tmptp = matched - itp;

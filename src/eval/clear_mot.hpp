@@ -15,10 +15,11 @@ struct PassResult {
 
 /// Runs one pass: re-averages track scores (mutating the tracks, as the reference
 /// does), removes tracks below `threshold`, matches every frame, sets the sticky valid
-/// flags, and counts. `first` marks pass 0 (sets TrkBox::hota_excluded). With `record`,
-/// per-frame matches are written to (*record)[sequence].
+/// flags, and counts. `first` marks pass 0 (its matched scores are collected);
+/// hota_set >= 0 fills TrkBox::hota_excluded[hota_set] from this pass's matching. With
+/// `record`, per-frame matches are written to (*record)[sequence].
 PassResult run_pass(std::vector<PreparedSequence>& seqs, double threshold, double recall_point,
-                    const EvalOptions& options, bool first,
+                    const EvalOptions& options, bool first, int hota_set,
                     std::vector<std::vector<FrameMatches>>* record);
 
 /// The reference's recall-point selection from pass 0's matched scores and TP + FN:

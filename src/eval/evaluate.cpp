@@ -29,15 +29,12 @@ ClassResult evaluate_class(const std::vector<SequenceData>& sequences, const Eva
   }
 
   // Pass 0 (no threshold) gives the recall points; its matching also defines HOTA's sets.
-  const detail::PassResult pass0 = detail::run_pass(seqs, -10000, 1.0, options, true, nullptr);
-  std::vector<Hota> seq_hota;
-  if (options.compute_hota)
-    for (const auto& s : seqs) seq_hota.push_back(detail::hota_sequence(s));
+  const detail::PassResult pass0 = detail::run_pass(seqs, -10000, 1.0, options, true, 0, nullptr);
 
   const auto points = detail::recall_thresholds(pass0.matched_scores, pass0.total.tp + pass0.total.fn);
   double smota_sum = 0, mota_sum = 0, motp_sum = 0, best_mota = 0;
   for (const auto& [thr, rec] : points) {
-    const detail::PassResult p = detail::run_pass(seqs, thr, rec, options, false, nullptr);
+    const detail::PassResult p = detail::run_pass(seqs, thr, rec, options, false, -1, nullptr);
     r.recall_points.push_back(p.total);
     smota_sum += p.total.smota;
     mota_sum += p.total.mota;
@@ -54,18 +51,30 @@ ClassResult evaluate_class(const std::vector<SequenceData>& sequences, const Eva
   r.amotp = motp_sum / 40.0;
 
   std::vector<std::vector<FrameMatches>> frames;
-  const detail::PassResult final_pass = detail::run_pass(seqs, r.best_threshold, 1.0, options, false,
+  const detail::PassResult final_pass = detail::run_pass(seqs, r.best_threshold, 1.0, options, false, 1,
                                                          options.record_matches ? &frames : nullptr);
+  std::vector<Hota> seq_hota, seq_hota_best;
+  if (options.compute_hota)
+    for (const auto& s : seqs) {
+      seq_hota.push_back(detail::hota_sequence(s, 0));
+      seq_hota_best.push_back(detail::hota_sequence(s, 1));
+    }
   r.best = final_pass.total;
   for (std::size_t i = 0; i < seqs.size(); ++i) {
     SequenceResult sr;
     sr.name = seqs[i].name;
     sr.clear = final_pass.per_sequence[i];
-    if (options.compute_hota) sr.hota = seq_hota[i];
+    if (options.compute_hota) {
+      sr.hota = seq_hota[i];
+      sr.hota_at_best = seq_hota_best[i];
+    }
     if (options.record_matches) sr.frames = std::move(frames[i]);
     r.sequences.push_back(std::move(sr));
   }
-  if (options.compute_hota) r.hota = detail::hota_combine(seq_hota);
+  if (options.compute_hota) {
+    r.hota = detail::hota_combine(seq_hota);
+    r.hota_at_best = detail::hota_combine(seq_hota_best);
+  }
   return r;
 }
 

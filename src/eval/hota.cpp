@@ -48,7 +48,7 @@ void finalise(Hota& h) {
 
 }  // namespace
 
-Hota hota_sequence(const PreparedSequence& seq) {
+Hota hota_sequence(const PreparedSequence& seq, int set) {
   Hota h;
   const std::size_t n_traj = seq.trajectory_ids.size(), n_tracks = seq.tracks.size();
   std::vector<double> gt_count(n_traj, 0), trk_count(n_tracks, 0);
@@ -59,7 +59,7 @@ Hota hota_sequence(const PreparedSequence& seq) {
         ++h.gt_dets;
       }
     for (const auto& t : f.trk)
-      if (!t.hota_excluded) {
+      if (!t.hota_excluded[set]) {
         trk_count[static_cast<std::size_t>(t.track)] += 1;
         ++h.tracker_dets;
       }
@@ -74,7 +74,7 @@ Hota hota_sequence(const PreparedSequence& seq) {
     return h;
   }
   auto kept = [&](const Frame& f, const Pair& p) {
-    return !f.gt[static_cast<std::size_t>(p.g)].ignored && !f.trk[static_cast<std::size_t>(p.t)].hota_excluded;
+    return !f.gt[static_cast<std::size_t>(p.g)].ignored && !f.trk[static_cast<std::size_t>(p.t)].hota_excluded[set];
   };
 
   // Global alignment: per frame, sim / (row sum + column sum - sim) accumulated per

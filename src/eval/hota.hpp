@@ -8,9 +8,9 @@
 
 namespace mot3d::eval::detail {
 
-/// HOTA of one sequence on the boxes kept by pass 0 (non-ignored GT; results not
-/// matched to ignored GT and not ignored as unmatched). Needs pass 0 to have run.
-Hota hota_sequence(const PreparedSequence& seq);
+/// HOTA of one sequence on non-ignored GT and the results not excluded in
+/// TrkBox::hota_excluded[set] (set 0: all boxes, from pass 0; 1: best-MOTA threshold).
+Hota hota_sequence(const PreparedSequence& seq, int set);
 
 /// Combines sequences: TP/FN/FP summed, AssA/AssRe/AssPr/LocA averaged weighted by TP.
 Hota hota_combine(const std::vector<Hota>& sequences);

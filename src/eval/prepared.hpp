@@ -22,7 +22,9 @@ struct TrkBox {
   int track_id = -1;
   bool ignorable = false;  ///< neutral class, too small or mostly inside a DontCare region
   bool valid = false;      ///< matched in some pass so far (sticky, as the reference)
-  bool hota_excluded = false;  ///< left out of HOTA (ignored in pass 0)
+  /// Left out of HOTA: [0] all boxes (ignored in pass 0), [1] best-MOTA threshold
+  /// (below it, or ignored in the final pass).
+  bool hota_excluded[2] = {false, false};
   PreparedBox box;
 };
 

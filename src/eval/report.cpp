@@ -77,6 +77,7 @@ json class_json(const ClassResult& c) {
                       {"best_mota_recall_point", c.best_recall_point}};
   j["best"] = clear_json(b);
   j["hota"] = hota_json(c.hota, true);
+  j["hota_at_best_threshold"] = hota_json(c.hota_at_best, true);
   json pts = json::array();
   for (const auto& p : c.recall_points) pts.push_back(clear_json(p));
   j["recall_points"] = pts;
@@ -85,6 +86,7 @@ json class_json(const ClassResult& c) {
     json sj = clear_json(s.clear);
     sj["sequence"] = s.name;
     sj["hota"] = hota_json(s.hota, false);
+    sj["hota_at_best_threshold"] = hota_json(s.hota_at_best, false);
     seqs.push_back(sj);
   }
   j["per_sequence"] = seqs;
@@ -137,10 +139,10 @@ std::string format_report(const EvalReport& r, bool per_sequence) {
     std::snprintf(buf, sizeof buf, "%s, 3D IoU %.2f, %zu sequences", to_string(c.category), c.iou_threshold,
                   c.sequences.size());
     s += line(buf);
-    s += " sAMOTA  AMOTA  AMOTP   HOTA   DetA   AssA   LocA\n";
+    s += " sAMOTA  AMOTA  AMOTP   HOTA   DetA   AssA   LocA   (HOTA at best threshold)\n";
     s += fmt("%.4f", c.samota) + " " + fmt("%.4f", c.amota) + " " + fmt("%.4f", c.amotp) + " " +
          fmt("%.4f", c.hota.hota) + " " + fmt("%.4f", c.hota.deta) + " " + fmt("%.4f", c.hota.assa) +
-         " " + fmt("%.4f", c.hota.loca) + "\n";
+         " " + fmt("%.4f", c.hota.loca) + "   (" + fmt("%.4f", c.hota_at_best.hota) + ")\n";
     const ClearMot& b = c.best;
     std::snprintf(buf, sizeof buf, "best MOTA at confidence threshold %f, recall %f (%zu recall points)",
                   c.best_threshold, c.best_recall_point, c.recall_points.size());
