@@ -7,6 +7,7 @@
 #pragma once
 
 #include "mot3d/eval/iou.hpp"
+#include "mot3d/io/errors.hpp"
 #include "mot3d/io/kitti.hpp"
 #include "mot3d/types.hpp"
 

@@ -179,7 +179,7 @@ Hota hota_combine(const std::vector<Hota>& seqs) {
     h.assa_a[a] = assa[a] / std::max(1.0, tp);
     h.assre_a[a] = assre[a] / std::max(1.0, tp);
     h.asspr_a[a] = asspr[a] / std::max(1.0, tp);
-    h.loca_a[a] = loca[a] / std::max(1e-10, tp);
+    h.loca_a[a] = std::max(1e-10, loca[a]) / std::max(1e-10, tp);  // TrackEval: 0/0 -> 1
   }
   finalise(h);
   return h;
