@@ -58,6 +58,7 @@ struct ClassConfig {
   double birth_confidence_factor = 0.9;///< a newborn tracklet starts at this * tau_c (low)
   double min_report_confidence = 0.0;  ///< OutputPolicy: per-class minimum confidence
   double max_missed_seconds = 5.0;     ///< hard cap: tracklets unseen longer are dropped (memory bound)
+  ReportScore score = ReportScore::Product;  ///< score written for this class's boxes
 };
 
 /// Which tracklets are reported in a FrameResult / written to result files.
@@ -65,7 +66,6 @@ struct OutputPolicy {
   bool skip_newborn = true;        ///< do not report a tracklet born this frame
   bool only_associated = true;     ///< report only tracklets that got a detection this frame
   bool only_high = false;          ///< report only high-confidence tracklets
-  ReportScore score = ReportScore::Product;
 };
 
 /// Switches of the paper's table-3 ablation study.

@@ -10,8 +10,10 @@ namespace {
 ClassConfig vehicle_defaults() {
   ClassConfig c;
   c.motion = MotionModelKind::CTRV;
-  c.process = {/*accel*/ 3.0, /*yaw_accel*/ 1.5, /*vertical_accel*/ 0.5, /*position*/ 0.1, /*yaw*/ 0.1};
-  c.measurement = {/*xy*/ 0.25, /*z*/ 0.25, /*yaw*/ 0.3};
+  // Measured on the KITTI train split (README, Tuning): looser than the detector's
+  // true noise because tracking runs in the moving camera frame (no ego motion).
+  c.process = {/*accel*/ 6.0, /*yaw_accel*/ 1.5, /*vertical_accel*/ 0.5, /*position*/ 0.1, /*yaw*/ 0.1};
+  c.measurement = {/*xy*/ 0.5, /*z*/ 0.5, /*yaw*/ 1.0};
   c.initial = {/*speed*/ 10.0, /*yaw_rate*/ 1.0, /*vertical*/ 1.0};
   return c;
 }
@@ -20,8 +22,9 @@ ClassConfig pedestrian_defaults() {
   ClassConfig c;
   c.motion = MotionModelKind::CV;
   c.process = {/*accel*/ 2.0, /*yaw_accel*/ 3.0, /*vertical_accel*/ 0.5, /*position*/ 0.1, /*yaw*/ 0.3};
-  c.measurement = {/*xy*/ 0.2, /*z*/ 0.2, /*yaw*/ 0.8};
+  c.measurement = {/*xy*/ 0.4, /*z*/ 0.2, /*yaw*/ 1.5};
   c.initial = {/*speed*/ 2.0, /*yaw_rate*/ 1.0, /*vertical*/ 0.5};
+  c.score = ReportScore::Detection;
   return c;
 }
 
@@ -31,9 +34,12 @@ TrackerConfig kitti_preset() {
   TrackerConfig t;
   t.classes[static_cast<int>(Category::Car)] = vehicle_defaults();
   t.classes[static_cast<int>(Category::Pedestrian)] = pedestrian_defaults();
+  // Cyclists: CV measured far better than CTRV on the KITTI train split (README, Tuning).
   ClassConfig cyc = vehicle_defaults();
+  cyc.motion = MotionModelKind::CV;
   cyc.process.accel = 2.0;
   cyc.initial.speed = 5.0;
+  cyc.score = ReportScore::Confidence;
   t.classes[static_cast<int>(Category::Cyclist)] = cyc;
   for (auto& c : t.classes) {
     c.beta = 5.35;

@@ -297,7 +297,7 @@ FrameResult Tracker::Impl::report(std::int64_t frame, double time, const std::op
       o.predicted_xy = next.x().head<2>();
       o.predicted_cov_xy = next.P().topLeftCorner<2, 2>();
     }
-    switch (cfg.output.score) {
+    switch (cc.score) {
       case ReportScore::Detection: o.score = t.last_score; break;
       case ReportScore::Confidence: o.score = t.confidence; break;
       case ReportScore::Product: o.score = t.last_score * t.confidence; break;

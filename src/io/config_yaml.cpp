@@ -35,6 +35,18 @@ struct Ctx {
 
 using Setter = std::function<void(const YAML::Node&)>;
 
+ReportScore parse_score(const Ctx& ctx, const YAML::Node& n) {
+  const auto v = ctx.as<std::string>(n, "score");
+  if (v == "detection") return ReportScore::Detection;
+  if (v == "confidence") return ReportScore::Confidence;
+  if (v == "product") return ReportScore::Product;
+  ctx.fail(n, "score must be detection, confidence or product");
+}
+
+const char* score_name(ReportScore s) {
+  return s == ReportScore::Detection ? "detection" : s == ReportScore::Confidence ? "confidence" : "product";
+}
+
 void apply_map(const Ctx& ctx, const YAML::Node& node, const std::string& where,
                const std::map<std::string, Setter>& setters) {
   if (!node.IsMap()) ctx.fail(node, "'" + where + "' must be a mapping");
@@ -66,6 +78,7 @@ void apply_class(const Ctx& ctx, const YAML::Node& node, ClassConfig& c, const s
              {"birth_confidence_factor", num(c.birth_confidence_factor, "birth_confidence_factor")},
              {"min_report_confidence", num(c.min_report_confidence, "min_report_confidence")},
              {"max_missed_seconds", num(c.max_missed_seconds, "max_missed_seconds")},
+             {"score", [&](const YAML::Node& s) { c.score = parse_score(ctx, s); }},
              {"process",
               [&](const YAML::Node& n) {
                 apply_map(ctx, n, where + ".process",
@@ -122,12 +135,9 @@ void apply_root(const Ctx& ctx, const YAML::Node& root, TrackerConfig& t) {
                     {{"skip_newborn", flag(t.output.skip_newborn, "skip_newborn")},
                      {"only_associated", flag(t.output.only_associated, "only_associated")},
                      {"only_high", flag(t.output.only_high, "only_high")},
-                     {"score", [&](const YAML::Node& s) {
-                        const auto v = ctx.as<std::string>(s, "score");
-                        if (v == "detection") t.output.score = ReportScore::Detection;
-                        else if (v == "confidence") t.output.score = ReportScore::Confidence;
-                        else if (v == "product") t.output.score = ReportScore::Product;
-                        else ctx.fail(s, "score must be detection, confidence or product");
+                     {"score", [&](const YAML::Node& s) {  // every class at once
+                        const ReportScore v = parse_score(ctx, s);
+                        for (auto& c : t.classes) c.score = v;
                       }}});
         }},
        {"ablation",
@@ -224,9 +234,7 @@ std::string tracker_config_to_yaml(const TrackerConfig& t) {
   e << YAML::Key << "skip_newborn" << YAML::Value << b(t.output.skip_newborn);
   e << YAML::Key << "only_associated" << YAML::Value << b(t.output.only_associated);
   e << YAML::Key << "only_high" << YAML::Value << b(t.output.only_high);
-  const char* score = t.output.score == ReportScore::Detection ? "detection"
-                      : t.output.score == ReportScore::Confidence ? "confidence" : "product";
-  e << YAML::Key << "score" << YAML::Value << score << YAML::EndMap;
+  e << YAML::EndMap;
   e << YAML::Key << "ablation" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "reidentification" << YAML::Value << b(t.ablation.reidentification);
   e << YAML::Key << "local_stage" << YAML::Value << b(t.ablation.local_stage);
@@ -245,6 +253,7 @@ std::string tracker_config_to_yaml(const TrackerConfig& t) {
     e << YAML::Key << "birth_confidence_factor" << YAML::Value << c.birth_confidence_factor;
     e << YAML::Key << "min_report_confidence" << YAML::Value << c.min_report_confidence;
     e << YAML::Key << "max_missed_seconds" << YAML::Value << c.max_missed_seconds;
+    e << YAML::Key << "score" << YAML::Value << score_name(c.score);
     e << YAML::Key << "process" << YAML::Value << YAML::Flow << YAML::BeginMap;
     e << YAML::Key << "accel" << YAML::Value << c.process.accel << YAML::Key << "yaw_accel" << YAML::Value
       << c.process.yaw_accel << YAML::Key << "vertical_accel" << YAML::Value << c.process.vertical_accel

@@ -8,13 +8,15 @@
 //   history_length: 32                # states kept per tracklet
 //   max_dt: 10.0                      # seconds
 //   predict_dt: 0.1                   # seconds, horizon of the reported prediction
-//   output: {skip_newborn, only_associated, only_high: bool, score: detection|confidence|product}
+//   output: {skip_newborn, only_associated, only_high: bool,
+//            score: detection|confidence|product (sets every class)}
 //   ablation: {reidentification, local_stage, force_cv, size_affinity: bool}
 //   classes:
 //     all | Car | Pedestrian | Cyclist:   # "all" is applied first, then each class
 //       motion: ctrv | cv
 //       beta, tau_c, gate_log_affinity, size_window, termination_constant,
-//       birth_confidence_factor, min_report_confidence, max_missed_seconds
+//       birth_confidence_factor, min_report_confidence, max_missed_seconds,
+//       score: detection|confidence|product   # reported score of this class
 //       process: {accel, yaw_accel, vertical_accel, position, yaw}
 //       measurement: {xy, z, yaw}
 //       initial: {speed, yaw_rate, vertical}

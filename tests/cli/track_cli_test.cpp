@@ -1,0 +1,84 @@
+// `mot3d track` end to end through the built binary.
+#include "mot3d/io/kitti.hpp"
+#include "shared_data.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+namespace fs = std::filesystem;
+
+namespace {
+int run(const std::string& args, const std::string& log) {
+  const std::string cmd = std::string(MOT3D_BINARY) + " " + args + " > " + log + " 2>&1";
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+std::string slurp(const std::string& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+}  // namespace
+
+TEST(TrackCli, TracksAStraightCarAndWritesKittiResults) {
+  const std::string dir = mot3d::test::temp_dir("trackcli");
+  fs::create_directories(dir + "/det/sim_Car");
+  std::ofstream f(dir + "/det/sim_Car/0000.txt");
+  for (int i = 0; i < 20; ++i)  // a car 2 m right, driving away along its heading at 5 m/s
+    f << i << ",2,500,150,600,250,5.0,1.5,1.6,3.9,2.0,1.6," << 20 + 0.5 * i << ",-1.5708,-1.6\n";
+  f.close();
+  ASSERT_EQ(run("track --detections " + dir + "/det --category Car --output " + dir + "/out --export-states " + dir +
+                    "/states --quiet",
+                dir + "/log"),
+            0)
+      << slurp(dir + "/log");
+  const auto res = mot3d::io::read_kitti_tracking(dir + "/out/0000.txt");
+  ASSERT_GE(res.size(), 18u);  // every frame but the first (newborn) is reported
+  std::set<int> ids;
+  for (const auto& o : res) ids.insert(o.track_id);
+  EXPECT_EQ(ids.size(), 1u);
+  EXPECT_NEAR(res.back().box.z, 20 + 0.5 * 19, 0.3);
+  EXPECT_NEAR(res.back().box.x, 2.0, 0.05);
+  EXPECT_TRUE(fs::exists(dir + "/states/0000.jsonl"));
+  EXPECT_NE(slurp(dir + "/log").find("1 sequences, 20 frames, 1 tracks"), std::string::npos);
+}
+
+TEST(TrackCli, MalformedInputFailsWithFileLineAndWritesNothing) {
+  const std::string dir = mot3d::test::temp_dir("trackbad");
+  fs::create_directories(dir + "/det");
+  std::ofstream(dir + "/det/0000.txt") << "0,2,500,150,600,250,5.0,1.5,1.6,3.9,1,1.6,20,-1.57,-1.6\n"
+                                       << "1,2,500,150,600,250,5.0,1.5,nan,3.9,1,1.6,20,-1.57,-1.6\n";
+  EXPECT_EQ(run("track --detections " + dir + "/det --output " + dir + "/out --quiet", dir + "/log"), 1);
+  EXPECT_NE(slurp(dir + "/log").find("0000.txt:2: field 'w' is not finite"), std::string::npos) << slurp(dir + "/log");
+  EXPECT_FALSE(fs::exists(dir + "/out/0000.txt"));
+  EXPECT_EQ(run("track --detections " + dir + "/missing --output " + dir + "/out --quiet", dir + "/log2"), 1);
+  EXPECT_NE(slurp(dir + "/log2").find("not found"), std::string::npos);
+}
+
+TEST(TrackCli, KittiTrainSplitAllClasses) {
+  MOT3D_REQUIRE_SHARED("data/kitti/detection/pointrcnn_Car");
+  const std::string dir = mot3d::test::temp_dir("kittitrain");
+  ASSERT_EQ(run("track --detections " + mot3d::test::shared_path("data/kitti/detection") + " --calib " +
+                    mot3d::test::shared_path("data/kitti/calib") + " --category all --output " + dir + " --quiet",
+                dir + ".log"),
+            0)
+      << slurp(dir + ".log");
+  std::size_t lines = 0;
+  std::set<std::string> types;
+  for (const char* s : {"0000", "0002", "0003", "0004", "0005", "0007", "0009", "0011", "0017", "0020"}) {
+    const auto res = mot3d::io::read_kitti_tracking(dir + "/" + s + ".txt");
+    lines += res.size();
+    for (const auto& o : res) {
+      types.insert(o.type);
+      ASSERT_GT(o.box.l, 0.0);
+      ASSERT_GT(o.box.z, -5.0);  // in front of (or just beside) the camera
+      ASSERT_LE(o.image_box.x1, o.image_box.x2);
+      ASSERT_TRUE(o.score.has_value());
+    }
+  }
+  EXPECT_GT(lines, 15000u);  // ~20k Car + Pedestrian + Cyclist boxes
+  EXPECT_EQ(types, (std::set<std::string>{"Car", "Cyclist", "Pedestrian"}));
+}

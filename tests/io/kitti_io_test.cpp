@@ -1,0 +1,216 @@
+// KITTI readers/writers: frame conversion round trip and every kind of bad input.
+#include "mot3d/angles.hpp"
+#include "mot3d/io/config_yaml.hpp"
+#include "mot3d/io/errors.hpp"
+#include "mot3d/io/kitti.hpp"
+#include "mot3d/io/poses.hpp"
+#include "mot3d/io/state_export.hpp"
+#include "shared_data.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+using namespace mot3d;
+using namespace mot3d::io;
+
+namespace {
+std::string expect_parse_error(const std::function<void()>& fn) {
+  try {
+    fn();
+  } catch (const ParseError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no ParseError";
+  return "";
+}
+void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+}  // namespace
+
+TEST(KittiFrames, CameraToGroundAndBack) {
+  const CameraBox c{1.5, 1.6, 3.9, -4.55, 1.86, 13.41, -2.1155};
+  const Box3D g = camera_to_ground(c);
+  EXPECT_DOUBLE_EQ(g.x, 13.41);   // forward
+  EXPECT_DOUBLE_EQ(g.y, 4.55);    // left
+  EXPECT_DOUBLE_EQ(g.z, -1.86 + 0.75);  // up, box centre
+  const CameraBox back = ground_to_camera(g);
+  EXPECT_NEAR(back.x, c.x, 1e-12);
+  EXPECT_NEAR(back.y, c.y, 1e-12);
+  EXPECT_NEAR(back.z, c.z, 1e-12);
+  EXPECT_NEAR(back.ry, c.ry, 1e-12);
+  // ry = -pi/2 faces camera +z (forward): yaw 0 in the ground frame.
+  EXPECT_NEAR(camera_to_ground({1, 1, 1, 0, 0, 10, -kPi / 2}).yaw, 0.0, 1e-12);
+  // ry = 0 faces camera +x (right): yaw -pi/2.
+  EXPECT_NEAR(camera_to_ground({1, 1, 1, 0, 0, 10, 0}).yaw, -kPi / 2, 1e-12);
+}
+
+TEST(KittiFrames, ObservationAngleMatchesALabelLine) {
+  // From label_02/0000.txt frame 0: alpha -1.793451 for x -4.552284, z 13.410495, ry -2.115488.
+  EXPECT_NEAR(observation_angle({2, 1.82, 4.43, -4.552284, 1.858523, 13.410495, -2.115488}), -1.793451, 0.01);
+}
+
+TEST(KittiTracking, ParsesAndRoundTrips) {
+  const std::string text =
+      "0 -1 DontCare -1 -1 -10.000000 219.31 188.49 245.50 218.56 -1000 -1000 -1000 -10 -1 -1 -1\n"
+      "0 0 Van 0 0 -1.793451 296.74 161.75 455.22 292.37 2.0 1.82 4.43 -4.55 1.85 13.41 -2.11\n"
+      "1 3 Car 0 1 0.5 1 2 3 4 1.5 1.6 3.9 1 2 30 0.1 0.87\n";
+  const auto objs = parse_kitti_tracking(text, "mem");
+  ASSERT_EQ(objs.size(), 3u);
+  EXPECT_EQ(objs[0].type, "DontCare");
+  EXPECT_FALSE(objs[1].score.has_value());
+  ASSERT_TRUE(objs[2].score.has_value());
+  EXPECT_DOUBLE_EQ(*objs[2].score, 0.87);
+  const auto again = parse_kitti_tracking(format_kitti_object(objs[2]) + "\n", "mem2");
+  EXPECT_NEAR(again[0].box.z, 30, 1e-9);
+  EXPECT_EQ(again[0].track_id, 3);
+}
+
+TEST(KittiTracking, BadInputNamesFileAndLine) {
+  const std::string ok = "0 1 Car 0 0 0 1 2 3 4 1.5 1.6 3.9 1 2 30 0.1 0.5\n";
+  EXPECT_NE(expect_parse_error([&] { parse_kitti_tracking(ok + "0 1 Car 0 0 0 1 2 3\n", "f.txt"); }).find("f.txt:2:"),
+            std::string::npos);  // truncated line
+  EXPECT_NE(expect_parse_error([&] { parse_kitti_tracking(ok + "1 1 Car 0 0 0 1 2 3 4 nan 1.6 3.9 1 2 30 0.1\n", "f.txt"); })
+                .find("f.txt:2: field 'h' is not finite"),
+            std::string::npos);
+  EXPECT_NE(expect_parse_error([&] { parse_kitti_tracking(ok + "1 1 Car 0 0 0 1 2 3 4 1 1 1 inf 2 30 0.1\n", "f.txt"); })
+                .find("f.txt:2:"),
+            std::string::npos);
+  EXPECT_NE(expect_parse_error([&] { parse_kitti_tracking(ok + "1 1 Car 0 0 0 1 2 3 4 1.5 -1.6 3.9 1 2 30 0.1\n", "f.txt"); })
+                .find("negative box size"),
+            std::string::npos);
+  EXPECT_NE(expect_parse_error([&] { parse_kitti_tracking("3 1 Car 0 0 0 1 2 3 4 1 1 1 1 2 30 0.1\n" + ok, "f.txt"); })
+                .find("f.txt:2: frames not sorted"),
+            std::string::npos);
+  EXPECT_NE(expect_parse_error([&] { read_kitti_tracking("/nonexistent/0000.txt"); }).find("cannot open"),
+            std::string::npos);
+  EXPECT_TRUE(parse_kitti_tracking("", "empty.txt").empty());  // an empty sequence is valid
+}
+
+TEST(KittiDetections, ParsesIntoTheGroundFrame) {
+  const auto d = parse_kitti_detections("0,2,298.3,165.2,458.2,293.4,8.2981,1.9605,1.8137,4.7549,-4.5720,1.8435,13.5308,-2.1125,-1.7867\n", "d");
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].detection.category, Category::Car);
+  EXPECT_DOUBLE_EQ(d[0].detection.box.x, 13.5308);
+  EXPECT_DOUBLE_EQ(d[0].detection.box.y, 4.5720);
+  EXPECT_DOUBLE_EQ(d[0].detection.box.l, 4.7549);
+  ASSERT_TRUE(d[0].detection.image_box.has_value());
+  EXPECT_NE(expect_parse_error([] { parse_kitti_detections("0,7,1,2,3,4,1,1,1,1,1,1,1,1,1\n", "d.txt"); }).find("unknown type_id"),
+            std::string::npos);
+  EXPECT_NE(expect_parse_error([] { parse_kitti_detections("0,2,1,2,3,4,1,1,1,1,1,1\n", "d.txt"); }).find("d.txt:1: expected 15"),
+            std::string::npos);
+  EXPECT_NE(expect_parse_error([] { parse_kitti_detections("2,2,1,2,3,4,1,1,1,1,1,1,1,1,1\n1,2,1,2,3,4,1,1,1,1,1,1,1,1,1\n", "d.txt"); })
+                .find("d.txt:2: frames not sorted"),
+            std::string::npos);
+  EXPECT_NE(expect_parse_error([] { parse_kitti_detections("0,2,1,2,3,4,1,1,-1,1,1,1,1,1,1\n", "d.txt"); }).find("negative"),
+            std::string::npos);
+}
+
+TEST(KittiDetections, RealFilesParse) {
+  MOT3D_REQUIRE_SHARED("data/kitti/detection/pointrcnn_Car/0000.txt");
+  const auto d = read_kitti_detections(mot3d::test::shared_path("data/kitti/detection/pointrcnn_Car/0000.txt"));
+  EXPECT_GT(d.size(), 100u);
+  const auto c = read_kitti_calib(mot3d::test::shared_path("data/kitti/calib/0000.txt"));
+  EXPECT_NEAR(c.P2(0, 0), 721.5377, 1e-3);
+  // The detector's 2D box and the 3D box projected with P2 roughly agree.
+  const auto proj = project_to_image(ground_to_camera(d[0].detection.box), c);
+  ASSERT_TRUE(proj.has_value());
+  EXPECT_NEAR(proj->x1, d[0].detection.image_box->x1, 40);
+  EXPECT_NEAR(proj->y2, d[0].detection.image_box->y2, 40);
+}
+
+TEST(AtomicWrite, NoPartialFileOnFailure) {
+  const std::string dir = mot3d::test::temp_dir("atomic");
+  const std::string path = dir + "/out.txt";
+  {
+    AtomicFile f(path);
+    f.stream() << "partial";
+    // destroyed without commit
+  }
+  EXPECT_FALSE(std::filesystem::exists(path));
+  EXPECT_TRUE(std::filesystem::is_empty(dir));
+  write_file_atomic(path, "whole\n");
+  std::ifstream in(path);
+  std::string s;
+  std::getline(in, s);
+  EXPECT_EQ(s, "whole");
+}
+
+TEST(ConfigYaml, LoadsOverridesAndRejectsUnknownKeys) {
+  TrackerConfig c = apply_tracker_config_yaml(kitti_preset(),
+                                              "solver: hungarian\nclasses:\n  all:\n    beta: 2.0\n  Car:\n    tau_c: 0.5\n", "c.yaml");
+  EXPECT_EQ(c.solver, LapSolverKind::Hungarian);
+  EXPECT_DOUBLE_EQ(c.of(Category::Pedestrian).beta, 2.0);
+  EXPECT_DOUBLE_EQ(c.of(Category::Car).tau_c, 0.5);
+  apply_override(c, "classes.Car.process.accel=4.5");
+  EXPECT_DOUBLE_EQ(c.of(Category::Car).process.accel, 4.5);
+  EXPECT_NE(expect_parse_error([] { apply_tracker_config_yaml(kitti_preset(), "solver: greedy\nclasses:\n  Car:\n    betta: 1\n", "c.yaml"); })
+                .find("c.yaml:4: unknown key 'classes.Car.betta'"),
+            std::string::npos);
+  EXPECT_NE(expect_parse_error([] { apply_tracker_config_yaml(kitti_preset(), "classes:\n  Car:\n    tau_c: 1.5\n", "c.yaml"); })
+                .find("tau_c must be in (0, 1)"),
+            std::string::npos);
+  EXPECT_NE(expect_parse_error([] { apply_tracker_config_yaml(kitti_preset(), "solver: [\n", "bad.yaml"); }).find("bad.yaml:"),
+            std::string::npos);
+  const TrackerConfig n = apply_tracker_config_yaml(kitti_preset(), "preset: nuscenes\n", "n.yaml");
+  EXPECT_DOUBLE_EQ(n.of(Category::Car).beta, 1.35);
+  EXPECT_DOUBLE_EQ(n.of(Category::Car).gate_log_affinity, -4.5);
+  EXPECT_EQ(n.of(Category::Car).size_window, 5);
+}
+
+TEST(ConfigYaml, DumpRoundTrips) {
+  TrackerConfig c = nuscenes_preset();
+  c.of(Category::Cyclist).process.yaw = 0.77;
+  c.ablation.force_cv = true;
+  const TrackerConfig back = apply_tracker_config_yaml(kitti_preset(), tracker_config_to_yaml(c), "dump");
+  EXPECT_EQ(tracker_config_to_yaml(back), tracker_config_to_yaml(c));
+}
+
+TEST(ConfigYaml, ShippedExamplesLoad) {
+  for (const char* f : {"kitti.yaml", "nuscenes.yaml", "kitti_train_tuned.yaml"})
+    EXPECT_NO_THROW(load_tracker_config(std::string(MOT3D_SOURCE_DIR) + "/examples/config/" + f)) << f;
+  EXPECT_EQ(tracker_config_to_yaml(load_tracker_config(std::string(MOT3D_SOURCE_DIR) + "/examples/config/kitti.yaml")),
+            tracker_config_to_yaml(kitti_preset()));
+}
+
+TEST(Poses, ReadWriteAndErrors) {
+  const std::string dir = mot3d::test::temp_dir("poses");
+  std::map<int, StampedPose> p{{0, {0.0, {1, 2, 0, 0.1}}}, {1, {0.1, {2, 2, 0, 0.2}}}};
+  write_poses(dir + "/0000.txt", p);
+  const auto back = read_poses(dir + "/0000.txt");
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_NEAR(back.at(1).pose.yaw, 0.2, 1e-8);
+  write(dir + "/bad.txt", "0 0.0 1 2 0 0\n1 0.0 1 2 0 0\n");
+  EXPECT_NE(expect_parse_error([&] { read_poses(dir + "/bad.txt"); }).find("bad.txt:2: times must increase"), std::string::npos);
+}
+
+TEST(StateExport, RoundTrip) {
+  const std::string dir = mot3d::test::temp_dir("states");
+  FrameResult r;
+  r.frame = 3;
+  r.time = 0.3;
+  TrackReport t;
+  t.id = 9;
+  t.category = Category::Cyclist;
+  t.box = {1, 2, 3, 4, 5, 6, 0.5};
+  t.confidence = 0.7;
+  t.state = Eigen::VectorXd::LinSpaced(8, 0, 7);
+  t.covariance = Eigen::MatrixXd::Identity(8, 8) * 2;
+  t.predicted_cov_xy << 1, 0.5, 0.5, 2;
+  r.tracks.push_back(t);
+  Detection d;
+  d.category = Category::Car;
+  d.box = {7, 8, 9, 1, 1, 1, 0};
+  StateExportWriter w(dir + "/s.jsonl");
+  w.write("0000", r, {d});
+  w.commit();
+  const auto back = read_state_export(dir + "/s.jsonl");
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_EQ(back[0].result.tracks[0].id, 9);
+  EXPECT_EQ(back[0].result.tracks[0].category, Category::Cyclist);
+  EXPECT_DOUBLE_EQ(back[0].result.tracks[0].covariance(7, 7), 2);
+  EXPECT_DOUBLE_EQ(back[0].result.tracks[0].predicted_cov_xy(1, 0), 0.5);
+  EXPECT_DOUBLE_EQ(back[0].detections[0].box.z, 9);
+  write(dir + "/bad.jsonl", "{\"format\":\"mot3d-states\",\"version\":1}\n{\"sequence\":\"0000\"}\n");
+  EXPECT_NE(expect_parse_error([&] { read_state_export(dir + "/bad.jsonl"); }).find("bad.jsonl:2:"), std::string::npos);
+}
