@@ -178,6 +178,9 @@ std::vector<SequenceData> load_kitti_sequences(const KittiEvalRequest& request,
 
 /// Human-readable summary in the style of the reference's summary file.
 std::string format_report(const EvalReport& report, bool per_sequence = true);
+/// Markdown table rows, one per class (+ "all"), values in %: label | class | sAMOTA |
+/// AMOTA | AMOTP | MOTA | IDS | FRAG | FP | FN | HOTA. With `header`, the header lines first.
+std::string format_markdown_rows(const EvalReport& report, const std::string& label, bool header);
 /// Every metric as JSON text.
 std::string report_to_json(const EvalReport& report);
 /// report_to_json written atomically.

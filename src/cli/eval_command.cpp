@@ -13,7 +13,8 @@ namespace mot3d::cli {
 namespace {
 
 struct EvalArgs {
-  std::string format = "kitti", gt, results, category = "Car", sequences, seqmap, json;
+  std::string format = "kitti", gt, results, category = "Car", sequences, seqmap, json, markdown;
+  bool markdown_header = false;
   double iou = 0.25;
   bool no_drift = false, quiet = false, no_per_sequence = false;
 };
@@ -45,7 +46,10 @@ void run(const EvalArgs& a) {
   const eval::EvalReport rep = eval::evaluate_kitti(req);
   for (const auto& w : rep.warnings) std::cerr << "mot3d eval: warning: " << w << "\n";
   if (!a.json.empty()) eval::write_report_json(a.json, rep);
-  if (!a.quiet) std::cout << eval::format_report(rep, !a.no_per_sequence);
+  if (!a.markdown.empty())
+    std::cout << eval::format_markdown_rows(rep, a.markdown, a.markdown_header);
+  else if (!a.quiet)
+    std::cout << eval::format_report(rep, !a.no_per_sequence);
 }
 
 }  // namespace
@@ -66,6 +70,8 @@ void add_eval_command(CLI::App& app) {
                 "average track scores once (the reference re-averages every pass, which drifts)");
   cmd->add_flag("--no-per-sequence", args->no_per_sequence, "omit the per-sequence table");
   cmd->add_flag("--quiet", args->quiet, "print nothing (use with --json)");
+  cmd->add_option("--markdown", args->markdown, "print only markdown table rows labelled LABEL (values in %)");
+  cmd->add_flag("--markdown-header", args->markdown_header, "with --markdown: print the table header first");
   cmd->callback([args] { run(*args); });
 }
 

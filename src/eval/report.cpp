@@ -132,6 +132,30 @@ void write_report_json(const std::string& path, const EvalReport& r) {
   io::write_file_atomic(path, report_to_json(r));
 }
 
+std::string format_markdown_rows(const EvalReport& r, const std::string& label, bool header) {
+  std::string s;
+  char buf[512];
+  if (header) {
+    s += "| setting | class | sAMOTA | AMOTA | AMOTP | MOTA | IDS | FRAG | FP | FN | HOTA |\n";
+    s += "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  }
+  auto pct = [](double v) { return fmt("%.2f", 100 * v); };
+  for (const auto& c : r.classes) {
+    std::snprintf(buf, sizeof buf, "| %s | %s | %s | %s | %s | %s | %ld | %ld | %ld | %ld | %s |\n", label.c_str(),
+                  to_string(c.category), pct(c.samota).c_str(), pct(c.amota).c_str(), pct(c.amotp).c_str(),
+                  pct(c.best.mota).c_str(), c.best.ids, c.best.frag, c.best.fp, c.best.fn, pct(c.hota.hota).c_str());
+    s += buf;
+  }
+  if (r.overall) {
+    const auto& o = *r.overall;
+    std::snprintf(buf, sizeof buf, "| %s | mean | %s | %s | %s | %s | %ld | %ld | %ld | %ld | %s |\n", label.c_str(),
+                  pct(o.samota).c_str(), pct(o.amota).c_str(), pct(o.amotp).c_str(), pct(o.mota).c_str(), o.ids,
+                  o.frag, o.fp, o.fn, pct(o.hota).c_str());
+    s += buf;
+  }
+  return s;
+}
+
 std::string format_report(const EvalReport& r, bool per_sequence) {
   std::string s;
   char buf[256];
