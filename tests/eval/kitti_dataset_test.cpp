@@ -124,7 +124,11 @@ TEST(KittiFolders, MalformedInputNamesFileAndLine) {
   EXPECT_THROW(eval::read_seqmap(req.seqmap), io::ParseError);  // empty seqmap
 }
 
+#define REQUIRE_BINARY() \
+  if (!fs::exists(MOT3D_BINARY)) GTEST_SKIP() << MOT3D_BINARY << " not built (build the mot3d target)"
+
 TEST(EvalCli, PrintsTableAndWritesJson) {
+  REQUIRE_BINARY();
   Folder d("eval_cli");
   const std::string json_path = d.root + "/out.json";
   const auto r = run_cli("--format kitti --gt " + d.gt + " --results " + d.res +
@@ -146,6 +150,7 @@ TEST(EvalCli, PrintsTableAndWritesJson) {
 }
 
 TEST(EvalCli, BadInputExitsOneWithFileAndLineAndNoOutput) {
+  REQUIRE_BINARY();
   Folder d("eval_cli_bad");
   write(d.res + "/0000.txt", car(0, 9, 0, "0.8") + "1 9 Car 0 0\n");
   const std::string json_path = d.root + "/out.json";
