@@ -21,11 +21,11 @@ ego:
   start: {x_m: 0, y_m: 0, yaw_deg: 0}
 
 actors:
-  # Crossing to the left (+y), in two staggered rows of 6, 1.2 m apart, 0.4 s apart.
+  # Crossing to the left (+y): a row of 6 (1.2 m, 0.4 s apart) and a row of 5.
   - {name: ped_left_a, type: Pedestrian, start: {x_m: 9, y_m: -9, yaw_deg: 90}, speed_mps: 1.3,
      repeat: {count: 6, offset_m: [0.0, -1.2], delay_s: 0.4}}
   - {name: ped_left_b, type: Pedestrian, start: {x_m: 10.2, y_m: -8, yaw_deg: 88}, speed_mps: 1.1,
-     repeat: {count: 4, offset_m: [0.0, -1.5], delay_s: 0.6}}
+     repeat: {count: 5, offset_m: [0.0, -1.5], delay_s: 0.6}}
   # Crossing to the right (-y).
   - {name: ped_right_a, type: Pedestrian, start: {x_m: 11.4, y_m: 9, yaw_deg: -90}, speed_mps: 1.4,
      repeat: {count: 5, offset_m: [0.0, 1.3], delay_s: 0.3}}

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -60,6 +61,28 @@ std::vector<std::string> labelled_classes(const Layout& L) {
   for (const char* c : {"Car", "Pedestrian", "Cyclist"})
     if (text.find(std::string(" ") + c + " ") != std::string::npos) out.push_back(c);
   return out;
+}
+
+// One summary row from the evaluator's JSON (classes[0]); the log tail if unreadable.
+std::string metric_header() {
+  return "  class        sAMOTA    MOTA    MOTP    HOTA   IDS  FRAG    FP    FN\n";
+}
+
+std::string metric_row(const std::string& json_path, const std::string& log) {
+  try {
+    const auto j = nlohmann::json::parse(read_all(json_path));
+    const auto& c = j.at("classes").at(0);
+    auto num = [&](const char* k) {
+      return c.contains(k) && c[k].is_number() ? c[k].get<double>() : std::nan("");
+    };
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "  %-11s %7.4f %7.4f %7.4f %7.4f %5.0f %5.0f %5.0f %5.0f\n",
+                  c.value("class", std::string("?")).c_str(), num("sAMOTA"), num("MOTA"),
+                  num("MOTP"), num("HOTA"), num("IDS"), num("FRAG"), num("FP"), num("FN"));
+    return buf;
+  } catch (const std::exception&) {
+    return tail(read_all(log), 12);
+  }
 }
 
 }  // namespace
@@ -167,9 +190,10 @@ DemoReport run_demo(const DemoOptions& opt, std::ostream& out, const StepRunner&
   for (const auto& s : report.steps)
     if (!s.note.empty()) out << "  note: " << s.name << ": " << s.note << "\n";
 
-  if (!eval_logs.empty()) {
-    out << "\nMetrics (KITTI protocol, 3D IoU 0.25):\n";
-    for (const auto& log : eval_logs) out << read_all(log);
+  if (!eval_json.empty()) {
+    out << "\nMetrics (KITTI protocol as AB3DMOT evaluates it, 3D IoU 0.25; full tables in the logs):\n";
+    out << metric_header();
+    for (std::size_t i = 0; i < eval_json.size(); ++i) out << metric_row(eval_json[i], eval_logs[i]);
   }
   out << "\nDemo " << (report.ok ? "finished" : "FAILED") << " in " << seconds(total) << ".\n";
   return report;

@@ -1,0 +1,81 @@
+// The built `mot3d` binary: `simulate` without arguments uses the embedded scenario
+// (no examples/ needed), bad scenarios give file:line and exit 1 with no output,
+// and `mot3d demo` runs end to end, reporting sub-commands that are not built yet.
+#include "shared_data.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Runs a shell command line, output to `log`; returns the exit status.
+int sh(const std::string& cmd, const std::string& log) {
+  const int rc = std::system((cmd + " > '" + log + "' 2>&1").c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : 128;
+}
+
+TEST(SimulateCli, EmbeddedScenarioFromAnEmptyFolder) {
+  const std::string dir = mot3d::test::temp_dir("cli_embedded");
+  const int rc = sh("cd '" + dir + "' && '" MOT3D_BINARY "' simulate --output out --no-clouds", dir + "/log");
+  ASSERT_EQ(rc, 0) << slurp(dir + "/log");
+  const auto m = nlohmann::json::parse(slurp(dir + "/out/manifest.json"));
+  EXPECT_EQ(m["scenario"]["source"], "<embedded>/intersection.yaml");
+  EXPECT_EQ(m["sequences"][0]["frames"], 100);
+  EXPECT_TRUE(fs::exists(dir + "/out/label_02/0000.txt"));
+  fs::remove_all(dir);
+}
+
+TEST(SimulateCli, BadScenarioNamesFileAndLineAndWritesNothing) {
+  const std::string dir = mot3d::test::temp_dir("cli_bad");
+  std::ofstream(dir + "/bad.yaml") << "name: bad\nduration_s: 2\nactors:\n  - {type: Car, speed_mps: fast}\n";
+  const int rc = sh("'" MOT3D_BINARY "' simulate --scenario '" + dir + "/bad.yaml' --output '" + dir + "/out'",
+                    dir + "/log");
+  EXPECT_EQ(rc, 1);
+  EXPECT_NE(slurp(dir + "/log").find("bad.yaml:4: speed_mps: 'fast' is not a finite number"), std::string::npos)
+      << slurp(dir + "/log");
+  EXPECT_FALSE(fs::exists(dir + "/out"));
+  fs::remove_all(dir);
+}
+
+TEST(DemoCli, ShortScenarioEndToEnd) {
+  const std::string dir = mot3d::test::temp_dir("cli_demo");
+  std::ofstream(dir + "/short.yaml")
+      << "name: short\nduration_s: 1.5\nseed: 2\n"
+         "actors:\n"
+         "  - {name: a, type: Car, start: {x_m: 15, y_m: 2, yaw_deg: 10}, speed_mps: 5}\n"
+         "  - {name: b, type: Pedestrian, start: {x_m: 10, y_m: -3, yaw_deg: 90}, speed_mps: 1}\n";
+  const int rc = sh("'" MOT3D_BINARY "' demo --scenario '" + dir + "/short.yaml' --output '" + dir + "/demo'",
+                    dir + "/log");
+  const std::string out = slurp(dir + "/log");
+  ASSERT_EQ(rc, 0) << out;
+  EXPECT_NE(out.find("simulate ... ok"), std::string::npos) << out;
+  for (const char* step : {"track", "render"}) {
+    const std::string ok = std::string(step) + " ... ok", nb = "NOT BUILT YET: `mot3d " + std::string(step) + "`";
+    EXPECT_TRUE(out.find(ok) != std::string::npos || out.find(nb) != std::string::npos) << step << "\n" << out;
+  }
+  EXPECT_TRUE(fs::exists(dir + "/demo/data/manifest.json"));
+  EXPECT_EQ(fs::file_size(dir + "/demo/data/velodyne/0000/000014.bin") % 16, 0u);
+  if (out.find("track ... ok") != std::string::npos) {
+    EXPECT_TRUE(fs::exists(dir + "/demo/tracks/0000.txt"));
+    EXPECT_NE(out.find("Metrics"), std::string::npos) << out;
+  }
+  fs::remove_all(dir);
+}
+
+}  // namespace

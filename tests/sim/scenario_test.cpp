@@ -1,0 +1,143 @@
+// Scenario YAML: the examples load, units convert, motions match closed forms, and every
+// error names the file and line.
+#include "mot3d/io/errors.hpp"
+#include "mot3d/sim/scenario_yaml.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace mot3d::sim {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+std::string example(const std::string& name) {
+  return std::string(MOT3D_SOURCE_DIR) + "/examples/scenarios/" + name;
+}
+
+// The ParseError message for `text`, or "" if it parsed.
+std::string error_of(const std::string& text) {
+  try {
+    parse_scenario(text, "s.yaml");
+  } catch (const io::ParseError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Scenario, ExamplesLoad) {
+  const auto inter = load_scenario(example("intersection.yaml"));
+  EXPECT_EQ(inter.name, "intersection");
+  EXPECT_EQ(inter.num_frames(), 100);
+  EXPECT_EQ(inter.actors.size(), 14u);
+  EXPECT_EQ(inter.statics.size(), 8u);
+  EXPECT_NEAR(inter.lidar.elevation_min, -24.9 * kPi / 180, 1e-12);
+  EXPECT_EQ(inter.lidar.columns(), 1800);
+  const auto cross = load_scenario(example("crosswalk.yaml"));
+  int peds = 0;
+  for (const auto& a : cross.actors) peds += a.type == ActorType::Pedestrian;
+  EXPECT_EQ(peds, 20);  // 6 + 5 + 5 + 2 + 1 + 1 (repeat: expands copies)
+  const auto occ = load_scenario(example("occlusion.yaml"));
+  EXPECT_EQ(occ.actors[1].type, ActorType::Truck);
+  EXPECT_EQ(occ.actors[1].shape, Shape::Truck);
+}
+
+TEST(Scenario, EmbeddedDefaultMatchesExample) {
+  std::ifstream in(example("intersection.yaml"));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  EXPECT_EQ(default_scenario_text(), ss.str())
+      << "run src/sim/embed_default_scenario.sh after editing examples/scenarios/intersection.yaml";
+  EXPECT_EQ(default_scenario().name, "intersection");
+}
+
+TEST(Scenario, RepeatShiftsCopiesInSpaceAndTime) {
+  const auto s = parse_scenario(
+      "actors:\n"
+      "  - {name: p, type: Pedestrian, start: {x_m: 1, y_m: 2}, repeat: {count: 3, offset_m: [0.5, -1], delay_s: 2}}\n",
+      "r.yaml");
+  ASSERT_EQ(s.actors.size(), 3u);
+  EXPECT_EQ(s.actors[2].name, "p_2");
+  EXPECT_DOUBLE_EQ(s.actors[2].motion.start.x, 2.0);
+  EXPECT_DOUBLE_EQ(s.actors[2].motion.start.y, 0.0);
+  EXPECT_DOUBLE_EQ(s.actors[2].motion.spawn_time, 4.0);
+}
+
+TEST(Motion, QuarterCircleMatchesClosedForm) {
+  Motion m;
+  m.speed = 10;
+  m.segments.push_back({1.0, std::nullopt, std::nullopt, 0, kPi / 2});  // 90 deg in 1 s
+  const auto s = motion_state(m, 1.0);
+  ASSERT_TRUE(s);
+  const double R = 10 / (kPi / 2);  // turn radius v / omega
+  EXPECT_NEAR(s->pose.x, R, 1e-9);
+  EXPECT_NEAR(s->pose.y, R, 1e-9);
+  EXPECT_NEAR(s->pose.yaw, kPi / 2, 1e-12);
+  // After the last segment: straight on at the same speed.
+  const auto later = motion_state(m, 2.0);
+  EXPECT_NEAR(later->pose.x, R, 1e-9);
+  EXPECT_NEAR(later->pose.y, R + 10, 1e-9);
+}
+
+TEST(Motion, AccelerationStopsAndSpawn) {
+  Motion m;
+  m.segments.push_back({3.0, 0.0, std::nullopt, 2.0, 0});  // from rest at 2 m/s^2
+  m.segments.push_back({1.0, 0.0, kPi, 0, 0});             // stop, turn around in place
+  EXPECT_NEAR(motion_state(m, 3.0)->pose.x, 0.5 * 2 * 9, 1e-6);
+  EXPECT_NEAR(motion_state(m, 3.0)->speed, 6, 1e-9);
+  EXPECT_NEAR(motion_state(m, 3.5)->pose.x, 9, 1e-6);
+  EXPECT_NEAR(motion_state(m, 3.5)->pose.yaw, kPi, 1e-12);
+  Motion braking;
+  braking.speed = 2;
+  braking.segments.push_back({5.0, std::nullopt, std::nullopt, -1.0, 0});  // stops after 2 s
+  EXPECT_NEAR(motion_state(braking, 5.0)->pose.x, 2.0, 1e-6);
+  m.spawn_time = 1;
+  m.despawn_time = 2;
+  EXPECT_FALSE(motion_state(m, 0.5));
+  EXPECT_TRUE(motion_state(m, 1.5));
+  EXPECT_FALSE(motion_state(m, 2.5));
+}
+
+TEST(ScenarioErrors, NameFileAndLine) {
+  EXPECT_EQ(error_of("name: x\nduration_s: 5\nbogus_key: 1\n").rfind("s.yaml:3: unknown key 'bogus_key'", 0), 0u)
+      << error_of("name: x\nduration_s: 5\nbogus_key: 1\n");
+  EXPECT_EQ(error_of("duration_s: abc\n").rfind("s.yaml:1: duration_s: 'abc' is not a finite number", 0), 0u);
+  EXPECT_EQ(error_of("duration_s: .nan\n").rfind("s.yaml:1:", 0), 0u);
+  EXPECT_EQ(error_of("\n\nframe_rate_hz: -10\n").rfind("s.yaml:3: frame_rate_hz = -10 is out of range", 0), 0u);
+  const std::string neg_size = "actors:\n  - name: a\n    type: Car\n    size_m: [4, -1, 1.5]\n";
+  EXPECT_EQ(error_of(neg_size).rfind("s.yaml:4: size_m = -1 is out of range", 0), 0u) << error_of(neg_size);
+  const std::string bad_type = "actors:\n  - {name: a, type: Bus}\n";
+  EXPECT_EQ(error_of(bad_type).rfind("s.yaml:2: unknown actor type 'Bus'", 0), 0u) << error_of(bad_type);
+  const std::string no_dur = "ego:\n  segments:\n    - {speed_mps: 3}\n";
+  EXPECT_EQ(error_of(no_dur).rfind("s.yaml:3: segment needs duration_s", 0), 0u) << error_of(no_dur);
+  const std::string typo = "lidar:\n  beams: 64\n  azimuth_step: 0.2\n";
+  EXPECT_EQ(error_of(typo).rfind("s.yaml:3: unknown key 'azimuth_step' in lidar", 0), 0u) << error_of(typo);
+  const std::string frac = "lidar: {beams: 6.5}\n";
+  EXPECT_EQ(error_of(frac).rfind("s.yaml:1: beams must be an integer", 0), 0u) << error_of(frac);
+  const std::string list = "static:\n  - {size_m: [1, 2]}\n";
+  EXPECT_EQ(error_of(list).rfind("s.yaml:2: size_m must be a list of 3 numbers", 0), 0u) << error_of(list);
+  const std::string range = "lidar: {min_range_m: 50, max_range_m: 10}\n";
+  EXPECT_EQ(error_of(range).rfind("s.yaml:1: max_range_m must be > min_range_m", 0), 0u) << error_of(range);
+}
+
+TEST(ScenarioErrors, MalformedYamlEmptyAndMissingFile) {
+  const std::string broken = "name: x\nactors: [ {name: a, type: Car\nduration_s: 3\n";
+  const std::string e = error_of(broken);
+  EXPECT_EQ(e.rfind("s.yaml:", 0), 0u) << e;
+  EXPECT_NE(e.find(':', 7), std::string::npos);
+  EXPECT_NE(e.substr(7, 1), "0") << "a YAML syntax error should carry its line: " << e;
+  EXPECT_EQ(error_of("").rfind("s.yaml:0: empty scenario", 0), 0u);
+  EXPECT_EQ(error_of("- just\n- a list\n").rfind("s.yaml:1: scenario must be a mapping", 0), 0u);
+  try {
+    load_scenario("/nonexistent/dir/none.yaml");
+    FAIL() << "no error for a missing file";
+  } catch (const io::ParseError& err) {
+    EXPECT_EQ(std::string(err.what()).rfind("/nonexistent/dir/none.yaml:0: cannot open", 0), 0u);
+  }
+}
+
+}  // namespace
+}  // namespace mot3d::sim
