@@ -172,7 +172,9 @@ DemoReport run_demo(const DemoOptions& opt, std::ostream& out, const StepRunner&
                  (L.data / "calib").string(), "--output", L.render.string(), "--video",
                  L.video.string()},
                 "", -1, "", 0};
-    if (have_tracks) rd.args.insert(rd.args.end(), {"--tracks", L.tracks.string()});
+    // The state export carries confidence, high/low and the predicted covariance, so the
+    // video shows confidence colours and ellipses (a KITTI result file would not).
+    if (have_tracks) rd.args.insert(rd.args.end(), {"--tracks", L.states.string()});
     have_video = run(rd).exit_code == 0;
   }
 

@@ -58,7 +58,7 @@ TEST(Demo, RunsEveryStepInOrderWithTheDatasetPaths) {
   EXPECT_EQ(arg_after(kids.calls[1], "--detections"), kids.out + "/data/detection");
   EXPECT_EQ(arg_after(kids.calls[1], "--poses"), kids.out + "/data/poses");
   EXPECT_EQ(arg_after(kids.calls[2], "--results"), kids.out + "/tracks");
-  EXPECT_EQ(arg_after(kids.calls[4], "--tracks"), kids.out + "/tracks");
+  EXPECT_EQ(arg_after(kids.calls[4], "--tracks"), kids.out + "/states");  // with confidence
   EXPECT_EQ(arg_after(kids.calls[4], "--points"), kids.out + "/data/velodyne/0000");
   EXPECT_NE(text.str().find("video        " + kids.out + "/demo.mp4"), std::string::npos) << text.str();
   fs::remove_all(kids.out);
