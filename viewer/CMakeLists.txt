@@ -1,2 +1,84 @@
-# Headless renderer (VTK on OSMesa or EGL). Placeholder until the renderer lands.
-add_library(mot3d_viewer INTERFACE)
+# Headless renderer: VTK 9 on an OSMesa (default) or EGL context that we create ourselves,
+# so no X server or DISPLAY is needed. See docs/readme-render.md ("How headless works").
+#
+# Targets
+#   mot3d_viewer_gl  OBJECT: the GL context + the glX* functions Debian's GLX-built GLEW calls.
+#                    Its objects are added to every *executable* that links mot3d_viewer
+#                    (INTERFACE sources), because nothing references the glX* symbols at
+#                    link time: from a static archive they would silently be left out.
+#   mot3d_viewer     STATIC: scene building (pure C++), VTK drawing (renderer.cpp, the only
+#                    VTK translation unit), PNG/MP4/SVG output, sequence loading, render job.
+find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel RenderingCore RenderingOpenGL2
+             RenderingFreeType RenderingAnnotation)
+find_package(ZLIB REQUIRED)
+find_package(Threads REQUIRED)
+
+string(TOUPPER "${MOT3D_GL}" _gl)
+if(_gl STREQUAL "OSMESA")
+  find_library(MOT3D_OSMESA_LIBRARY OSMesa REQUIRED)
+  find_path(MOT3D_OSMESA_INCLUDE GL/osmesa.h REQUIRED)
+  add_library(mot3d_viewer_gl OBJECT src/gl_context_osmesa.cpp)
+  target_include_directories(mot3d_viewer_gl PRIVATE ${MOT3D_OSMESA_INCLUDE})
+  # libOSMesa must be loaded before libGL/libOpenGL (else gl* calls bind to GLVND and the
+  # image is silently wrong): it is listed first in mot3d_viewer's link interface below.
+  set(_gl_libs ${MOT3D_OSMESA_LIBRARY})
+elseif(_gl STREQUAL "EGL")
+  find_library(MOT3D_EGL_LIBRARY EGL REQUIRED)
+  find_library(MOT3D_OPENGL_LIBRARY OpenGL REQUIRED)
+  find_path(MOT3D_EGL_INCLUDE EGL/egl.h REQUIRED)
+  add_library(mot3d_viewer_gl OBJECT src/gl_context_egl.cpp)
+  target_include_directories(mot3d_viewer_gl PRIVATE ${MOT3D_EGL_INCLUDE})
+  set(_gl_libs ${MOT3D_EGL_LIBRARY} ${MOT3D_OPENGL_LIBRARY})
+else()
+  message(FATAL_ERROR "MOT3D_GL must be OSMESA or EGL, not '${MOT3D_GL}'")
+endif()
+target_link_libraries(mot3d_viewer_gl PRIVATE mot3d_warnings)
+add_library(mot3d_viewer_gl_kind INTERFACE)  # lets tests know which context they run on
+target_compile_definitions(mot3d_viewer_gl_kind INTERFACE MOT3D_VIEWER_GL_${_gl}=1)
+message(STATUS "mot3d viewer: GL context ${_gl} (${_gl_libs})")
+
+# Colormaps: assets/colormaps/*.csv compiled in, so the binary needs no data files.
+file(GLOB _cmap_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/colormaps/*.csv)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_cmap_files})
+set(MOT3D_COLORMAP_ENTRIES "")
+foreach(_f ${_cmap_files})
+  get_filename_component(_name ${_f} NAME_WE)
+  file(STRINGS ${_f} _rows REGEX "^[0-9]+,[0-9]+,[0-9]+$")
+  list(LENGTH _rows _n)
+  if(NOT _n EQUAL 256)
+    message(FATAL_ERROR "${_f}: expected 256 rows r,g,b, found ${_n}")
+  endif()
+  string(REPLACE ";" "},{" _joined "${_rows}")
+  string(APPEND MOT3D_COLORMAP_ENTRIES "    {\"${_name}\", {{{${_joined}}}}},\n")
+endforeach()
+configure_file(src/colormaps_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/colormaps_data.cpp @ONLY)
+
+add_library(mot3d_viewer STATIC
+  src/colormap.cpp ${CMAKE_CURRENT_BINARY_DIR}/colormaps_data.cpp
+  src/style.cpp
+  src/scene.cpp
+  src/trajectories.cpp
+  src/svg.cpp
+  src/png.cpp
+  src/video.cpp
+  src/sequence.cpp
+  src/render_job.cpp
+  src/renderer.cpp)
+target_include_directories(mot3d_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_sources(mot3d_viewer INTERFACE $<TARGET_OBJECTS:mot3d_viewer_gl>)
+# GL libraries first, so that they precede VTK's libGL/libOpenGL on every link line.
+target_link_libraries(mot3d_viewer PUBLIC ${_gl_libs})
+target_link_libraries(mot3d_viewer PUBLIC mot3d_pointcloud mot3d_io mot3d_core mot3d_viewer_gl_kind
+                      PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore
+                      VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::RenderingAnnotation
+                      yaml-cpp ZLIB::ZLIB Threads::Threads mot3d_warnings)
+# Keep the interposed glX* functions in the executable's dynamic symbol table even when
+# the linker would not see libGLEW's references (it is an indirect dependency).
+target_link_options(mot3d_viewer INTERFACE
+  "LINKER:--export-dynamic-symbol=glXGetProcAddressARB"
+  "LINKER:--export-dynamic-symbol=glXGetProcAddress"
+  "LINKER:--export-dynamic-symbol=glXQueryVersion"
+  "LINKER:--export-dynamic-symbol=glXGetClientString")
+vtk_module_autoinit(TARGETS mot3d_viewer MODULES VTK::RenderingCore VTK::RenderingOpenGL2
+                    VTK::RenderingFreeType VTK::RenderingAnnotation)

@@ -1,0 +1,156 @@
+// Per-frame cost of the headless renderer at 1280x720 with ~120,000 points, 50 tracks
+// with 1/2/3-sigma ellipses and labels (default style: bird's-eye + chase view, HUD),
+// split into scene building, render, read-back and encoding. Every benchmark runs single
+// frames, repeated; read the *_median rows.
+//   build-viewer/bench/render_bench --benchmark_filter=. (about 30 s)
+#include "mot3d/viewer/encode.hpp"
+#include "mot3d/viewer/renderer.hpp"
+#include "mot3d/viewer/scene.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+
+namespace {
+
+using namespace mot3d;
+using namespace mot3d::viewer;
+
+constexpr int kW = 1280, kH = 720;
+constexpr double kGroundZ = -1.73;
+
+// A 64-beam spinning LiDAR 1.73 m above a flat road inside a 40 m cylinder of "walls":
+// 64 x 1875 = 120,000 returns, like one HDL-64 frame.
+std::shared_ptr<io::PointCloud> synthetic_cloud() {
+  auto c = std::make_shared<io::PointCloud>();
+  c->has_intensity = true;
+  for (int beam = 0; beam < 64; ++beam) {
+    const double elev = (-24.8 + 26.8 * beam / 63.0) * M_PI / 180.0;
+    for (int k = 0; k < 1875; ++k) {
+      const double az = 2 * M_PI * k / 1875;
+      double r = elev < 0 ? -kGroundZ / std::tan(-elev) : 1e9;
+      const double wall = 40 + 5 * std::sin(3 * az);
+      if (r > wall) r = wall;
+      c->push_back(static_cast<float>(r * std::cos(az)), static_cast<float>(r * std::sin(az)),
+                   static_cast<float>(r * std::tan(elev)), static_cast<float>((beam * 7 + k) % 100) / 100.0f);
+    }
+  }
+  return c;
+}
+
+FrameInput scene() {
+  FrameInput in;
+  in.frame = 42;
+  in.time = 4.2;
+  in.points = synthetic_cloud();
+  for (int i = 0; i < 50; ++i) {
+    TrackReport t;
+    t.id = i;
+    t.category = i % 5 == 0 ? Category::Pedestrian : Category::Car;
+    const double a = 0.7 * i, r = 6 + 0.6 * i;
+    t.box = {r * std::cos(a), r * std::sin(a), kGroundZ + 0.8, 4.2, 1.8, 1.6, a};
+    t.confidence = (i % 10) / 9.0;
+    t.high_confidence = t.confidence >= 0.45;
+    t.reported = true;
+    t.predicted_xy = {t.box.x + 0.8 * std::cos(a), t.box.y + 0.8 * std::sin(a)};
+    t.predicted_cov_xy << 0.4 + 0.01 * i, 0.05, 0.05, 0.2;
+    in.tracks.push_back(t);
+    Detection d;
+    d.box = t.box;
+    d.box.x += 0.3;
+    in.detections.push_back(d);
+  }
+  return in;
+}
+
+struct Fixture {
+  Style style;
+  FrameInput in = scene();
+  TrailBook trails{30};
+  Renderer renderer{kW, kH};
+  FrameDrawing drawing;
+  Fixture() {
+    style.ground_z_m = kGroundZ;
+    for (int f = 0; f < 30; ++f) {  // trails of 30 frames
+      FrameInput past = in;
+      for (auto& t : past.tracks) t.box.x -= 0.1 * (30 - f);
+      past.frame = f;
+      trails.update(past, style);
+    }
+    drawing = build_frame(in, trails, in.ego, kGroundZ, style, kW, kH);
+    renderer.draw(drawing);  // the first draw compiles the shaders (~0.3 s): not measured
+  }
+};
+
+Fixture& fixture() {
+  static Fixture f;
+  return f;
+}
+
+void BM_BuildScene(benchmark::State& st) {
+  auto& f = fixture();
+  for (auto _ : st) benchmark::DoNotOptimize(build_frame(f.in, f.trails, f.in.ego, kGroundZ, f.style, kW, kH));
+}
+
+void BM_Render(benchmark::State& st) {
+  auto& f = fixture();
+  for (auto _ : st) f.renderer.draw(f.drawing);
+}
+
+void BM_ReadBack(benchmark::State& st) {
+  auto& f = fixture();
+  for (auto _ : st) benchmark::DoNotOptimize(f.renderer.read_back());
+}
+
+void BM_EncodePng(benchmark::State& st) {
+  auto& f = fixture();
+  const Image img = f.renderer.read_back();
+  std::size_t bytes = 0;
+  for (auto _ : st) bytes = encode_png(img, static_cast<int>(st.range(0))).size();
+  st.counters["kB"] = bytes / 1024.0;
+}
+
+// Raw RGB into ffmpeg (libx264, the style's preset): the pipe blocks when ffmpeg falls
+// behind, so over many frames this is ffmpeg's throughput as seen by the renderer.
+void BM_EncodeVideoPipe(benchmark::State& st) {
+  auto& f = fixture();
+  const Image img = f.renderer.read_back();
+  const std::string path = std::filesystem::temp_directory_path() / "mot3d_render_bench.mp4";
+  VideoOptions vo;
+  vo.preset = f.style.encode.video_preset;
+  vo.crf = f.style.encode.video_crf;
+  VideoWriter video(path, kW, kH, vo);
+  for (auto _ : st) video.write(img);
+  video.close();
+  std::filesystem::remove(path);
+}
+
+// Everything one frame costs on the render thread, then PNG level 1, serially.
+void BM_FrameSerialPng1(benchmark::State& st) {
+  auto& f = fixture();
+  for (auto _ : st) {
+    const FrameDrawing d = build_frame(f.in, f.trails, f.in.ego, kGroundZ, f.style, kW, kH);
+    f.renderer.draw(d);
+    benchmark::DoNotOptimize(encode_png(f.renderer.read_back(), 1));
+  }
+}
+
+}  // namespace
+
+BENCHMARK(BM_BuildScene)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(15)->ReportAggregatesOnly(true);
+BENCHMARK(BM_Render)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(15)->ReportAggregatesOnly(true);
+BENCHMARK(BM_ReadBack)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(15)->ReportAggregatesOnly(true);
+BENCHMARK(BM_EncodePng)->Arg(1)->Arg(6)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(15)->ReportAggregatesOnly(true);
+BENCHMARK(BM_EncodeVideoPipe)->Unit(benchmark::kMillisecond)->Iterations(60)->Repetitions(3)->ReportAggregatesOnly(true);
+BENCHMARK(BM_FrameSerialPng1)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(15)->ReportAggregatesOnly(true);
+
+int main(int argc, char** argv) {
+  ::unsetenv("DISPLAY");
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,39 @@
+// `mot3d render` as a library call: load a sequence, draw every frame, write PNG frames,
+// an MP4, SVG figures and the trajectories figure. The CLI only fills RenderJob.
+#pragma once
+
+#include "mot3d/viewer/sequence.hpp"
+#include "mot3d/viewer/style.hpp"
+
+#include <functional>
+#include <optional>
+#include <string>
+
+namespace mot3d::viewer {
+
+struct RenderJob {
+  SequenceSources sources;
+  std::string output_dir;        ///< frames go to OUTPUT/frames/NNNNNN.png
+  std::string video;             ///< MP4 path, empty = none
+  std::string style_file;        ///< YAML, empty = defaults
+  std::optional<ViewMode> view;  ///< overrides the style
+  int width = 1280, height = 720;
+  bool write_frames = true;
+  bool write_svg = false;        ///< also OUTPUT/svg/NNNNNN.svg (bird's-eye view)
+  bool trajectories = false;     ///< OUTPUT/trajectories.png and .svg
+  std::optional<double> fps;     ///< video frame rate; default from the data
+};
+
+struct RenderStats {
+  int frames = 0;
+  double fps = 0;
+  double median_frame_ms = 0;    ///< wall time per frame, load to encode
+  std::string context;           ///< GL context used
+};
+
+/// Progress: frames done, frames in total.
+using RenderProgress = std::function<void(int done, int total)>;
+
+RenderStats run_render(const RenderJob& job, const RenderProgress& progress = {});
+
+}  // namespace mot3d::viewer

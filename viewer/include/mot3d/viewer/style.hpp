@@ -1,0 +1,143 @@
+// Everything that decides how a frame looks, with defaults; loaded from one YAML file
+// (examples/style/default.yaml lists every key). Lengths in metres, sizes in pixels,
+// colours as [r, g, b] with 0..255 components.
+#pragma once
+
+#include "mot3d/viewer/image.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace mot3d::viewer {
+
+enum class ViewMode { Bev, Chase, Both };
+enum class PointColoring { Height, Intensity, Range, Solid };
+enum class TrackColoring { Confidence, Id };
+enum class TrackSelection { All, Reported };
+enum class CameraFollow { Fixed, Smooth };
+enum class LabelSelection { None, High, All };
+
+ViewMode view_mode_from_string(const std::string& s);  ///< "bev", "chase", "both"
+
+struct PointStyle {
+  bool show = true;
+  PointColoring color_by = PointColoring::Height;
+  std::string colormap = "viridis";
+  double height_min_m = -0.3;   ///< colour range of height above the ground plane
+  double height_max_m = 2.5;
+  std::optional<double> intensity_max;  ///< unset: 1 or 255, guessed once per sequence
+  double range_max_m = 60;      ///< colour range for PointColoring::Range
+  Rgb solid{190, 190, 190};
+  float size_px = 1.5f;
+  double voxel_m = 0;           ///< voxel-grid downsampling leaf, 0 = off
+  double min_range_m = 0;       ///< crop: horizontal range kept
+  double max_range_m = 120;
+  bool tint_in_boxes = true;    ///< points inside a shown track take its colour
+  double tint_strength = 0.85;  ///< 0 = no tint, 1 = the track colour
+};
+
+struct TrackStyle {
+  bool show = true;
+  TrackSelection which = TrackSelection::All;
+  TrackColoring color_by = TrackColoring::Confidence;
+  std::string colormap = "viridis";
+  float line_width_px = 2.5f;
+  double low_dash_m = 0.5;     ///< low-confidence outlines dashed with this dash length (0 = solid)
+  bool heading = true;          ///< a line from the centre through the front face
+  LabelSelection labels = LabelSelection::High;  ///< "ID category confidence" above these boxes
+  int label_font_px = 13;
+  int trail_frames = 30;        ///< past positions drawn (0 = no trail)
+  float trail_width_px = 1.5f;
+};
+
+struct PredictionStyle {
+  bool show = true;
+  std::vector<double> sigmas{1, 2, 3};  ///< ellipses at these Mahalanobis distances
+  float line_width_px = 1.5f;
+  double fade_per_sigma = 0.3;  ///< each further ellipse mixes this much more background in
+  bool line_to_prediction = true;
+};
+
+struct OutlineStyle {
+  bool show = true;
+  Rgb color;
+  float line_width_px = 1.0f;
+};
+
+struct GridStyle {
+  bool show = true;
+  double spacing_m = 10;
+  double extent_m = 100;        ///< grid drawn within this distance of the view centre
+  Rgb color{46, 46, 58};
+  double ring_spacing_m = 10;   ///< range rings around the ego, 0 = none
+  double ring_max_m = 50;
+  Rgb ring_color{70, 70, 88};
+  bool ring_labels = true;
+};
+
+struct EgoStyle {
+  bool show = true;
+  double length_m = 4.5, width_m = 1.9, height_m = 1.5;
+  double offset_x_m = -1.2;     ///< car centre relative to the sensor origin, along x
+  Rgb color{235, 235, 240};
+};
+
+struct BevStyle {
+  double half_height_m = 35;    ///< half of the visible height, metres
+  double ahead_m = 18;          ///< view centre this far ahead of the ego
+  bool rotate_with_ego = true;  ///< ego forward points up in the image
+};
+
+struct ChaseStyle {
+  double behind_m = 10;
+  double above_m = 12;
+  double look_ahead_m = 20;
+  double view_angle_deg = 50;
+};
+
+struct CameraStyle {
+  CameraFollow follow = CameraFollow::Smooth;
+  double smoothing_s = 0.6;     ///< time constant of the follow filter, seconds
+};
+
+struct HudStyle {
+  bool show = true;
+  int font_px = 15;
+  Rgb color{235, 235, 235};
+  bool color_bar = true;
+  bool legend = true;
+};
+
+struct EncodeStyle {
+  int png_compression = 1;      ///< zlib level 0..9; 1 is ~4x faster than 6 for 20% larger files
+  std::string video_codec = "libx264";
+  std::string video_preset = "veryfast";
+  int video_crf = 20;
+};
+
+struct Style {
+  ViewMode view = ViewMode::Both;
+  Rgb background{18, 18, 24};
+  std::optional<double> ground_z_m;  ///< unset: estimated once per sequence
+  PointStyle points;
+  TrackStyle tracks;
+  PredictionStyle prediction;
+  OutlineStyle detections{true, {150, 150, 150}, 1.0f};
+  OutlineStyle ground_truth{true, {255, 96, 64}, 1.5f};
+  GridStyle grid;
+  EgoStyle ego;
+  BevStyle bev;
+  ChaseStyle chase;
+  CameraStyle camera;
+  HudStyle hud;
+  EncodeStyle encode;
+};
+
+/// Reads a style file over the defaults. Unknown keys, wrong types and out-of-range
+/// values throw mot3d::io::ParseError naming the file, line and key.
+Style load_style(const std::string& path);
+/// Same, from YAML text (`name` is used in error messages).
+Style parse_style(const std::string& yaml_text, const std::string& name);
+
+}  // namespace mot3d::viewer

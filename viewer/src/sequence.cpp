@@ -1,0 +1,348 @@
+// Gathering one sequence's inputs for the renderer. Every source is in the ego frame of
+// its frame (KITTI files after camera_to_ground; state exports: the tracker reports in
+// the ego frame). With ego poses everything is moved into the world frame, so that the
+// ego drives through a still scene and trails show real motion.
+#include "mot3d/viewer/sequence.hpp"
+
+#include "mot3d/angles.hpp"
+#include "mot3d/io/errors.hpp"
+#include "mot3d/io/poses.hpp"
+#include "mot3d/io/state_export.hpp"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <set>
+#include <stdexcept>
+
+namespace fs = std::filesystem;
+
+namespace mot3d::viewer {
+
+namespace {
+
+bool ends_with(const std::string& s, const std::string& suf) {
+  return s.size() >= suf.size() && s.compare(s.size() - suf.size(), suf.size(), suf) == 0;
+}
+
+bool is_dir(const std::string& p) {
+  std::error_code ec;
+  return fs::is_directory(p, ec);
+}
+
+void require_exists(const std::string& p, const char* what) {
+  std::error_code ec;
+  if (!fs::exists(p, ec)) throw std::runtime_error(std::string(what) + " not found: " + p);
+}
+
+// DIR/SSSS.<ext> for the first extension that exists, or empty.
+std::string sequence_file(const std::string& dir, const std::string& seq, std::initializer_list<const char*> exts) {
+  for (const char* e : exts) {
+    const std::string p = dir + "/" + seq + e;
+    if (fs::is_regular_file(p)) return p;
+  }
+  return {};
+}
+
+// Sequence names (file stems) in a folder with any of these extensions.
+std::vector<std::string> sequences_in(const std::string& dir, std::initializer_list<const char*> exts) {
+  std::set<std::string> out;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    if (!e.is_regular_file()) continue;
+    const std::string name = e.path().filename().string();
+    for (const char* x : exts)
+      if (ends_with(name, x)) out.insert(name.substr(0, name.size() - std::strlen(x)));
+  }
+  return {out.begin(), out.end()};
+}
+
+std::string stem_of(const std::string& path) {
+  std::string name = fs::path(path).filename().string();
+  for (const char* x : {".pcd.bin", ".jsonl", ".txt", ".bin", ".pcd", ".ply"})
+    if (ends_with(name, x)) return name.substr(0, name.size() - std::strlen(x));
+  return name;
+}
+
+Box3D move_box(const Box3D& b, const EgoPose& p) {
+  const double c = std::cos(p.yaw), s = std::sin(p.yaw);
+  Box3D o = b;
+  o.x = p.x + c * b.x - s * b.y;
+  o.y = p.y + s * b.x + c * b.y;
+  o.z = b.z + p.z;
+  o.yaw = wrap_angle(b.yaw + p.yaw);
+  return o;
+}
+
+void move_frame(FrameInput& f) {
+  const EgoPose& p = f.ego;
+  const Eigen::Matrix2d R = Eigen::Rotation2Dd(p.yaw).toRotationMatrix();
+  for (auto& t : f.tracks) {
+    t.box = move_box(t.box, p);
+    t.predicted_xy = R * t.predicted_xy + Eigen::Vector2d(p.x, p.y);
+    t.predicted_cov_xy = R * t.predicted_cov_xy * R.transpose();
+  }
+  for (auto& d : f.detections) d.box = move_box(d.box, p);
+  for (auto& g : f.ground_truth) g.box = move_box(g.box, p);
+}
+
+struct Loaded {
+  std::map<std::int64_t, FrameInput> frames;
+  std::map<std::int64_t, double> times;
+  FrameInput& at(std::int64_t f) {
+    auto& x = frames[f];
+    x.frame = f;
+    return x;
+  }
+};
+
+// Detections from a file, DIR/SSSS.txt, or DIR/<anything>_<Class>/SSSS.txt (merged).
+std::vector<io::KittiDetection> read_detections(const std::string& src, const std::string& seq) {
+  if (!is_dir(src)) return io::read_kitti_detections(src);
+  if (auto p = sequence_file(src, seq, {".txt"}); !p.empty()) return io::read_kitti_detections(p);
+  std::vector<io::KittiDetection> all;
+  std::vector<std::string> subdirs;
+  for (const auto& e : fs::directory_iterator(src))
+    if (e.is_directory() && fs::is_regular_file(e.path() / (seq + ".txt"))) subdirs.push_back(e.path().string());
+  std::sort(subdirs.begin(), subdirs.end());
+  if (subdirs.empty()) throw std::runtime_error("no detections for sequence " + seq + " in " + src);
+  for (const auto& d : subdirs) {
+    auto part = io::read_kitti_detections(d + "/" + seq + ".txt");
+    all.insert(all.end(), part.begin(), part.end());
+  }
+  std::stable_sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.frame < b.frame; });
+  return all;
+}
+
+std::string pick_file(const std::string& src, const std::string& seq, std::initializer_list<const char*> exts,
+                      const char* what) {
+  if (!is_dir(src)) return src;
+  const std::string p = sequence_file(src, seq, exts);
+  if (p.empty()) throw std::runtime_error(std::string("no ") + what + " for sequence " + seq + " in " + src);
+  return p;
+}
+
+bool all_digits(const std::string& s) {
+  return !s.empty() && std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); });
+}
+
+}  // namespace
+
+void parse_frame_range(const std::string& text, std::optional<std::int64_t>& first,
+                       std::optional<std::int64_t>& last) {
+  auto num = [&](const std::string& s) -> std::optional<std::int64_t> {
+    if (s.empty()) return std::nullopt;
+    if (!all_digits(s)) throw std::invalid_argument("--frames: expected A:B with frame numbers, got '" + text + "'");
+    return std::stoll(s);
+  };
+  const auto colon = text.find(':');
+  if (colon == std::string::npos) {
+    first = last = num(text);
+    if (!first) throw std::invalid_argument("--frames: empty range");
+  } else {
+    first = num(text.substr(0, colon));
+    last = num(text.substr(colon + 1));
+  }
+  if (first && last && *last < *first) throw std::invalid_argument("--frames: " + text + " ends before it starts");
+}
+
+Sequence load_sequence(const SequenceSources& src) {
+  for (const auto& [p, what] : {std::pair{src.points, "--points"}, {src.tracks, "--tracks"},
+                                {src.detections, "--detections"}, {src.ground_truth, "--gt"},
+                                {src.calib, "--calib"}, {src.poses, "--poses"}})
+    if (!p.empty()) require_exists(p, what);
+
+  // Which sequence: given, else from the first source that names one.
+  std::string seq = src.sequence;
+  if (seq.empty() && !src.tracks.empty())
+    seq = is_dir(src.tracks) ? [&] {
+      auto s = sequences_in(src.tracks, {".jsonl", ".txt"});
+      return s.empty() ? std::string() : s.front();
+    }() : stem_of(src.tracks);
+  if (seq.empty() && !src.ground_truth.empty())
+    seq = is_dir(src.ground_truth) ? [&] {
+      auto s = io::list_sequences(src.ground_truth);
+      return s.empty() ? std::string() : s.front();
+    }() : stem_of(src.ground_truth);
+  if (seq.empty() && !src.points.empty() && is_dir(src.points)) {
+    std::vector<std::string> subs;
+    for (const auto& e : fs::directory_iterator(src.points))
+      if (e.is_directory()) subs.push_back(e.path().filename().string());
+    std::sort(subs.begin(), subs.end());
+    seq = subs.empty() ? fs::path(src.points).filename().string() : subs.front();
+  }
+
+  Sequence out;
+  out.name = seq;
+  Loaded L;
+  bool export_has_dets = false;
+  bool kitti_results = false;  // plain result files: no confidence, no covariance
+
+  if (!src.tracks.empty()) {
+    const std::string path = pick_file(src.tracks, seq, {".jsonl", ".txt"}, "tracks");
+    out.has_tracks = true;
+    if (ends_with(path, ".jsonl")) {
+      const auto frames = io::read_state_export(path);
+      std::string want = src.sequence;
+      for (const auto& f : frames) {
+        if (want.empty()) want = f.sequence;  // a file holding several sequences: the first
+        if (f.sequence != want) continue;
+        FrameInput& in = L.at(f.result.frame);
+        in.tracks = f.result.tracks;
+        in.detections = f.detections;
+        L.times[f.result.frame] = f.result.time;
+        export_has_dets = true;
+      }
+      if (L.frames.empty()) throw std::runtime_error(path + ": no frames of sequence '" + want + "'");
+    } else {
+      for (const auto& o : io::read_kitti_tracking(path)) {
+        if (o.type == "DontCare") continue;
+        TrackReport t;
+        t.id = o.track_id;
+        t.category = category_from_string(o.type);
+        t.box = io::camera_to_ground(o.box);
+        t.score = o.score.value_or(1.0);
+        t.confidence = std::clamp(t.score, 0.0, 1.0);
+        t.high_confidence = t.associated = t.reported = true;
+        L.at(o.frame).tracks.push_back(t);
+      }
+      kitti_results = true;
+    }
+  }
+  if (!src.detections.empty()) {
+    for (auto& f : L.frames) f.second.detections.clear();  // explicit detections replace the export's
+    for (const auto& d : read_detections(src.detections, seq)) L.at(d.frame).detections.push_back(d.detection);
+    out.has_detections = true;
+  } else {
+    out.has_detections = export_has_dets;
+  }
+  if (!src.ground_truth.empty()) {
+    const std::string path = pick_file(src.ground_truth, seq, {".txt"}, "ground truth");
+    for (const auto& o : io::read_kitti_tracking(path)) {
+      if (o.type == "DontCare") continue;
+      L.at(o.frame).ground_truth.push_back({o.track_id, o.type, io::camera_to_ground(o.box)});
+    }
+    out.has_ground_truth = true;
+  }
+  if (!src.calib.empty()) out.calib = io::read_kitti_calib(pick_file(src.calib, seq, {".txt"}, "calibration"));
+  std::map<int, io::StampedPose> poses;
+  if (!src.poses.empty()) poses = io::read_poses(pick_file(src.poses, seq, {".txt"}, "poses"));
+
+  if (!src.points.empty()) {
+    std::string dir = src.points;
+    if (is_dir(dir + "/" + seq)) dir += "/" + seq;  // KITTI velodyne/SSSS/NNNNNN.bin
+    std::vector<std::string> files;
+    if (is_dir(dir)) {
+      for (const auto& e : fs::directory_iterator(dir))
+        if (e.is_regular_file() && io::is_point_cloud_file(e.path().string())) files.push_back(e.path().string());
+      std::sort(files.begin(), files.end());
+    } else {
+      files.push_back(dir);
+    }
+    if (files.empty()) throw std::runtime_error("no point clouds (.pcd .bin .pcd.bin .ply) in " + dir);
+    const bool numbered = std::all_of(files.begin(), files.end(), [](const std::string& f) { return all_digits(stem_of(f)); });
+    for (std::size_t i = 0; i < files.size(); ++i) {
+      const std::int64_t frame = numbered ? std::stoll(stem_of(files[i])) : static_cast<std::int64_t>(i);
+      out.point_files[frame] = files[i];
+    }
+  }
+
+  // Frame range: every frame any source knows, made contiguous (empty frames still show).
+  std::set<std::int64_t> known;
+  for (const auto& [f, _] : L.frames) known.insert(f);
+  for (const auto& [f, _] : out.point_files) known.insert(f);
+  for (const auto& [f, _] : poses) known.insert(f);
+  if (known.empty()) throw std::runtime_error("nothing to render: give --points, --tracks, --detections or --gt with data");
+  std::int64_t lo = *known.begin(), hi = *known.rbegin();
+  if (src.first_frame) lo = std::max(lo, *src.first_frame);
+  if (src.last_frame) hi = std::min(hi, *src.last_frame);
+  if (lo > hi) throw std::runtime_error("--frames selects no frame (the data has frames " +
+                                        std::to_string(*known.begin()) + " to " + std::to_string(*known.rbegin()) + ")");
+
+  // Frame rate: median step of the timestamps (state export first, then poses).
+  std::vector<double> steps;
+  std::map<std::int64_t, double> pose_times;
+  for (const auto& [f, p] : poses) pose_times[f] = p.time;
+  for (const auto* ts : {&L.times, &pose_times}) {
+    if (!steps.empty()) break;
+    for (auto it = ts->begin(); it != ts->end() && std::next(it) != ts->end(); ++it) {
+      const auto nx = std::next(it);
+      if (nx->first > it->first && nx->second > it->second) steps.push_back((nx->second - it->second) / (nx->first - it->first));
+    }
+  }
+  if (!steps.empty()) {
+    std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
+    out.fps = 1.0 / steps[steps.size() / 2];
+  }
+
+  // Frames before the range are kept (not drawn) so that trails and framing are right.
+  out.begin = static_cast<std::size_t>(lo - *known.begin());
+  for (std::int64_t f = *known.begin(); f <= hi; ++f) {
+    FrameInput in;
+    if (auto it = L.frames.find(f); it != L.frames.end()) in = std::move(it->second);
+    in.frame = f;
+    if (auto t = L.times.find(f); t != L.times.end()) in.time = t->second;
+    else if (auto p = poses.find(static_cast<int>(f)); p != poses.end()) in.time = p->second.time;
+    else in.time = static_cast<double>(f) / out.fps;
+    in.tracks_have_confidence = in.tracks_have_prediction = !kitti_results;
+    in.sequence_has_tracks = out.has_tracks;
+    in.sequence_has_detections = out.has_detections;
+    in.sequence_has_ground_truth = out.has_ground_truth;
+    if (!poses.empty()) {
+      const auto p = poses.find(static_cast<int>(f));
+      if (p == poses.end()) throw std::runtime_error("no ego pose for frame " + std::to_string(f) + " in " + src.poses);
+      in.ego = p->second.pose;
+      move_frame(in);
+    }
+    out.frames.push_back(std::move(in));
+  }
+  return out;
+}
+
+std::shared_ptr<const io::PointCloud> load_frame_points(const Sequence& seq, const FrameInput& frame,
+                                                        const PointStyle& style) {
+  const auto it = seq.point_files.find(frame.frame);
+  if (it == seq.point_files.end()) return nullptr;
+  io::PointCloud cloud = io::read_point_cloud(it->second);
+  if (style.min_range_m > 0 || style.max_range_m < 1e4) {
+    io::CropBox box;
+    box.min_range_m = static_cast<float>(style.min_range_m);
+    box.max_range_m = static_cast<float>(style.max_range_m);
+    cloud = io::crop(cloud, box);
+  }
+  if (style.voxel_m > 0) cloud = io::voxel_downsample(cloud, static_cast<float>(style.voxel_m));
+  // Sensor -> scene: velodyne -> rectified camera -> ground plane (with calib), then the pose.
+  Eigen::Matrix3f R = Eigen::Matrix3f::Identity();
+  Eigen::Vector3f t = Eigen::Vector3f::Zero();
+  if (seq.calib) {
+    Eigen::Matrix3d cam_to_ground;
+    cam_to_ground << 0, 0, 1, -1, 0, 0, 0, -1, 0;  // x_g = z_c, y_g = -x_c, z_g = -y_c
+    const Eigen::Matrix3d Rv = seq.calib->R_rect * seq.calib->Tr_velo_cam.leftCols<3>();
+    const Eigen::Vector3d tv = seq.calib->R_rect * seq.calib->Tr_velo_cam.col(3);
+    R = (cam_to_ground * Rv).cast<float>();
+    t = (cam_to_ground * tv).cast<float>();
+  }
+  const EgoPose& p = frame.ego;
+  if (p.x != 0 || p.y != 0 || p.z != 0 || p.yaw != 0) {
+    Eigen::Matrix3f P = Eigen::Matrix3f::Identity();
+    P.topLeftCorner<2, 2>() = Eigen::Rotation2Df(static_cast<float>(p.yaw)).toRotationMatrix();
+    const Eigen::Vector3f pt(static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z));
+    t = P * t + pt;
+    R = P * R;
+  }
+  if (!R.isIdentity() || !t.isZero()) {
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+      const Eigen::Vector3f q = R * Eigen::Vector3f(cloud.x[i], cloud.y[i], cloud.z[i]) + t;
+      cloud.x[i] = q.x();
+      cloud.y[i] = q.y();
+      cloud.z[i] = q.z();
+    }
+  }
+  return std::make_shared<const io::PointCloud>(std::move(cloud));
+}
+
+}  // namespace mot3d::viewer
