@@ -48,6 +48,13 @@ void add_simulate_command(CLI::App& app) {
                   "Scenario YAML (examples/scenarios/*.yaml); default: the embedded intersection");
   cmd->add_option("--output", args->output, "Output folder (KITTI-like layout)")->required();
   cmd->add_option("--seed", args->seed, "Random seed (default: the scenario's seed)")
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            return v.find_first_not_of("0123456789") == std::string::npos && !v.empty()
+                       ? std::string()
+                       : "must be a non-negative integer, got '" + v + "'";
+          },
+          "UINT"))
       ->each([args](const std::string&) { args->seed_given = true; });
   cmd->add_option("--sequence", args->sequence, "Sequence name, four digits (default 0000)");
   cmd->add_flag("--no-clouds", args->no_clouds, "Do not write velodyne/ point clouds");
