@@ -42,6 +42,8 @@ class Map {
       : node_(node), file_(file), what_(std::move(what)) {
     if (!node.IsMap()) fail(node, what_ + " must be a mapping (key: value)");
   }
+  // Unknown keys are reported when a mapping has been read completely, i.e. when its
+  // reader goes out of scope (not while another error is already propagating).
   ~Map() noexcept(false) {
     if (std::uncaught_exceptions() > 0) return;
     for (const auto& kv : node_) {
