@@ -4,6 +4,7 @@
 // frames, repeated; read the *_median rows.
 //   build-viewer/bench/render_bench --benchmark_filter=. (about 30 s)
 #include "mot3d/viewer/encode.hpp"
+#include "mot3d/viewer/frame_sink.hpp"
 #include "mot3d/viewer/renderer.hpp"
 #include "mot3d/viewer/scene.hpp"
 
@@ -128,24 +129,48 @@ void BM_EncodeVideoPipe(benchmark::State& st) {
   std::filesystem::remove(path);
 }
 
-// Everything one frame costs on the render thread, then PNG level 1, serially.
-void BM_FrameSerialPng1(benchmark::State& st) {
+// What `mot3d render` does per frame: build, draw, read back and hand the image to a
+// FrameSink, synchronous (encode on this thread, the default on < 4 cores) or
+// asynchronous (a worker encodes the previous frame). Time per frame over 30-frame runs.
+void frame_loop(benchmark::State& st, bool png, bool video, bool async) {
   auto& f = fixture();
-  for (auto _ : st) {
-    const FrameDrawing d = build_frame(f.in, f.trails, f.in.ego, kGroundZ, f.style, kW, kH);
-    f.renderer.draw(d);
-    benchmark::DoNotOptimize(encode_png(f.renderer.read_back(), 1));
+  const std::string dir = std::filesystem::temp_directory_path() / "mot3d_render_bench_frames";
+  std::filesystem::create_directories(dir);
+  std::unique_ptr<VideoWriter> vw;
+  if (video) {
+    VideoOptions vo;
+    vo.preset = f.style.encode.video_preset;
+    vo.crf = f.style.encode.video_crf;
+    vw = std::make_unique<VideoWriter>(dir + "/bench.mp4", kW, kH, vo);
   }
+  {
+    FrameSink sink(png ? dir : "", f.style.encode.png_compression, vw.get(), async);
+    std::int64_t frame = 0;
+    for (auto _ : st) {
+      const FrameDrawing d = build_frame(f.in, f.trails, f.in.ego, kGroundZ, f.style, kW, kH);
+      f.renderer.draw(d);
+      sink.push(frame++ % 30, f.renderer.read_back());
+    }
+    sink.finish();
+  }
+  if (vw) vw->close();
+  std::filesystem::remove_all(dir);
 }
+void BM_FramePng(benchmark::State& st) { frame_loop(st, true, false, st.range(0)); }
+void BM_FrameVideo(benchmark::State& st) { frame_loop(st, false, true, st.range(0)); }
+void BM_FramePngAndVideo(benchmark::State& st) { frame_loop(st, true, true, st.range(0)); }
 
 }  // namespace
 
 BENCHMARK(BM_BuildScene)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(15)->ReportAggregatesOnly(true);
 BENCHMARK(BM_Render)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(15)->ReportAggregatesOnly(true);
 BENCHMARK(BM_ReadBack)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(15)->ReportAggregatesOnly(true);
-BENCHMARK(BM_EncodePng)->Arg(1)->Arg(6)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(15)->ReportAggregatesOnly(true);
+BENCHMARK(BM_EncodePng)->Arg(0)->Arg(1)->Arg(6)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(15)->ReportAggregatesOnly(true);
 BENCHMARK(BM_EncodeVideoPipe)->Unit(benchmark::kMillisecond)->Iterations(60)->Repetitions(3)->ReportAggregatesOnly(true);
-BENCHMARK(BM_FrameSerialPng1)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(15)->ReportAggregatesOnly(true);
+// Arg: 0 synchronous, 1 asynchronous encoding.
+BENCHMARK(BM_FramePng)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(30)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_FrameVideo)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(30)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_FramePngAndVideo)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(30)->Repetitions(5)->ReportAggregatesOnly(true);
 
 int main(int argc, char** argv) {
   ::unsetenv("DISPLAY");

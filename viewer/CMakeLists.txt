@@ -10,7 +10,9 @@
 #                    VTK translation unit), PNG/MP4/SVG output, sequence loading, render job.
 find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel RenderingCore RenderingOpenGL2
              RenderingFreeType RenderingAnnotation)
-find_package(ZLIB REQUIRED)
+# libdeflate for PNG frames: 4x faster than zlib at level 1 (see src/png.cpp).
+find_library(MOT3D_LIBDEFLATE libdeflate.so REQUIRED)
+find_path(MOT3D_LIBDEFLATE_INCLUDE libdeflate.h REQUIRED)
 find_package(Threads REQUIRED)
 
 string(TOUPPER "${MOT3D_GL}" _gl)
@@ -62,6 +64,7 @@ add_library(mot3d_viewer STATIC
   src/png.cpp
   src/video.cpp
   src/sequence.cpp
+  src/frame_sink.cpp
   src/render_job.cpp
   src/renderer.cpp)
 target_include_directories(mot3d_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
@@ -72,7 +75,8 @@ target_link_libraries(mot3d_viewer PUBLIC ${_gl_libs})
 target_link_libraries(mot3d_viewer PUBLIC mot3d_pointcloud mot3d_io mot3d_core mot3d_viewer_gl_kind
                       PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore
                       VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::RenderingAnnotation
-                      yaml-cpp ZLIB::ZLIB Threads::Threads mot3d_warnings)
+                      yaml-cpp ${MOT3D_LIBDEFLATE} Threads::Threads mot3d_warnings)
+target_include_directories(mot3d_viewer PRIVATE ${MOT3D_LIBDEFLATE_INCLUDE})
 # Keep the interposed glX* functions in the executable's dynamic symbol table even when
 # the linker would not see libGLEW's references (it is an indirect dependency).
 target_link_options(mot3d_viewer INTERFACE

@@ -21,7 +21,7 @@ namespace {
 struct RenderOptions {
   viewer::RenderJob job;
   std::string format = "kitti", view, size = "1280x720", frames;
-  bool no_frames = false, quiet = false;
+  bool no_frames = false, quiet = false, no_overlap = false;
 };
 
 void parse_size(const std::string& s, int& w, int& h) {
@@ -43,6 +43,7 @@ void run(RenderOptions& o) {
   if (!o.view.empty()) o.job.view = viewer::view_mode_from_string(o.view);
   if (!o.frames.empty()) viewer::parse_frame_range(o.frames, o.job.sources.first_frame, o.job.sources.last_frame);
   o.job.write_frames = !o.no_frames;
+  if (o.no_overlap) o.job.overlap = false;
   std::unique_ptr<Progress> bar;
   const auto stats = viewer::run_render(o.job, [&](int done, int total) {
     if (!bar) bar = std::make_unique<Progress>("render", total, o.quiet);
@@ -80,6 +81,7 @@ void add_render_command(CLI::App& app) {
   cmd->add_flag("--svg", j.write_svg, "Also write svg/NNNNNN.svg: the bird's-eye view as vector graphics");
   cmd->add_flag("--trajectories", j.trajectories, "Also write trajectories.png/.svg: the whole sequence in BEV");
   cmd->add_flag("--no-frames", o->no_frames, "Do not write PNG frames (e.g. video only)");
+  cmd->add_flag("--no-overlap", o->no_overlap, "Read, render and encode on one thread (default: overlapped)");
   cmd->add_flag("--quiet", o->quiet, "No progress bar or summary");
   cmd->callback([o] { run(*o); });
 }

@@ -1,13 +1,17 @@
-// A small PNG encoder on zlib: 8-bit RGB, one IDAT chunk. Written here rather than with
-// vtkPNGWriter so that the filter and zlib strategy can be chosen for speed (see
-// bench/render_bench.cpp): the "Up" filter turns the flat background and vertical
-// structure into zero runs, and Z_RLE deflates those at a fraction of the default cost.
+// A small PNG encoder: 8-bit RGB, one IDAT chunk, compressed with libdeflate. Chosen for
+// speed (bench/render_bench.cpp, real 1280x720 frames on 2 cores): libdeflate level 1
+// takes ~5 ms per frame where zlib level 1 takes ~20 ms and vtkPNGWriter's default ~42 ms,
+// and its files are smaller too. Filter "None" on every row: the rendered frames are
+// flat background with sparse thin geometry, where the None filter both compresses best
+// (180 kB vs 220-250 kB with Sub/Up) and costs nothing.
 #include "mot3d/io/atomic_file.hpp"
 #include "mot3d/viewer/encode.hpp"
 
-#include <zlib.h>
+#include <libdeflate.h>
 
+#include <algorithm>
 #include <cstring>
+#include <memory>
 #include <stdexcept>
 
 namespace mot3d::viewer {
@@ -25,8 +29,7 @@ void put_chunk(std::string& out, const char type[4], const unsigned char* data, 
   const std::size_t start = out.size();
   out.append(type, 4);
   out.append(reinterpret_cast<const char*>(data), n);
-  const auto crc = crc32(0L, reinterpret_cast<const Bytef*>(out.data() + start), static_cast<uInt>(n + 4));
-  put_u32(out, static_cast<std::uint32_t>(crc));
+  put_u32(out, libdeflate_crc32(0, out.data() + start, n + 4));
 }
 
 }  // namespace
@@ -35,34 +38,21 @@ std::string encode_png(const Image& image, int level) {
   if (image.width <= 0 || image.height <= 0 ||
       image.rgb.size() != static_cast<std::size_t>(image.width) * image.height * 3)
     throw std::invalid_argument("encode_png: image size and pixel buffer disagree");
-  level = std::max(0, std::min(9, level));
+  level = std::clamp(level, 0, 12);
   const std::size_t row = static_cast<std::size_t>(image.width) * 3;
-  // Filtered scanlines: filter byte then the row (filter 2 "Up": byte minus the byte above).
+  // Scanlines each preceded by their filter type byte (0: None).
   std::vector<unsigned char> raw((row + 1) * image.height);
   for (int y = 0; y < image.height; ++y) {
     unsigned char* dst = raw.data() + y * (row + 1);
-    const unsigned char* cur = image.rgb.data() + y * row;
-    if (level == 0 || y == 0) {
-      dst[0] = 0;
-      std::memcpy(dst + 1, cur, row);
-    } else {
-      dst[0] = 2;
-      const unsigned char* up = cur - row;
-      for (std::size_t i = 0; i < row; ++i) dst[1 + i] = static_cast<unsigned char>(cur[i] - up[i]);
-    }
+    dst[0] = 0;
+    std::memcpy(dst + 1, image.rgb.data() + y * row, row);
   }
-  z_stream zs{};
-  if (deflateInit2(&zs, level, Z_DEFLATED, 15, 8, level <= 3 ? Z_RLE : Z_DEFAULT_STRATEGY) != Z_OK)
-    throw std::runtime_error("zlib deflateInit failed");
-  std::vector<unsigned char> packed(deflateBound(&zs, static_cast<uLong>(raw.size())));
-  zs.next_in = raw.data();
-  zs.avail_in = static_cast<uInt>(raw.size());
-  zs.next_out = packed.data();
-  zs.avail_out = static_cast<uInt>(packed.size());
-  const int rc = deflate(&zs, Z_FINISH);
-  const std::size_t packed_size = zs.total_out;
-  deflateEnd(&zs);
-  if (rc != Z_STREAM_END) throw std::runtime_error("zlib deflate failed");
+  std::unique_ptr<libdeflate_compressor, void (*)(libdeflate_compressor*)> zc(libdeflate_alloc_compressor(level),
+                                                                             libdeflate_free_compressor);
+  if (!zc) throw std::runtime_error("libdeflate: cannot allocate a compressor");
+  std::vector<unsigned char> packed(libdeflate_zlib_compress_bound(zc.get(), raw.size()));
+  const std::size_t packed_size = libdeflate_zlib_compress(zc.get(), raw.data(), raw.size(), packed.data(), packed.size());
+  if (packed_size == 0) throw std::runtime_error("libdeflate: compression failed");
 
   std::string out("\x89PNG\r\n\x1a\n", 8);
   unsigned char ihdr[13];

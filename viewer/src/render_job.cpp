@@ -1,101 +1,22 @@
-// The render loop: frames are drawn on this thread while a worker thread encodes the
-// previous frame (PNG and/or the ffmpeg pipe), so encoding overlaps rendering.
+// The render loop. Three things overlap: the next frame's point cloud is read on a
+// std::async task, this thread builds and draws the current frame, and FrameSink's worker
+// encodes the previous one (PNG and/or the ffmpeg pipe).
 #include "mot3d/viewer/render_job.hpp"
 
 #include "mot3d/viewer/encode.hpp"
+#include "mot3d/viewer/frame_sink.hpp"
 #include "mot3d/viewer/renderer.hpp"
 #include "mot3d/viewer/svg.hpp"
 
 #include <algorithm>
 #include <chrono>
-#include <condition_variable>
-#include <cstdio>
-#include <deque>
-#include <exception>
 #include <filesystem>
-#include <mutex>
+#include <future>
 #include <thread>
 
 namespace fs = std::filesystem;
 
 namespace mot3d::viewer {
-
-namespace {
-
-std::string frame_name(std::int64_t frame, const char* ext) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%06lld%s", static_cast<long long>(frame), ext);
-  return buf;
-}
-
-// One-slot-deep encoder thread: push() blocks while two frames are waiting.
-class FrameSink {
- public:
-  FrameSink(std::string frames_dir, int png_level, VideoWriter* video)
-      : dir_(std::move(frames_dir)), level_(png_level), video_(video), worker_([this] { run(); }) {}
-  ~FrameSink() {
-    {
-      std::lock_guard<std::mutex> lk(m_);
-      done_ = true;
-    }
-    cv_.notify_all();
-    worker_.join();
-  }
-
-  void push(std::int64_t frame, Image img) {
-    std::unique_lock<std::mutex> lk(m_);
-    cv_.wait(lk, [&] { return queue_.size() < 2 || error_; });
-    if (error_) std::rethrow_exception(error_);
-    queue_.push_back({frame, std::move(img)});
-    cv_.notify_all();
-  }
-
-  // Waits until everything pushed is written; rethrows the worker's first error.
-  void finish() {
-    std::unique_lock<std::mutex> lk(m_);
-    cv_.wait(lk, [&] { return (queue_.empty() && !busy_) || error_; });
-    if (error_) std::rethrow_exception(error_);
-  }
-
- private:
-  void run() {
-    for (;;) {
-      std::pair<std::int64_t, Image> item;
-      {
-        std::unique_lock<std::mutex> lk(m_);
-        cv_.wait(lk, [&] { return !queue_.empty() || done_; });
-        if (queue_.empty()) return;
-        item = std::move(queue_.front());
-        queue_.pop_front();
-        busy_ = true;
-      }
-      try {
-        if (!dir_.empty()) write_png(dir_ + "/" + frame_name(item.first, ".png"), item.second, level_);
-        if (video_) video_->write(item.second);
-      } catch (...) {
-        std::lock_guard<std::mutex> lk(m_);
-        if (!error_) error_ = std::current_exception();
-      }
-      {
-        std::lock_guard<std::mutex> lk(m_);
-        busy_ = false;
-      }
-      cv_.notify_all();
-    }
-  }
-
-  std::string dir_;
-  int level_;
-  VideoWriter* video_;
-  std::mutex m_;
-  std::condition_variable cv_;
-  std::deque<std::pair<std::int64_t, Image>> queue_;
-  bool done_ = false, busy_ = false;
-  std::exception_ptr error_;
-  std::thread worker_;  // last: starts after the members it uses exist
-};
-
-}  // namespace
 
 RenderStats run_render(const RenderJob& job, const RenderProgress& progress) {
   if (job.output_dir.empty()) throw std::invalid_argument("an output folder is required");
@@ -133,28 +54,42 @@ RenderStats run_render(const RenderJob& job, const RenderProgress& progress) {
     video = std::make_unique<VideoWriter>(job.video, job.width, job.height, vo);
   }
 
+  const bool overlap = job.overlap.value_or(std::thread::hardware_concurrency() >= 2);
+  stats.overlapped = overlap;
   TrailBook trails(style.tracks.trail_frames);
   CameraRig rig;
   std::vector<double> frame_ms;
+  auto load = [&](std::size_t i) {
+    return std::async(overlap ? std::launch::async : std::launch::deferred,
+                      [&seq, &style, i] { return load_frame_points(seq, seq.frames[i], style.points); });
+  };
   {
-    FrameSink sink(frames_dir, style.encode.png_compression, video.get());
+    FrameSink sink(frames_dir, style.encode.png_compression, video.get(), overlap);
+    std::future<std::shared_ptr<const io::PointCloud>> next;
     for (std::size_t i = 0; i < seq.frames.size(); ++i) {
       const auto t0 = std::chrono::steady_clock::now();
       FrameInput& in = seq.frames[i];
       trails.update(in, style);
       rig.update(in.ego, in.time, style.camera);
       if (i < seq.begin) continue;
-      in.points = (i == seq.begin && first_cloud) ? first_cloud : load_frame_points(seq, in, style.points);
+      if (i == seq.begin) in.points = std::move(first_cloud);
+      else if (next.valid()) in.points = next.get();
+      if (i + 1 < seq.frames.size() && !seq.point_files.empty()) next = load(i + 1);
       const FrameDrawing drawing = build_frame(in, trails, rig.framing(), ground_z, style, job.width, job.height);
       in.points.reset();  // keep memory flat over long sequences
       renderer.draw(drawing);
-      if (job.write_svg) write_svg(job.output_dir + "/svg/" + frame_name(in.frame, ".svg"), drawing);
+      if (job.write_svg) write_svg(job.output_dir + "/svg/" + frame_file_name(in.frame, ".svg"), drawing);
       if (!frames_dir.empty() || video) sink.push(in.frame, renderer.read_back());
       frame_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
       ++stats.frames;
       if (progress) progress(stats.frames, static_cast<int>(total));
     }
     sink.finish();
+    auto enc = sink.encode_ms();
+    if (!enc.empty()) {
+      std::nth_element(enc.begin(), enc.begin() + enc.size() / 2, enc.end());
+      stats.median_encode_ms = enc[enc.size() / 2];
+    }
   }
   if (video) video->close();
 

@@ -10,7 +10,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <unordered_map>
 
 namespace mot3d::viewer {
 
@@ -107,17 +106,38 @@ void add_points(DrawList& out, const io::PointCloud& cloud, const std::vector<Bo
   const auto& lut = Colormap::get(ps.colormap);
   const double h_lo = ground_z + ps.height_min_m, h_span = ps.height_max_m - ps.height_min_m;
 
-  // Tint lookup: a coarse grid over the boxes' footprint so each point tests 0-2 boxes.
-  constexpr double cell = 4.0;
-  std::unordered_map<std::int64_t, std::vector<int>> grid;
-  auto key = [](std::int64_t ix, std::int64_t iy) { return ix * 1000003 + iy; };
-  if (ps.tint_in_boxes && ps.tint_strength > 0) {
+  // Tint lookup: a dense grid over the boxes' footprint so that each point tests 0-2 boxes.
+  struct TintGrid {
+    double x0 = 0, y0 = 0, inv_cell = 0;
+    int nx = 0, ny = 0;
+    std::vector<std::vector<int>> cells;
+    const std::vector<int>* at(float x, float y) const {
+      const int ix = static_cast<int>(std::floor((x - x0) * inv_cell));
+      const int iy = static_cast<int>(std::floor((y - y0) * inv_cell));
+      if (ix < 0 || iy < 0 || ix >= nx || iy >= ny) return nullptr;
+      const auto& c = cells[static_cast<std::size_t>(iy) * nx + ix];
+      return c.empty() ? nullptr : &c;
+    }
+  } grid;
+  if (ps.tint_in_boxes && ps.tint_strength > 0 && !tints.empty()) {
+    double x0 = 1e30, y0 = 1e30, x1 = -1e30, y1 = -1e30;
+    for (const auto& t : tints) {
+      const double r = 0.5 * std::hypot(t.box.l, t.box.w);
+      x0 = std::min(x0, t.box.x - r), x1 = std::max(x1, t.box.x + r);
+      y0 = std::min(y0, t.box.y - r), y1 = std::max(y1, t.box.y + r);
+    }
+    const double cell = std::max({2.0, (x1 - x0) / 256, (y1 - y0) / 256});  // at most 256 x 256 cells
+    grid.x0 = x0, grid.y0 = y0, grid.inv_cell = 1.0 / cell;
+    grid.nx = static_cast<int>(std::ceil((x1 - x0) / cell)) + 1;
+    grid.ny = static_cast<int>(std::ceil((y1 - y0) / cell)) + 1;
+    grid.cells.resize(static_cast<std::size_t>(grid.nx) * grid.ny);
     for (int b = 0; b < static_cast<int>(tints.size()); ++b) {
       const auto& bx = tints[b].box;
       const double r = 0.5 * std::hypot(bx.l, bx.w);
-      for (auto ix = static_cast<std::int64_t>(std::floor((bx.x - r) / cell)); ix <= std::floor((bx.x + r) / cell); ++ix)
-        for (auto iy = static_cast<std::int64_t>(std::floor((bx.y - r) / cell)); iy <= std::floor((bx.y + r) / cell); ++iy)
-          grid[key(ix, iy)].push_back(b);
+      const int ix0 = static_cast<int>((bx.x - r - x0) / cell), ix1 = static_cast<int>((bx.x + r - x0) / cell);
+      const int iy0 = static_cast<int>((bx.y - r - y0) / cell), iy1 = static_cast<int>((bx.y + r - y0) / cell);
+      for (int iy = iy0; iy <= iy1; ++iy)
+        for (int ix = ix0; ix <= ix1; ++ix) grid.cells[static_cast<std::size_t>(iy) * grid.nx + ix].push_back(b);
     }
   }
   for (std::size_t i = 0; i < n; ++i) {
@@ -132,19 +152,15 @@ void add_points(DrawList& out, const io::PointCloud& cloud, const std::vector<Bo
       case PointColoring::Range: c = lut.at(std::sqrt(x * x + y * y) / ps.range_max_m); break;
       case PointColoring::Solid: c = ps.solid; break;
     }
-    if (!grid.empty()) {
-      const auto it = grid.find(key(static_cast<std::int64_t>(std::floor(x / cell)),
-                                    static_cast<std::int64_t>(std::floor(y / cell))));
-      if (it != grid.end()) {
-        for (int b : it->second) {
-          const auto& bx = tints[b].box;
-          const double dx = x - bx.x, dy = y - bx.y;
-          const double cs = std::cos(bx.yaw), sn = std::sin(bx.yaw);
-          const double u = cs * dx + sn * dy, v = -sn * dx + cs * dy;
-          if (std::abs(u) <= 0.5 * bx.l && std::abs(v) <= 0.5 * bx.w && std::abs(z - bx.z) <= 0.5 * bx.h) {
-            c = mix(c, tints[b].color, ps.tint_strength);
-            break;
-          }
+    if (const auto* cand = grid.at(x, y)) {
+      for (int b : *cand) {
+        const auto& bx = tints[b].box;
+        const double dx = x - bx.x, dy = y - bx.y;
+        const double cs = std::cos(bx.yaw), sn = std::sin(bx.yaw);
+        const double u = cs * dx + sn * dy, v = -sn * dx + cs * dy;
+        if (std::abs(u) <= 0.5 * bx.l && std::abs(v) <= 0.5 * bx.w && std::abs(z - bx.z) <= 0.5 * bx.h) {
+          c = mix(c, tints[b].color, ps.tint_strength);
+          break;
         }
       }
     }

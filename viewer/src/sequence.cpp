@@ -168,6 +168,17 @@ Sequence load_sequence(const SequenceSources& src) {
       auto s = io::list_sequences(src.ground_truth);
       return s.empty() ? std::string() : s.front();
     }() : stem_of(src.ground_truth);
+  if (seq.empty() && !src.detections.empty()) {
+    if (!is_dir(src.detections)) {
+      seq = stem_of(src.detections);
+    } else {
+      auto s = io::list_sequences(src.detections);  // DIR/SSSS.txt, else DIR/<x>_<Class>/SSSS.txt
+      if (s.empty())
+        for (const auto& e : fs::directory_iterator(src.detections))
+          if (e.is_directory() && s.empty()) s = io::list_sequences(e.path().string());
+      if (!s.empty()) seq = s.front();
+    }
+  }
   if (seq.empty() && !src.points.empty() && is_dir(src.points)) {
     std::vector<std::string> subs;
     for (const auto& e : fs::directory_iterator(src.points))

@@ -204,7 +204,7 @@ void read_style(const YAML::Node& root, const StyleReader& r, Style& s) {
       {"color_bar", [&](auto& v, auto& k) { s.hud.color_bar = r.boolean(v, k); }},
       {"legend", [&](auto& v, auto& k) { s.hud.legend = r.boolean(v, k); }}}); }},
     {"encode", [&](auto& n, auto& p) { r.section(n, p, {
-      {"png_compression", [&](auto& v, auto& k) { s.encode.png_compression = r.integer(v, k, 0, 9); }},
+      {"png_compression", [&](auto& v, auto& k) { s.encode.png_compression = r.integer(v, k, 0, 12); }},
       {"video_codec", [&](auto& v, auto& k) { s.encode.video_codec = r.text(v, k); }},
       {"video_preset", [&](auto& v, auto& k) { s.encode.video_preset = r.text(v, k); }},
       {"video_crf", [&](auto& v, auto& k) { s.encode.video_crf = r.integer(v, k, 0, 51); }}}); }},

@@ -13,13 +13,18 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <mutex>
 #include <unistd.h>
 
 namespace mot3d::io {
 
 namespace {
 
-void quiet_pcl() { pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS); }
+// Once, because readers may run on several threads (the renderer prefetches clouds).
+void quiet_pcl() {
+  static std::once_flag once;
+  std::call_once(once, [] { pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS); });
+}
 
 void check_readable(const std::string& path) {
   std::error_code ec;

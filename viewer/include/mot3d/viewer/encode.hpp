@@ -1,4 +1,4 @@
-// Image outputs: PNG files (zlib, written atomically) and H.264 MP4 through the ffmpeg
+// Image outputs: PNG files (libdeflate, written atomically) and H.264 MP4 through the ffmpeg
 // program fed raw RGB frames on a pipe.
 #pragma once
 
@@ -10,7 +10,7 @@
 
 namespace mot3d::viewer {
 
-/// PNG bytes of an RGB image. `level` is zlib's 0..9.
+/// PNG bytes of an RGB image. `level` is libdeflate's 0..12 (0 = stored).
 std::string encode_png(const Image& image, int level);
 /// Writes a PNG atomically (temporary file, then rename).
 void write_png(const std::string& path, const Image& image, int level);

@@ -22,12 +22,17 @@ struct RenderJob {
   bool write_svg = false;        ///< also OUTPUT/svg/NNNNNN.svg (bird's-eye view)
   bool trajectories = false;     ///< OUTPUT/trajectories.png and .svg
   std::optional<double> fps;     ///< video frame rate; default from the data
+  /// Read the next cloud and encode the previous frame on other threads while rendering
+  /// (unset: on whenever the machine has 2 or more cores).
+  std::optional<bool> overlap;
 };
 
 struct RenderStats {
   int frames = 0;
   double fps = 0;
   double median_frame_ms = 0;    ///< wall time per frame, load to encode
+  double median_encode_ms = 0;   ///< PNG and/or video write per frame
+  bool overlapped = false;       ///< whether loading / encoding ran on other threads
   std::string context;           ///< GL context used
 };
 

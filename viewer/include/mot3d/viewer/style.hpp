@@ -110,7 +110,7 @@ struct HudStyle {
 };
 
 struct EncodeStyle {
-  int png_compression = 1;      ///< zlib level 0..9; 1 is ~4x faster than 6 for 20% larger files
+  int png_compression = 1;      ///< libdeflate level 0..12; 1: ~5 ms per 720p frame, 6: ~2x that, 15% smaller
   std::string video_codec = "libx264";
   std::string video_preset = "veryfast";
   int video_crf = 20;
