@@ -75,10 +75,10 @@ bev:                    # bird's-eye view, orthographic, ego forward pointing up
   rotate_with_ego: true
 
 chase:                  # perspective camera behind and above the ego
-  behind_m: 10
-  above_m: 12
-  look_ahead_m: 20
-  view_angle_deg: 50
+  behind_m: 14
+  above_m: 10
+  look_ahead_m: 16
+  view_angle_deg: 55
 
 camera:
   follow: smooth        # smooth (first-order filter on the ego pose) | fixed (first frame's framing)

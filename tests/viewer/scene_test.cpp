@@ -217,9 +217,29 @@ TEST(Scene, ViewsAndHud) {
   EXPECT_TRUE(det_legend);
   ASSERT_TRUE(d.color_bar.has_value());
   EXPECT_EQ(d.color_bar->view, 1u);
-  // Labels only for the two high-confidence tracklets by default.
+  // Labels only for the two high-confidence tracklets by default, one per kind of view;
+  // in BEV beside the box on the image-top side (ego forward, +y here), not on it.
   EXPECT_EQ(std::count_if(d.scene.labels.begin(), d.scene.labels.end(),
-                          [](const Label& l) { return !l.bev_only; }), 2);
+                          [](const Label& l) { return l.perspective_only; }), 2);
+  const auto bev = std::find_if(d.scene.labels.begin(), d.scene.labels.end(),
+                                [](const Label& l) { return l.bev_only && l.text.rfind("1 Car", 0) == 0; });
+  ASSERT_NE(bev, d.scene.labels.end());
+  EXPECT_NEAR(bev->position.x(), 5.0, 1e-9);
+  EXPECT_NEAR(bev->position.y(), 2.0 + 0.6, 1e-9);
+}
+
+TEST(Scene, TallFramesScaleSizesUp) {
+  Style s;
+  FrameInput in;
+  in.tracks.push_back(make_track(1, 5, 0, 4, 2, 0.9, true));
+  const auto hd = build_frame(in, TrailBook(0), {}, 0, s, 1280, 720);
+  const auto uhd = build_frame(in, TrailBook(0), {}, 0, s, 3840, 2160);
+  ASSERT_EQ(hd.scene.layers.size(), uhd.scene.layers.size());
+  for (std::size_t i = 0; i < hd.scene.layers.size(); ++i)
+    EXPECT_FLOAT_EQ(uhd.scene.layers[i].size_px, 3 * hd.scene.layers[i].size_px);
+  EXPECT_EQ(uhd.hud[0].font_px, 3 * s.hud.font_px);
+  const auto small = build_frame(in, TrailBook(0), {}, 0, s, 200, 100);
+  EXPECT_EQ(small.hud[0].font_px, s.hud.font_px) << "never scaled down";
 }
 
 TEST(Scene, TrajectoriesHaveAPanelPerSource) {

@@ -23,7 +23,7 @@ std::string egl_error() {
   return buf;
 }
 
-// A core 3.2 context on `dpy`, or EGL_NO_CONTEXT (the display is terminated then).
+// A core 3.2 context on `dpy`, or EGL_NO_CONTEXT with the reason appended to `why`.
 EGLContext try_display(EGLDisplay dpy, std::string& why) {
   EGLint major = 0, minor = 0;
   if (dpy == EGL_NO_DISPLAY || !eglInitialize(dpy, &major, &minor)) {
@@ -32,7 +32,6 @@ EGLContext try_display(EGLDisplay dpy, std::string& why) {
   }
   if (!eglBindAPI(EGL_OPENGL_API)) {
     why += " no desktop OpenGL API;";
-    eglTerminate(dpy);
     return EGL_NO_CONTEXT;
   }
   const EGLint with_pbuffer[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
@@ -45,7 +44,6 @@ EGLContext try_display(EGLDisplay dpy, std::string& why) {
   if (!eglChooseConfig(dpy, with_pbuffer, &config, 1, &n) || n < 1)
     if (!eglChooseConfig(dpy, any_surface, &config, 1, &n) || n < 1) {
       why += " no RGBA8 + depth24 OpenGL config;";
-      eglTerminate(dpy);
       return EGL_NO_CONTEXT;
     }
   const EGLint ctx_attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 2,
@@ -53,13 +51,11 @@ EGLContext try_display(EGLDisplay dpy, std::string& why) {
   EGLContext ctx = eglCreateContext(dpy, config, EGL_NO_CONTEXT, ctx_attribs);
   if (ctx == EGL_NO_CONTEXT) {
     why += " eglCreateContext(3.2 core) failed (" + egl_error() + ");";
-    eglTerminate(dpy);
     return EGL_NO_CONTEXT;
   }
   if (!eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx)) {
     why += " surfaceless eglMakeCurrent failed (" + egl_error() + ");";
     eglDestroyContext(dpy, ctx);
-    eglTerminate(dpy);
     return EGL_NO_CONTEXT;
   }
   return ctx;
@@ -101,10 +97,11 @@ class EglContext final : public GlContext {
     const char* vendor = eglQueryString(dpy_, EGL_VENDOR);
     kind_ += std::string(" (") + (vendor ? vendor : "?") + ")";
   }
+  // The display is not terminated: EGL hands every context on a device the same display,
+  // and eglTerminate would destroy the other renderers' contexts with it.
   ~EglContext() override {
-    eglMakeCurrent(dpy_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    if (eglGetCurrentContext() == ctx_) eglMakeCurrent(dpy_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     eglDestroyContext(dpy_, ctx_);
-    eglTerminate(dpy_);
   }
   // VTK renders into its own framebuffer object, so there is no surface to resize.
   void make_current(int width, int height) override {

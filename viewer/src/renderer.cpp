@@ -132,7 +132,9 @@ struct Renderer::Impl {
   vtkNew<vtkGenericOpenGLRenderWindow> window;
   std::vector<vtkSmartPointer<vtkRenderer>> renderers;
   std::vector<std::unique_ptr<LayerActor>> layers;
-  std::vector<std::vector<vtkSmartPointer<vtkTextActor>>> texts;  // per view: labels then HUD
+  // Per view. Labels and HUD text have pools of their own: a text actor that changes role
+  // (bold HUD line -> label) kept its old look in VTK 9.1.
+  std::vector<std::vector<vtkSmartPointer<vtkTextActor>>> label_pool, hud_pool;
   vtkNew<vtkScalarBarActor> bar;
   vtkNew<vtkLookupTable> bar_lut;
   std::string bar_colormap;
@@ -152,7 +154,7 @@ struct Renderer::Impl {
     window->SetDPI(72);  // font sizes in points are then pixels
     resize(w, h);
     bar->SetLookupTable(bar_lut);
-    bar->SetNumberOfLabels(5);
+    bar->SetNumberOfLabels(6);  // 0.0, 0.2, ... 1.0
     bar->SetLabelFormat("%.1f");
     bar->UnconstrainedFontSizeOn();
     bar->DrawFrameOff();
@@ -161,9 +163,13 @@ struct Renderer::Impl {
   }
 
   ~Impl() {
-    // VTK releases its GL objects in Finalize(); the context must still exist then.
-    gl->make_current(width, height);
-    window->Finalize();
+    // VTK releases its GL objects in Finalize(); the context must still exist and be current.
+    try {
+      gl->make_current(width, height);
+      window->Finalize();
+    } catch (const std::exception&) {
+      // Nothing sensible to do while destroying; the context goes away next anyway.
+    }
   }
 
   void resize(int w, int h) {
@@ -179,7 +185,8 @@ struct Renderer::Impl {
     if (renderers.size() == n) return;
     for (auto& r : renderers) window->RemoveRenderer(r);
     renderers.clear();
-    texts.assign(n, {});
+    label_pool.assign(n, {});
+    hud_pool.assign(n, {});
     for (std::size_t i = 0; i < n; ++i) {
       auto r = vtkSmartPointer<vtkRenderer>::New();
       r->AutomaticLightCreationOff();
@@ -198,8 +205,7 @@ struct Renderer::Impl {
     return *layers[i];
   }
 
-  vtkTextActor* text_actor(std::size_t view, std::size_t i) {
-    auto& pool = texts[view];
+  vtkTextActor* text_actor(std::vector<vtkSmartPointer<vtkTextActor>>& pool, std::size_t view, std::size_t i) {
     while (pool.size() <= i) {
       auto t = vtkSmartPointer<vtkTextActor>::New();
       renderers[view]->AddActor2D(t);
@@ -245,13 +251,13 @@ struct Renderer::Impl {
       r->SetViewport(view.viewport.x0, view.viewport.y0, view.viewport.x1, view.viewport.y1);
       r->SetBackground(d.background.r / 255.0, d.background.g / 255.0, d.background.b / 255.0);
       configure_camera(r->GetActiveCamera(), view.camera);
-      std::size_t used = 0;
+      std::size_t used = 0, used_hud = 0;
       const Eigen::Vector3d look = (view.camera.focal_point - view.camera.position).normalized();
       for (const Label& l : d.scene.labels) {
-        if (l.bev_only && !view.bird_eye) continue;
+        if ((l.bev_only && !view.bird_eye) || (l.perspective_only && view.bird_eye)) continue;
         // A world-positioned 2D actor behind a perspective camera would be mirrored into view.
         if (!view.camera.orthographic && (l.position - view.camera.position).dot(look) < view.camera.near_m) continue;
-        vtkTextActor* t = text_actor(v, used++);
+        vtkTextActor* t = text_actor(label_pool[v], v, used++);
         t->SetInput(l.text.c_str());
         set_text_style(t->GetTextProperty(), l.color, l.font_px, false);
         t->GetTextProperty()->SetJustificationToCentered();
@@ -261,7 +267,7 @@ struct Renderer::Impl {
       }
       for (const HudText& h : d.hud) {
         if (h.view != v) continue;
-        vtkTextActor* t = text_actor(v, used++);
+        vtkTextActor* t = text_actor(hud_pool[v], v, used_hud++);
         t->SetInput(h.text.c_str());
         set_text_style(t->GetTextProperty(), h.color, h.font_px, h.bold);
         set_backdrop(t->GetTextProperty(), d.background);
@@ -271,7 +277,8 @@ struct Renderer::Impl {
         t->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
         t->GetPositionCoordinate()->SetValue(h.x, 1.0 - h.y);
       }
-      for (std::size_t i = used; i < texts[v].size(); ++i) texts[v][i]->VisibilityOff();
+      for (std::size_t i = used; i < label_pool[v].size(); ++i) label_pool[v][i]->VisibilityOff();
+      for (std::size_t i = used_hud; i < hud_pool[v].size(); ++i) hud_pool[v][i]->VisibilityOff();
     }
     set_color_bar(d.color_bar, d.hud.empty() ? Rgb{235, 235, 235} : d.hud.front().color);
     window->Render();

@@ -179,6 +179,15 @@ double guess_intensity_max(const io::PointCloud& cloud) {
 
 }  // namespace
 
+void scale_to_resolution(FrameDrawing& d) {
+  const double k = std::max(1.0, d.height / 720.0);
+  if (k == 1.0) return;
+  for (auto& l : d.scene.layers) l.size_px = static_cast<float>(l.size_px * k);
+  for (auto& l : d.scene.labels) l.font_px = static_cast<int>(std::lround(l.font_px * k));
+  for (auto& h : d.hud) h.font_px = static_cast<int>(std::lround(h.font_px * k));
+  if (d.color_bar) d.color_bar->font_px = static_cast<int>(std::lround(d.color_bar->font_px * k));
+}
+
 std::array<Eigen::Vector3d, 8> box_corners(const Box3D& b) {
   const double c = std::cos(b.yaw), s = std::sin(b.yaw);
   const double hl = 0.5 * b.l, hw = 0.5 * b.w, hh = 0.5 * b.h;
@@ -358,7 +367,7 @@ FrameDrawing build_frame(const FrameInput& in, const TrailBook& trails, const Eg
         add_circle(grid, ego_xy, r, ground_z, style.grid.ring_color);
         if (style.grid.ring_labels) {
           const Eigen::Vector2d p = ego_xy + diag * r;
-          out.labels.push_back({{p.x(), p.y(), ground_z}, fixed(r, 0) + " m", style.grid.ring_color, 11, true});
+          out.labels.push_back({{p.x(), p.y(), ground_z}, fixed(r, 0) + " m", style.grid.ring_color, 11, true, false});
         }
       }
     }
@@ -423,6 +432,7 @@ FrameDrawing build_frame(const FrameInput& in, const TrailBook& trails, const Eg
 
   // Boxes: high-confidence solid, low-confidence dashed; heading line on the top face.
   int high = 0, low = 0;
+  const Eigen::Vector2d bev_up = style.bev.rotate_with_ego ? ego_forward(framing) : Eigen::Vector2d(1, 0);
   if (!tracks.empty()) {
     Layer box = make_layer(Layer::Kind::Lines, style.tracks.line_width_px);
     for (std::size_t i = 0; i < tracks.size(); ++i) {
@@ -438,8 +448,13 @@ FrameDrawing build_frame(const FrameInput& in, const TrailBook& trails, const Eg
       if (style.tracks.labels == LabelSelection::All || (style.tracks.labels == LabelSelection::High && is_high)) {
         std::string text = std::to_string(t.id) + " " + to_string(t.category);
         if (in.tracks_have_confidence) text += " " + fixed(t.confidence, 2);
+        // Above the roof in perspective; beside the box (towards the image top) in BEV,
+        // where "above" would put the text on the box itself.
         out.labels.push_back({{t.box.x, t.box.y, t.box.z + 0.5 * t.box.h + 0.4}, text, colors[i],
-                              style.tracks.label_font_px, false});
+                              style.tracks.label_font_px, false, true});
+        const Eigen::Vector2d c = Eigen::Vector2d(t.box.x, t.box.y) + bev_up * (0.5 * std::max(t.box.l, t.box.w) + 0.6);
+        out.labels.push_back({{c.x(), c.y(), t.box.z + 0.5 * t.box.h}, text, colors[i], style.tracks.label_font_px,
+                              true, false});
       }
     }
     out.layers.push_back(std::move(box));
@@ -468,10 +483,16 @@ FrameDrawing build_frame(const FrameInput& in, const TrailBook& trails, const Eg
     const int fs = style.hud.font_px;
     char head[160];
     std::snprintf(head, sizeof head, "frame %06lld   t = %.2f s", static_cast<long long>(in.frame), in.time);
-    std::string counts = "tracklets: " + std::to_string(high) + " high, " + std::to_string(low) + " low";
-    counts += "   detections: " + std::to_string(in.detections.size());
-    if (!in.ground_truth.empty()) counts += "   ground truth: " + std::to_string(in.ground_truth.size());
-    if (in.points) counts += "   points: " + std::to_string(in.points->size());
+    std::vector<std::string> parts;  // only what the sequence has, so the line does not jump around
+    if (in.sequence_has_tracks)
+      parts.push_back(in.tracks_have_confidence
+                          ? "tracklets: " + std::to_string(high) + " high, " + std::to_string(low) + " low"
+                          : "tracks: " + std::to_string(high));
+    if (in.sequence_has_detections) parts.push_back("detections: " + std::to_string(in.detections.size()));
+    if (in.sequence_has_ground_truth) parts.push_back("ground truth: " + std::to_string(in.ground_truth.size()));
+    if (in.points) parts.push_back("points: " + std::to_string(in.points->size()));
+    std::string counts;
+    for (const auto& p : parts) counts += (counts.empty() ? "" : "   ") + p;
     d.hud.push_back({std::string(head) + "\n" + counts, 0.015, 0.015, style.hud.color, fs, 0, false, true});
     for (std::size_t v = 0; v < d.views.size(); ++v)
       d.hud.push_back({d.views[v].bird_eye ? "bird's-eye view" : "chase view", 0.985, 0.015, style.hud.color,
@@ -509,6 +530,7 @@ FrameDrawing build_frame(const FrameInput& in, const TrailBook& trails, const Eg
       d.color_bar = bar;
     }
   }
+  scale_to_resolution(d);
   return d;
 }
 

@@ -129,6 +129,7 @@ std::string drawing_to_svg(const FrameDrawing& d, std::size_t max_points) {
       }
     }
     for (const Label& lb : d.scene.labels) {
+      if (lb.perspective_only) continue;
       const auto q = P(lb.position);
       text_block(os, lb.text, q.x(), q.y() - lb.font_px, lb.font_px, lb.color, "middle", false);
     }
@@ -149,10 +150,10 @@ std::string drawing_to_svg(const FrameDrawing& d, std::size_t max_points) {
          << "' height='" << num(bh) << "' fill='url(#cb" << v << ")'/>\n";
       const Rgb tc = d.hud.empty() ? Rgb{235, 235, 235} : d.hud.front().color;
       text_block(os, cb.title, bx + bw / 2, by0 - 2.2 * cb.font_px, cb.font_px, tc, "middle", true);
-      for (int i = 0; i <= 4; ++i) {
+      for (int i = 0; i <= 5; ++i) {
         char lab[16];
-        std::snprintf(lab, sizeof lab, "%.1f", cb.min + (cb.max - cb.min) * i / 4.0);
-        text_block(os, lab, bx + bw + 4, by0 + bh * (1 - i / 4.0) - 0.5 * cb.font_px, cb.font_px, tc, "start", false);
+        std::snprintf(lab, sizeof lab, "%.1f", cb.min + (cb.max - cb.min) * i / 5.0);
+        text_block(os, lab, bx + bw + 4, by0 + bh * (1 - i / 5.0) - 0.5 * cb.font_px, cb.font_px, tc, "start", false);
       }
     }
   }

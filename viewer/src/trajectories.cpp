@@ -157,12 +157,15 @@ FrameDrawing build_trajectories(const std::vector<FrameInput>& frames, double gr
       if (l->vertex_count() > 0) d.scene.layers.push_back(std::move(*l));
     d.hud.push_back({title, 0.02, 0.02, style.hud.color, style.hud.font_px, static_cast<std::size_t>(i), false, true});
   }
-  if (!frames.empty()) {
+  if (!frames.empty())
     d.hud.push_back({"frames " + std::to_string(frames.front().frame) + "-" + std::to_string(frames.back().frame) +
-                         ", grid " + std::to_string(static_cast<int>(grid_step)) + " m" +
-                         (dets.empty() ? "" : "; detections: car blue, pedestrian orange, cyclist green"),
+                         ", grid " + std::to_string(static_cast<int>(grid_step)) + " m",
                      0.02, 0.96, style.hud.color, style.hud.font_px - 2, 0, false, false});
-  }
+  for (int i = 0; i < n; ++i)
+    if (panels[i] == Kind::Dets)
+      d.hud.push_back({"car blue, pedestrian orange, cyclist green", 0.02, 0.96, style.hud.color,
+                       style.hud.font_px - 2, static_cast<std::size_t>(i), false, false});
+  scale_to_resolution(d);
   return d;
 }
 

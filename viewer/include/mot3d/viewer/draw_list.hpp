@@ -34,7 +34,8 @@ struct Label {
   std::string text;
   Rgb color;
   int font_px = 12;
-  bool bev_only = false;  ///< hidden in the perspective view
+  bool bev_only = false;          ///< hidden in perspective views
+  bool perspective_only = false;  ///< hidden in bird's-eye views
 };
 
 struct DrawList {

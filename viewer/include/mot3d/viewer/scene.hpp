@@ -89,6 +89,11 @@ std::vector<View> make_views(const Style& style, const EgoPose& framing, double 
 FrameDrawing build_frame(const FrameInput& in, const TrailBook& trails, const EgoPose& framing,
                          double ground_z, const Style& style, int width, int height);
 
+/// Style sizes (line widths, point sizes, fonts) are for 720-pixel-high frames; taller
+/// frames (figures at 2160 p) scale them up by height / 720 so they look the same.
+/// Called by build_frame and build_trajectories.
+void scale_to_resolution(FrameDrawing& drawing);
+
 /// Oriented ellipse of a 2x2 covariance at k standard deviations (Mahalanobis distance k),
 /// as `segments` points on the ground plane (closed: last != first).
 std::vector<Eigen::Vector2d> covariance_ellipse(const Eigen::Vector2d& mean, const Eigen::Matrix2d& cov,

@@ -90,10 +90,10 @@ struct BevStyle {
 };
 
 struct ChaseStyle {
-  double behind_m = 10;
-  double above_m = 12;
-  double look_ahead_m = 20;
-  double view_angle_deg = 50;
+  double behind_m = 14;
+  double above_m = 10;
+  double look_ahead_m = 16;
+  double view_angle_deg = 55;
 };
 
 struct CameraStyle {
