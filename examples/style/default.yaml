@@ -94,5 +94,5 @@ hud:
 encode:
   png_compression: 1    # libdeflate level 0..12
   video_codec: libx264
-  video_preset: veryfast
+  video_preset: superfast  # x264 preset: ultrafast .. veryslow (faster = larger files)
   video_crf: 20

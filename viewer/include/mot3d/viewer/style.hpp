@@ -112,7 +112,7 @@ struct HudStyle {
 struct EncodeStyle {
   int png_compression = 1;      ///< libdeflate level 0..12; 1: ~5 ms per 720p frame, 6: ~2x that, 15% smaller
   std::string video_codec = "libx264";
-  std::string video_preset = "veryfast";
+  std::string video_preset = "superfast";  // x264: ~10% faster per frame than veryfast here, 40% larger files
   int video_crf = 20;
 };
 
