@@ -5,6 +5,7 @@
 
 #include "mot3d/io/config_yaml.hpp"
 #include "mot3d/io/kitti_sequence.hpp"
+#include "mot3d/io/trace_io.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -26,7 +27,7 @@ namespace {
 struct TrackOptions {
   std::string format = "kitti";
   std::string detections, output, calib, poses, config, preset = "kitti", category = "all";
-  std::string sequences, solver, termination, score, export_states;
+  std::string sequences, solver, termination, score, export_states, trace;
   std::vector<std::string> overrides;
   bool no_reid = false, global_only = false, cv_only = false, no_size = false, quiet = false;
   double frame_rate = 10.0;
@@ -132,6 +133,7 @@ int run_track(const TrackOptions& o) {
 
   fs::create_directories(o.output);
   if (!o.export_states.empty()) fs::create_directories(o.export_states);
+  if (!o.trace.empty()) fs::create_directories(o.trace);
   const auto t0 = std::chrono::steady_clock::now();
   std::atomic<int> next{0}, done{0};
   std::atomic<long> frames{0}, tracks{0};
@@ -145,11 +147,19 @@ int run_track(const TrackOptions& o) {
         const io::SequenceInput& in = inputs[static_cast<std::size_t>(i)];
         std::optional<io::StateExportWriter> states;
         if (!o.export_states.empty()) states.emplace(o.export_states + "/" + in.name + ".jsonl");
-        const auto out = io::track_sequence(tracker, in, [&](const FrameResult& r, const std::vector<Detection>& d) {
-          if (states) states->write(in.name, r, d);
-        });
+        std::optional<io::TraceWriter> trace;
+        if (!o.trace.empty()) trace.emplace(o.trace + "/" + in.name + ".trace.jsonl");
+        std::function<void(const FrameTrace&)> on_trace;
+        if (trace) on_trace = [&](const FrameTrace& t) { trace->write(in.name, t); };
+        const auto out = io::track_sequence(
+            tracker, in,
+            [&](const FrameResult& r, const std::vector<Detection>& d) {
+              if (states) states->write(in.name, r, d);
+            },
+            on_trace);
         io::write_kitti_tracking(o.output + "/" + in.name + ".txt", out.results);
         if (states) states->commit();
+        if (trace) trace->commit();
         frames += out.frames;
         tracks += out.tracks;
         std::lock_guard<std::mutex> lock(mu);
@@ -199,6 +209,7 @@ void add_track_command(CLI::App& app) {
   cmd->add_option("--frame-rate", o->frame_rate, "Frames per second when there are no pose timestamps")
       ->capture_default_str();
   cmd->add_option("--export-states", o->export_states, "Folder for per-frame tracker states (SSSS.jsonl)");
+  cmd->add_option("--trace", o->trace, "Folder for per-frame association traces (SSSS.trace.jsonl)");
   cmd->add_option("--jobs", o->jobs, "Sequences tracked in parallel (default: cores)");
   cmd->add_flag("--quiet", o->quiet, "No progress bar");
   cmd->callback([o] { run_track(*o); });

@@ -7,7 +7,9 @@ namespace mot3d::io {
 
 SequenceOutput track_sequence(
     Tracker& tracker, const SequenceInput& in,
-    const std::function<void(const FrameResult&, const std::vector<Detection>&)>& on_frame) {
+    const std::function<void(const FrameResult&, const std::vector<Detection>&)>& on_frame,
+    const std::function<void(const FrameTrace&)>& on_trace) {
+  FrameTrace trace;
   tracker.reset();
   SequenceOutput out;
   std::set<std::int64_t> ids;
@@ -31,8 +33,9 @@ SequenceOutput track_sequence(
       time = it->second.time;
       pose = it->second.pose;
     }
-    const FrameResult r = tracker.step(frame, time, dets, pose);
+    const FrameResult r = tracker.step(frame, time, dets, pose, on_trace ? &trace : nullptr);
     if (on_frame) on_frame(r, dets);
+    if (on_trace) on_trace(trace);
     for (const TrackReport& t : r.tracks) {
       if (!t.reported) continue;
       KittiObject o;

@@ -5,6 +5,7 @@
 #include "mot3d/io/kitti.hpp"
 #include "mot3d/io/poses.hpp"
 #include "mot3d/io/state_export.hpp"
+#include "mot3d/trace.hpp"
 #include "mot3d/tracker.hpp"
 
 #include <functional>
@@ -31,9 +32,11 @@ struct SequenceOutput {
 };
 
 /// Steps `tracker` (reset first) through every frame. `on_frame` (optional) sees each
-/// frame's result and detections in the tracking frame, e.g. for a state export.
+/// frame's result and detections in the tracking frame, e.g. for a state export;
+/// `on_trace` (optional) turns on the association trace and sees it every frame.
 SequenceOutput track_sequence(
     Tracker& tracker, const SequenceInput& in,
-    const std::function<void(const FrameResult&, const std::vector<Detection>&)>& on_frame = {});
+    const std::function<void(const FrameResult&, const std::vector<Detection>&)>& on_frame = {},
+    const std::function<void(const FrameTrace&)>& on_trace = {});
 
 }  // namespace mot3d::io

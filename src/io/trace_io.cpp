@@ -1,0 +1,160 @@
+#include "mot3d/io/trace_io.hpp"
+
+#include "mot3d/io/errors.hpp"
+#include "text_fields.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <stdexcept>
+
+namespace mot3d::io {
+
+using nlohmann::json;
+
+namespace {
+
+json matrix_json(const TraceMatrix& m) {
+  json entries = json::array();
+  for (const auto& e : m.entries)
+    entries.push_back({e.row, e.col, e.position, e.size, e.cost, std::string(1, e.block)});
+  json asg = json::array();
+  for (const auto& [r, c] : m.assignment) asg.push_back({r, c});
+  return {{"rows", m.row_labels}, {"cols", m.col_labels}, {"entries", std::move(entries)},
+          {"assignment", std::move(asg)}, {"gated_out", m.gated_out}};
+}
+
+TraceMatrix matrix_from(const json& j) {
+  TraceMatrix m;
+  m.row_labels = j.at("rows").get<std::vector<std::int64_t>>();
+  m.col_labels = j.at("cols").get<std::vector<std::int64_t>>();
+  for (const auto& e : j.at("entries")) {
+    const std::string block = e.at(5).get<std::string>();
+    if (block.size() != 1) throw std::runtime_error("entry block must be one letter");
+    m.entries.push_back({e.at(0).get<int>(), e.at(1).get<int>(), e.at(2).get<double>(), e.at(3).get<double>(),
+                         e.at(4).get<double>(), block[0]});
+  }
+  for (const auto& a : j.at("assignment")) m.assignment.emplace_back(a.at(0).get<int>(), a.at(1).get<int>());
+  m.gated_out = j.at("gated_out").get<int>();
+  return m;
+}
+
+json vector_json(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+
+}  // namespace
+
+TraceEvent trace_event_from_string(const std::string& s) {
+  for (TraceEvent e : {TraceEvent::LocalMatch, TraceEvent::Extend, TraceEvent::Merge, TraceEvent::Terminate,
+                       TraceEvent::Birth, TraceEvent::Missed})
+    if (s == to_string(e)) return e;
+  throw std::invalid_argument("unknown trace event '" + s + "'");
+}
+
+std::string trace_line(const std::string& sequence, const FrameTrace& t) {
+  json j;
+  j["sequence"] = sequence;
+  j["frame"] = t.frame;
+  j["time"] = t.time;
+  json tracklets = json::array();
+  for (const auto& k : t.tracklets) {
+    const Box3D& b = k.predicted_box;
+    std::vector<double> cov(k.covariance.data(), k.covariance.data() + k.covariance.size());  // symmetric
+    tracklets.push_back({{"id", k.id},
+                         {"category", to_string(k.category)},
+                         {"high", k.high},
+                         {"confidence", k.confidence},
+                         {"box", {b.x, b.y, b.z, b.l, b.w, b.h, b.yaw}},
+                         {"state", vector_json(k.state)},
+                         {"cov", cov}});
+  }
+  j["tracklets"] = std::move(tracklets);
+  json cats = json::array();
+  for (const auto& c : t.categories)
+    cats.push_back({{"category", to_string(c.category)}, {"local", matrix_json(c.local)}, {"global", matrix_json(c.global)}});
+  j["categories"] = std::move(cats);
+  json decisions = json::array();
+  for (const auto& d : t.decisions)
+    decisions.push_back({{"event", to_string(d.event)}, {"category", to_string(d.category)}, {"track", d.track_id},
+                         {"other", d.other_id}, {"det", d.detection}, {"position", d.position}, {"size", d.size}});
+  j["decisions"] = std::move(decisions);
+  return j.dump();
+}
+
+TraceWriter::TraceWriter(const std::string& path) : file_(path) {
+  file_.stream() << json{{"format", "mot3d-trace"}, {"version", 1}}.dump() << '\n';
+}
+
+void TraceWriter::write(const std::string& sequence, const FrameTrace& trace) {
+  file_.stream() << trace_line(sequence, trace) << '\n';
+}
+
+void TraceWriter::commit() { file_.commit(); }
+
+std::vector<TracedFrame> read_trace(const std::string& path) {
+  const std::string text = detail::read_text_file(path);
+  std::vector<TracedFrame> out;
+  bool header = false;
+  detail::for_each_line(text, [&](std::size_t ln, std::string_view line) {
+    json j;
+    try {
+      j = json::parse(line);
+    } catch (const std::exception& e) {
+      throw ParseError(path, ln, std::string("invalid JSON: ") + e.what());
+    }
+    try {
+      if (!header) {
+        if (j.value("format", "") != "mot3d-trace") throw std::runtime_error("not a mot3d-trace file (missing header)");
+        header = true;
+        return;
+      }
+      TracedFrame f;
+      f.sequence = j.at("sequence").get<std::string>();
+      FrameTrace& t = f.trace;
+      t.frame = j.at("frame").get<std::int64_t>();
+      t.time = j.at("time").get<double>();
+      for (const auto& k : j.at("tracklets")) {
+        TraceTracklet tt;
+        tt.id = k.at("id").get<std::int64_t>();
+        tt.category = category_from_string(k.at("category").get<std::string>());
+        tt.high = k.at("high").get<bool>();
+        tt.confidence = k.at("confidence").get<double>();
+        const auto b = k.at("box").get<std::vector<double>>();
+        if (b.size() != 7) throw std::runtime_error("box must have 7 values");
+        tt.predicted_box = {b[0], b[1], b[2], b[3], b[4], b[5], b[6]};
+        const auto s = k.at("state").get<std::vector<double>>();
+        tt.state = Eigen::Map<const Eigen::VectorXd>(s.data(), static_cast<Eigen::Index>(s.size()));
+        const auto c = k.at("cov").get<std::vector<double>>();
+        if (c.size() != s.size() * s.size()) throw std::runtime_error("cov size != state size squared");
+        tt.covariance = Eigen::Map<const Eigen::MatrixXd>(c.data(), static_cast<Eigen::Index>(s.size()),
+                                                          static_cast<Eigen::Index>(s.size()));
+        t.tracklets.push_back(std::move(tt));
+      }
+      for (const auto& c : j.at("categories")) {
+        CategoryTrace ct;
+        ct.category = category_from_string(c.at("category").get<std::string>());
+        ct.local = matrix_from(c.at("local"));
+        ct.global = matrix_from(c.at("global"));
+        t.categories.push_back(std::move(ct));
+      }
+      for (const auto& d : j.at("decisions")) {
+        TraceDecision td;
+        td.event = trace_event_from_string(d.at("event").get<std::string>());
+        td.category = category_from_string(d.at("category").get<std::string>());
+        td.track_id = d.at("track").get<std::int64_t>();
+        td.other_id = d.at("other").get<std::int64_t>();
+        td.detection = d.at("det").get<int>();
+        td.position = d.at("position").get<double>();
+        td.size = d.at("size").get<double>();
+        t.decisions.push_back(td);
+      }
+      out.push_back(std::move(f));
+    } catch (const ParseError&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw ParseError(path, ln, e.what());
+    }
+  });
+  if (!header) throw ParseError(path, 0, "empty file (no mot3d-trace header)");
+  return out;
+}
+
+}  // namespace mot3d::io
