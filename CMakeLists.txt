@@ -38,6 +38,7 @@ set(MOT3D_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Folder with dat
 add_subdirectory(src/core)
 add_subdirectory(src/io)
 add_subdirectory(src/eval)
+add_subdirectory(src/debug)
 add_subdirectory(src/sim)
 if(MOT3D_WITH_VIEWER)
   add_subdirectory(viewer)

@@ -1,0 +1,56 @@
+// Failure finding: the evaluator's per-frame matching (mot3d/eval.hpp, record_matches)
+// classifies events per frame, and the association trace (mot3d/io/trace_io.hpp) says
+// which stage of the tracker caused each identity error. Library: mot3d_debug (src/debug).
+#pragma once
+
+#include "mot3d/types.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace mot3d::debug {
+
+enum class FailureKind { IdSwitch, Fragmentation, FalsePositive, Miss };
+/// Which association decision caused an identity error (IdSwitch / Fragmentation).
+enum class FailureStage {
+  LocalWrongMatch,    ///< the local stage matched a track to another object's detection
+  GlobalWrongMerge,   ///< the global stage merged two tracklets of different objects
+  GlobalWrongExtend,  ///< the global stage extended a low tracklet with another object's detection
+  TerminationBirth,   ///< the track was terminated and a new one was born on the same object
+  Unknown,            ///< no trace, or the trace does not explain it
+  None,               ///< not an identity error (FalsePositive, Miss)
+};
+const char* to_string(FailureKind k);
+const char* to_string(FailureStage s);
+
+struct FailureEvent {
+  std::string sequence;
+  int frame = 0;
+  FailureKind kind = FailureKind::Miss;
+  FailureStage stage = FailureStage::None;
+  int gt_id = -1;                        ///< KITTI GT track id; -1 for a false positive
+  std::vector<std::int64_t> track_ids;   ///< tracker IDs involved (e.g. previous, current)
+  double severity = 0;                   ///< larger first; documented in the README
+  std::string explanation;               ///< one line for people
+};
+
+struct InspectRequest {
+  std::string trace;                   ///< a SSSS.trace.jsonl file or a folder of them
+  std::string gt_dir, results_dir;     ///< KITTI label_02 and result folders
+  Category category = Category::Car;
+  double iou = 0.25;
+  std::vector<std::string> sequences;  ///< empty: those of the trace
+};
+
+struct FailureReport {
+  std::vector<FailureEvent> events;    ///< sorted by severity, then sequence, frame
+};
+
+/// Throws mot3d::io::ParseError / std::runtime_error on bad input.
+FailureReport find_failures(const InspectRequest& request);
+/// A table, at most `max_rows` rows (0: all).
+std::string format_failures(const FailureReport& report, std::size_t max_rows = 0);
+std::string failures_to_json(const FailureReport& report);
+
+}  // namespace mot3d::debug
