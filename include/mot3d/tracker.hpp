@@ -34,7 +34,8 @@ class Tracker {
   const TrackerConfig& config() const;
   /// Number of live tracklets.
   std::size_t size() const;
-  /// Forget everything (new sequence); track IDs keep counting up.
+  /// Forget everything (new sequence); track IDs start again at 1, so a sequence's
+  /// output does not depend on which sequences the same tracker ran before.
   void reset();
 
  private:

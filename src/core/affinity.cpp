@@ -45,8 +45,24 @@ AffinityTerms tracklet_affinity(const Tracklet& a, const Tracklet& b, const Proc
   const Tracklet& first = a.tail_frame < b.head_frame ? a : b;
   const Tracklet& later = a.tail_frame < b.head_frame ? b : a;
   const double gap = later.head_time - first.tail_time;  // seconds, > 0
-  const motion::Ekf forward = first.tail.predicted(gap, q);
-  const motion::Ekf backward = later.head.predicted(-gap, q);
+  return tracklet_affinity_from(first, later, first.tail.predicted(gap, q), later.head.predicted(-gap, q), use_size);
+}
+
+namespace {
+double lambda_max_xy(const MeasMat& S) {
+  const double a = S(0, 0), b = S(0, 1), c = S(1, 1);
+  return 0.5 * (a + c) + std::sqrt(0.25 * (a - c) * (a - c) + b * b);
+}
+}  // namespace
+
+bool forward_may_pass_gate(const Tracklet& later, const motion::Ekf& forward, double gate) {
+  const MeasMat S = forward.P().topLeftCorner<4, 4>() + later.head.P().topLeftCorner<4, 4>();
+  const double dx = later.head.x()(0) - forward.x()(0), dy = later.head.x()(1) - forward.x()(1);
+  return -0.5 * (dx * dx + dy * dy) / lambda_max_xy(S) > gate;
+}
+
+AffinityTerms tracklet_affinity_from(const Tracklet& first, const Tracklet& later, const motion::Ekf& forward,
+                                     const motion::Ekf& backward, bool use_size) {
   const MeasMat S_fwd = forward.P().topLeftCorner<4, 4>() + later.head.P().topLeftCorner<4, 4>();
   const MeasMat S_bwd = backward.P().topLeftCorner<4, 4>() + first.tail.P().topLeftCorner<4, 4>();
   AffinityTerms t;

@@ -37,6 +37,15 @@ AffinityTerms tracklet_affinity(const Tracklet& a, const Tracklet& b, const Proc
 
 /// Cheap exact pre-gate: false when the planar distance alone already puts the pair
 /// below `gate` (Mahalanobis d^2 >= |dxy|^2 / lambda_max(S_xy)).
+/// The same from propagations already made: `forward` = first's tail at later's head
+/// time, `backward` = later's head at first's tail time (first ends before later starts).
+AffinityTerms tracklet_affinity_from(const Tracklet& first, const Tracklet& later, const motion::Ekf& forward,
+                                     const motion::Ekf& backward, bool use_size);
+
+/// Exact cheap bound: false when the forward term alone already puts the pair at or
+/// below `gate` (so the whole tracklet affinity is below it too).
+bool forward_may_pass_gate(const Tracklet& later, const motion::Ekf& forward, double gate);
+
 bool may_pass_gate(const motion::Ekf& predicted, const motion::MeasMat& R, double dx, double dy,
                    double gate);
 

@@ -118,6 +118,7 @@ std::size_t Tracker::size() const { return impl_->tracks.size(); }
 void Tracker::reset() {
   impl_->tracks.clear();
   impl_->has_time = false;
+  impl_->next_id = 1;
 }
 
 FrameResult Tracker::step(std::int64_t frame, double time, const std::vector<Detection>& detections,

@@ -219,3 +219,17 @@ TEST(TrackerOutput, ClassesNeverAssociateAcrossCategories) {
       }
   }
 }
+
+TEST(TrackerOutput, ResetMakesSequencesIndependentOfOrder) {
+  auto run = [](Tracker& t, double x0) {
+    std::mt19937 rng(10);
+    std::vector<std::int64_t> ids;
+    for (int f = 0; f < 5; ++f)
+      for (const auto& r : t.step(f, f * kDt, {car_at({x0 + f, 0, 0}, rng)}).tracks) ids.push_back(r.id);
+    return ids;
+  };
+  Tracker a(kitti_preset()), b(kitti_preset());
+  run(a, 50);  // a has already tracked another sequence
+  a.reset();
+  EXPECT_EQ(run(a, 0), run(b, 0));
+}

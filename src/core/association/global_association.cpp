@@ -2,9 +2,32 @@
 #include "association/candidate_pairs.hpp"
 
 #include <algorithm>
+#include <deque>
+#include <unordered_map>
 #include <cmath>
 
 namespace mot3d {
+
+namespace {
+
+// Filter estimates propagated by dt, computed once per (tracklet, dt).
+class PropagationCache {
+ public:
+  explicit PropagationCache(const ProcessNoise& q) : q_(q) {}
+  const motion::Ekf& get(const Tracklet& owner, const motion::Ekf& from, double dt) {
+    auto& list = by_owner_[&owner];
+    for (const auto& e : list)
+      if (e.first == dt) return e.second;
+    list.emplace_back(dt, from.predicted(dt, q_));
+    return list.back().second;
+  }
+
+ private:
+  const ProcessNoise& q_;
+  std::unordered_map<const Tracklet*, std::deque<std::pair<double, motion::Ekf>>> by_owner_;  // stable refs
+};
+
+}  // namespace
 
 double termination_cost(double conf, const ClassConfig& cfg, TerminationCost kind) {
   if (kind == TerminationCost::Paper) return -std::log(std::max(1.0 - conf, 1e-20));
@@ -26,14 +49,22 @@ GlobalDecisions global_association(const std::vector<Tracklet*>& low, const std:
     terms.push_back(a);
     blocks.push_back(block);
   };
-  // A: low tracklet i <-> high tracklet j (re-identification / merge).
+  // A: low tracklet i <-> high tracklet j (re-identification / merge). Propagations are
+  // cached per (tracklet, gap): most low tracklets are young and share their head time.
   if (tc.ablation.reidentification) {
+    PropagationCache forward(cfg.process), backward(cfg.process);
     for (int i = 0; i < l; ++i)
       for (int j = 0; j < h; ++j) {
         const Tracklet& a = *low[static_cast<std::size_t>(i)];
         const Tracklet& b = *high[static_cast<std::size_t>(j)];
         if (!time_compatible(a, b)) continue;  // overlapping in time: infinite cost
-        const AffinityTerms t = tracklet_affinity(a, b, cfg.process, tc.ablation.size_affinity);
+        const Tracklet& first = a.tail_frame < b.head_frame ? a : b;
+        const Tracklet& later = a.tail_frame < b.head_frame ? b : a;
+        const double gap = later.head_time - first.tail_time;
+        const motion::Ekf& fwd = forward.get(first, first.tail, gap);
+        if (!forward_may_pass_gate(later, fwd, cfg.gate_log_affinity)) continue;
+        const motion::Ekf& bwd = backward.get(later, later.head, -gap);
+        const AffinityTerms t = tracklet_affinity_from(first, later, fwd, bwd, tc.ablation.size_affinity);
         if (t.total() > cfg.gate_log_affinity) add(i, j, t, -t.total(), 'A');
       }
   }
