@@ -1,7 +1,7 @@
 #include "mot3d/io/state_export.hpp"
 
 #include "mot3d/io/errors.hpp"
-#include "text_fields.hpp"
+#include "json_lines.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -10,14 +10,6 @@ namespace mot3d::io {
 using nlohmann::json;
 
 namespace {
-
-json box_json(const Box3D& b) { return json::array({b.x, b.y, b.z, b.l, b.w, b.h, b.yaw}); }
-
-Box3D box_from(const json& j) {
-  if (!j.is_array() || j.size() != 7) throw std::runtime_error("box must be [x,y,z,l,w,h,yaw]");
-  return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>(), j[3].get<double>(),
-          j[4].get<double>(), j[5].get<double>(), j[6].get<double>()};
-}
 
 json matrix_json(const Eigen::MatrixXd& m) {
   json a = json::array();
@@ -36,14 +28,14 @@ std::string state_export_line(const std::string& sequence, const FrameResult& re
   j["time"] = result.time;
   json dets = json::array();
   for (const auto& d : detections)
-    dets.push_back({{"category", to_string(d.category)}, {"score", d.score}, {"box", box_json(d.box)}});
+    dets.push_back({{"category", to_string(d.category)}, {"score", d.score}, {"box", detail::box_to_json(d.box)}});
   j["detections"] = std::move(dets);
   json tracks = json::array();
   for (const auto& t : result.tracks) {
     json o;
     o["id"] = t.id;
     o["category"] = to_string(t.category);
-    o["box"] = box_json(t.box);
+    o["box"] = detail::box_to_json(t.box);
     o["confidence"] = t.confidence;
     o["high"] = t.high_confidence;
     o["associated"] = t.associated;
@@ -80,73 +72,52 @@ void StateExportWriter::write(const std::string& sequence, const FrameResult& re
 void StateExportWriter::commit() { file_.commit(); }
 
 std::vector<ExportedFrame> read_state_export(const std::string& path) {
-  const std::string text = detail::read_text_file(path);
   std::vector<ExportedFrame> out;
-  bool header_seen = false;
-  detail::for_each_line(text, [&](std::size_t ln, std::string_view line) {
-    json j;
-    try {
-      j = json::parse(line);
-    } catch (const std::exception& e) {
-      throw ParseError(path, ln, std::string("invalid JSON: ") + e.what());
+  detail::for_each_json_line(path, "mot3d-states", [&](const json& j) {
+    ExportedFrame f;
+    f.sequence = j.at("sequence").get<std::string>();
+    f.result.frame = j.at("frame").get<std::int64_t>();
+    f.result.time = j.at("time").get<double>();
+    for (const auto& d : j.at("detections")) {
+      Detection det;
+      det.category = category_from_string(d.at("category").get<std::string>());
+      det.score = d.at("score").get<double>();
+      det.box = detail::box_from_json(d.at("box"));
+      f.detections.push_back(det);
     }
-    try {
-      if (!header_seen) {
-        if (j.value("format", "") != "mot3d-states")
-          throw std::runtime_error("not a mot3d-states file (missing header line)");
-        header_seen = true;
-        return;
-      }
-      ExportedFrame f;
-      f.sequence = j.at("sequence").get<std::string>();
-      f.result.frame = j.at("frame").get<std::int64_t>();
-      f.result.time = j.at("time").get<double>();
-      for (const auto& d : j.at("detections")) {
-        Detection det;
-        det.category = category_from_string(d.at("category").get<std::string>());
-        det.score = d.at("score").get<double>();
-        det.box = box_from(d.at("box"));
-        f.detections.push_back(det);
-      }
-      for (const auto& o : j.at("tracks")) {
-        TrackReport t;
-        t.id = o.at("id").get<std::int64_t>();
-        t.category = category_from_string(o.at("category").get<std::string>());
-        t.box = box_from(o.at("box"));
-        t.confidence = o.at("confidence").get<double>();
-        t.high_confidence = o.at("high").get<bool>();
-        t.associated = o.at("associated").get<bool>();
-        t.reported = o.at("reported").get<bool>();
-        t.score = o.at("score").get<double>();
-        t.detection_index = o.at("det").get<int>();
-        t.birth_frame = o.at("birth").get<std::int64_t>();
-        t.num_associated = o.at("L").get<int>();
-        t.num_missed = o.at("W").get<int>();
-        t.speed = o.at("speed").get<double>();
-        const auto& s = o.at("state");
-        t.state.resize(static_cast<Eigen::Index>(s.size()));
-        for (std::size_t i = 0; i < s.size(); ++i) t.state(static_cast<Eigen::Index>(i)) = s[i].get<double>();
-        const auto& c = o.at("cov");
-        const auto n = t.state.size();
-        if (static_cast<Eigen::Index>(c.size()) != n * n) throw std::runtime_error("cov size != state size squared");
-        t.covariance.resize(n, n);
-        for (Eigen::Index r = 0; r < n; ++r)
-          for (Eigen::Index k = 0; k < n; ++k) t.covariance(r, k) = c[static_cast<std::size_t>(r * n + k)].get<double>();
-        const auto& p = o.at("pred_xy");
-        t.predicted_xy = {p.at(0).get<double>(), p.at(1).get<double>()};
-        const auto& pc = o.at("pred_cov");
-        t.predicted_cov_xy << pc.at(0).get<double>(), pc.at(1).get<double>(), pc.at(2).get<double>(),
-            pc.at(3).get<double>();
-        f.result.tracks.push_back(std::move(t));
-      }
-      out.push_back(std::move(f));
-    } catch (const ParseError&) {
-      throw;
-    } catch (const std::exception& e) {
-      throw ParseError(path, ln, e.what());
+    for (const auto& o : j.at("tracks")) {
+      TrackReport t;
+      t.id = o.at("id").get<std::int64_t>();
+      t.category = category_from_string(o.at("category").get<std::string>());
+      t.box = detail::box_from_json(o.at("box"));
+      t.confidence = o.at("confidence").get<double>();
+      t.high_confidence = o.at("high").get<bool>();
+      t.associated = o.at("associated").get<bool>();
+      t.reported = o.at("reported").get<bool>();
+      t.score = o.at("score").get<double>();
+      t.detection_index = o.at("det").get<int>();
+      t.birth_frame = o.at("birth").get<std::int64_t>();
+      t.num_associated = o.at("L").get<int>();
+      t.num_missed = o.at("W").get<int>();
+      t.speed = o.at("speed").get<double>();
+      const auto& s = o.at("state");
+      t.state.resize(static_cast<Eigen::Index>(s.size()));
+      for (std::size_t i = 0; i < s.size(); ++i) t.state(static_cast<Eigen::Index>(i)) = s[i].get<double>();
+      const auto& c = o.at("cov");
+      const auto n = t.state.size();
+      if (static_cast<Eigen::Index>(c.size()) != n * n) throw std::runtime_error("cov size != state size squared");
+      t.covariance.resize(n, n);
+      for (Eigen::Index r = 0; r < n; ++r)
+        for (Eigen::Index k = 0; k < n; ++k) t.covariance(r, k) = c[static_cast<std::size_t>(r * n + k)].get<double>();
+      const auto& p = o.at("pred_xy");
+      t.predicted_xy = {p.at(0).get<double>(), p.at(1).get<double>()};
+      const auto& pc = o.at("pred_cov");
+      t.predicted_cov_xy << pc.at(0).get<double>(), pc.at(1).get<double>(), pc.at(2).get<double>(),
+          pc.at(3).get<double>();
+      f.result.tracks.push_back(std::move(t));
     }
+    out.push_back(std::move(f));
   });
-  if (!header_seen) throw ParseError(path, 0, "empty file (no mot3d-states header)");
   return out;
 }
 

@@ -1,7 +1,7 @@
 #include "mot3d/io/trace_io.hpp"
 
 #include "mot3d/io/errors.hpp"
-#include "text_fields.hpp"
+#include "json_lines.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -56,13 +56,12 @@ std::string trace_line(const std::string& sequence, const FrameTrace& t) {
   j["time"] = t.time;
   json tracklets = json::array();
   for (const auto& k : t.tracklets) {
-    const Box3D& b = k.predicted_box;
     std::vector<double> cov(k.covariance.data(), k.covariance.data() + k.covariance.size());  // symmetric
     tracklets.push_back({{"id", k.id},
                          {"category", to_string(k.category)},
                          {"high", k.high},
                          {"confidence", k.confidence},
-                         {"box", {b.x, b.y, b.z, b.l, b.w, b.h, b.yaw}},
+                         {"box", detail::box_to_json(k.predicted_box)},
                          {"state", vector_json(k.state)},
                          {"cov", cov}});
   }
@@ -90,70 +89,48 @@ void TraceWriter::write(const std::string& sequence, const FrameTrace& trace) {
 void TraceWriter::commit() { file_.commit(); }
 
 std::vector<TracedFrame> read_trace(const std::string& path) {
-  const std::string text = detail::read_text_file(path);
   std::vector<TracedFrame> out;
-  bool header = false;
-  detail::for_each_line(text, [&](std::size_t ln, std::string_view line) {
-    json j;
-    try {
-      j = json::parse(line);
-    } catch (const std::exception& e) {
-      throw ParseError(path, ln, std::string("invalid JSON: ") + e.what());
+  detail::for_each_json_line(path, "mot3d-trace", [&](const json& j) {
+    TracedFrame f;
+    f.sequence = j.at("sequence").get<std::string>();
+    FrameTrace& t = f.trace;
+    t.frame = j.at("frame").get<std::int64_t>();
+    t.time = j.at("time").get<double>();
+    for (const auto& k : j.at("tracklets")) {
+      TraceTracklet tt;
+      tt.id = k.at("id").get<std::int64_t>();
+      tt.category = category_from_string(k.at("category").get<std::string>());
+      tt.high = k.at("high").get<bool>();
+      tt.confidence = k.at("confidence").get<double>();
+      tt.predicted_box = detail::box_from_json(k.at("box"));
+      const auto s = k.at("state").get<std::vector<double>>();
+      tt.state = Eigen::Map<const Eigen::VectorXd>(s.data(), static_cast<Eigen::Index>(s.size()));
+      const auto c = k.at("cov").get<std::vector<double>>();
+      if (c.size() != s.size() * s.size()) throw std::runtime_error("cov size != state size squared");
+      tt.covariance = Eigen::Map<const Eigen::MatrixXd>(c.data(), static_cast<Eigen::Index>(s.size()),
+                                                        static_cast<Eigen::Index>(s.size()));
+      t.tracklets.push_back(std::move(tt));
     }
-    try {
-      if (!header) {
-        if (j.value("format", "") != "mot3d-trace") throw std::runtime_error("not a mot3d-trace file (missing header)");
-        header = true;
-        return;
-      }
-      TracedFrame f;
-      f.sequence = j.at("sequence").get<std::string>();
-      FrameTrace& t = f.trace;
-      t.frame = j.at("frame").get<std::int64_t>();
-      t.time = j.at("time").get<double>();
-      for (const auto& k : j.at("tracklets")) {
-        TraceTracklet tt;
-        tt.id = k.at("id").get<std::int64_t>();
-        tt.category = category_from_string(k.at("category").get<std::string>());
-        tt.high = k.at("high").get<bool>();
-        tt.confidence = k.at("confidence").get<double>();
-        const auto b = k.at("box").get<std::vector<double>>();
-        if (b.size() != 7) throw std::runtime_error("box must have 7 values");
-        tt.predicted_box = {b[0], b[1], b[2], b[3], b[4], b[5], b[6]};
-        const auto s = k.at("state").get<std::vector<double>>();
-        tt.state = Eigen::Map<const Eigen::VectorXd>(s.data(), static_cast<Eigen::Index>(s.size()));
-        const auto c = k.at("cov").get<std::vector<double>>();
-        if (c.size() != s.size() * s.size()) throw std::runtime_error("cov size != state size squared");
-        tt.covariance = Eigen::Map<const Eigen::MatrixXd>(c.data(), static_cast<Eigen::Index>(s.size()),
-                                                          static_cast<Eigen::Index>(s.size()));
-        t.tracklets.push_back(std::move(tt));
-      }
-      for (const auto& c : j.at("categories")) {
-        CategoryTrace ct;
-        ct.category = category_from_string(c.at("category").get<std::string>());
-        ct.local = matrix_from(c.at("local"));
-        ct.global = matrix_from(c.at("global"));
-        t.categories.push_back(std::move(ct));
-      }
-      for (const auto& d : j.at("decisions")) {
-        TraceDecision td;
-        td.event = trace_event_from_string(d.at("event").get<std::string>());
-        td.category = category_from_string(d.at("category").get<std::string>());
-        td.track_id = d.at("track").get<std::int64_t>();
-        td.other_id = d.at("other").get<std::int64_t>();
-        td.detection = d.at("det").get<int>();
-        td.position = d.at("position").get<double>();
-        td.size = d.at("size").get<double>();
-        t.decisions.push_back(td);
-      }
-      out.push_back(std::move(f));
-    } catch (const ParseError&) {
-      throw;
-    } catch (const std::exception& e) {
-      throw ParseError(path, ln, e.what());
+    for (const auto& c : j.at("categories")) {
+      CategoryTrace ct;
+      ct.category = category_from_string(c.at("category").get<std::string>());
+      ct.local = matrix_from(c.at("local"));
+      ct.global = matrix_from(c.at("global"));
+      t.categories.push_back(std::move(ct));
     }
+    for (const auto& d : j.at("decisions")) {
+      TraceDecision td;
+      td.event = trace_event_from_string(d.at("event").get<std::string>());
+      td.category = category_from_string(d.at("category").get<std::string>());
+      td.track_id = d.at("track").get<std::int64_t>();
+      td.other_id = d.at("other").get<std::int64_t>();
+      td.detection = d.at("det").get<int>();
+      td.position = d.at("position").get<double>();
+      td.size = d.at("size").get<double>();
+      t.decisions.push_back(td);
+    }
+    out.push_back(std::move(f));
   });
-  if (!header) throw ParseError(path, 0, "empty file (no mot3d-trace header)");
   return out;
 }
 

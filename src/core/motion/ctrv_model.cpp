@@ -85,12 +85,7 @@ StateMat Ctrv::process_noise(const StateVec& x, double dt, const ProcessNoise& q
 
 void Ctrv::initialise(const MeasVec& z, const MeasurementNoise& r, const InitialUncertainty& p0,
                       StateVec& x, StateMat& P) {
-  x = StateVec::Zero(DIM);
-  x.head<4>() = z;
-  P = StateMat::Zero(DIM, DIM);
-  P(X, X) = P(Y, Y) = r.xy * r.xy;
-  P(Z, Z) = r.z * r.z;
-  P(YAW, YAW) = r.yaw * r.yaw;
+  initialise_measured(z, r.xy, r.z, r.yaw, DIM, x, P);
   P(V, V) = p0.speed * p0.speed;
   P(YAW_RATE, YAW_RATE) = p0.yaw_rate * p0.yaw_rate;
   P(VZ, VZ) = p0.vertical * p0.vertical;

@@ -47,12 +47,7 @@ StateMat Cv::process_noise(const StateVec&, double dt, const ProcessNoise& q) {
 
 void Cv::initialise(const MeasVec& z, const MeasurementNoise& r, const InitialUncertainty& p0,
                     StateVec& x, StateMat& P) {
-  x = StateVec::Zero(DIM);
-  x.head<4>() = z;
-  P = StateMat::Zero(DIM, DIM);
-  P(X, X) = P(Y, Y) = r.xy * r.xy;
-  P(Z, Z) = r.z * r.z;
-  P(YAW, YAW) = r.yaw * r.yaw;
+  initialise_measured(z, r.xy, r.z, r.yaw, DIM, x, P);
   P(VX, VX) = P(VY, VY) = p0.speed * p0.speed;
   P(VZ, VZ) = p0.vertical * p0.vertical;
   P(YAW_RATE, YAW_RATE) = p0.yaw_rate * p0.yaw_rate;

@@ -14,4 +14,16 @@ enum MeasIndex { MX = 0, MY = 1, MZ = 2, MYAW = 3, MEAS_DIM = 4 };
 using MeasVec = Eigen::Matrix<double, 4, 1>;
 using MeasMat = Eigen::Matrix<double, 4, 4>;
 
+/// x = [z, 0...], P = diag(R, 0...) for a state of `dim` entries whose first four are
+/// the measurement; the models then set the variances of what is not measured.
+inline void initialise_measured(const MeasVec& z, double sigma_xy, double sigma_z, double sigma_yaw, int dim,
+                                StateVec& x, StateMat& P) {
+  x = StateVec::Zero(dim);
+  x.head<4>() = z;
+  P = StateMat::Zero(dim, dim);
+  P(MX, MX) = P(MY, MY) = sigma_xy * sigma_xy;
+  P(MZ, MZ) = sigma_z * sigma_z;
+  P(MYAW, MYAW) = sigma_yaw * sigma_yaw;
+}
+
 }  // namespace mot3d::motion

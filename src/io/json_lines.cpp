@@ -1,0 +1,46 @@
+#include "json_lines.hpp"
+
+#include "mot3d/io/errors.hpp"
+#include "text_fields.hpp"
+
+#include <stdexcept>
+
+namespace mot3d::io::detail {
+
+void for_each_json_line(const std::string& path, const std::string& format,
+                        const std::function<void(const nlohmann::json&)>& fn) {
+  const std::string text = read_text_file(path);
+  bool header = false;
+  for_each_line(text, [&](std::size_t ln, std::string_view line) {
+    nlohmann::json j;
+    try {
+      j = nlohmann::json::parse(line);
+    } catch (const std::exception& e) {
+      throw ParseError(path, ln, std::string("invalid JSON: ") + e.what());
+    }
+    try {
+      if (!header) {
+        if (!j.is_object() || j.value("format", "") != format)
+          throw std::runtime_error("not a " + format + " file (missing header line)");
+        header = true;
+        return;
+      }
+      fn(j);
+    } catch (const ParseError&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw ParseError(path, ln, e.what());
+    }
+  });
+  if (!header) throw ParseError(path, 0, "empty file (no " + format + " header)");
+}
+
+nlohmann::json box_to_json(const Box3D& b) { return nlohmann::json::array({b.x, b.y, b.z, b.l, b.w, b.h, b.yaw}); }
+
+Box3D box_from_json(const nlohmann::json& j) {
+  if (!j.is_array() || j.size() != 7) throw std::runtime_error("box must be [x,y,z,l,w,h,yaw]");
+  return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>(), j[3].get<double>(),
+          j[4].get<double>(), j[5].get<double>(), j[6].get<double>()};
+}
+
+}  // namespace mot3d::io::detail

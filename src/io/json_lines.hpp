@@ -1,0 +1,23 @@
+// Shared by the JSON-lines formats (state export, association trace): a header line
+// naming the format, then one JSON object per line; errors name the file and line.
+#pragma once
+
+#include "mot3d/types.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <string>
+
+namespace mot3d::io::detail {
+
+/// Calls fn for every line after the header {"format": format, ...}. Any exception
+/// thrown by fn becomes ParseError(path, line, what); a missing header is an error too.
+void for_each_json_line(const std::string& path, const std::string& format,
+                        const std::function<void(const nlohmann::json&)>& fn);
+
+/// [x, y, z, l, w, h, yaw]
+nlohmann::json box_to_json(const Box3D& b);
+Box3D box_from_json(const nlohmann::json& j);
+
+}  // namespace mot3d::io::detail
