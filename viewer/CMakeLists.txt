@@ -66,6 +66,9 @@ add_library(mot3d_viewer STATIC
   src/sequence.cpp
   src/frame_sink.cpp
   src/render_job.cpp
+  src/events.cpp
+  src/cost_heatmap.cpp
+  src/debug_sheet.cpp
   src/renderer.cpp)
 target_include_directories(mot3d_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
@@ -77,6 +80,17 @@ target_link_libraries(mot3d_viewer PUBLIC mot3d_pointcloud mot3d_io mot3d_core m
                       VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::RenderingAnnotation
                       yaml-cpp ${MOT3D_LIBDEFLATE} Threads::Threads mot3d_warnings)
 target_include_directories(mot3d_viewer PRIVATE ${MOT3D_LIBDEFLATE_INCLUDE})
+# The viewer uses only the failure report's types (mot3d/debug/failures.hpp), not
+# mot3d_debug's code. Whether find_failures is defined yet in src/debug is told to
+# `mot3d render` (MOT3D_HAVE_FAILURES), which then marks ground-truth failures itself.
+file(GLOB _debug_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/debug/*.cpp)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_debug_srcs})
+foreach(_f ${_debug_srcs})
+  file(STRINGS ${_f} _hit REGEX "FailureReport[ \t]+find_failures[ \t]*\\(")
+  if(_hit)
+    target_compile_definitions(mot3d_viewer INTERFACE MOT3D_HAVE_FAILURES=1)
+  endif()
+endforeach()
 # Keep the interposed glX* functions in the executable's dynamic symbol table even when
 # the linker would not see libGLEW's references (it is an indirect dependency).
 target_link_options(mot3d_viewer INTERFACE

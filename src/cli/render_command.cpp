@@ -7,9 +7,14 @@
 #ifdef MOT3D_HAVE_VIEWER
 #include "progress.hpp"
 
+#include "mot3d/debug/failures.hpp"
+#include "mot3d/viewer/debug_sheet.hpp"
 #include "mot3d/viewer/render_job.hpp"
 
+#include <filesystem>
 #include <memory>
+#include <optional>
+#include <sstream>
 #endif
 
 namespace mot3d::cli {
@@ -22,7 +27,60 @@ struct RenderOptions {
   viewer::RenderJob job;
   std::string format = "kitti", view, size = "1280x720", frames;
   bool no_frames = false, quiet = false, no_overlap = false;
+  // Association debugging.
+  std::string results, category = "Car", failure_kinds = "id-switch,fragmentation,merge";
+  double iou = 0.25;
+  bool only_failures = false;
+  std::optional<int> sheet, context;
+  std::optional<debug::FailureReport> failures;
 };
+
+std::set<viewer::MarkKind> parse_kinds(const std::string& list) {
+  std::set<viewer::MarkKind> out;
+  std::stringstream ss(list);
+  for (std::string k; std::getline(ss, k, ',');) {
+    if (k == "id-switch") out.insert(viewer::MarkKind::IdSwitch);
+    else if (k == "fragmentation") out.insert(viewer::MarkKind::Fragmentation);
+    else if (k == "false-positive") out.insert(viewer::MarkKind::FalsePositive);
+    else if (k == "miss") out.insert(viewer::MarkKind::Miss);
+    else if (k == "merge") out.insert(viewer::MarkKind::Merge);
+    else if (k == "termination") out.insert(viewer::MarkKind::Termination);
+    else if (k == "birth") out.insert(viewer::MarkKind::Birth);
+    else
+      throw std::invalid_argument("--failure-kinds: unknown kind '" + k +
+                                  "' (id-switch, fragmentation, false-positive, miss, merge, termination, birth)");
+  }
+  return out;
+}
+
+// Ground-truth failures (ID switches, fragments, FPs, misses) when the trace, the ground
+// truth and KITTI result files are all given and mot3d_debug is built.
+void find_ground_truth_failures(RenderOptions& o) {
+  namespace fs = std::filesystem;
+  const auto& src = o.job.sources;
+  std::string results = o.results;
+  if (results.empty() && !src.tracks.empty() && fs::is_directory(src.tracks)) {
+    for (const auto& e : fs::directory_iterator(src.tracks))
+      if (e.path().extension() == ".txt") {
+        results = src.tracks;  // KITTI result files, not a state export
+        break;
+      }
+  }
+  if (o.job.trace.empty() || src.ground_truth.empty() || results.empty()) return;
+#ifdef MOT3D_HAVE_FAILURES
+  debug::InspectRequest rq;
+  rq.trace = o.job.trace;
+  rq.gt_dir = fs::is_directory(src.ground_truth) ? src.ground_truth : fs::path(src.ground_truth).parent_path().string();
+  rq.results_dir = results;
+  rq.category = category_from_string(o.category);
+  rq.iou = o.iou;
+  if (!src.sequence.empty()) rq.sequences = {src.sequence};
+  o.failures = debug::find_failures(rq);
+  o.job.failures = &*o.failures;
+#else
+  if (!o.quiet) std::cerr << "mot3d render: ground-truth failures not marked (failure finding is not built yet)\n";
+#endif
+}
 
 void parse_size(const std::string& s, int& w, int& h) {
   const auto x = s.find('x');
@@ -44,6 +102,33 @@ void run(RenderOptions& o) {
   if (!o.frames.empty()) viewer::parse_frame_range(o.frames, o.job.sources.first_frame, o.job.sources.last_frame);
   o.job.write_frames = !o.no_frames;
   if (o.no_overlap) o.job.overlap = false;
+  if ((o.only_failures || o.sheet) && o.job.trace.empty())
+    throw std::invalid_argument(o.only_failures ? "--only-failures needs --trace" : "--sheet needs --trace");
+  o.job.context_frames = o.context.value_or(3);
+  find_ground_truth_failures(o);
+  if (o.sheet) {
+    viewer::DebugSheetRequest rq;
+    rq.trace = o.job.trace;
+    if (std::filesystem::is_directory(rq.trace)) {
+      if (o.job.sources.sequence.empty()) throw std::invalid_argument("--sheet with a --trace folder needs --sequence");
+      rq.trace += "/" + o.job.sources.sequence + ".trace.jsonl";
+    }
+    rq.states = o.job.sources.tracks;
+    if (!rq.states.empty() && std::filesystem::is_directory(rq.states))
+      rq.states += "/" + o.job.sources.sequence + ".jsonl";
+    if (!rq.states.empty() && rq.states.size() >= 4 && rq.states.substr(rq.states.size() - 4) == ".txt") rq.states.clear();
+    rq.gt_dir = o.job.sources.ground_truth;
+    rq.sequence = o.job.sources.sequence;
+    rq.frame = *o.sheet;
+    rq.context = o.context.value_or(1);
+    rq.failures = o.failures ? &*o.failures : nullptr;
+    rq.output_dir = o.job.output_dir;
+    if (o.size != "1280x720") parse_size(o.size, rq.width, rq.height);
+    const std::string path = viewer::render_debug_sheet(rq);
+    if (!o.quiet) std::cerr << "mot3d render: debugging sheet " << path << "\n";
+    return;
+  }
+  if (o.only_failures) o.job.only_kinds = parse_kinds(o.failure_kinds);
   std::unique_ptr<Progress> bar;
   const auto stats = viewer::run_render(o.job, [&](int done, int total) {
     if (!bar) bar = std::make_unique<Progress>("render", total, o.quiet);
@@ -83,6 +168,20 @@ void add_render_command(CLI::App& app) {
   cmd->add_flag("--no-frames", o->no_frames, "Do not write PNG frames (e.g. video only)");
   cmd->add_flag("--no-overlap", o->no_overlap, "Read, render and encode on one thread (default: overlapped)");
   cmd->add_flag("--quiet", o->quiet, "No progress bar or summary");
+  cmd->add_option("--trace", j.trace, "Association trace SSSS.trace.jsonl or folder (mot3d track --trace): marks events");
+  cmd->add_option("--results", o->results,
+                  "KITTI result folder for ground-truth failures with --trace and --gt (default: --tracks if KITTI)");
+  cmd->add_option("--category", o->category, "Category for ground-truth failures")->capture_default_str();
+  cmd->add_option("--iou", o->iou, "3D IoU threshold for ground-truth failures")->capture_default_str();
+  cmd->add_flag("--lifecycle", j.lifecycle_marks, "Also mark terminations and births from the trace");
+  cmd->add_flag("--only-failures", o->only_failures, "Draw only frames with events, with --context frames around each");
+  cmd->add_option("--failure-kinds", o->failure_kinds,
+                  "Events --only-failures keeps: id-switch,fragmentation,false-positive,miss,merge,termination,birth")
+      ->capture_default_str();
+  cmd->add_option("--context", o->context,
+                  "Frames of context around each event (default 3 for --only-failures, 1 for --sheet)");
+  cmd->add_option("--sheet", o->sheet,
+                  "Write one debugging sheet for this frame (OUTPUT/sheet_SSSS_NNNNNN.png; --size default 1920x1080)");
   cmd->callback([o] { run(*o); });
 }
 

@@ -4,6 +4,7 @@
 #include "mot3d/viewer/render_job.hpp"
 
 #include "mot3d/viewer/encode.hpp"
+#include "mot3d/viewer/events.hpp"
 #include "mot3d/viewer/frame_sink.hpp"
 #include "mot3d/viewer/renderer.hpp"
 #include "mot3d/viewer/svg.hpp"
@@ -18,6 +19,21 @@ namespace fs = std::filesystem;
 
 namespace mot3d::viewer {
 
+namespace {
+
+// A trace file, or DIR/SSSS.trace.jsonl for the sequence being drawn.
+std::string trace_file(const std::string& path, const std::string& sequence) {
+  if (!fs::is_directory(path)) {
+    if (!fs::exists(path)) throw std::runtime_error("--trace: " + path + " does not exist");
+    return path;
+  }
+  const std::string f = path + "/" + sequence + ".trace.jsonl";
+  if (!fs::exists(f)) throw std::runtime_error("--trace: no " + sequence + ".trace.jsonl in " + path);
+  return f;
+}
+
+}  // namespace
+
 RenderStats run_render(const RenderJob& job, const RenderProgress& progress) {
   if (job.output_dir.empty()) throw std::invalid_argument("an output folder is required");
   if (job.width < 16 || job.height < 16 || job.width > 16384 || job.height > 16384)
@@ -26,11 +42,30 @@ RenderStats run_render(const RenderJob& job, const RenderProgress& progress) {
   if (job.view) style.view = *job.view;
 
   Sequence seq = load_sequence(job.sources);
-  const std::size_t total = seq.frames.size() - seq.begin;
+  if (job.context_frames < 0) throw std::invalid_argument("--context must be >= 0 frames");
+
+  // Events to mark, and the frames to draw (all from seq.begin, or only around events).
+  EventMarks marks;
+  if (!job.trace.empty()) marks = marks_from_trace(io::read_trace(trace_file(job.trace, seq.name)), seq.name,
+                                                   job.lifecycle_marks);
+  if (job.failures) add_failure_marks(marks, *job.failures, seq.name);
+  std::vector<std::size_t> todo;
+  {
+    std::set<std::int64_t> wanted;
+    if (!job.only_kinds.empty()) {
+      wanted = frames_with_context(marks, job.only_kinds, job.context_frames, seq.frames[seq.begin].frame,
+                                   seq.frames.back().frame);
+      if (wanted.empty()) throw std::runtime_error("--only-failures: no frame of sequence " + seq.name +
+                                                   " has an event of the requested kinds");
+    }
+    for (std::size_t i = seq.begin; i < seq.frames.size(); ++i)
+      if (wanted.empty() || wanted.count(seq.frames[i].frame)) todo.push_back(i);
+  }
+  const std::size_t total = todo.size();
   const double fps = job.fps.value_or(seq.fps);
 
   std::shared_ptr<const io::PointCloud> first_cloud;
-  if (!seq.point_files.empty()) first_cloud = load_frame_points(seq, seq.frames[seq.begin], style.points);
+  if (!seq.point_files.empty()) first_cloud = load_frame_points(seq, seq.frames[todo.front()], style.points);
   const double ground_z = style.ground_z_m.value_or(estimate_ground_z(seq.frames, first_cloud.get()));
 
   fs::create_directories(job.output_dir);
@@ -66,16 +101,18 @@ RenderStats run_render(const RenderJob& job, const RenderProgress& progress) {
   {
     FrameSink sink(frames_dir, style.encode.png_compression, video.get(), overlap);
     std::future<std::shared_ptr<const io::PointCloud>> next;
-    for (std::size_t i = 0; i < seq.frames.size(); ++i) {
+    std::size_t k = 0;  // position in todo
+    for (std::size_t i = 0; i < seq.frames.size() && k < todo.size(); ++i) {
       const auto t0 = std::chrono::steady_clock::now();
       FrameInput& in = seq.frames[i];
       trails.update(in, style);
       rig.update(in.ego, in.time, style.camera);
-      if (i < seq.begin) continue;
-      if (i == seq.begin) in.points = std::move(first_cloud);
+      if (i != todo[k]) continue;
+      if (k == 0) in.points = std::move(first_cloud);
       else if (next.valid()) in.points = next.get();
-      if (i + 1 < seq.frames.size() && !seq.point_files.empty()) next = load(i + 1);
-      const FrameDrawing drawing = build_frame(in, trails, rig.framing(), ground_z, style, job.width, job.height);
+      if (++k < todo.size() && !seq.point_files.empty()) next = load(todo[k]);
+      FrameDrawing drawing = build_frame(in, trails, rig.framing(), ground_z, style, job.width, job.height);
+      if (const auto m = marks.find(in.frame); m != marks.end()) draw_event_marks(drawing, in, m->second, ground_z);
       in.points.reset();  // keep memory flat over long sequences
       renderer.draw(drawing);
       if (job.write_svg) write_svg(job.output_dir + "/svg/" + frame_file_name(in.frame, ".svg"), drawing);

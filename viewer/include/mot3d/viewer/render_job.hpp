@@ -2,11 +2,14 @@
 // an MP4, SVG figures and the trajectories figure. The CLI only fills RenderJob.
 #pragma once
 
+#include "mot3d/debug/failures.hpp"
+#include "mot3d/viewer/events.hpp"
 #include "mot3d/viewer/sequence.hpp"
 #include "mot3d/viewer/style.hpp"
 
 #include <functional>
 #include <optional>
+#include <set>
 #include <string>
 
 namespace mot3d::viewer {
@@ -25,6 +28,14 @@ struct RenderJob {
   /// Read the next cloud and encode the previous frame on other threads while rendering
   /// (unset: on whenever the machine has 2 or more cores).
   std::optional<bool> overlap;
+
+  // Association debugging (docs/readme-debug-visual.md).
+  std::string trace;             ///< SSSS.trace.jsonl or a folder of them: merges marked on the frames
+  const debug::FailureReport* failures = nullptr;  ///< ID switches, fragments, FPs, misses to mark
+  bool lifecycle_marks = false;  ///< also mark terminations and births
+  /// Draw only frames with an event of these kinds, each with `context_frames` around it.
+  std::set<MarkKind> only_kinds;
+  int context_frames = 3;
 };
 
 struct RenderStats {
