@@ -1,0 +1,109 @@
+// find_failures: read the trace and the KITTI folders, evaluate with per-frame
+// matches, replay the trace, attribute every failure.
+#include "mot3d/debug/attribution.hpp"
+#include "mot3d/io/trace_io.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <stdexcept>
+
+namespace fs = std::filesystem;
+
+namespace mot3d::debug {
+
+namespace {
+
+constexpr const char* kSuffix = ".trace.jsonl";
+
+bool ends_with(const std::string& s, const std::string& t) {
+  return s.size() >= t.size() && s.compare(s.size() - t.size(), t.size(), t) == 0;
+}
+
+// sequence -> frames, from a trace file or a folder of SSSS.trace.jsonl.
+std::map<std::string, std::vector<FrameTrace>> load_traces(const std::string& path,
+                                                           const std::vector<std::string>& wanted) {
+  std::map<std::string, std::vector<FrameTrace>> out;
+  auto add_file = [&](const std::string& file) {
+    for (auto& f : io::read_trace(file)) out[f.sequence].push_back(std::move(f.trace));
+  };
+  if (fs::is_directory(path)) {
+    if (!wanted.empty()) {
+      for (const auto& s : wanted) {
+        const std::string file = path + "/" + s + kSuffix;
+        if (!fs::exists(file)) throw std::runtime_error(file + ": trace not found");
+        add_file(file);
+      }
+    } else {
+      std::vector<std::string> files;
+      for (const auto& e : fs::directory_iterator(path))
+        if (e.is_regular_file() && ends_with(e.path().filename().string(), kSuffix)) files.push_back(e.path().string());
+      std::sort(files.begin(), files.end());
+      if (files.empty()) throw std::runtime_error(path + ": no *" + std::string(kSuffix) + " files");
+      for (const auto& f : files) add_file(f);
+    }
+  } else if (fs::exists(path)) {
+    add_file(path);
+  } else {
+    throw std::runtime_error(path + ": trace file or folder not found");
+  }
+  for (auto& [name, frames] : out)
+    std::stable_sort(frames.begin(), frames.end(),
+                     [](const FrameTrace& a, const FrameTrace& b) { return a.frame < b.frame; });
+  return out;
+}
+
+}  // namespace
+
+FailureReport find_failures(const InspectRequest& request) {
+  if (request.category == Category::Unknown) throw std::invalid_argument("inspect: category must be Car, Pedestrian or Cyclist");
+  if (!(request.iou > 0 && request.iou <= 1)) throw std::invalid_argument("inspect: IoU threshold must be in (0, 1]");
+  auto traces = load_traces(request.trace, request.sequences);
+  std::vector<std::string> names = request.sequences;
+  if (names.empty())
+    for (const auto& [name, frames] : traces) names.push_back(name);
+  for (const auto& n : names)
+    if (!traces.count(n)) throw std::runtime_error(request.trace + ": no trace of sequence " + n);
+  if (names.empty()) throw std::runtime_error(request.trace + ": the trace holds no frames");
+
+  eval::KittiEvalRequest er;
+  er.gt_dir = request.gt_dir;
+  er.results_dir = request.results_dir;
+  er.categories = {request.category};
+  er.iou_threshold = request.iou;
+  er.sequences = names;
+  FailureReport report;
+  report.category = request.category;
+  report.iou = request.iou;
+  report.sequences = names;
+  const auto data = eval::load_kitti_sequences(er, &report.warnings);
+  eval::EvalOptions eo;
+  eo.category = request.category;
+  eo.iou_threshold = request.iou;
+  eo.compute_hota = false;
+  eo.record_matches = true;
+  const eval::ClassResult cr = eval::evaluate_class(data, eo);
+  report.score_threshold = cr.best_threshold;
+  for (std::size_t i = 0; i < data.size(); ++i) {
+    const TraceIndex index(traces.at(data[i].name));
+    const TraceCheck check = check_results_against_trace(index, data[i].results, request.category);
+    if (!check.ok())
+      report.warnings.push_back(check.summary(data[i].name) +
+                                " (were the results written by the run that wrote this trace?)");
+    const auto sr = std::find_if(cr.sequences.begin(), cr.sequences.end(),
+                                 [&](const eval::SequenceResult& r) { return r.name == data[i].name; });
+    if (sr == cr.sequences.end()) throw std::runtime_error("evaluator returned no result for " + data[i].name);
+    auto events = analyse_sequence(data[i], *sr, index, request.iou);
+    for (auto& e : events) {
+      if (e.kind == FailureKind::IdSwitch) ++report.id_switches;
+      if (e.kind == FailureKind::Fragmentation || e.also_fragmentation) ++report.fragmentations;
+      if (e.kind == FailureKind::FalsePositive) ++report.false_positives;
+      if (e.kind == FailureKind::Miss) ++report.misses;
+      report.events.push_back(std::move(e));
+    }
+  }
+  sort_events(report.events);
+  return report;
+}
+
+}  // namespace mot3d::debug
