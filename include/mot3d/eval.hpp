@@ -32,6 +32,10 @@ struct EvalOptions {
   bool compute_hota = true;
   /// Keep per-frame matches of the final (best-MOTA) pass in SequenceResult::frames.
   bool record_matches = false;
+  /// CLEAR MOT continuity (Bernardin & Stiefelhagen 2008): a GT/track pair matched in the
+  /// previous frame stays matched while its IoU passes the threshold, before the optimal
+  /// matching of the rest. Off by default, because the reference evaluator does not do it.
+  bool keep_previous_matches = false;
 };
 
 /// Ground truth and results of one sequence, as read from the KITTI files.
@@ -156,6 +160,7 @@ struct KittiEvalRequest {
   bool compute_hota = true;
   bool record_matches = false;
   bool reproduce_score_drift = true;
+  bool keep_previous_matches = false;  ///< see EvalOptions
 };
 
 struct EvalReport {

@@ -16,7 +16,7 @@ struct EvalArgs {
   std::string format = "kitti", gt, results, category = "Car", sequences, seqmap, json, markdown;
   bool markdown_header = false;
   double iou = 0.25;
-  bool no_drift = false, quiet = false, no_per_sequence = false;
+  bool no_drift = false, continuity = false, quiet = false, no_per_sequence = false;
 };
 
 std::vector<std::string> split_list(const std::string& s) {
@@ -36,6 +36,7 @@ void run(const EvalArgs& a) {
   req.seqmap = a.seqmap;
   req.sequences = split_list(a.sequences);
   req.reproduce_score_drift = !a.no_drift;
+  req.keep_previous_matches = a.continuity;
   if (a.category == "all") {
     req.categories = {Category::Car, Category::Pedestrian, Category::Cyclist};
   } else {
@@ -68,6 +69,9 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--json", args->json, "write every metric to this JSON file (atomically)");
   cmd->add_flag("--no-drift", args->no_drift,
                 "average track scores once (the reference re-averages every pass, which drifts)");
+  cmd->add_flag("--keep-previous-matches", args->continuity,
+                "CLEAR MOT continuity: keep last frame's GT/track pairs while they pass the IoU threshold "
+                "(the reference does not)");
   cmd->add_flag("--no-per-sequence", args->no_per_sequence, "omit the per-sequence table");
   cmd->add_flag("--quiet", args->quiet, "print nothing (use with --json)");
   cmd->add_option("--markdown", args->markdown, "print only markdown table rows labelled LABEL (values in %)");

@@ -1,6 +1,8 @@
 // The reference's compute3rdPartyMetrics, on prepared sequences. Accumulation order of
 // every floating-point sum follows the reference (frame order, row order), so that the
 // 4-decimal values agree.
+#include <algorithm>
+#include <unordered_map>
 #include "clear_mot.hpp"
 
 #include "frame_matching.hpp"
@@ -129,7 +131,7 @@ PassResult run_pass(std::vector<PreparedSequence>& seqs, double threshold, doubl
   Sums all;
   double total_cost = 0, modp_sum = 0;  // running sums across sequences, reference order
   MatchWorkspace ws;
-  std::vector<int> candidates, pair_of_g, g_of_t, active;
+  std::vector<int> candidates, pair_of_g, g_of_t, active, kept_t;
   if (record) record->assign(seqs.size(), {});
   for (std::size_t si = 0; si < seqs.size(); ++si) {
     PreparedSequence& seq = seqs[si];
@@ -139,6 +141,7 @@ PassResult run_pass(std::vector<PreparedSequence>& seqs, double threshold, doubl
     double seq_cost = 0, seq_modp = 0;
     TrajectoryBuilder traj(seq.trajectory_ids.size());
     std::vector<FrameMatches>* rec = record ? &(*record)[si] : nullptr;
+    std::unordered_map<int, int> previous;  // GT track id -> result track id, last frame
     for (std::size_t fi = 0; fi < seq.frames.size(); ++fi) {
       Frame& f = seq.frames[fi];
       const int G = static_cast<int>(f.gt.size()), T = static_cast<int>(f.trk.size());
@@ -156,8 +159,28 @@ PassResult run_pass(std::vector<PreparedSequence>& seqs, double threshold, doubl
       for (int p = 0; p < static_cast<int>(f.pairs.size()); ++p)
         if (f.pairs[p].gated && active[f.pairs[p].t]) candidates.push_back(p);
       pair_of_g.assign(static_cast<std::size_t>(G), -1);
+      if (options.keep_previous_matches && !previous.empty()) {
+        // Pairs that continue last frame's correspondence are fixed first.
+        kept_t.assign(static_cast<std::size_t>(T), 0);
+        for (int p : candidates) {
+          const Pair& pr = f.pairs[p];
+          const auto it = previous.find(f.gt[pr.g].track_id);
+          if (it != previous.end() && it->second == f.trk[pr.t].track_id && pair_of_g[pr.g] < 0 && !kept_t[pr.t]) {
+            pair_of_g[pr.g] = p;
+            kept_t[pr.t] = 1;
+          }
+        }
+        candidates.erase(std::remove_if(candidates.begin(), candidates.end(),
+                                        [&](int p) { return pair_of_g[f.pairs[p].g] >= 0 || kept_t[f.pairs[p].t]; }),
+                         candidates.end());
+      }
       match_pairs(f.pairs, candidates, G, T, true, [&](int p) { return f.pairs[p].iou; }, ws,
                   pair_of_g);
+      if (options.keep_previous_matches) {
+        previous.clear();
+        for (int g = 0; g < G; ++g)
+          if (pair_of_g[g] >= 0) previous[f.gt[g].track_id] = f.trk[f.pairs[pair_of_g[g]].t].track_id;
+      }
       g_of_t.assign(static_cast<std::size_t>(T), -1);
 
       long matched = 0;

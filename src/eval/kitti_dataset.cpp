@@ -117,6 +117,7 @@ EvalReport evaluate_kitti(const KittiEvalRequest& req) {
     opt.compute_hota = req.compute_hota;
     opt.record_matches = req.record_matches;
     opt.reproduce_score_drift = req.reproduce_score_drift;
+    opt.keep_previous_matches = req.keep_previous_matches;
     rep.classes.push_back(evaluate_class(data, opt));
   }
   if (rep.classes.size() > 1) rep.overall = overall_row(rep.classes);

@@ -149,3 +149,27 @@ TEST(ClearMot, RejectsBadOptionsAndDuplicateIds) {
     EXPECT_NE(std::string(e.what()).find("appears twice"), std::string::npos) << e.what();
   }
 }
+
+TEST(ClearMot, PreviousFrameMatchesKeptWithContinuityOption) {
+  // GT car 1 in frames 0-2. Track 100 follows it shifted 1 m (IoU 3/5) in every frame;
+  // track 101 sits exactly on it (IoU 1) from frame 1. Pure per-frame optimal matching
+  // (the reference) switches to 101 at frame 1: one IDS. With CLEAR MOT continuity the
+  // pair (1, 100) still passes the 0.5 threshold and is kept: no IDS, 101 is 2 FP.
+  auto s = test::make_sequence("0009", 3);
+  for (int f = 0; f < 3; ++f) {
+    s.gt.push_back(kobj(f, 1, "Car", 0, 20));
+    s.results.push_back(kobj(f, 100, "Car", 1, 20, 1.0));
+    if (f > 0) s.results.push_back(kobj(f, 101, "Car", 0, 20, 1.0));
+  }
+  auto opt = test::options(Category::Car, 0.5);
+  const auto plain = eval::evaluate_class({s}, opt).best;
+  EXPECT_EQ(plain.ids, 1);
+  EXPECT_EQ(plain.fp, 2);  // 100 unmatched in frames 1 and 2
+  EXPECT_NEAR(plain.motp, (0.6 + 1 + 1) / 3, 1e-12);
+  opt.keep_previous_matches = true;
+  const auto kept = eval::evaluate_class({s}, opt).best;
+  EXPECT_EQ(kept.ids, 0);
+  EXPECT_EQ(kept.fp, 2);
+  EXPECT_EQ(kept.tp, 3);
+  EXPECT_NEAR(kept.motp, 0.6, 1e-12);
+}
