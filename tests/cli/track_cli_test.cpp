@@ -82,3 +82,30 @@ TEST(TrackCli, KittiTrainSplitAllClasses) {
   EXPECT_GT(lines, 15000u);  // ~20k Car + Pedestrian + Cyclist boxes
   EXPECT_EQ(types, (std::set<std::string>{"Car", "Cyclist", "Pedestrian"}));
 }
+
+TEST(TrackCli, EmptySequenceGivesAnEmptyResultFile) {
+  const std::string dir = mot3d::test::temp_dir("trackempty");
+  fs::create_directories(dir + "/det");
+  std::ofstream(dir + "/det/0007.txt").close();
+  ASSERT_EQ(run("track --detections " + dir + "/det --output " + dir + "/out --quiet", dir + "/log"), 0)
+      << slurp(dir + "/log");
+  ASSERT_TRUE(fs::exists(dir + "/out/0007.txt"));
+  EXPECT_EQ(fs::file_size(dir + "/out/0007.txt"), 0u);
+  EXPECT_NE(slurp(dir + "/log").find("1 sequences, 0 frames, 0 tracks"), std::string::npos) << slurp(dir + "/log");
+}
+
+TEST(TrackCli, BadConfigAndOverrideAreErrors) {
+  const std::string dir = mot3d::test::temp_dir("trackcfg");
+  fs::create_directories(dir + "/det");
+  std::ofstream(dir + "/det/0000.txt") << "0,2,500,150,600,250,5.0,1.5,1.6,3.9,1,1.6,20,-1.57,-1.6\n";
+  std::ofstream(dir + "/bad.yaml") << "classes:\n  Car:\n    beta: fast\n";
+  EXPECT_EQ(run("track --detections " + dir + "/det --output " + dir + "/out --config " + dir + "/bad.yaml --quiet",
+                dir + "/log"),
+            1);
+  EXPECT_NE(slurp(dir + "/log").find("bad.yaml:3: bad value for 'beta'"), std::string::npos) << slurp(dir + "/log");
+  EXPECT_EQ(run("track --detections " + dir + "/det --output " + dir + "/out --set classes.Car.tau_c=2 --quiet",
+                dir + "/log2"),
+            1);
+  EXPECT_NE(slurp(dir + "/log2").find("tau_c must be in (0, 1)"), std::string::npos) << slurp(dir + "/log2");
+  EXPECT_FALSE(fs::exists(dir + "/out/0000.txt"));
+}
