@@ -46,8 +46,10 @@ RenderStats run_render(const RenderJob& job, const RenderProgress& progress) {
 
   // Events to mark, and the frames to draw (all from seq.begin, or only around events).
   EventMarks marks;
-  if (!job.trace.empty()) marks = marks_from_trace(io::read_trace(trace_file(job.trace, seq.name)), seq.name,
-                                                   job.lifecycle_marks);
+  // Selecting termination / birth frames shows those marks too.
+  const bool lifecycle = job.lifecycle_marks || job.only_kinds.count(MarkKind::Termination) ||
+                         job.only_kinds.count(MarkKind::Birth);
+  if (!job.trace.empty()) marks = marks_from_trace(io::read_trace(trace_file(job.trace, seq.name)), seq.name, lifecycle);
   if (job.failures) add_failure_marks(marks, *job.failures, seq.name);
   std::vector<std::size_t> todo;
   {
