@@ -186,13 +186,18 @@ std::string render_debug_sheet(const DebugSheetRequest& rq) {
   };
 
   // The event: identity errors first, then merges, then terminations / births.
+  // Identity errors count within the context too: a fragment is reported when the new
+  // track first covers the object, a frame or two after the termination and birth.
   std::set<std::int64_t> focus;
   for (int pass = 0; pass < 3 && focus.empty(); ++pass)
-    for (const auto& m : marks_at(rq.frame)) {
-      const bool take = pass == 0 ? (m.kind == MarkKind::IdSwitch || m.kind == MarkKind::Fragmentation)
-                        : pass == 1 ? m.kind == MarkKind::Merge
-                                    : true;
-      if (take) focus.insert(m.track_ids.begin(), m.track_ids.end());
+    for (std::int64_t f = panel_frames[0]; f <= panel_frames[2]; ++f) {
+      if (pass > 0 && f != rq.frame) continue;
+      for (const auto& m : marks_at(f)) {
+        const bool take = pass == 0 ? (m.kind == MarkKind::IdSwitch || m.kind == MarkKind::Fragmentation)
+                          : pass == 1 ? m.kind == MarkKind::Merge
+                                      : true;
+        if (take) focus.insert(m.track_ids.begin(), m.track_ids.end());
+      }
     }
   // Framing: centred on the event's boxes at the frame (from the trace: they all exist there).
   double cx = 0, cy = 0, span = 0;
