@@ -27,7 +27,7 @@ classes:
     min_report_confidence: 0
     max_missed_seconds: 5
     score: product
-    process: {accel: 6, yaw_accel: 1.5, vertical_accel: 0.5, position: 0.10000000000000001, yaw: 0.10000000000000001}
+    process: {accel: 6, yaw_accel: 1.5, vertical_accel: 0.5, position: 0.10000000000000001, yaw: 0.10000000000000001, sensor_frame_position: 4}
     measurement: {xy: 0.5, z: 0.5, yaw: 1}
     initial: {speed: 10, yaw_rate: 1, vertical: 1}
   Pedestrian:
@@ -41,7 +41,7 @@ classes:
     min_report_confidence: 0
     max_missed_seconds: 5
     score: detection
-    process: {accel: 2, yaw_accel: 3, vertical_accel: 0.5, position: 0.10000000000000001, yaw: 0.29999999999999999}
+    process: {accel: 2, yaw_accel: 3, vertical_accel: 0.5, position: 0.10000000000000001, yaw: 0.29999999999999999, sensor_frame_position: 2}
     measurement: {xy: 0.40000000000000002, z: 0.20000000000000001, yaw: 1.5}
     initial: {speed: 2, yaw_rate: 1, vertical: 0.5}
   Cyclist:
@@ -55,6 +55,6 @@ classes:
     min_report_confidence: 0
     max_missed_seconds: 5
     score: confidence
-    process: {accel: 2, yaw_accel: 1.5, vertical_accel: 0.5, position: 0.10000000000000001, yaw: 0.10000000000000001}
+    process: {accel: 2, yaw_accel: 1.5, vertical_accel: 0.5, position: 0.10000000000000001, yaw: 0.10000000000000001, sensor_frame_position: 3}
     measurement: {xy: 0.5, z: 0.5, yaw: 1}
     initial: {speed: 5, yaw_rate: 1, vertical: 1}

@@ -28,6 +28,10 @@ struct ProcessNoise {
   double vertical_accel = 0.5;///< vertical acceleration, m/s^2
   double position = 0.05;     ///< extra position random walk, m/sqrt(s) (model mismatch)
   double yaw = 0.05;          ///< extra yaw random walk, rad/sqrt(s)
+  /// Position random walk added (in quadrature) when tracking in the sensor frame, i.e.
+  /// when Tracker::step gets no ego pose: it stands in for the ego vehicle's own motion,
+  /// which the model does not know. m/sqrt(s).
+  double sensor_frame_position = 0.0;
 };
 
 /// Measurement noise of z = [x, y, z, yaw] (standard deviations).

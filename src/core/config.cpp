@@ -10,9 +10,11 @@ namespace {
 ClassConfig vehicle_defaults() {
   ClassConfig c;
   c.motion = MotionModelKind::CTRV;
-  // Measured on the KITTI train split (README, Tuning): looser than the detector's
-  // true noise because tracking runs in the moving camera frame (no ego motion).
+  // Measured on the KITTI train split (README, Configuration): without ego poses tracking
+  // runs in the moving camera frame, where a position random walk (sensor_frame_position,
+  // 4 m/sqrt(s)) stands in for the ego vehicle's unmodelled motion.
   c.process = {/*accel*/ 6.0, /*yaw_accel*/ 1.5, /*vertical_accel*/ 0.5, /*position*/ 0.1, /*yaw*/ 0.1};
+  c.process.sensor_frame_position = 4.0;
   c.measurement = {/*xy*/ 0.5, /*z*/ 0.5, /*yaw*/ 1.0};
   c.initial = {/*speed*/ 10.0, /*yaw_rate*/ 1.0, /*vertical*/ 1.0};
   return c;
@@ -22,6 +24,7 @@ ClassConfig pedestrian_defaults() {
   ClassConfig c;
   c.motion = MotionModelKind::CV;
   c.process = {/*accel*/ 2.0, /*yaw_accel*/ 3.0, /*vertical_accel*/ 0.5, /*position*/ 0.1, /*yaw*/ 0.3};
+  c.process.sensor_frame_position = 2.0;
   c.measurement = {/*xy*/ 0.4, /*z*/ 0.2, /*yaw*/ 1.5};
   c.initial = {/*speed*/ 2.0, /*yaw_rate*/ 1.0, /*vertical*/ 0.5};
   c.score = ReportScore::Detection;
@@ -38,6 +41,7 @@ TrackerConfig kitti_preset() {
   ClassConfig cyc = vehicle_defaults();
   cyc.motion = MotionModelKind::CV;
   cyc.process.accel = 2.0;
+  cyc.process.sensor_frame_position = 3.0;
   cyc.initial.speed = 5.0;
   cyc.score = ReportScore::Confidence;
   t.classes[static_cast<int>(Category::Cyclist)] = cyc;
@@ -88,7 +92,7 @@ void validate(const TrackerConfig& t) {
     need(c.measurement.xy > 0 && c.measurement.z > 0 && c.measurement.yaw > 0,
          p + "measurement noise must be > 0");
     need(c.process.accel >= 0 && c.process.yaw_accel >= 0 && c.process.vertical_accel >= 0 &&
-             c.process.position >= 0 && c.process.yaw >= 0,
+             c.process.position >= 0 && c.process.yaw >= 0 && c.process.sensor_frame_position >= 0,
          p + "process noise must be >= 0");
     need(c.initial.speed > 0 && c.initial.yaw_rate > 0 && c.initial.vertical > 0,
          p + "initial uncertainty must be > 0");

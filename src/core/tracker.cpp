@@ -8,6 +8,7 @@
 #include "tracklet.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -96,6 +97,11 @@ struct Tracker::Impl {
   double last_time = 0;
   std::int64_t last_frame = 0;
 
+  // This step's class parameters: the process noise gains the sensor-frame random walk
+  // when there is no ego pose.
+  std::array<ClassConfig, kNumCategories> step_cfg;
+  const ClassConfig& of(Category c) const { return step_cfg[static_cast<std::size_t>(c)]; }
+
   MotionModelKind model_for(Category c) const {
     return cfg.ablation.force_cv ? MotionModelKind::CV : cfg.of(c).motion;
   }
@@ -139,6 +145,11 @@ FrameResult Tracker::step(std::int64_t frame, double time, const std::vector<Det
   if (ego_pose)
     for (auto& d : world) d.box = to_world(d.box, *ego_pose);
 
+  for (int c = 0; c < kNumCategories; ++c) {
+    ClassConfig cc = m.cfg.classes[static_cast<std::size_t>(c)];
+    if (!ego_pose) cc.process.position = std::hypot(cc.process.position, cc.process.sensor_frame_position);
+    m.step_cfg[static_cast<std::size_t>(c)] = cc;
+  }
   if (trace) {
     trace->clear();
     trace->frame = frame;
@@ -148,7 +159,7 @@ FrameResult Tracker::step(std::int64_t frame, double time, const std::vector<Det
     t.associated_now = t.born_now = t.removed = false;
     t.detection_now = -1;
     const double dt = std::min(time - t.tail_time, m.cfg.max_dt);
-    t.predicted = t.tail.predicted(dt, m.cfg.of(t.category).process);
+    t.predicted = t.tail.predicted(dt, m.of(t.category).process);
   }
   for (int ci = 0; ci < kNumCategories; ++ci) {
     const Category c = static_cast<Category>(ci);
@@ -177,7 +188,7 @@ FrameResult Tracker::step(std::int64_t frame, double time, const std::vector<Det
 void Tracker::Impl::process_class(Category c, std::int64_t frame, double time,
                                   const std::vector<Detection>& dets, const std::vector<int>& det_ids,
                                   FrameTrace* trace) {
-  const ClassConfig& cc = cfg.of(c);
+  const ClassConfig& cc = of(c);
   const motion::MeasMat R = motion::measurement_covariance(cc.measurement);
   std::vector<Tracklet*> high, low;
   for (auto& t : tracks) {
@@ -271,7 +282,7 @@ FrameResult Tracker::Impl::report(std::int64_t frame, double time, const std::op
   r.time = time;
   r.tracks.reserve(tracks.size());
   for (const Tracklet& t : tracks) {
-    const ClassConfig& cc = cfg.of(t.category);
+    const ClassConfig& cc = of(t.category);
     motion::Ekf est = t.current();
     motion::Ekf next = est.predicted(cfg.predict_dt, cc.process);
     if (pose) {  // back into this frame's ego frame

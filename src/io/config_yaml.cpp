@@ -86,7 +86,8 @@ void apply_class(const Ctx& ctx, const YAML::Node& node, ClassConfig& c, const s
                            {"yaw_accel", num(c.process.yaw_accel, "yaw_accel")},
                            {"vertical_accel", num(c.process.vertical_accel, "vertical_accel")},
                            {"position", num(c.process.position, "position")},
-                           {"yaw", num(c.process.yaw, "yaw")}});
+                           {"yaw", num(c.process.yaw, "yaw")},
+                           {"sensor_frame_position", num(c.process.sensor_frame_position, "sensor_frame_position")}});
               }},
              {"measurement",
               [&](const YAML::Node& n) {
@@ -258,7 +259,8 @@ std::string tracker_config_to_yaml(const TrackerConfig& t) {
     e << YAML::Key << "accel" << YAML::Value << c.process.accel << YAML::Key << "yaw_accel" << YAML::Value
       << c.process.yaw_accel << YAML::Key << "vertical_accel" << YAML::Value << c.process.vertical_accel
       << YAML::Key << "position" << YAML::Value << c.process.position << YAML::Key << "yaw" << YAML::Value
-      << c.process.yaw << YAML::EndMap;
+      << c.process.yaw << YAML::Key << "sensor_frame_position" << YAML::Value << c.process.sensor_frame_position
+      << YAML::EndMap;
     e << YAML::Key << "measurement" << YAML::Value << YAML::Flow << YAML::BeginMap;
     e << YAML::Key << "xy" << YAML::Value << c.measurement.xy << YAML::Key << "z" << YAML::Value
       << c.measurement.z << YAML::Key << "yaw" << YAML::Value << c.measurement.yaw << YAML::EndMap;

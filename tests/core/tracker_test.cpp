@@ -131,7 +131,7 @@ TEST(TrackerScenario, CtrvPredictsATurningCarBetterThanCv) {
 }
 
 TEST(TrackerScenario, EgoMotionGivesTheSameWorldTrack) {
-  // One car seen (a) in the world frame without poses and (b) from a moving, turning
+  // One car seen (a) in the world frame (identity pose) and (b) from a moving, turning
   // ego with poses: the reported boxes, mapped to the world, agree.
   Tracker world_tracker(kitti_preset()), ego_tracker(kitti_preset());
   std::mt19937 rng(5);
@@ -146,7 +146,7 @@ TEST(TrackerScenario, EgoMotionGivesTheSameWorldTrack) {
     e.box.y = -s * dx + c * dy;
     e.box.z = d.box.z - pose.z;
     e.box.yaw = wrap_angle(d.box.yaw - pose.yaw);
-    const FrameResult a = world_tracker.step(f, t, {d});
+    const FrameResult a = world_tracker.step(f, t, {d}, EgoPose{});  // world frame = identity pose
     const FrameResult b = ego_tracker.step(f, t, {e}, pose);
     ASSERT_EQ(a.tracks.size(), b.tracks.size());
     const Box3D& wb = a.tracks[0].box;
@@ -232,4 +232,24 @@ TEST(TrackerOutput, ResetMakesSequencesIndependentOfOrder) {
   run(a, 50);  // a has already tracked another sequence
   a.reset();
   EXPECT_EQ(run(a, 0), run(b, 0));
+}
+
+TEST(TrackerScenario, SensorFrameNoiseOnlyWithoutEgoPoses) {
+  // The sensor-frame random walk widens the prediction only when no pose is given.
+  TrackerConfig cfg = kitti_preset();
+  Tracker with_pose(cfg), without(cfg);
+  std::mt19937 rng(12);
+  for (int f = 0; f < 5; ++f) {
+    const Detection d = car_at({10 + f, 0, 0}, rng);
+    with_pose.step(f, f * kDt, {d}, EgoPose{});
+    without.step(f, f * kDt, {d});
+  }
+  const auto a = with_pose.step(5, 0.5, {}, EgoPose{});  // coasting: prediction only
+  const auto b = without.step(5, 0.5, {});
+  ASSERT_EQ(a.tracks.size(), 1u);
+  ASSERT_EQ(b.tracks.size(), 1u);
+  const double q = cfg.of(Category::Car).process.sensor_frame_position;
+  // Over one 0.1 s step (prediction to the frame, then to the next one) the position
+  // variance grows by at least q^2 * 0.1 m^2 more without poses.
+  EXPECT_GT(b.tracks[0].covariance(0, 0) - a.tracks[0].covariance(0, 0), 0.9 * q * q * 0.1);
 }

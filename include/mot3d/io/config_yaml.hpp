@@ -17,7 +17,7 @@
 //       beta, tau_c, gate_log_affinity, size_window, termination_constant,
 //       birth_confidence_factor, min_report_confidence, max_missed_seconds,
 //       score: detection|confidence|product   # reported score of this class
-//       process: {accel, yaw_accel, vertical_accel, position, yaw}
+//       process: {accel, yaw_accel, vertical_accel, position, yaw, sensor_frame_position}
 //       measurement: {xy, z, yaw}
 //       initial: {speed, yaw_rate, vertical}
 #pragma once
