@@ -12,8 +12,10 @@ using namespace mot3d::lap;
 
 namespace {
 
-// Best (max cardinality, then min cost) by enumerating every injective row->col map.
+// Best by enumerating every partial injective row->col map: without a limit the most
+// pairs then the lowest cost; with one, the lowest sum of (cost - limit) over pairs.
 std::pair<int, double> brute_force(const SparseCost& m, double max_cost) {
+  const bool optional = std::isfinite(max_cost);
   std::vector<std::vector<double>> c(static_cast<std::size_t>(m.rows),
                                      std::vector<double>(static_cast<std::size_t>(m.cols), INFINITY));
   for (const auto& e : m.entries)
@@ -23,6 +25,14 @@ std::pair<int, double> brute_force(const SparseCost& m, double max_cost) {
   std::vector<char> used(static_cast<std::size_t>(m.cols), 0);
   std::function<void(int, int, double)> rec = [&](int r, int n, double cost) {
     if (r == m.rows) {
+      if (optional) {
+        const double objective = cost - n * max_cost, best_objective = best_cost - best_n * max_cost;
+        if (objective < best_objective - 1e-12) {
+          best_n = n;
+          best_cost = cost;
+        }
+        return;
+      }
       if (n > best_n || (n == best_n && cost < best_cost - 1e-12)) {
         best_n = n;
         best_cost = cost;
@@ -66,9 +76,29 @@ TEST(Hungarian, MatchesBruteForceOnRandomSparseMatrices) {
     const Assignment a = solve_hungarian(m, limit);
     check_consistent(a, m);
     const auto [n, best] = brute_force(m, limit);
-    ASSERT_EQ(a.size(), n) << "trial " << trial;
-    ASSERT_NEAR(a.total_cost, best, 1e-9) << "trial " << trial;
+    if (std::isfinite(limit)) {  // the objective is what must be optimal (ties may differ)
+      ASSERT_NEAR(a.total_cost - a.size() * limit, best - n * limit, 1e-9) << "trial " << trial;
+    } else {
+      ASSERT_EQ(a.size(), n) << "trial " << trial;
+      ASSERT_NEAR(a.total_cost, best, 1e-9) << "trial " << trial;
+    }
   }
+}
+
+TEST(Hungarian, WithALimitAPairMustPayForItself) {
+  // rows a, b; cols x, y: a-x 1, a-y 6, b-x 6, limit 6.5. Most pairs would be a-y + b-x
+  // (12); with unassigned rows/columns costing 3.25 each, a-x alone (1 + 2 * 3.25) wins.
+  SparseCost m;
+  m.clear(2, 2);
+  m.add(0, 0, 1);
+  m.add(0, 1, 6);
+  m.add(1, 0, 6);
+  const Assignment limited = solve_hungarian(m, 6.5);
+  EXPECT_EQ(limited.size(), 1);
+  EXPECT_EQ(limited.row_to_col[0], 0);
+  const Assignment most = solve_hungarian(m);
+  EXPECT_EQ(most.size(), 2);
+  EXPECT_DOUBLE_EQ(most.total_cost, 12.0);
 }
 
 TEST(Hungarian, PrefersGlobalOptimumOverGreedy) {

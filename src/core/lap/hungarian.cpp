@@ -119,27 +119,35 @@ Assignment solve_hungarian(const SparseCost& m, double max_cost) {
     const int nr = static_cast<int>(comp_rows[c].size()), nc = static_cast<int>(comp_cols[c].size());
     const bool transpose = nr > nc;  // dense solver needs rows <= cols
     const int n = transpose ? nc : nr, mm = transpose ? nr : nc;
+    // With a finite max_cost, leaving a row or a column unassigned costs max_cost / 2
+    // each, so a pair is taken only where it lowers the total: dense cells hold
+    // cost - max_cost and every row has a private zero-cost "unassigned" column. Without
+    // a limit, the most pairs are taken, and among those the cheapest.
+    const bool optional = std::isfinite(max_cost);
+    const double shift = optional ? max_cost : 0.0;
+    const int width = optional ? mm + n : mm;
     double sum = 0;
-    for (const CostEntry* e : comp_entries[c]) sum += std::abs(e->cost);
-    // Larger than any total of real costs: minimising total cost first minimises the
-    // number of "big" (infeasible) pairs, i.e. maximises the feasible cardinality.
+    for (const CostEntry* e : comp_entries[c]) sum += std::abs(e->cost - shift);
+    // Larger than any total of real cells: minimising the total first avoids "big" cells.
     const double big = 2.0 * sum + 1.0;
-    std::vector<double> dense(static_cast<std::size_t>(n * mm), big);
+    std::vector<double> dense(static_cast<std::size_t>(n * width), big);
     for (const CostEntry* e : comp_entries[c]) {
       const int r = local[static_cast<std::size_t>(e->row)];
       const int k = local[static_cast<std::size_t>(m.rows + e->col)];
       const int i = transpose ? k : r, j = transpose ? r : k;
-      dense[static_cast<std::size_t>(i * mm + j)] = e->cost;
+      dense[static_cast<std::size_t>(i * width + j)] = e->cost - shift;
     }
-    const std::vector<int> assign = dense_hungarian(dense, n, mm);
+    if (optional)
+      for (int i = 0; i < n; ++i) dense[static_cast<std::size_t>(i * width + mm + i)] = 0.0;
+    const std::vector<int> assign = dense_hungarian(dense, n, width);
     for (int i = 0; i < n; ++i) {
       const int j = assign[static_cast<std::size_t>(i)];
-      if (j < 0 || dense[static_cast<std::size_t>(i * mm + j)] >= big) continue;
+      if (j < 0 || j >= mm || dense[static_cast<std::size_t>(i * width + j)] >= big) continue;
       const int r = transpose ? comp_rows[c][static_cast<std::size_t>(j)] : comp_rows[c][static_cast<std::size_t>(i)];
       const int k = transpose ? comp_cols[c][static_cast<std::size_t>(i)] : comp_cols[c][static_cast<std::size_t>(j)];
       out.row_to_col[static_cast<std::size_t>(r)] = k;
       out.col_to_row[static_cast<std::size_t>(k)] = r;
-      out.total_cost += dense[static_cast<std::size_t>(i * mm + j)];
+      out.total_cost += dense[static_cast<std::size_t>(i * width + j)] + shift;
     }
   }
   return out;

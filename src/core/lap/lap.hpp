@@ -34,9 +34,10 @@ struct Assignment {
 
 constexpr double kNoLimit = std::numeric_limits<double>::infinity();
 
-/// Optimal: among assignments of maximum cardinality over feasible entries, the one of
-/// minimum total cost. Solved per connected component of the feasibility graph, so a
-/// mostly infeasible matrix costs little.
+/// Optimal. With a finite max_cost: minimum of (sum of assigned costs) + max_cost/2 for
+/// every unassigned row and column, i.e. a pair is kept only where it pays for itself.
+/// Without a limit: among assignments of maximum cardinality, the cheapest. Solved per
+/// connected component of the feasibility graph, so a mostly infeasible matrix is cheap.
 Assignment solve_hungarian(const SparseCost& m, double max_cost = kNoLimit);
 /// Smallest cost first (ties: lower row, then lower column).
 Assignment solve_greedy(const SparseCost& m, double max_cost = kNoLimit);
