@@ -4,6 +4,7 @@
 
 #include "association/association.hpp"
 #include "mot3d/angles.hpp"
+#include "mot3d/ego_pose.hpp"
 #include "mot3d/trace.hpp"
 #include "tracklet.hpp"
 
@@ -36,16 +37,6 @@ void check_detection(const Detection& d, std::size_t i) {
     if (!std::isfinite(x)) throw std::invalid_argument("detection " + std::to_string(i) + ": non-finite value");
   if (b.l < 0 || b.w < 0 || b.h < 0)
     throw std::invalid_argument("detection " + std::to_string(i) + ": negative size");
-}
-
-Box3D to_world(const Box3D& b, const EgoPose& p) {
-  const double c = std::cos(p.yaw), s = std::sin(p.yaw);
-  Box3D w = b;
-  w.x = p.x + c * b.x - s * b.y;
-  w.y = p.y + s * b.x + c * b.y;
-  w.z = p.z + b.z;
-  w.yaw = wrap_angle(b.yaw + p.yaw);
-  return w;
 }
 
 void apply_extension(Tracklet& t, const Detection& d, int det_index, const AffinityTerms& a,

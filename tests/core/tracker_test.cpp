@@ -240,7 +240,7 @@ TEST(TrackerScenario, SensorFrameNoiseOnlyWithoutEgoPoses) {
   Tracker with_pose(cfg), without(cfg);
   std::mt19937 rng(12);
   for (int f = 0; f < 5; ++f) {
-    const Detection d = car_at({10 + f, 0, 0}, rng);
+    const Detection d = car_at({10.0 + f, 0, 0}, rng);
     with_pose.step(f, f * kDt, {d}, EgoPose{});
     without.step(f, f * kDt, {d});
   }

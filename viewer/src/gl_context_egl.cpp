@@ -129,33 +129,6 @@ std::unique_ptr<GlContext> GlContext::create(int width, int height) {
 
 }  // namespace mot3d::viewer::detail
 
-// ---- glX interposition (see gl_context_osmesa.cpp) ---------------------------------
-namespace {
-using ProcAddress = void (*)();
-int dummy_display = 0;
-void* fake_current_display() { return &dummy_display; }
-}  // namespace
-
-extern "C" {
-
-__attribute__((visibility("default"))) ProcAddress glXGetProcAddressARB(const unsigned char* name) {
-  const char* n = reinterpret_cast<const char*>(name);
-  if (std::strncmp(n, "glX", 3) == 0)
-    return std::strcmp(n, "glXGetCurrentDisplay") == 0 ? reinterpret_cast<ProcAddress>(&fake_current_display)
-                                                       : nullptr;
-  return reinterpret_cast<ProcAddress>(eglGetProcAddress(n));
-}
-
-__attribute__((visibility("default"))) ProcAddress glXGetProcAddress(const unsigned char* name) {
-  return glXGetProcAddressARB(name);
-}
-
-__attribute__((visibility("default"))) int glXQueryVersion(void*, int* major, int* minor) {
-  if (major) *major = 1;
-  if (minor) *minor = 4;
-  return 1;
-}
-
-__attribute__((visibility("default"))) const char* glXGetClientString(void*, int) { return ""; }
-
-}  // extern "C"
+// The glX functions GLEW calls are defined once, in glx_interposition.cpp; this context
+// answers their gl* lookups.
+void* mot3d_viewer_gl_proc_address(const char* name) { return reinterpret_cast<void*>(eglGetProcAddress(name)); }

@@ -2,6 +2,7 @@
 // its frame (KITTI files after camera_to_ground; state exports: the tracker reports in
 // the ego frame). With ego poses everything is moved into the world frame, so that the
 // ego drives through a still scene and trails show real motion.
+#include "mot3d/ego_pose.hpp"
 #include "mot3d/viewer/sequence.hpp"
 
 #include "mot3d/angles.hpp"
@@ -68,26 +69,16 @@ std::string stem_of(const std::string& path) {
   return name;
 }
 
-Box3D move_box(const Box3D& b, const EgoPose& p) {
-  const double c = std::cos(p.yaw), s = std::sin(p.yaw);
-  Box3D o = b;
-  o.x = p.x + c * b.x - s * b.y;
-  o.y = p.y + s * b.x + c * b.y;
-  o.z = b.z + p.z;
-  o.yaw = wrap_angle(b.yaw + p.yaw);
-  return o;
-}
-
 void move_frame(FrameInput& f) {
   const EgoPose& p = f.ego;
   const Eigen::Matrix2d R = Eigen::Rotation2Dd(p.yaw).toRotationMatrix();
   for (auto& t : f.tracks) {
-    t.box = move_box(t.box, p);
+    t.box = to_world(t.box, p);
     t.predicted_xy = R * t.predicted_xy + Eigen::Vector2d(p.x, p.y);
     t.predicted_cov_xy = R * t.predicted_cov_xy * R.transpose();
   }
-  for (auto& d : f.detections) d.box = move_box(d.box, p);
-  for (auto& g : f.ground_truth) g.box = move_box(g.box, p);
+  for (auto& d : f.detections) d.box = to_world(d.box, p);
+  for (auto& g : f.ground_truth) g.box = to_world(g.box, p);
 }
 
 struct Loaded {
