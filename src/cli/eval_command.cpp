@@ -1,5 +1,6 @@
 // `mot3d eval`: KITTI 3D MOT metrics (AB3DMOT protocol) and HOTA. Thin wrapper over
 // mot3d::eval::evaluate_kitti.
+#include "arguments.hpp"
 #include "commands.hpp"
 
 #include "mot3d/eval.hpp"
@@ -19,14 +20,6 @@ struct EvalArgs {
   bool no_drift = false, continuity = false, quiet = false, no_per_sequence = false;
 };
 
-std::vector<std::string> split_list(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  for (std::string item; std::getline(ss, item, ',');)
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
 void run(const EvalArgs& a) {
   if (a.format != "kitti") throw std::runtime_error("--format: only 'kitti' is supported");
   eval::KittiEvalRequest req;
@@ -37,13 +30,7 @@ void run(const EvalArgs& a) {
   req.sequences = split_list(a.sequences);
   req.reproduce_score_drift = !a.no_drift;
   req.keep_previous_matches = a.continuity;
-  if (a.category == "all") {
-    req.categories = {Category::Car, Category::Pedestrian, Category::Cyclist};
-  } else {
-    const Category c = category_from_string(a.category);
-    if (c == Category::Unknown) throw std::runtime_error("--category must be Car, Pedestrian, Cyclist or all");
-    req.categories = {c};
-  }
+  req.categories = categories_of(a.category);
   const eval::EvalReport rep = eval::evaluate_kitti(req);
   for (const auto& w : rep.warnings) std::cerr << "mot3d eval: warning: " << w << "\n";
   if (!a.json.empty()) eval::write_report_json(a.json, rep);

@@ -1,5 +1,6 @@
 // `mot3d inspect`: failure frames of a traced run against KITTI ground truth
 // (mot3d::debug::find_failures), optionally a debugging sheet for one frame.
+#include "arguments.hpp"
 #include "commands.hpp"
 
 #include "mot3d/debug/failures.hpp"
@@ -27,14 +28,6 @@ struct InspectArgs {
   int context = 1;
   bool quiet = false;
 };
-
-std::vector<std::string> split_list(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  for (std::string item; std::getline(ss, item, ',');)
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
 
 void run(const InspectArgs& a) {
   debug::InspectRequest rq;

@@ -1,5 +1,6 @@
 // `mot3d track`: read a KITTI-format detection folder, run the tracker per
 // sequence (sequences in parallel), write KITTI result files atomically.
+#include "arguments.hpp"
 #include "commands.hpp"
 #include "progress.hpp"
 
@@ -33,26 +34,6 @@ struct TrackOptions {
   double frame_rate = 10.0;
   int jobs = 0;
 };
-
-std::vector<std::string> split_list(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
-std::vector<Category> categories_of(const std::string& s) {
-  if (s == "all") return {Category::Car, Category::Pedestrian, Category::Cyclist};
-  std::vector<Category> out;
-  for (const auto& part : split_list(s)) {
-    const Category c = category_from_string(part);
-    if (c == Category::Unknown) throw std::invalid_argument("--category: unknown class '" + part + "'");
-    out.push_back(c);
-  }
-  return out;
-}
 
 // Detection files of one class: DIR/<prefix>_<Class>/ if such a folder exists, else DIR.
 std::string class_folder(const std::string& dir, Category c) {

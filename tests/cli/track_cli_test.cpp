@@ -1,4 +1,5 @@
 // `mot3d track` end to end through the built binary.
+#include "run_binary.hpp"
 #include "mot3d/io/kitti.hpp"
 #include "shared_data.hpp"
 
@@ -11,17 +12,8 @@
 
 namespace fs = std::filesystem;
 
-namespace {
-int run(const std::string& args, const std::string& log) {
-  const std::string cmd = std::string(MOT3D_BINARY) + " " + args + " > " + log + " 2>&1";
-  const int rc = std::system(cmd.c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
-std::string slurp(const std::string& p) {
-  std::ifstream in(p);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-}  // namespace
+using mot3d::test::run_mot3d;
+using mot3d::test::slurp;
 
 TEST(TrackCli, TracksAStraightCarAndWritesKittiResults) {
   const std::string dir = mot3d::test::temp_dir("trackcli");
@@ -30,7 +22,7 @@ TEST(TrackCli, TracksAStraightCarAndWritesKittiResults) {
   for (int i = 0; i < 20; ++i)  // a car 2 m right, driving away along its heading at 5 m/s
     f << i << ",2,500,150,600,250,5.0,1.5,1.6,3.9,2.0,1.6," << 20 + 0.5 * i << ",-1.5708,-1.6\n";
   f.close();
-  ASSERT_EQ(run("track --detections " + dir + "/det --category Car --output " + dir + "/out --export-states " + dir +
+  ASSERT_EQ(run_mot3d("track --detections " + dir + "/det --category Car --output " + dir + "/out --export-states " + dir +
                     "/states --quiet",
                 dir + "/log"),
             0)
@@ -51,17 +43,17 @@ TEST(TrackCli, MalformedInputFailsWithFileLineAndWritesNothing) {
   fs::create_directories(dir + "/det");
   std::ofstream(dir + "/det/0000.txt") << "0,2,500,150,600,250,5.0,1.5,1.6,3.9,1,1.6,20,-1.57,-1.6\n"
                                        << "1,2,500,150,600,250,5.0,1.5,nan,3.9,1,1.6,20,-1.57,-1.6\n";
-  EXPECT_EQ(run("track --detections " + dir + "/det --output " + dir + "/out --quiet", dir + "/log"), 1);
+  EXPECT_EQ(run_mot3d("track --detections " + dir + "/det --output " + dir + "/out --quiet", dir + "/log"), 1);
   EXPECT_NE(slurp(dir + "/log").find("0000.txt:2: field 'w' is not finite"), std::string::npos) << slurp(dir + "/log");
   EXPECT_FALSE(fs::exists(dir + "/out/0000.txt"));
-  EXPECT_EQ(run("track --detections " + dir + "/missing --output " + dir + "/out --quiet", dir + "/log2"), 1);
+  EXPECT_EQ(run_mot3d("track --detections " + dir + "/missing --output " + dir + "/out --quiet", dir + "/log2"), 1);
   EXPECT_NE(slurp(dir + "/log2").find("not found"), std::string::npos);
 }
 
 TEST(TrackCli, KittiTrainSplitAllClasses) {
   MOT3D_REQUIRE_SHARED("data/kitti/detection/pointrcnn_Car");
   const std::string dir = mot3d::test::temp_dir("kittitrain");
-  ASSERT_EQ(run("track --detections " + mot3d::test::shared_path("data/kitti/detection") + " --calib " +
+  ASSERT_EQ(run_mot3d("track --detections " + mot3d::test::shared_path("data/kitti/detection") + " --calib " +
                     mot3d::test::shared_path("data/kitti/calib") + " --category all --output " + dir + " --quiet",
                 dir + ".log"),
             0)
@@ -87,7 +79,7 @@ TEST(TrackCli, EmptySequenceGivesAnEmptyResultFile) {
   const std::string dir = mot3d::test::temp_dir("trackempty");
   fs::create_directories(dir + "/det");
   std::ofstream(dir + "/det/0007.txt").close();
-  ASSERT_EQ(run("track --detections " + dir + "/det --output " + dir + "/out --quiet", dir + "/log"), 0)
+  ASSERT_EQ(run_mot3d("track --detections " + dir + "/det --output " + dir + "/out --quiet", dir + "/log"), 0)
       << slurp(dir + "/log");
   ASSERT_TRUE(fs::exists(dir + "/out/0007.txt"));
   EXPECT_EQ(fs::file_size(dir + "/out/0007.txt"), 0u);
@@ -99,11 +91,11 @@ TEST(TrackCli, BadConfigAndOverrideAreErrors) {
   fs::create_directories(dir + "/det");
   std::ofstream(dir + "/det/0000.txt") << "0,2,500,150,600,250,5.0,1.5,1.6,3.9,1,1.6,20,-1.57,-1.6\n";
   std::ofstream(dir + "/bad.yaml") << "classes:\n  Car:\n    beta: fast\n";
-  EXPECT_EQ(run("track --detections " + dir + "/det --output " + dir + "/out --config " + dir + "/bad.yaml --quiet",
+  EXPECT_EQ(run_mot3d("track --detections " + dir + "/det --output " + dir + "/out --config " + dir + "/bad.yaml --quiet",
                 dir + "/log"),
             1);
   EXPECT_NE(slurp(dir + "/log").find("bad.yaml:3: bad value for 'beta'"), std::string::npos) << slurp(dir + "/log");
-  EXPECT_EQ(run("track --detections " + dir + "/det --output " + dir + "/out --set classes.Car.tau_c=2 --quiet",
+  EXPECT_EQ(run_mot3d("track --detections " + dir + "/det --output " + dir + "/out --set classes.Car.tau_c=2 --quiet",
                 dir + "/log2"),
             1);
   EXPECT_NE(slurp(dir + "/log2").find("tau_c must be in (0, 1)"), std::string::npos) << slurp(dir + "/log2");

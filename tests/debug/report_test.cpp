@@ -1,4 +1,5 @@
 // Severity, ordering, JSON, input errors and the CLI of the failure finder.
+#include "run_binary.hpp"
 #include "scene.hpp"
 
 #include "mot3d/io/errors.hpp"
@@ -25,11 +26,7 @@ Scene occlusion_scene() {
   return sc;
 }
 
-int run(const std::string& args) {
-  const std::string cmd = std::string(MOT3D_BINARY) + " " + args + " > /dev/null 2>&1";
-  const int rc = std::system(cmd.c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
+int run(const std::string& args) { return mot3d::test::run_mot3d(args); }
 
 }  // namespace
 

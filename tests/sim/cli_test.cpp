@@ -1,6 +1,7 @@
 // The built `mot3d` binary: `simulate` without arguments uses the embedded scenario
 // (no examples/ needed), bad scenarios give file:line and exit 1 with no output,
 // and `mot3d demo` runs end to end, reporting sub-commands that are not built yet.
+#include "run_binary.hpp"
 #include "shared_data.hpp"
 
 #include <gtest/gtest.h>
@@ -16,20 +17,10 @@
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using mot3d::test::slurp;
+int sh(const std::string& cmd, const std::string& log) { return mot3d::test::run_shell(cmd, log); }
 
 // Runs a shell command line, output to `log`; returns the exit status.
-int sh(const std::string& cmd, const std::string& log) {
-  const int rc = std::system((cmd + " > '" + log + "' 2>&1").c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : 128;
-}
-
 TEST(SimulateCli, EmbeddedScenarioFromAnEmptyFolder) {
   const std::string dir = mot3d::test::temp_dir("cli_embedded");
   const int rc = sh("cd '" + dir + "' && '" MOT3D_BINARY "' simulate --output out --no-clouds", dir + "/log");

@@ -1,5 +1,6 @@
 // Simulate -> track -> evaluate with the built binary. Skips (with the reason) while
 // `mot3d track` or `mot3d eval` are still placeholders that exit 2.
+#include "run_binary.hpp"
 #include "mot3d/io/kitti.hpp"
 #include "mot3d/sim/scenario_yaml.hpp"
 #include "mot3d/sim/simulator.hpp"
@@ -21,18 +22,8 @@ namespace mot3d::sim {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-int run(const std::string& args, const std::string& log) {
-  const int rc = std::system(("'" MOT3D_BINARY "' " + args + " > '" + log + "' 2>&1").c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : 128;
-}
+using mot3d::test::slurp;
+int run(const std::string& args, const std::string& log) { return mot3d::test::run_mot3d(args, log); }
 
 std::string example(const std::string& name) {
   return std::string(MOT3D_SOURCE_DIR) + "/examples/scenarios/" + name;

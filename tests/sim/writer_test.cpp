@@ -1,4 +1,5 @@
 // The dataset folder: every file readable by mot3d::io, consistent with the simulator.
+#include "run_binary.hpp"
 #include "mot3d/io/kitti.hpp"
 #include "mot3d/sim/scenario_yaml.hpp"
 #include "mot3d/sim/writer.hpp"
@@ -15,13 +16,7 @@ namespace mot3d::sim {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string slurp(const fs::path& p) { return mot3d::test::slurp(p.string()); }
 
 Scenario short_intersection() {
   Scenario s = default_scenario();

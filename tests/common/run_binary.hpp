@@ -1,0 +1,32 @@
+// Helpers for tests that run the built `mot3d` binary and read what it wrote.
+#pragma once
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace mot3d::test {
+
+/// The whole file (binary-safe); "" if it cannot be opened.
+inline std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// Runs a shell command line with stdout and stderr into `log`; returns its exit status
+/// (128 if it did not exit normally).
+inline int run_shell(const std::string& command, const std::string& log = "/dev/null") {
+  const int rc = std::system((command + " > '" + log + "' 2>&1").c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : 128;
+}
+
+/// Runs `mot3d ARGS`; see run_shell.
+inline int run_mot3d(const std::string& args, const std::string& log = "/dev/null") {
+  return run_shell("'" + std::string(MOT3D_BINARY) + "' " + args, log);
+}
+
+}  // namespace mot3d::test
