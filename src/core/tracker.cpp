@@ -83,6 +83,8 @@ void merge_into(Tracklet& into, Tracklet& other) {
 struct Tracker::Impl {
   TrackerConfig cfg;
   std::vector<Tracklet> tracks;  // all classes
+  std::vector<Detection> world;  // per-frame scratch, reused
+  std::vector<int> class_ids;    // per-frame scratch, reused
   std::int64_t next_id = 1;
   bool has_time = false;
   double last_time = 0;
@@ -132,9 +134,12 @@ FrameResult Tracker::step(std::int64_t frame, double time, const std::vector<Det
                                 " (t=" + std::to_string(time) + " s) after frame " +
                                 std::to_string(m.last_frame) + " (t=" + std::to_string(m.last_time) + " s)");
   for (std::size_t i = 0; i < detections.size(); ++i) check_detection(detections[i], i);
-  std::vector<Detection> world = detections;
-  if (ego_pose)
-    for (auto& d : world) d.box = to_world(d.box, *ego_pose);
+  // Detections in the tracking frame: copied (into a reused buffer) only with a pose.
+  if (ego_pose) {
+    m.world.assign(detections.begin(), detections.end());
+    for (auto& d : m.world) d.box = to_world(d.box, *ego_pose);
+  }
+  const std::vector<Detection>& world = ego_pose ? m.world : detections;
 
   for (int c = 0; c < kNumCategories; ++c) {
     ClassConfig cc = m.cfg.classes[static_cast<std::size_t>(c)];
@@ -154,7 +159,8 @@ FrameResult Tracker::step(std::int64_t frame, double time, const std::vector<Det
   }
   for (int ci = 0; ci < kNumCategories; ++ci) {
     const Category c = static_cast<Category>(ci);
-    std::vector<int> ids;
+    std::vector<int>& ids = m.class_ids;
+    ids.clear();
     for (std::size_t i = 0; i < world.size(); ++i)
       if (world[i].category == c) ids.push_back(static_cast<int>(i));
     m.process_class(c, frame, time, world, ids, trace);
