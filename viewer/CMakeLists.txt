@@ -34,7 +34,7 @@ elseif(_gl STREQUAL "EGL")
 else()
   message(FATAL_ERROR "MOT3D_GL must be OSMESA or EGL, not '${MOT3D_GL}'")
 endif()
-target_link_libraries(mot3d_viewer_gl PRIVATE mot3d_warnings)
+target_link_libraries(mot3d_viewer_gl PRIVATE $<BUILD_INTERFACE:mot3d_warnings>)
 add_library(mot3d_viewer_gl_kind INTERFACE)  # lets tests know which context they run on
 target_compile_definitions(mot3d_viewer_gl_kind INTERFACE MOT3D_VIEWER_GL_${_gl}=1)
 message(STATUS "mot3d viewer: GL context ${_gl} (${_gl_libs})")
@@ -70,27 +70,18 @@ add_library(mot3d_viewer STATIC
   src/cost_heatmap.cpp
   src/debug_sheet.cpp
   src/renderer.cpp)
-target_include_directories(mot3d_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+add_library(mot3d::viewer ALIAS mot3d_viewer)
+target_include_directories(mot3d_viewer PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                               $<INSTALL_INTERFACE:include>
                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_sources(mot3d_viewer INTERFACE $<TARGET_OBJECTS:mot3d_viewer_gl>)
 # GL libraries first, so that they precede VTK's libGL/libOpenGL on every link line.
 target_link_libraries(mot3d_viewer PUBLIC ${_gl_libs})
-target_link_libraries(mot3d_viewer PUBLIC mot3d_pointcloud mot3d_io mot3d_core mot3d_viewer_gl_kind
+target_link_libraries(mot3d_viewer PUBLIC mot3d_debug mot3d_pointcloud mot3d_io mot3d_core mot3d_viewer_gl_kind
                       PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore
                       VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::RenderingAnnotation
-                      yaml-cpp ${MOT3D_LIBDEFLATE} Threads::Threads mot3d_warnings)
+                      yaml-cpp ${MOT3D_LIBDEFLATE} Threads::Threads $<BUILD_INTERFACE:mot3d_warnings>)
 target_include_directories(mot3d_viewer PRIVATE ${MOT3D_LIBDEFLATE_INCLUDE})
-# The viewer uses only the failure report's types (mot3d/debug/failures.hpp), not
-# mot3d_debug's code. Whether find_failures is defined yet in src/debug is told to
-# `mot3d render` (MOT3D_HAVE_FAILURES), which then marks ground-truth failures itself.
-file(GLOB _debug_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/debug/*.cpp)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_debug_srcs})
-foreach(_f ${_debug_srcs})
-  file(STRINGS ${_f} _hit REGEX "FailureReport[ \t]+find_failures[ \t]*\\(")
-  if(_hit)
-    target_compile_definitions(mot3d_viewer INTERFACE MOT3D_HAVE_FAILURES=1)
-  endif()
-endforeach()
 # Keep the interposed glX* functions in the executable's dynamic symbol table even when
 # the linker would not see libGLEW's references (it is an indirect dependency).
 target_link_options(mot3d_viewer INTERFACE
@@ -100,3 +91,11 @@ target_link_options(mot3d_viewer INTERFACE
   "LINKER:--export-dynamic-symbol=glXGetClientString")
 vtk_module_autoinit(TARGETS mot3d_viewer MODULES VTK::RenderingCore VTK::RenderingOpenGL2
                     VTK::RenderingFreeType VTK::RenderingAnnotation)
+
+# Installed with the other libraries (cmake/Mot3dInstall.cmake): mot3d::viewer, whose
+# users also get the GL context objects and the OSMesa/EGL-first link order.
+set_target_properties(mot3d_viewer PROPERTIES EXPORT_NAME viewer)
+set_target_properties(mot3d_viewer_gl PROPERTIES EXPORT_NAME viewer_gl)
+set_target_properties(mot3d_viewer_gl_kind PROPERTIES EXPORT_NAME viewer_gl_kind)
+set_property(GLOBAL APPEND PROPERTY MOT3D_INSTALL_TARGETS mot3d_viewer mot3d_viewer_gl mot3d_viewer_gl_kind)
+set_property(GLOBAL APPEND PROPERTY MOT3D_INSTALL_INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/include)

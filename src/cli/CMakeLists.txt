@@ -1,12 +1,22 @@
-# The thin `mot3d` command line: one file per sub-command.
-file(GLOB MOT3D_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(mot3d ${MOT3D_CLI_SOURCES})
+# The thin `mot3d` command line: one file per sub-command. The executable links no VTK,
+# OSMesa or PCL: the sub-commands that draw live in the plugin libmot3d_visual.so, loaded
+# with dlopen only when one of them runs (visual_commands.hpp).
+add_executable(mot3d main.cpp visual_loader.cpp track_command.cpp eval_command.cpp simulate_command.cpp
+               inspect_command.cpp)
 target_include_directories(mot3d PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mot3d PRIVATE mot3d_debug mot3d_eval mot3d_sim mot3d_io mot3d_core CLI11::CLI11
-                      nlohmann_json::nlohmann_json mot3d_warnings)
-if(MOT3D_WITH_VIEWER)
-  target_link_libraries(mot3d PRIVATE mot3d_viewer)
-  target_compile_definitions(mot3d PRIVATE MOT3D_HAVE_VIEWER=1)
-endif()
-# The binary lands at the top of the build folder: build/mot3d.
+target_link_libraries(mot3d PRIVATE mot3d_pipeline CLI11::CLI11 nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS}
+                      mot3d_warnings)
+# The binary and the plugin land at the top of the build folder: build/mot3d.
 set_target_properties(mot3d PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+install(TARGETS mot3d RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+if(MOT3D_WITH_VIEWER)
+  add_library(mot3d_visual MODULE visual_plugin.cpp render_command.cpp demo_command.cpp inspect_command.cpp)
+  target_include_directories(mot3d_visual PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(mot3d_visual PRIVATE MOT3D_HAVE_VIEWER=1)
+  target_link_libraries(mot3d_visual PRIVATE mot3d_viewer mot3d_pipeline CLI11::CLI11 mot3d_warnings)
+  set_target_properties(mot3d_visual PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}
+                        CXX_VISIBILITY_PRESET hidden)
+  add_dependencies(mot3d mot3d_visual)
+  install(TARGETS mot3d_visual LIBRARY DESTINATION lib/mot3d)  # where visual_loader.cpp looks
+endif()

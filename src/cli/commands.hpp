@@ -7,9 +7,10 @@ namespace mot3d::cli {
 
 void add_track_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
-void add_render_command(CLI::App& app);
 void add_simulate_command(CLI::App& app);
-void add_demo_command(CLI::App& app);
 void add_inspect_command(CLI::App& app);
+// In the visual plugin only (visual_commands.hpp).
+void add_render_command(CLI::App& app);
+void add_demo_command(CLI::App& app);
 
 }  // namespace mot3d::cli

@@ -5,6 +5,8 @@
 
 #include "mot3d/debug/failures.hpp"
 
+// Compiled twice: into the executable, and with MOT3D_HAVE_VIEWER into the visual plugin,
+// which runs `inspect --frame` (a debugging sheet; visual_commands.hpp).
 #ifdef MOT3D_HAVE_VIEWER
 #include "mot3d/viewer/debug_sheet.hpp"
 #endif
@@ -40,11 +42,6 @@ void run(const InspectArgs& a) {
   rq.sequences = split_list(a.sequences);
   if (a.frame) {
     if (a.sequence.empty() || a.output.empty()) throw std::invalid_argument("--frame needs --sequence and --output");
-#ifndef MOT3D_HAVE_VIEWER
-    std::cerr << "mot3d inspect: --frame (debugging sheet) needs the viewer, which is not built in this version "
-                 "(configure with -DMOT3D_WITH_VIEWER=ON)\n";
-    std::exit(2);
-#endif
     if (rq.sequences.empty()) rq.sequences = {a.sequence};
   }
   const debug::FailureReport report = debug::find_failures(rq);

@@ -1,26 +1,18 @@
+#include "app_main.hpp"
 #include "commands.hpp"
-
-#include <exception>
-#include <iostream>
+#include "visual_commands.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"mot3d: online 3D multi-object tracking (Dao & Fremont two-stage association), "
-               "KITTI evaluation, headless rendering and a synthetic LiDAR demo"};
+  using namespace mot3d::cli;
+  if (wants_visual(argc, argv)) return run_visual(argc, argv);
+  CLI::App app{kAppDescription};
   app.require_subcommand(1);
   app.set_version_flag("--version", "mot3d 0.1.0");
-  mot3d::cli::add_track_command(app);
-  mot3d::cli::add_eval_command(app);
-  mot3d::cli::add_render_command(app);
-  mot3d::cli::add_simulate_command(app);
-  mot3d::cli::add_demo_command(app);
-  mot3d::cli::add_inspect_command(app);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  } catch (const std::exception& e) {
-    std::cerr << "mot3d: error: " << e.what() << "\n";
-    return 1;
-  }
-  return 0;
+  add_track_command(app);
+  add_eval_command(app);
+  add_simulate_command(app);
+  add_inspect_command(app);
+  // Listed in --help; they never run here (wants_visual sends them to the plugin).
+  for (const auto& c : kVisualCommands) app.add_subcommand(c.name, c.description);
+  return run_app(app, argc, argv);
 }

@@ -1,10 +1,6 @@
 // `mot3d render`: options -> mot3d::viewer::RenderJob -> run_render. Nothing else here.
 #include "commands.hpp"
 
-#include <cstdlib>
-#include <iostream>
-
-#ifdef MOT3D_HAVE_VIEWER
 #include "progress.hpp"
 
 #include "mot3d/debug/failures.hpp"
@@ -14,12 +10,10 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <iostream>
 #include <sstream>
-#endif
 
 namespace mot3d::cli {
-
-#ifdef MOT3D_HAVE_VIEWER
 
 namespace {
 
@@ -67,7 +61,6 @@ void find_ground_truth_failures(RenderOptions& o) {
       }
   }
   if (o.job.trace.empty() || src.ground_truth.empty() || results.empty()) return;
-#ifdef MOT3D_HAVE_FAILURES
   debug::InspectRequest rq;
   rq.trace = o.job.trace;
   rq.gt_dir = fs::is_directory(src.ground_truth) ? src.ground_truth : fs::path(src.ground_truth).parent_path().string();
@@ -77,9 +70,6 @@ void find_ground_truth_failures(RenderOptions& o) {
   if (!src.sequence.empty()) rq.sequences = {src.sequence};
   o.failures = debug::find_failures(rq);
   o.job.failures = &*o.failures;
-#else
-  if (!o.quiet) std::cerr << "mot3d render: ground-truth failures not marked (failure finding is not built yet)\n";
-#endif
 }
 
 void parse_size(const std::string& s, int& w, int& h) {
@@ -157,7 +147,7 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--calib", j.sources.calib, "KITTI calib file or folder (moves velodyne points to the camera frame)");
   cmd->add_option("--poses", j.sources.poses, "Ego poses file or folder (frame time_s x y z yaw): world frame view");
   cmd->add_option("--output", j.output_dir, "Output folder: frames/NNNNNN.png, svg/, trajectories.*")->required();
-  cmd->add_option("--video", j.video, "Also write an H.264 MP4 here (needs the ffmpeg program)");
+  cmd->add_option("--video", j.video, "Also write an H.264 MP4 here");
   cmd->add_option("--view", o->view, "bev, chase or both (default: the style's, both)");
   cmd->add_option("--size", o->size, "Image size WIDTHxHEIGHT in pixels, up to 16384 per side")->capture_default_str();
   cmd->add_option("--style", j.style_file, "YAML style file (see examples/style/default.yaml)");
@@ -184,18 +174,5 @@ void add_render_command(CLI::App& app) {
                   "Write one debugging sheet for this frame (OUTPUT/sheet_SSSS_NNNNNN.png; --size default 1920x1080)");
   cmd->callback([o] { run(*o); });
 }
-
-#else
-
-void add_render_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("render", "(not built: configure with -DMOT3D_WITH_VIEWER=ON)");
-  cmd->allow_extras();
-  cmd->callback([] {
-    std::cerr << "mot3d render: not built yet in this version (configure with -DMOT3D_WITH_VIEWER=ON)\n";
-    std::exit(2);
-  });
-}
-
-#endif
 
 }  // namespace mot3d::cli

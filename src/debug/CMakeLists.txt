@@ -1,11 +1,3 @@
 # Failure finding from the association trace and the evaluator's per-frame matches.
-file(GLOB MOT3D_DEBUG_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-if(MOT3D_DEBUG_SOURCES)
-  add_library(mot3d_debug STATIC ${MOT3D_DEBUG_SOURCES})
-else()
-  add_library(mot3d_debug INTERFACE)
-endif()
-if(MOT3D_DEBUG_SOURCES)
-  target_include_directories(mot3d_debug PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(mot3d_debug PUBLIC mot3d_eval mot3d_io mot3d_core PRIVATE nlohmann_json::nlohmann_json mot3d_warnings)
-endif()
+file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+mot3d_add_library(debug SOURCES ${_srcs} PUBLIC mot3d_eval PRIVATE nlohmann_json::nlohmann_json)

@@ -1,11 +1,7 @@
-# Readers and writers, one file per format. Point clouds (PCL) are a separate
-# target so that only one translation unit pays for PCL's headers.
-file(GLOB MOT3D_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(mot3d_io STATIC ${MOT3D_IO_SOURCES})
-target_include_directories(mot3d_io PUBLIC ${PROJECT_SOURCE_DIR}/include
-                                    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mot3d_io PUBLIC mot3d_core PRIVATE nlohmann_json::nlohmann_json yaml-cpp mot3d_warnings)
-
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/pointcloud/CMakeLists.txt)
+# Readers and writers, one file per format, and the dataset layout. Point clouds (PCL)
+# are a separate library so that only programs that read clouds load PCL.
+file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+mot3d_add_library(io SOURCES ${_srcs} PUBLIC mot3d_core PRIVATE nlohmann_json::nlohmann_json yaml-cpp)
+if(MOT3D_WITH_POINTCLOUD)
   add_subdirectory(pointcloud)
 endif()

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <stdexcept>
 
 namespace mot3d::io {
 
@@ -107,6 +108,15 @@ void write_kitti_tracking(const std::string& path, const std::vector<KittiObject
   AtomicFile f(path);
   for (const auto& o : objects) f.stream() << format_kitti_object(o) << '\n';
   f.commit();
+}
+
+int kitti_type_id(Category c) {
+  switch (c) {
+    case Category::Pedestrian: return 1;
+    case Category::Car: return 2;
+    case Category::Cyclist: return 3;
+    default: return 0;
+  }
 }
 
 Category category_from_kitti_type_id(int id) {
@@ -218,6 +228,55 @@ std::optional<Box2D> project_to_image(const CameraBox& b, const KittiCalib& cali
   Box2D r{std::clamp(x1, 0.0, width - 1), std::clamp(y1, 0.0, height - 1),
           std::clamp(x2, 0.0, width - 1), std::clamp(y2, 0.0, height - 1)};
   return r;
+}
+
+std::string format_kitti_detection(const KittiDetection& d) {
+  const CameraBox c = ground_to_camera(d.detection.box);
+  const Box2D ib = d.detection.image_box.value_or(Box2D{});
+  char buf[64];
+  std::string s = std::to_string(d.frame) + "," + std::to_string(kitti_type_id(d.detection.category));
+  // %.4f of a bounded value: at most 1e6 m or px passes the readers' checks, but format
+  // through a growing string anyway so that no value can be cut off.
+  for (double v : {ib.x1, ib.y1, ib.x2, ib.y2, d.detection.score, c.h, c.w, c.l, c.x, c.y, c.z, c.ry,
+                   observation_angle(c)}) {
+    const int n = std::snprintf(buf, sizeof buf, ",%.4f", v);
+    if (n < 0 || n >= static_cast<int>(sizeof buf)) throw std::invalid_argument("detection value out of range");
+    s.append(buf, static_cast<std::size_t>(n));
+  }
+  return s;
+}
+
+void write_kitti_detections(const std::string& path, const std::vector<KittiDetection>& detections) {
+  AtomicFile f(path);
+  for (const auto& d : detections) f.stream() << format_kitti_detection(d) << '\n';
+  f.commit();
+}
+
+namespace {
+
+template <int R, int C>
+std::string calib_row(const char* key, const Eigen::Matrix<double, R, C>& m) {
+  std::string s = key;
+  char buf[40];
+  for (int r = 0; r < R; ++r)
+    for (int c = 0; c < C; ++c) {
+      std::snprintf(buf, sizeof buf, " %.12e", m(r, c));  // %e: fixed width, cannot overflow
+      s += buf;
+    }
+  return s + "\n";
+}
+
+}  // namespace
+
+std::string format_kitti_calib(const KittiCalib& k) {
+  Eigen::Matrix<double, 3, 4> imu = Eigen::Matrix<double, 3, 4>::Zero();
+  imu.leftCols<3>().setIdentity();
+  return calib_row("P0:", k.P2) + calib_row("P1:", k.P2) + calib_row("P2:", k.P2) + calib_row("P3:", k.P2) +
+         calib_row("R_rect", k.R_rect) + calib_row("Tr_velo_cam", k.Tr_velo_cam) + calib_row("Tr_imu_velo", imu);
+}
+
+void write_kitti_calib(const std::string& path, const KittiCalib& calib) {
+  write_file_atomic(path, format_kitti_calib(calib));
 }
 
 double observation_angle(const CameraBox& b) { return wrap_angle(b.ry - std::atan2(b.x, b.z)); }

@@ -1,11 +1,3 @@
 # Synthetic LiDAR scenes with ground truth: scenario, ray caster, detector model.
-file(GLOB MOT3D_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-if(MOT3D_SIM_SOURCES)
-  add_library(mot3d_sim STATIC ${MOT3D_SIM_SOURCES})
-else()
-  add_library(mot3d_sim INTERFACE)
-endif()
-if(MOT3D_SIM_SOURCES)
-  target_include_directories(mot3d_sim PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(mot3d_sim PUBLIC mot3d_io mot3d_core PRIVATE nlohmann_json::nlohmann_json yaml-cpp mot3d_warnings)
-endif()
+file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+mot3d_add_library(sim SOURCES ${_srcs} PUBLIC mot3d_io PRIVATE nlohmann_json::nlohmann_json yaml-cpp)

@@ -2,12 +2,14 @@
 
 #include "mot3d/io/atomic_file.hpp"
 #include "mot3d/io/kitti.hpp"
+#include "mot3d/io/poses.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -16,33 +18,6 @@ namespace mot3d::sim {
 namespace fs = std::filesystem;
 
 namespace {
-
-int kitti_type_id(Category c) {
-  switch (c) {
-    case Category::Pedestrian: return 1;
-    case Category::Car: return 2;
-    case Category::Cyclist: return 3;
-    default: return 0;
-  }
-}
-
-std::string matrix_line(const char* key, const double* v, int n) {
-  std::string s = key;
-  char buf[32];
-  for (int i = 0; i < n; ++i) {
-    std::snprintf(buf, sizeof buf, " %.12e", v[i]);
-    s += buf;
-  }
-  return s + "\n";
-}
-
-template <int R, int C>
-std::string row_major(const char* key, const Eigen::Matrix<double, R, C>& m) {
-  double v[R * C];
-  for (int r = 0; r < R; ++r)
-    for (int c = 0; c < C; ++c) v[r * C + c] = m(r, c);
-  return matrix_line(key, v, R * C);
-}
 
 std::string frame_name(int frame) {
   char buf[16];
@@ -56,26 +31,6 @@ void check_sequence(const std::string& s) {
 }
 
 }  // namespace
-
-std::string format_ab3dmot_detection(int frame, const Detection& d) {
-  const auto c = io::ground_to_camera(d.box);
-  const Box2D ib = d.image_box.value_or(Box2D{});
-  char buf[512];
-  const int n = std::snprintf(buf, sizeof buf,
-                              "%d,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f",
-                              frame, kitti_type_id(d.category), ib.x1, ib.y1, ib.x2, ib.y2, d.score,
-                              c.h, c.w, c.l, c.x, c.y, c.z, c.ry, io::observation_angle(c));
-  return std::string(buf, static_cast<std::size_t>(n > 0 ? n : 0));
-}
-
-std::string format_calib(const io::KittiCalib& k) {
-  Eigen::Matrix<double, 3, 4> imu = Eigen::Matrix<double, 3, 4>::Zero();
-  imu.leftCols<3>().setIdentity();
-  // P0..P3 identical: one simulated camera; Tr_imu_velo = identity (no IMU offset).
-  return row_major("P0:", k.P2) + row_major("P1:", k.P2) + row_major("P2:", k.P2) +
-         row_major("P3:", k.P2) + row_major("R_rect", k.R_rect) +
-         row_major("Tr_velo_cam", k.Tr_velo_cam) + row_major("Tr_imu_velo", imu);
-}
 
 SimulationSummary write_simulation(const Scenario& scenario, const SimulateOptions& opt) {
   check_sequence(opt.sequence);
@@ -93,8 +48,8 @@ SimulationSummary write_simulation(const Scenario& scenario, const SimulateOptio
   SimulationSummary sum;
   sum.frames = sim.num_frames();
   std::vector<io::KittiObject> labels;
-  std::array<std::ostringstream, kNumCategories> dets;
-  std::ostringstream poses;
+  std::array<std::vector<io::KittiDetection>, kNumCategories> dets;
+  std::map<int, io::StampedPose> poses;
   for (int f = 0; f < sum.frames; ++f) {
     const SimFrame fr = sim.frame(f, opt.write_clouds);
     if (opt.write_clouds) {
@@ -107,23 +62,20 @@ SimulationSummary write_simulation(const Scenario& scenario, const SimulateOptio
     sum.points += fr.scan.num_points();
     labels.insert(labels.end(), fr.labels.begin(), fr.labels.end());
     for (const auto& d : fr.detections) {
-      dets[static_cast<std::size_t>(d.detection.category)] << format_ab3dmot_detection(f, d.detection) << '\n';
+      dets[static_cast<std::size_t>(d.detection.category)].push_back({f, d.detection, 0.0});
       ++sum.detections[static_cast<std::size_t>(d.detection.category)];
       if (d.actor < 0) ++sum.false_positives;
     }
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "%d %.6f %.6f %.6f %.6f %.9f\n", f, fr.time, fr.ego.x, fr.ego.y,
-                  fr.ego.z, fr.ego.yaw);
-    poses << buf;
+    poses[f] = {fr.time, fr.ego};
   }
   sum.labels = labels.size();
   io::write_kitti_tracking((out / "label_02" / (seq + ".txt")).string(), labels);
   for (int k = 0; k < kNumCategories; ++k) {
     const std::string dir = std::string("detection/sim_") + to_string(static_cast<Category>(k));
-    io::write_file_atomic((out / dir / (seq + ".txt")).string(), dets[static_cast<std::size_t>(k)].str());
+    io::write_kitti_detections((out / dir / (seq + ".txt")).string(), dets[static_cast<std::size_t>(k)]);
   }
-  io::write_file_atomic((out / "calib" / (seq + ".txt")).string(), format_calib(make_calib(scenario.camera)));
-  io::write_file_atomic((out / "poses" / (seq + ".txt")).string(), poses.str());
+  io::write_kitti_calib((out / "calib" / (seq + ".txt")).string(), make_calib(scenario.camera));
+  io::write_poses((out / "poses" / (seq + ".txt")).string(), poses);
   sum.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   nlohmann::json m;

@@ -1,11 +1,11 @@
 // Small scripted scenes for the failure finder: objects on known paths, detections
-// made from them, the real Tracker run through io::track_sequence, and the ground
+// made from them, the real Tracker run through pipeline::track_sequence, and the ground
 // truth, results and trace written as the KITTI folders `mot3d inspect` reads.
 #pragma once
 
 #include "mot3d/debug/failures.hpp"
 #include "mot3d/io/kitti.hpp"
-#include "mot3d/io/kitti_sequence.hpp"
+#include "mot3d/pipeline/track_sequence.hpp"
 #include "mot3d/io/trace_io.hpp"
 #include "shared_data.hpp"
 
@@ -66,7 +66,7 @@ inline SceneRun run_scene(const Scene& scene, const std::string& tag) {
   r.results = r.dir + "/results";
   r.trace = r.dir + "/trace";
   for (const auto& d : {r.gt, r.results, r.trace}) std::filesystem::create_directories(d);
-  io::SequenceInput in;
+  pipeline::SequenceInput in;
   in.name = scene.name;
   in.num_frames = static_cast<int>(scene.frames.size());
   std::vector<io::KittiObject> gt;
@@ -85,7 +85,7 @@ inline SceneRun run_scene(const Scene& scene, const std::string& tag) {
     }
   Tracker tracker(scene.config);
   io::TraceWriter writer(r.trace + "/" + scene.name + ".trace.jsonl");
-  const auto out = io::track_sequence(
+  const auto out = pipeline::track_sequence(
       tracker, in, [&](const FrameResult& fr, const std::vector<Detection>&) { r.frames.push_back(fr); },
       [&](const FrameTrace& t) {
         r.traces.push_back(t);

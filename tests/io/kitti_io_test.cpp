@@ -214,3 +214,44 @@ TEST(StateExport, RoundTrip) {
   write(dir + "/bad.jsonl", "{\"format\":\"mot3d-states\",\"version\":1}\n{\"sequence\":\"0000\"}\n");
   EXPECT_NE(expect_parse_error([&] { read_state_export(dir + "/bad.jsonl"); }).find("bad.jsonl:2:"), std::string::npos);
 }
+
+TEST(KittiDetections, WriteReadRoundTripAndNoTruncation) {
+  const std::string dir = mot3d::test::temp_dir("dets_rt");
+  KittiDetection a;
+  a.frame = 7;
+  a.detection.category = Category::Cyclist;
+  a.detection.score = 0.8125;
+  a.detection.box = {12.5, -3.25, 0.75, 1.75, 0.5, 1.5, 0.25};
+  a.detection.image_box = Box2D{10, 20, 110, 220};
+  KittiDetection b = a;
+  b.frame = 9;
+  b.detection.category = Category::Pedestrian;
+  write_kitti_detections(dir + "/d.txt", {a, b});
+  const auto back = read_kitti_detections(dir + "/d.txt");
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[0].frame, 7);
+  EXPECT_EQ(back[0].detection.category, Category::Cyclist);
+  EXPECT_EQ(back[1].detection.category, Category::Pedestrian);
+  EXPECT_NEAR(back[0].detection.box.x, 12.5, 1e-4);
+  EXPECT_NEAR(back[0].detection.box.yaw, 0.25, 1e-4);
+  EXPECT_NEAR(back[0].detection.score, 0.8125, 1e-9);
+  EXPECT_NEAR(back[0].detection.image_box->y2, 220, 1e-9);
+  // A value whose text does not fit is an error, never a cut-off line.
+  KittiDetection huge = a;
+  huge.detection.box.x = 1e300;
+  EXPECT_THROW(format_kitti_detection(huge), std::invalid_argument);
+}
+
+TEST(KittiCalib, WriteReadRoundTripIsExact) {
+  const std::string dir = mot3d::test::temp_dir("calib_rt");
+  KittiCalib c;
+  c.P2 << 721.5377, 0, 609.5593, 44.85728, 0, 721.5377, 172.854, 0.2163791, 0, 0, 1, 0.002745884;
+  c.R_rect << 0.9999239, 0.00983776, -0.007445048, -0.009869795, 0.9999421, -0.004278459, 0.007402527,
+      0.004351614, 0.9999631;
+  c.Tr_velo_cam << 0, -1, 0, 0.1, 0, 0, -1, -0.2, 1, 0, 0, -0.3;
+  write_kitti_calib(dir + "/0003.txt", c);
+  const KittiCalib back = read_kitti_calib(dir + "/0003.txt");
+  EXPECT_LT((back.P2 - c.P2).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT((back.R_rect - c.R_rect).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((back.Tr_velo_cam - c.Tr_velo_cam).cwiseAbs().maxCoeff(), 1e-12);
+}

@@ -1,5 +1,4 @@
-// Simulate -> track -> evaluate with the built binary. Skips (with the reason) while
-// `mot3d track` or `mot3d eval` are still placeholders that exit 2.
+// Simulate -> track -> evaluate with the built binary.
 #include "run_binary.hpp"
 #include "mot3d/io/kitti.hpp"
 #include "mot3d/sim/scenario_yaml.hpp"
@@ -29,34 +28,26 @@ std::string example(const std::string& name) {
   return std::string(MOT3D_SOURCE_DIR) + "/examples/scenarios/" + name;
 }
 
-// Simulates (no clouds) and tracks; returns false after GTEST_SKIP-worthy "not built".
+// Simulates (no clouds) and tracks; false when a step failed (already reported).
 bool simulate_and_track(const std::string& dir, const std::string& scenario, const std::string& extra,
-                        const std::string& tracks, std::string* why) {
+                        const std::string& tracks) {
   const std::string scen = scenario.empty() ? "" : " --scenario '" + scenario + "'";
   const int s = run("simulate" + scen + " --output '" + dir + "/data' --no-clouds --quiet", dir + "/sim.log");
   EXPECT_EQ(s, 0) << slurp(dir + "/sim.log");
   const int t = run("track --format kitti --detections '" + dir + "/data/detection' --category all --output '" +
                         tracks + "' --calib '" + dir + "/data/calib' --poses '" + dir + "/data/poses' --quiet " + extra,
                     dir + "/track.log");
-  if (t == 2) {
-    *why = "mot3d track is not built yet (exit 2): " + slurp(dir + "/track.log");
-    return false;
-  }
   EXPECT_EQ(t, 0) << slurp(dir + "/track.log");
   return t == 0;
 }
 
-// The metrics of one class from `mot3d eval --json`; nullopt when eval is not built.
-std::optional<nlohmann::json> metrics(const std::string& dir, const std::string& results,
-                                      const std::string& cls, std::string* why) {
+// The metrics of one class from `mot3d eval --json`.
+nlohmann::json metrics(const std::string& dir, const std::string& results,
+                                      const std::string& cls) {
   const std::string json = results + "/metrics_" + cls + ".json";
   const int e = run("eval --format kitti --gt '" + dir + "/data/label_02' --results '" + results +
                         "' --category " + cls + " --iou 0.25 --quiet --json '" + json + "'",
                     dir + "/eval.log");
-  if (e == 2) {
-    *why = "mot3d eval is not built yet (exit 2)";
-    return std::nullopt;
-  }
   EXPECT_EQ(e, 0) << slurp(dir + "/eval.log");
   return nlohmann::json::parse(slurp(json))["classes"][0];
 }
@@ -84,8 +75,7 @@ int dominant_id(const std::vector<io::KittiObject>& gt, const std::vector<io::Ki
 
 TEST(EndToEnd, OcclusionKeepsTheIdentity) {
   const std::string dir = test::temp_dir("e2e_occ");
-  std::string why;
-  if (!simulate_and_track(dir, example("occlusion.yaml"), "", dir + "/tracks", &why)) GTEST_SKIP() << why;
+  ASSERT_TRUE(simulate_and_track(dir, example("occlusion.yaml"), "", dir + "/tracks"));
   const auto gt = io::read_kitti_tracking(dir + "/data/label_02/0000.txt");
   const auto res = io::read_kitti_tracking(dir + "/tracks/0000.txt");
   // The hidden stretch of GT track 0 (occlusion level 3), from the labels themselves.
@@ -131,14 +121,12 @@ void write_oracle(const Scenario& s, std::uint64_t seed, const std::string& dir)
 
 TEST(EndToEnd, IntersectionMotaNearTheOracleAndCtrvBeatsCv) {
   const std::string dir = test::temp_dir("e2e_inter");
-  std::string why;
-  if (!simulate_and_track(dir, "", "", dir + "/tracks", &why)) GTEST_SKIP() << why;
-  const auto tracked = metrics(dir, dir + "/tracks", "Car", &why);
-  if (!tracked) GTEST_SKIP() << why;
+  ASSERT_TRUE(simulate_and_track(dir, "", "", dir + "/tracks"));
+  const auto tracked = metrics(dir, dir + "/tracks", "Car");
   const Scenario s = default_scenario();
   write_oracle(s, s.seed, dir + "/oracle");
-  const double oracle = (*metrics(dir, dir + "/oracle", "Car", &why))["MOTA"].get<double>();
-  const double mota = (*tracked)["MOTA"].get<double>();
+  const double oracle = metrics(dir, dir + "/oracle", "Car")["MOTA"].get<double>();
+  const double mota = tracked["MOTA"].get<double>();
   std::cout << "[ intersection Car ] tracker MOTA " << mota << ", oracle association MOTA " << oracle << "\n";
   // Measured at seed 7: oracle 0.68, tracker 0.69 (seeds 1-5: tracker 0.68-0.76). The
   // oracle is bounded by the detector: occluded, distant and partly hidden cars are
@@ -157,11 +145,11 @@ TEST(EndToEnd, IntersectionMotaNearTheOracleAndCtrvBeatsCv) {
                 dir + "/track_cv.log"),
             0)
       << slurp(dir + "/track_cv.log");
-  const auto cv = *metrics(dir, cv_dir, "Car", &why);
-  std::cout << "[ intersection Car ] MOTP CTRV " << (*tracked)["MOTP"] << " CV " << cv["MOTP"] << ", HOTA CTRV "
-            << (*tracked)["HOTA"] << " CV " << cv["HOTA"] << "\n";
-  EXPECT_GT((*tracked)["MOTP"].get<double>(), cv["MOTP"].get<double>() + 0.01);
-  EXPECT_GT((*tracked)["HOTA"].get<double>(), cv["HOTA"].get<double>());
+  const auto cv = metrics(dir, cv_dir, "Car");
+  std::cout << "[ intersection Car ] MOTP CTRV " << tracked["MOTP"] << " CV " << cv["MOTP"] << ", HOTA CTRV "
+            << tracked["HOTA"] << " CV " << cv["HOTA"] << "\n";
+  EXPECT_GT(tracked["MOTP"].get<double>(), cv["MOTP"].get<double>() + 0.01);
+  EXPECT_GT(tracked["HOTA"].get<double>(), cv["HOTA"].get<double>());
   fs::remove_all(dir);
 }
 

@@ -59,7 +59,7 @@ TEST(Writer, LayoutReadableByTheKittiReaders) {
   // 4 decimals written.
   const SimFrame f0 = sim.frame(0, false);
   ASSERT_FALSE(f0.detections.empty());
-  const auto back = io::parse_kitti_detections(format_ab3dmot_detection(0, f0.detections[0].detection), "x");
+  const auto back = io::parse_kitti_detections(io::format_kitti_detection({0, f0.detections[0].detection, 0.0}), "x");
   const Box3D &a = f0.detections[0].detection.box, &b = back[0].detection.box;
   EXPECT_NEAR(a.x, b.x, 1e-4);
   EXPECT_NEAR(a.y, b.y, 1e-4);

@@ -14,19 +14,19 @@
 #include <string>
 #include <vector>
 
-namespace mot3d::io {
+namespace mot3d::pipeline {
 
 struct SequenceInput {
   std::string name;                       ///< e.g. "0000"
-  std::vector<KittiDetection> detections; ///< sorted by frame
+  std::vector<io::KittiDetection> detections; ///< sorted by frame
   int num_frames = 0;                     ///< frames 0 .. num_frames-1 are stepped
-  std::optional<KittiCalib> calib;        ///< for 2D boxes of coasting tracks
-  std::map<int, StampedPose> poses;       ///< empty: no ego motion, time = frame / frame_rate
+  std::optional<io::KittiCalib> calib;        ///< for 2D boxes of coasting tracks
+  std::map<int, io::StampedPose> poses;       ///< empty: no ego motion, time = frame / frame_rate
   double frame_rate = 10.0;               ///< Hz
 };
 
 struct SequenceOutput {
-  std::vector<KittiObject> results;  ///< reported boxes, KITTI camera frame
+  std::vector<io::KittiObject> results;  ///< reported boxes, KITTI camera frame
   int frames = 0;
   int tracks = 0;                    ///< distinct reported track IDs
 };
@@ -39,4 +39,4 @@ SequenceOutput track_sequence(
     const std::function<void(const FrameResult&, const std::vector<Detection>&)>& on_frame = {},
     const std::function<void(const FrameTrace&)>& on_trace = {});
 
-}  // namespace mot3d::io
+}  // namespace mot3d::pipeline

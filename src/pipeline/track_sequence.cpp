@@ -1,9 +1,9 @@
-#include "mot3d/io/kitti_sequence.hpp"
+#include "mot3d/pipeline/track_sequence.hpp"
 
 #include <set>
 #include <stdexcept>
 
-namespace mot3d::io {
+namespace mot3d::pipeline {
 
 SequenceOutput track_sequence(
     Tracker& tracker, const SequenceInput& in,
@@ -15,7 +15,7 @@ SequenceOutput track_sequence(
   std::set<std::int64_t> ids;
   std::size_t next = 0;
   std::vector<Detection> dets;
-  std::vector<const KittiDetection*> raw;
+  std::vector<const io::KittiDetection*> raw;
   for (int frame = 0; frame < in.num_frames; ++frame) {
     dets.clear();
     raw.clear();
@@ -38,16 +38,16 @@ SequenceOutput track_sequence(
     if (on_trace) on_trace(trace);
     for (const TrackReport& t : r.tracks) {
       if (!t.reported) continue;
-      KittiObject o;
+      io::KittiObject o;
       o.frame = frame;
       o.track_id = static_cast<int>(t.id);
       o.type = to_string(t.category);
-      o.box = ground_to_camera(t.box);
-      o.alpha = observation_angle(o.box);
+      o.box = io::ground_to_camera(t.box);
+      o.alpha = io::observation_angle(o.box);
       if (t.detection_index >= 0 && raw[static_cast<std::size_t>(t.detection_index)]->detection.image_box) {
         o.image_box = *raw[static_cast<std::size_t>(t.detection_index)]->detection.image_box;
       } else if (in.calib) {
-        if (auto b = project_to_image(o.box, *in.calib)) o.image_box = *b;
+        if (auto b = io::project_to_image(o.box, *in.calib)) o.image_box = *b;
       }
       o.score = t.score;
       ids.insert(t.id);
@@ -62,4 +62,4 @@ SequenceOutput track_sequence(
   return out;
 }
 
-}  // namespace mot3d::io
+}  // namespace mot3d::pipeline

@@ -61,10 +61,16 @@ struct KittiDetection {
 
 /// Type ids of the detection files: 1 Pedestrian, 2 Car, 3 Cyclist.
 Category category_from_kitti_type_id(int id);
+/// The inverse; 0 for Unknown.
+int kitti_type_id(Category c);
 /// Reads a detection file; throws ParseError on malformed input, non-finite values,
 /// negative sizes or unsorted frames.
 std::vector<KittiDetection> read_kitti_detections(const std::string& path);
 std::vector<KittiDetection> parse_kitti_detections(const std::string& text, const std::string& name);
+/// One detection line (alpha recomputed from the box), without a trailing newline.
+std::string format_kitti_detection(const KittiDetection& d);
+/// Writes detections atomically, in the order given.
+void write_kitti_detections(const std::string& path, const std::vector<KittiDetection>& detections);
 
 /// Calibration of one sequence (calib/SSSS.txt): P2 (3x4), R_rect (3x3), Tr_velo_cam (3x4).
 struct KittiCalib {
@@ -73,6 +79,10 @@ struct KittiCalib {
   Eigen::Matrix<double, 3, 4> Tr_velo_cam = Eigen::Matrix<double, 3, 4>::Zero();
 };
 KittiCalib read_kitti_calib(const std::string& path);
+/// Calibration text with P0..P3 all equal to P2 (one camera), R_rect, Tr_velo_cam and an
+/// identity Tr_imu_velo; read_kitti_calib reads it back exactly (%.12e).
+std::string format_kitti_calib(const KittiCalib& calib);
+void write_kitti_calib(const std::string& path, const KittiCalib& calib);
 /// The 8 corners of a camera box projected with P2, clipped to the image (1242x375 by
 /// default); nullopt when the box is entirely behind the camera.
 std::optional<Box2D> project_to_image(const CameraBox& box, const KittiCalib& calib,

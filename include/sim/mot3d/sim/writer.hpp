@@ -30,13 +30,8 @@ struct SimulationSummary {
   double seconds = 0;  ///< wall time
 };
 
-/// One line of an AB3DMOT / PointRCNN detection file (no newline):
-/// `frame,type_id,x1,y1,x2,y2,score,h,w,l,x,y,z,rot_y,alpha` in the camera frame.
-std::string format_ab3dmot_detection(int frame, const Detection& d);
-
-/// KITTI tracking calib text (P0..P3, R_rect, Tr_velo_cam, Tr_imu_velo).
-std::string format_calib(const io::KittiCalib& calib);
-
+/// Writes the dataset through the io writers (labels, detections, calib, poses, clouds),
+/// the manifest last.
 SimulationSummary write_simulation(const Scenario& scenario, const SimulateOptions& options);
 
 }  // namespace mot3d::sim

@@ -1,0 +1,36 @@
+// Where a KITTI-style dataset keeps its files: the one rule every command uses to find
+// detections of a class and the sequences of a folder.
+#pragma once
+
+#include "mot3d/io/kitti.hpp"
+#include "mot3d/types.hpp"
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace mot3d::io {
+
+/// Detections given as a path: a single SSSS.txt file (one sequence, any classes), a
+/// folder of SSSS.txt files holding every class, or AB3DMOT's per-class layout
+/// DIR/<prefix>_<Class>/SSSS.txt (e.g. pointrcnn_Car). A class without its own folder
+/// reads DIR/SSSS.txt. Two folders ending in the same `_<Class>` are an error.
+class DetectionSource {
+ public:
+  DetectionSource(const std::string& path, const std::vector<Category>& classes);
+
+  /// Sequence names found for the requested classes, sorted; for a file, its stem.
+  std::vector<std::string> sequences() const;
+  /// Detections of the requested classes in `sequence`, stably sorted by frame; throws
+  /// std::invalid_argument when no file of that sequence exists for any class.
+  std::vector<KittiDetection> read(const std::string& sequence) const;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  bool single_file_ = false;
+  std::vector<Category> classes_;
+  std::vector<std::pair<Category, std::string>> folders_;  ///< class -> folder
+};
+
+}  // namespace mot3d::io

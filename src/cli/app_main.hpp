@@ -1,0 +1,29 @@
+// Parsing and the one error style shared by the `mot3d` executable and its visual plugin.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <exception>
+#include <iostream>
+
+namespace mot3d::cli {
+
+inline const char* kAppDescription =
+    "mot3d: online 3D multi-object tracking (Dao & Fremont two-stage association), KITTI and nuScenes "
+    "evaluation, headless rendering and a synthetic LiDAR demo";
+
+/// Parses and runs; a parse error prints CLI11's message, any other error
+/// "mot3d: error: <what>" and exit status 1.
+inline int run_app(CLI::App& app, int argc, char** argv) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::cerr << "mot3d: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace mot3d::cli

@@ -1,0 +1,12 @@
+// Entry point of libmot3d_visual.so: the sub-commands that draw (see visual_commands.hpp).
+#include "app_main.hpp"
+#include "commands.hpp"
+
+extern "C" __attribute__((visibility("default"))) int mot3d_visual_main(int argc, char** argv) {
+  CLI::App app{mot3d::cli::kAppDescription};
+  app.require_subcommand(1);
+  mot3d::cli::add_render_command(app);
+  mot3d::cli::add_demo_command(app);
+  mot3d::cli::add_inspect_command(app);
+  return mot3d::cli::run_app(app, argc, argv);
+}

@@ -1,0 +1,106 @@
+#include "mot3d/pipeline/track_dataset.hpp"
+
+#include "mot3d/io/dataset_layout.hpp"
+#include "mot3d/io/state_export.hpp"
+#include "mot3d/io/trace_io.hpp"
+#include "mot3d/pipeline/track_sequence.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <filesystem>
+#include <mutex>
+#include <optional>
+#include <stdexcept>
+#include <thread>
+
+namespace fs = std::filesystem;
+
+namespace mot3d::pipeline {
+
+namespace {
+
+std::vector<SequenceInput> read_inputs(const KittiTrackJob& job) {
+  if (!(job.frame_rate > 0)) throw std::invalid_argument("frame rate must be > 0 Hz");
+  const io::DetectionSource source(job.detections, job.classes);
+  const std::vector<std::string> names = job.sequences.empty() ? source.sequences() : job.sequences;
+  if (names.empty()) throw std::invalid_argument(job.detections + ": no SSSS.txt detection files found");
+  std::vector<SequenceInput> inputs;
+  for (const auto& name : names) {
+    SequenceInput in;
+    in.name = name;
+    in.frame_rate = job.frame_rate;
+    in.detections = source.read(name);
+    in.num_frames = in.detections.empty() ? 0 : in.detections.back().frame + 1;
+    if (!job.calib.empty()) in.calib = io::read_kitti_calib(job.calib + "/" + name + ".txt");
+    if (!job.poses.empty()) {
+      in.poses = io::read_poses(job.poses + "/" + name + ".txt");
+      if (!in.poses.empty()) in.num_frames = std::max(in.num_frames, in.poses.rbegin()->first + 1);
+    }
+    inputs.push_back(std::move(in));
+  }
+  return inputs;
+}
+
+}  // namespace
+
+TrackSummary track_kitti_dataset(const KittiTrackJob& job,
+                                 const std::function<void(int, int, const std::string&)>& progress) {
+  const std::vector<SequenceInput> inputs = read_inputs(job);
+  fs::create_directories(job.output);
+  if (!job.export_states.empty()) fs::create_directories(job.export_states);
+  if (!job.trace.empty()) fs::create_directories(job.trace);
+
+  const auto t0 = std::chrono::steady_clock::now();
+  std::atomic<int> next{0}, done{0};
+  std::atomic<long> frames{0}, tracks{0};
+  std::exception_ptr error;
+  std::mutex mu;
+  const int total = static_cast<int>(inputs.size());
+  auto worker = [&] {
+    Tracker tracker(job.config);
+    for (int i = next++; i < total; i = next++) {
+      try {
+        const SequenceInput& in = inputs[static_cast<std::size_t>(i)];
+        std::optional<io::StateExportWriter> states;
+        if (!job.export_states.empty()) states.emplace(job.export_states + "/" + in.name + ".jsonl");
+        std::optional<io::TraceWriter> trace;
+        if (!job.trace.empty()) trace.emplace(job.trace + "/" + in.name + ".trace.jsonl");
+        std::function<void(const FrameTrace&)> on_trace;
+        if (trace) on_trace = [&](const FrameTrace& t) { trace->write(in.name, t); };
+        const auto out = track_sequence(
+            tracker, in,
+            [&](const FrameResult& r, const std::vector<Detection>& d) {
+              if (states) states->write(in.name, r, d);
+            },
+            on_trace);
+        io::write_kitti_tracking(job.output + "/" + in.name + ".txt", out.results);
+        if (states) states->commit();
+        if (trace) trace->commit();
+        frames += out.frames;
+        tracks += out.tracks;
+        std::lock_guard<std::mutex> lock(mu);
+        if (progress) progress(++done, total, in.name);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mu);
+        if (!error) error = std::current_exception();
+        next = total;
+      }
+    }
+  };
+  const int hw = static_cast<int>(std::thread::hardware_concurrency());
+  const int jobs = std::max(1, std::min(job.jobs > 0 ? job.jobs : hw, total));
+  std::vector<std::thread> pool;
+  for (int j = 0; j < jobs; ++j) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+  TrackSummary s;
+  s.sequences = inputs.size();
+  s.frames = frames.load();
+  s.tracks = tracks.load();
+  s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return s;
+}
+
+}  // namespace mot3d::pipeline

@@ -1,0 +1,17 @@
+# cmake -DBUILD_DIR=... -DWORK_DIR=... -DEXAMPLE_DIR=... -P downstream.cmake
+file(REMOVE_RECURSE ${WORK_DIR})
+function(step what)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  message("${err}")
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${what} failed (${rc}):\n${out}\n${err}")
+  endif()
+endfunction()
+step("install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/prefix)
+if(NOT EXISTS ${WORK_DIR}/prefix/include/mot3d/tracker.hpp OR NOT EXISTS ${WORK_DIR}/prefix/include/mot3d/io/kitti.hpp)
+  message(FATAL_ERROR "headers not installed under ${WORK_DIR}/prefix/include/mot3d")
+endif()
+step("configure" ${CMAKE_COMMAND} -S ${EXAMPLE_DIR} -B ${WORK_DIR}/build -DCMAKE_BUILD_TYPE=Release
+     -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix)
+step("build" ${CMAKE_COMMAND} --build ${WORK_DIR}/build)
+step("run" ${WORK_DIR}/build/track_two_cars)
