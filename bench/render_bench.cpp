@@ -2,7 +2,8 @@
 // with 1/2/3-sigma ellipses and labels (default style: bird's-eye + chase view, HUD),
 // split into scene building, render, read-back and encoding. Every benchmark runs single
 // frames, repeated; read the *_median rows.
-//   build-viewer/bench/render_bench --benchmark_filter=. (about 30 s)
+//   build/bench/render_bench --benchmark_enable_random_interleaving=true (about 60 s)
+#include "ffmpeg_pipe_baseline.hpp"
 #include "mot3d/viewer/encode.hpp"
 #include "mot3d/viewer/frame_sink.hpp"
 #include "mot3d/viewer/renderer.hpp"
@@ -10,10 +11,12 @@
 
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <sys/resource.h>
 
 namespace {
 
@@ -86,6 +89,16 @@ struct Fixture {
   }
 };
 
+double process_and_children_cpu_s() {
+  double s = 0;
+  for (int who : {RUSAGE_SELF, RUSAGE_CHILDREN}) {
+    rusage u{};
+    getrusage(who, &u);
+    s += u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+  }
+  return s;
+}
+
 Fixture& fixture() {
   static Fixture f;
   return f;
@@ -114,18 +127,44 @@ void BM_EncodePng(benchmark::State& st) {
   st.counters["kB"] = bytes / 1024.0;
 }
 
-// Raw RGB into ffmpeg (libx264, the style's preset): the pipe blocks when ffmpeg falls
-// behind, so over many frames this is ffmpeg's throughput as seen by the renderer.
-void BM_EncodeVideoPipe(benchmark::State& st) {
+// One 30-frame MP4 of the rendered frame, start to finish (open, 30 writes, close), x264
+// with the style's preset and crf. Arg 0: the ffmpeg program on a pipe (the baseline);
+// Arg 1: VideoWriter, in-process libavcodec/libavformat. Counters per frame: wall time
+// (what FrameSink's worker waits) and CPU time of this process and its children (the
+// encoder's threads or the ffmpeg process), so both sides pay for the conversion and x264.
+void BM_EncodeVideo(benchmark::State& st) {
   auto& f = fixture();
   const Image img = f.renderer.read_back();
   const std::string path = std::filesystem::temp_directory_path() / "mot3d_render_bench.mp4";
-  VideoOptions vo;
-  vo.preset = f.style.encode.video_preset;
-  vo.crf = f.style.encode.video_crf;
-  VideoWriter video(path, kW, kH, vo);
-  for (auto _ : st) video.write(img);
-  video.close();
+  constexpr int kFrames = 30;
+  const bool in_process = st.range(0) == 1;
+  if (!in_process && std::system("command -v ffmpeg > /dev/null 2>&1") != 0) {
+    st.SkipWithError("the ffmpeg program is not installed: no baseline");
+    return;
+  }
+  double wall_s = 0, cpu_s = 0;
+  for (auto _ : st) {
+    const double cpu0 = process_and_children_cpu_s();
+    const auto t0 = std::chrono::steady_clock::now();
+    if (in_process) {
+      VideoOptions vo;
+      vo.preset = f.style.encode.video_preset;
+      vo.crf = f.style.encode.video_crf;
+      VideoWriter video(path, kW, kH, vo);
+      for (int i = 0; i < kFrames; ++i) video.write(img);
+      video.close();
+    } else {
+      mot3d::bench::FfmpegPipe pipe(path, kW, kH, 10, f.style.encode.video_preset, f.style.encode.video_crf);
+      for (int i = 0; i < kFrames; ++i) pipe.write(img.rgb);
+      pipe.close();
+    }
+    wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    cpu_s += process_and_children_cpu_s() - cpu0;
+  }
+  const double frames = static_cast<double>(st.iterations()) * kFrames;
+  st.counters["wall_ms_per_frame"] = 1e3 * wall_s / frames;
+  st.counters["cpu_ms_per_frame"] = 1e3 * cpu_s / frames;
+  st.counters["kB"] = static_cast<double>(std::filesystem::file_size(path)) / 1024.0;
   std::filesystem::remove(path);
 }
 
@@ -166,7 +205,8 @@ BENCHMARK(BM_BuildScene)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetiti
 BENCHMARK(BM_Render)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(15)->ReportAggregatesOnly(true);
 BENCHMARK(BM_ReadBack)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(15)->ReportAggregatesOnly(true);
 BENCHMARK(BM_EncodePng)->Arg(0)->Arg(1)->Arg(6)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(15)->ReportAggregatesOnly(true);
-BENCHMARK(BM_EncodeVideoPipe)->Unit(benchmark::kMillisecond)->Iterations(60)->Repetitions(3)->ReportAggregatesOnly(true);
+// Arg: 0 the ffmpeg program on a pipe (baseline), 1 in-process FFmpeg libraries.
+BENCHMARK(BM_EncodeVideo)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(9)->ReportAggregatesOnly(true);
 // Arg: 0 synchronous, 1 asynchronous encoding.
 BENCHMARK(BM_FramePng)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(30)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_FrameVideo)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(30)->Repetitions(5)->ReportAggregatesOnly(true);

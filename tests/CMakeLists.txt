@@ -26,4 +26,6 @@ mot3d_add_test_suite(sim mot3d_sim mot3d_io mot3d_core)
 mot3d_add_test_suite(cli mot3d_io mot3d_core)
 if(MOT3D_WITH_VIEWER)
   mot3d_add_test_suite(viewer mot3d_viewer mot3d_io mot3d_core)
+  # Videos and PNGs are decoded back with FFmpeg's libraries (tests/viewer/media_util.cpp).
+  target_link_libraries(test_viewer PRIVATE PkgConfig::MOT3D_FFMPEG)
 endif()

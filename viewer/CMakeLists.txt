@@ -7,13 +7,17 @@
 #                    (INTERFACE sources), because nothing references the glX* symbols at
 #                    link time: from a static archive they would silently be left out.
 #   mot3d_viewer     STATIC: scene building (pure C++), VTK drawing (renderer.cpp, the only
-#                    VTK translation unit), PNG/MP4/SVG output, sequence loading, render job.
+#                    VTK translation unit), PNG/MP4 (FFmpeg libraries)/SVG output, sequence loading, render job.
 find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel RenderingCore RenderingOpenGL2
              RenderingFreeType RenderingAnnotation)
 # libdeflate for PNG frames: 4x faster than zlib at level 1 (see src/png.cpp).
 find_library(MOT3D_LIBDEFLATE libdeflate.so REQUIRED)
 find_path(MOT3D_LIBDEFLATE_INCLUDE libdeflate.h REQUIRED)
 find_package(Threads REQUIRED)
+# FFmpeg's libraries for MP4 output, encoded in-process (src/video.cpp). GLOBAL: the tests
+# decode the videos back with them.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MOT3D_FFMPEG REQUIRED IMPORTED_TARGET GLOBAL libavcodec libavformat libswscale libavutil)
 
 string(TOUPPER "${MOT3D_GL}" _gl)
 if(_gl STREQUAL "OSMESA")
@@ -63,6 +67,8 @@ add_library(mot3d_viewer STATIC
   src/svg.cpp
   src/png.cpp
   src/video.cpp
+  src/ffmpeg_log.cpp
+  src/temporary_file.cpp
   src/sequence.cpp
   src/frame_sink.cpp
   src/render_job.cpp
@@ -78,7 +84,7 @@ target_link_libraries(mot3d_viewer PUBLIC ${_gl_libs})
 target_link_libraries(mot3d_viewer PUBLIC mot3d_pointcloud mot3d_io mot3d_core mot3d_viewer_gl_kind
                       PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore
                       VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::RenderingAnnotation
-                      yaml-cpp ${MOT3D_LIBDEFLATE} Threads::Threads mot3d_warnings)
+                      yaml-cpp ${MOT3D_LIBDEFLATE} PkgConfig::MOT3D_FFMPEG Threads::Threads mot3d_warnings)
 target_include_directories(mot3d_viewer PRIVATE ${MOT3D_LIBDEFLATE_INCLUDE})
 # The viewer uses only the failure report's types (mot3d/debug/failures.hpp), not
 # mot3d_debug's code. Whether find_failures is defined yet in src/debug is told to

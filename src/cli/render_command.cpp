@@ -5,6 +5,7 @@
 #include <iostream>
 
 #ifdef MOT3D_HAVE_VIEWER
+#include "interrupt.hpp"
 #include "progress.hpp"
 
 #include "mot3d/debug/failures.hpp"
@@ -130,10 +131,19 @@ void run(RenderOptions& o) {
   }
   if (o.only_failures) o.job.only_kinds = parse_kinds(o.failure_kinds);
   std::unique_ptr<Progress> bar;
-  const auto stats = viewer::run_render(o.job, [&](int done, int total) {
-    if (!bar) bar = std::make_unique<Progress>("render", total, o.quiet);
-    bar->update(done);
-  });
+  const InterruptFlag interrupt;
+  o.job.stop = interrupt.flag();
+  viewer::RenderStats stats;
+  try {
+    stats = viewer::run_render(o.job, [&](int done, int total) {
+      if (!bar) bar = std::make_unique<Progress>("render", total, o.quiet);
+      bar->update(done);
+    });
+  } catch (const std::exception& e) {
+    if (!interrupt.signal()) throw;
+    std::cerr << "mot3d: error: " << e.what() << "\n";  // temporaries already removed by the unwinding
+    interrupt.reraise();
+  }
   if (!o.quiet)
     std::cerr << "mot3d render: " << stats.frames << " frames, median " << static_cast<int>(stats.median_frame_ms + 0.5)
               << " ms/frame (" << stats.context << ")"
@@ -157,7 +167,7 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--calib", j.sources.calib, "KITTI calib file or folder (moves velodyne points to the camera frame)");
   cmd->add_option("--poses", j.sources.poses, "Ego poses file or folder (frame time_s x y z yaw): world frame view");
   cmd->add_option("--output", j.output_dir, "Output folder: frames/NNNNNN.png, svg/, trajectories.*")->required();
-  cmd->add_option("--video", j.video, "Also write an H.264 MP4 here (needs the ffmpeg program)");
+  cmd->add_option("--video", j.video, "Also write an H.264 MP4 here (encoded with FFmpeg's libraries)");
   cmd->add_option("--view", o->view, "bev, chase or both (default: the style's, both)");
   cmd->add_option("--size", o->size, "Image size WIDTHxHEIGHT in pixels, up to 16384 per side")->capture_default_str();
   cmd->add_option("--style", j.style_file, "YAML style file (see examples/style/default.yaml)");

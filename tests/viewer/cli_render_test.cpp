@@ -8,8 +8,12 @@
 
 #include <filesystem>
 #include <fstream>
+#include <csignal>
+#include <fcntl.h>
 #include <sstream>
 #include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 
@@ -39,7 +43,6 @@ int count_files(const std::string& dir, const std::string& ext) {
 }
 
 TEST(RenderCli, TinyDatasetToFramesVideoAndFigures) {
-  MOT3D_REQUIRE_FFMPEG();
   const std::string d = write_tiny_dataset("cli_render");
   const std::string out = d + "/out";
   const auto r = render("--points '" + d + "/velodyne' --tracks '" + d + "/states' --gt '" + d + "/label_02' --detections '" +
@@ -51,10 +54,11 @@ TEST(RenderCli, TinyDatasetToFramesVideoAndFigures) {
     EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
   EXPECT_EQ(count_files(out + "/frames", ".png"), 3);
   // 3 frames at the export's 2 Hz.
-  EXPECT_EQ(probe_video(out + "/v.mp4"), "h264,320,180,yuv420p,3");
-  const std::string fps = run_capture("ffprobe -v error -select_streams v:0 -show_entries stream=r_frame_rate -of csv=p=0 '" +
-                                      out + "/v.mp4'");
-  EXPECT_EQ(fps.substr(0, 3), "2/1") << fps;
+  const DecodedMedia v = decode_media(out + "/v.mp4");
+  EXPECT_EQ(v.codec + "," + std::to_string(v.width) + "x" + std::to_string(v.height) + "," + v.pix_fmt + "," +
+                std::to_string(v.frames.size()),
+            "h264,320x180,yuv420p,3");
+  EXPECT_EQ(v.frame_rate_num, 2 * v.frame_rate_den) << v.frame_rate_num << "/" << v.frame_rate_den;
   const std::string rgb = decode_png_rgb(out + "/frames/000001.png");
   ASSERT_EQ(rgb.size(), 320u * 180u * 3u);
   fs::remove_all(d);
@@ -100,9 +104,51 @@ TEST(RenderCli, NoGlContextIsAClearErrorNotACrash) {
 }
 #endif
 
+// SIGINT while the MP4 is being encoded: the command stops at the next frame, removes the
+// video's temporary and dies of the signal (exit status 130 in a shell); no MP4 appears.
+TEST(RenderCli, InterruptLeavesNoVideoAndNoTemporary) {
+  const std::string d = temp_dir("cli_render_sigint");
+  fs::create_directories(d + "/clouds");
+  for (int f = 0; f < 600; ++f) {  // enough frames to still be rendering when the signal comes
+    io::PointCloud c;
+    c.has_intensity = true;
+    for (int i = 0; i < 100; ++i) c.push_back(5.0f + 0.1f * i, 0.01f * f, -1.6f, 0.5f);
+    char name[64];
+    std::snprintf(name, sizeof name, "/clouds/%06d.bin", f);
+    io::write_kitti_bin(d + name, c);
+  }
+  const std::string out = d + "/out", clouds = d + "/clouds", video = out + "/v.mp4";
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    ::unsetenv("DISPLAY");
+    const int null = ::open("/dev/null", O_WRONLY);
+    ::dup2(null, 1);
+    ::dup2(null, 2);
+    ::execl(MOT3D_BINARY, "mot3d", "render", "--quiet", "--points", clouds.c_str(), "--output", out.c_str(), "--video",
+            video.c_str(), "--no-frames", "--size", "320x180", static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  const std::string temp = video + ".tmp." + std::to_string(pid);
+  bool encoding = false;
+  for (int i = 0; i < 6000 && !encoding; ++i) {  // up to 60 s for the renderer to start
+    encoding = fs::exists(temp);
+    if (!encoding) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(encoding) << "the video temporary never appeared";
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGINT)
+      << (WIFEXITED(status) ? "exited " + std::to_string(WEXITSTATUS(status)) : "other signal");
+  EXPECT_FALSE(fs::exists(video));
+  EXPECT_FALSE(fs::exists(temp));
+  for (const auto& e : fs::directory_iterator(out)) ADD_FAILURE() << "left behind: " << e.path();
+  fs::remove_all(d);
+}
+
 TEST(RenderCli, RealLidarSequenceToVideo) {
   MOT3D_REQUIRE_SHARED("data/lidar_pcd/udacity_data_1");
-  MOT3D_REQUIRE_FFMPEG();
   const std::string out = temp_dir("cli_render_udacity");
   const auto r = render("--points '" + shared_path("data/lidar_pcd/udacity_data_1") + "' --output '" + out +
                         "' --video '" + out + "/udacity.mp4' --no-frames");

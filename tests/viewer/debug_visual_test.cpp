@@ -256,7 +256,6 @@ TEST(DebugSheet, NotBlankAndDeterministic) {
   const std::string bytes = read_all(a);
   ASSERT_GT(bytes.size(), 1000u);
   EXPECT_EQ(bytes, read_all(b));
-  if (!test::have_program("ffmpeg")) GTEST_SKIP() << "ffmpeg not installed: pixels not decoded";
   const std::string rgb = test::decode_png_rgb(a);
   ASSERT_EQ(rgb.size(), 960u * 540u * 3u);
   std::set<int> colours;

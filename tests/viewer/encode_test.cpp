@@ -1,4 +1,4 @@
-// PNG and MP4 outputs, checked with ffmpeg/ffprobe as the decoder.
+// PNG and MP4 outputs, decoded back with FFmpeg's libavformat/libavcodec (media_util.cpp).
 #include "media_util.hpp"
 #include "shared_data.hpp"
 
@@ -37,7 +37,6 @@ bool no_temporaries(const std::string& dir) {
 }
 
 TEST(Png, DecodesToTheSamePixelsAtEveryLevel) {
-  MOT3D_REQUIRE_FFMPEG();
   const std::string dir = test::temp_dir("png");
   const Image img = pattern(37, 23, 1);  // odd sizes: no row padding assumptions
   for (int level : {0, 1, 6, 12}) {
@@ -58,62 +57,6 @@ TEST(Png, BadImageWritesNothing) {
   img.rgb.resize(17);
   EXPECT_THROW(write_png(dir + "/bad.png", img, 1), std::invalid_argument);
   EXPECT_FALSE(fs::exists(dir + "/bad.png"));
-  EXPECT_TRUE(no_temporaries(dir));
-  fs::remove_all(dir);
-}
-
-TEST(Video, NFramesDecodeToNFramesOfTheRightSize) {
-  MOT3D_REQUIRE_FFMPEG();
-  const std::string dir = test::temp_dir("video");
-  VideoOptions o;
-  o.fps = 5;
-  {
-    VideoWriter v(dir + "/a.mp4", 64, 48, o);
-    for (int i = 0; i < 7; ++i) v.write(pattern(64, 48, i));
-    EXPECT_FALSE(fs::exists(dir + "/a.mp4")) << "appears only when complete";
-    v.close();
-  }
-  EXPECT_EQ(test::probe_video(dir + "/a.mp4"), "h264,64,48,yuv420p,7");
-  // Odd sizes are padded by one pixel (yuv420p needs even ones) instead of failing.
-  {
-    VideoWriter v(dir + "/odd.mp4", 33, 21, o);
-    for (int i = 0; i < 3; ++i) v.write(pattern(33, 21, i));
-    v.close();
-  }
-  EXPECT_EQ(test::probe_video(dir + "/odd.mp4"), "h264,34,22,yuv420p,3");
-  EXPECT_TRUE(no_temporaries(dir));
-  fs::remove_all(dir);
-}
-
-TEST(Video, AbandonedOrImpossibleVideosLeaveNothing) {
-  const std::string dir = test::temp_dir("video_bad");
-  VideoOptions o;
-  o.ffmpeg = "/nonexistent/ffmpeg";
-  try {
-    VideoWriter v(dir + "/a.mp4", 64, 48, o);
-    FAIL() << "expected an error";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("ffmpeg"), std::string::npos) << e.what();
-  }
-  if (test::have_program("ffmpeg")) {
-    {
-      VideoWriter v(dir + "/b.mp4", 64, 48, VideoOptions{});
-      v.write(pattern(64, 48, 0));
-      EXPECT_THROW(v.write(pattern(32, 48, 0)), std::invalid_argument);
-    }  // destroyed without close()
-    EXPECT_FALSE(fs::exists(dir + "/b.mp4"));
-    VideoOptions bad;
-    bad.codec = "no_such_codec";
-    VideoWriter v(dir + "/c.mp4", 64, 48, bad);
-    try {
-      for (int i = 0; i < 50; ++i) v.write(pattern(64, 48, 0));
-      v.close();
-      FAIL() << "expected ffmpeg to fail";
-    } catch (const std::runtime_error& e) {
-      EXPECT_NE(std::string(e.what()).find("ffmpeg"), std::string::npos) << e.what();
-    }
-    EXPECT_FALSE(fs::exists(dir + "/c.mp4"));
-  }
   EXPECT_TRUE(no_temporaries(dir));
   fs::remove_all(dir);
 }

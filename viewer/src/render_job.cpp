@@ -1,6 +1,6 @@
 // The render loop. Three things overlap: the next frame's point cloud is read on a
 // std::async task, this thread builds and draws the current frame, and FrameSink's worker
-// encodes the previous one (PNG and/or the ffmpeg pipe).
+// encodes the previous one (PNG and/or the MP4 encoder).
 #include "mot3d/viewer/render_job.hpp"
 
 #include "mot3d/viewer/encode.hpp"
@@ -88,6 +88,7 @@ RenderStats run_render(const RenderJob& job, const RenderProgress& progress) {
     vo.codec = style.encode.video_codec;
     vo.preset = style.encode.video_preset;
     vo.crf = style.encode.video_crf;
+    vo.stop = job.stop;
     video = std::make_unique<VideoWriter>(job.video, job.width, job.height, vo);
   }
 
@@ -110,6 +111,7 @@ RenderStats run_render(const RenderJob& job, const RenderProgress& progress) {
       trails.update(in, style);
       rig.update(in.ego, in.time, style.camera);
       if (i != todo[k]) continue;
+      if (job.stop && job.stop->load()) throw std::runtime_error(job.output_dir + ": interrupted");
       if (k == 0) in.points = std::move(first_cloud);
       else if (next.valid()) in.points = next.get();
       if (++k < todo.size() && !seq.point_files.empty()) next = load(todo[k]);

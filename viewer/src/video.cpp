@@ -1,146 +1,202 @@
-// MP4 output through the ffmpeg program: raw RGB frames on a pipe, H.264 yuv420p out.
-// posix_spawn with an argument vector (no shell, so paths need no quoting).
+// MP4 output in-process: RGB frames -> libswscale (yuv420p) -> libavcodec (libx264) ->
+// libavformat (MP4, faststart) -> a temporary file, renamed at close().
 #include "mot3d/viewer/encode.hpp"
 
-#include <cerrno>
-#include <csignal>
-#include <cstring>
-#include <fcntl.h>
-#include <filesystem>
-#include <fstream>
-#include <spawn.h>
-#include <sstream>
-#include <stdexcept>
-#include <sys/wait.h>
-#include <unistd.h>
-#include <vector>
+#include "ffmpeg_log.hpp"
 
-extern char** environ;
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+#include <libavutil/imgutils.h>
+#include <libavutil/opt.h>
+#include <libswscale/swscale.h>
+}
+
+#include <algorithm>
+#include <cstring>
+#include <stdexcept>
+#include <vector>
 
 namespace mot3d::viewer {
 
+struct VideoWriter::Encoder {
+  AVFormatContext* format = nullptr;
+  AVCodecContext* codec = nullptr;
+  AVStream* stream = nullptr;
+  SwsContext* sws = nullptr;
+  AVFrame* frame = nullptr;
+  AVPacket* packet = nullptr;
+  std::vector<std::uint8_t> padded;  // odd sizes: the frame with its last column/row repeated
+  int even_w = 0, even_h = 0;
+
+  ~Encoder() {
+    av_packet_free(&packet);
+    av_frame_free(&frame);
+    sws_freeContext(sws);
+    avcodec_free_context(&codec);
+    if (format) avio_closep(&format->pb);
+    avformat_free_context(format);
+  }
+};
+
 namespace {
 
-std::string tail_of(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::string s = ss.str();
-  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
-  if (s.size() > 600) s = "..." + s.substr(s.size() - 600);
-  return s;
+int on_interrupt(void* stop) {
+  return stop && static_cast<const std::atomic<bool>*>(stop)->load() ? 1 : 0;
 }
 
-std::string fmt_fps(double fps) {
-  std::ostringstream os;
-  os.precision(10);
-  os << fps;
-  return os.str();
+// Source pointer of an RGB frame padded to even_w x even_h (a copy only for odd sizes).
+const std::uint8_t* even_rgb(const Image& in, int even_w, int even_h, std::vector<std::uint8_t>& padded) {
+  if (in.width == even_w && in.height == even_h) return in.rgb.data();
+  const std::size_t row = static_cast<std::size_t>(in.width) * 3, even_row = static_cast<std::size_t>(even_w) * 3;
+  padded.resize(even_row * static_cast<std::size_t>(even_h));
+  for (int y = 0; y < even_h; ++y) {
+    const std::uint8_t* src = in.rgb.data() + row * static_cast<std::size_t>(std::min(y, in.height - 1));
+    std::uint8_t* dst = padded.data() + even_row * static_cast<std::size_t>(y);
+    std::memcpy(dst, src, row);
+    if (even_w != in.width) std::memcpy(dst + row, src + row - 3, 3);
+  }
+  return padded.data();
 }
 
 }  // namespace
 
-VideoWriter::VideoWriter(const std::string& path, int width, int height, const VideoOptions& o)
-    : path_(path), width_(width), height_(height) {
-  if (width <= 0 || height <= 0) throw std::invalid_argument("video size must be positive");
-  if (!(o.fps > 0) || o.fps > 1000) throw std::invalid_argument("video frame rate must be in (0, 1000]");
-  std::signal(SIGPIPE, SIG_IGN);  // a dying ffmpeg must give an error, not kill us
-  const std::string pid = std::to_string(::getpid());
-  temp_ = path + ".tmp." + pid + ".mp4";
-  log_ = path + ".ffmpeg." + pid + ".log";
-  const std::string size = std::to_string(width) + "x" + std::to_string(height);
-  // yuv420p needs even sizes: pad by one pixel where needed instead of failing.
-  std::vector<std::string> args = {o.ffmpeg, "-hide_banner", "-nostdin", "-loglevel", "error", "-y",
-                                   "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", size, "-r", fmt_fps(o.fps),
-                                   "-i", "-", "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2",
-                                   "-c:v", o.codec, "-preset", o.preset, "-crf", std::to_string(o.crf),
-                                   "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4", temp_};
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-
-  int fds[2];
-  if (::pipe(fds) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
-  ::fcntl(fds[1], F_SETFD, FD_CLOEXEC);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_adddup2(&fa, fds[0], 0);
-  posix_spawn_file_actions_addclose(&fa, fds[0]);
-  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, 2, log_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  const int rc = posix_spawnp(&pid_, argv[0], &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  ::close(fds[0]);
-  if (rc != 0) {
-    ::close(fds[1]);
-    std::error_code ec;
-    std::filesystem::remove(log_, ec);
-    pid_ = -1;
-    throw std::runtime_error("cannot run '" + o.ffmpeg + "' to encode " + path + ": " + std::strerror(rc) +
-                             " (install the Debian package ffmpeg)");
-  }
-  fd_ = fds[1];
+void VideoWriter::fail(const std::string& what, int av_error) {
+  std::string msg = path_ + ": " + what;
+  if (av_error < 0) msg += ": " + ffmpeg::error_text(av_error);
+  const std::string said = ffmpeg::take_last_error();
+  if (!said.empty() && msg.find(said) == std::string::npos) msg += " (FFmpeg: " + said + ")";
+  enc_.reset();  // closes the temporary before it is removed
+  temp_.discard();
+  if (stop_ && stop_->load()) throw std::runtime_error(path_ + ": interrupted");
+  throw std::runtime_error(msg);
 }
 
-void VideoWriter::fail(const std::string& what) {
-  if (fd_ >= 0) ::close(fd_);
-  fd_ = -1;
-  int status = 0;
-  if (pid_ > 0) ::waitpid(pid_, &status, 0);
-  pid_ = -1;
-  const std::string log = tail_of(log_);
-  std::error_code ec;
-  std::filesystem::remove(temp_, ec);
-  std::filesystem::remove(log_, ec);
-  throw std::runtime_error("video " + path_ + ": " + what + (log.empty() ? "" : ": ffmpeg said: " + log));
+VideoWriter::VideoWriter(std::string path, int width, int height, const VideoOptions& o)
+    : path_(std::move(path)), temp_(path_, o.temporary), width_(width), height_(height), stop_(o.stop) {
+  if (width <= 0 || height <= 0 || width > 16384 || height > 16384)
+    throw std::invalid_argument(path_ + ": video size must be 1..16384 pixels, got " + std::to_string(width) + "x" +
+                                std::to_string(height));
+  if (!(o.fps > 0) || o.fps > 1000) throw std::invalid_argument(path_ + ": video frame rate must be in (0, 1000]");
+  ffmpeg::install_log_capture();
+  ffmpeg::take_last_error();
+  enc_ = std::make_unique<Encoder>();
+  Encoder& e = *enc_;
+  e.even_w = width + (width & 1);  // yuv420p has one chroma sample per 2x2 pixels
+  e.even_h = height + (height & 1);
+  const AVRational rate = av_d2q(o.fps, 100000);
+
+  const AVCodec* codec = avcodec_find_encoder_by_name(o.codec.c_str());
+  if (!codec) fail("encoder '" + o.codec + "' is not in this libavcodec (Debian's has libx264)", 0);
+  if (codec->type != AVMEDIA_TYPE_VIDEO) fail("'" + o.codec + "' is not a video encoder", 0);
+  bool yuv420 = !codec->pix_fmts;
+  for (const AVPixelFormat* f = codec->pix_fmts; f && *f != AV_PIX_FMT_NONE; ++f) yuv420 |= *f == AV_PIX_FMT_YUV420P;
+  if (!yuv420) fail("encoder '" + o.codec + "' cannot encode yuv420p", 0);
+
+  int rc = avformat_alloc_output_context2(&e.format, nullptr, "mp4", temp_.path().c_str());
+  if (rc < 0) fail("cannot set up the MP4 muxer", rc);
+  e.format->interrupt_callback.callback = on_interrupt;
+  e.format->interrupt_callback.opaque = const_cast<std::atomic<bool>*>(stop_);
+
+  e.codec = avcodec_alloc_context3(codec);  // applies the encoder's own defaults, as ffmpeg does
+  if (!e.codec) fail("out of memory", AVERROR(ENOMEM));
+  e.codec->width = e.even_w;
+  e.codec->height = e.even_h;
+  e.codec->pix_fmt = AV_PIX_FMT_YUV420P;
+  e.codec->time_base = av_inv_q(rate);
+  e.codec->framerate = rate;
+  e.codec->thread_count = 0;  // automatic, like the ffmpeg program (libavcodec's default is 1)
+  if (e.format->oformat->flags & AVFMT_GLOBALHEADER) e.codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+  AVDictionary* codec_opts = nullptr;
+  av_dict_set(&codec_opts, "preset", o.preset.c_str(), 0);
+  av_dict_set(&codec_opts, "crf", std::to_string(o.crf).c_str(), 0);
+  rc = avcodec_open2(e.codec, codec, &codec_opts);
+  const AVDictionaryEntry* unused = av_dict_get(codec_opts, "", nullptr, AV_DICT_IGNORE_SUFFIX);
+  const std::string unused_key = unused ? unused->key : "";
+  av_dict_free(&codec_opts);
+  if (rc < 0)
+    fail("cannot open encoder " + o.codec + " (preset '" + o.preset + "', crf " + std::to_string(o.crf) + ")", rc);
+  if (!unused_key.empty()) fail("encoder " + o.codec + " has no option '" + unused_key + "'", 0);
+
+  e.stream = avformat_new_stream(e.format, nullptr);
+  if (!e.stream) fail("out of memory", AVERROR(ENOMEM));
+  e.stream->time_base = e.codec->time_base;
+  e.stream->avg_frame_rate = rate;
+  rc = avcodec_parameters_from_context(e.stream->codecpar, e.codec);
+  if (rc < 0) fail("cannot describe the video stream", rc);
+
+  rc = avio_open2(&e.format->pb, temp_.path().c_str(), AVIO_FLAG_WRITE, &e.format->interrupt_callback, nullptr);
+  if (rc < 0) fail("cannot create " + temp_.path(), rc);
+  AVDictionary* mux_opts = nullptr;
+  av_dict_set(&mux_opts, "movflags", "+faststart", 0);  // the index first: plays while downloading
+  rc = avformat_write_header(e.format, &mux_opts);
+  av_dict_free(&mux_opts);
+  if (rc < 0) fail("cannot write the MP4 header", rc);
+
+  e.sws = sws_getContext(e.even_w, e.even_h, AV_PIX_FMT_RGB24, e.even_w, e.even_h, AV_PIX_FMT_YUV420P, SWS_BICUBIC,
+                         nullptr, nullptr, nullptr);
+  e.frame = av_frame_alloc();
+  e.packet = av_packet_alloc();
+  if (!e.sws || !e.frame || !e.packet) fail("out of memory", AVERROR(ENOMEM));
+  e.frame->format = AV_PIX_FMT_YUV420P;
+  e.frame->width = e.even_w;
+  e.frame->height = e.even_h;
+  rc = av_frame_get_buffer(e.frame, 0);
+  if (rc < 0) fail("cannot allocate a frame", rc);
+}
+
+VideoWriter::~VideoWriter() = default;  // enc_ closes the file, then temp_ removes it unless committed
+
+// Moves every packet the encoder has ready into the file.
+void VideoWriter::drain(bool flushing) {
+  Encoder& e = *enc_;
+  for (;;) {
+    int rc = avcodec_receive_packet(e.codec, e.packet);
+    if (rc == AVERROR(EAGAIN) || rc == AVERROR_EOF) return;
+    if (rc < 0) fail(flushing ? "encoding the last frames" : "encoding frame " + std::to_string(frames_), rc);
+    av_packet_rescale_ts(e.packet, e.codec->time_base, e.stream->time_base);
+    e.packet->stream_index = e.stream->index;
+    rc = av_interleaved_write_frame(e.format, e.packet);  // takes the packet's data
+    if (rc < 0) fail("writing " + temp_.path(), rc);
+  }
 }
 
 void VideoWriter::write(const Image& frame) {
-  if (fd_ < 0) throw std::logic_error("VideoWriter::write after close");
+  if (!enc_) throw std::logic_error(path_ + ": VideoWriter::write after close() or an error");
   if (frame.width != width_ || frame.height != height_)
-    throw std::invalid_argument("video frame size changed mid-stream");
-  const char* p = reinterpret_cast<const char*>(frame.rgb.data());
-  std::size_t left = frame.rgb.size();
-  while (left > 0) {
-    const ssize_t n = ::write(fd_, p, left);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      fail("ffmpeg stopped reading frames");
-    }
-    p += n;
-    left -= static_cast<std::size_t>(n);
-  }
+    throw std::invalid_argument(path_ + ": frame size " + std::to_string(frame.width) + "x" +
+                                std::to_string(frame.height) + " differs from the video's " + std::to_string(width_) +
+                                "x" + std::to_string(height_));
+  if (frame.rgb.size() != static_cast<std::size_t>(width_) * height_ * 3)
+    throw std::invalid_argument(path_ + ": image size and pixel buffer disagree");
+  if (stop_ && stop_->load()) fail("interrupted", 0);
+  Encoder& e = *enc_;
+  int rc = av_frame_make_writable(e.frame);  // the encoder may still hold the previous one
+  if (rc < 0) fail("cannot allocate a frame", rc);
+  const std::uint8_t* src[1] = {even_rgb(frame, e.even_w, e.even_h, e.padded)};
+  const int stride[1] = {e.even_w * 3};
+  sws_scale(e.sws, src, stride, 0, e.even_h, e.frame->data, e.frame->linesize);
+  e.frame->pts = frames_;
+  rc = avcodec_send_frame(e.codec, e.frame);
+  if (rc < 0) fail("encoding frame " + std::to_string(frames_), rc);
+  drain(false);
   ++frames_;
 }
 
 void VideoWriter::close() {
-  if (fd_ < 0) return;
-  ::close(fd_);
-  fd_ = -1;
-  int status = 0;
-  ::waitpid(pid_, &status, 0);
-  pid_ = -1;
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    fd_ = -1;
-    fail("ffmpeg failed (exit status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")");
-  }
-  std::error_code ec;
-  std::filesystem::remove(log_, ec);
-  std::filesystem::rename(temp_, path_, ec);
-  if (ec) {
-    std::filesystem::remove(temp_, ec);
-    throw std::runtime_error("cannot rename " + temp_ + " to " + path_);
-  }
-}
-
-VideoWriter::~VideoWriter() {
-  if (fd_ >= 0) {
-    ::close(fd_);
-    if (pid_ > 0) ::waitpid(pid_, nullptr, 0);
-  }
-  std::error_code ec;
-  if (!temp_.empty()) std::filesystem::remove(temp_, ec);
-  if (!log_.empty()) std::filesystem::remove(log_, ec);
+  if (!enc_) return;
+  if (stop_ && stop_->load()) fail("interrupted", 0);
+  if (frames_ == 0) fail("no frames were written", 0);
+  Encoder& e = *enc_;
+  int rc = avcodec_send_frame(e.codec, nullptr);
+  if (rc < 0) fail("encoding the last frames", rc);
+  drain(true);
+  rc = av_write_trailer(e.format);  // with faststart, also moves the index to the front
+  if (rc < 0) fail("finishing " + temp_.path(), rc);
+  rc = avio_closep(&e.format->pb);
+  if (rc < 0) fail("closing " + temp_.path(), rc);
+  enc_.reset();
+  temp_.commit();
 }
 
 }  // namespace mot3d::viewer

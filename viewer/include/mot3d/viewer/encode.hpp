@@ -1,12 +1,13 @@
-// Image outputs: PNG files (libdeflate, written atomically) and H.264 MP4 through the ffmpeg
-// program fed raw RGB frames on a pipe.
+// Image outputs: PNG files (libdeflate, written atomically) and H.264 MP4 encoded in-process
+// through FFmpeg's libraries (libavcodec + libx264, libavformat, libswscale).
 #pragma once
 
 #include "mot3d/viewer/image.hpp"
+#include "mot3d/viewer/temporary_file.hpp"
 
+#include <atomic>
 #include <memory>
 #include <string>
-#include <sys/types.h>
 
 namespace mot3d::viewer {
 
@@ -16,34 +17,49 @@ std::string encode_png(const Image& image, int level);
 void write_png(const std::string& path, const Image& image, int level);
 
 struct VideoOptions {
-  double fps = 10;
-  std::string codec = "libx264";
-  std::string preset = "veryfast";
-  int crf = 20;
-  std::string ffmpeg = "ffmpeg";  ///< program, looked up on PATH
+  double fps = 10;                  ///< frames per second, (0, 1000]
+  std::string codec = "libx264";    ///< a libavcodec encoder name
+  std::string preset = "superfast"; ///< encoder option `preset` (x264: ultrafast .. veryslow)
+  int crf = 20;                     ///< encoder option `crf` (x264: 0 lossless .. 51)
+  /// Where the MP4 is encoded before close() renames it onto the final path; empty:
+  /// `<path>.tmp.<pid>`. Same file system as `path` (rename, not copy).
+  std::string temporary;
+  /// Polled before each frame and inside FFmpeg's I/O: once true, write()/close() throw
+  /// "<path>: interrupted" and the temporary is removed. Set by a SIGINT/SIGTERM handler.
+  const std::atomic<bool>* stop = nullptr;
 };
 
-/// Streams frames into `ffmpeg`, which writes an MP4 (yuv420p, plays in browsers) to a
-/// temporary file; close() waits for ffmpeg and renames it onto `path`. Destroyed without
-/// close(), ffmpeg is stopped and the temporary removed.
+/// H.264 MP4 (yuv420p, plays in browsers; `faststart`: the index is at the front) encoded
+/// in-process with libavcodec/libavformat into a temporary file; close() renames it onto
+/// `path`. Odd widths/heights are padded to even by repeating the last column/row. Every
+/// error is one std::runtime_error "<path>: <what>: <FFmpeg's message>"; after an error, or
+/// when destroyed without close(), the temporary is gone and `path` is untouched.
+/// Not thread-safe: one thread at a time (FrameSink's worker).
 class VideoWriter {
  public:
-  VideoWriter(const std::string& path, int width, int height, const VideoOptions& options);
+  VideoWriter(std::string path, int width, int height, const VideoOptions& options);
   ~VideoWriter();
   VideoWriter(const VideoWriter&) = delete;
   VideoWriter& operator=(const VideoWriter&) = delete;
 
+  /// Encodes one RGB frame of the constructor's size.
   void write(const Image& frame);
+  /// Flushes the encoder, finishes the MP4 and renames it onto path(). Idempotent.
   void close();
   int frames_written() const { return frames_; }
+  const std::string& path() const { return path_; }
+  const std::string& temporary_path() const { return temp_.path(); }
 
  private:
-  std::string path_, temp_, log_;
+  struct Encoder;  // FFmpeg state, kept out of this header
+  std::string path_;
+  TemporaryFile temp_;
   int width_, height_;
-  int fd_ = -1;
-  pid_t pid_ = -1;
   int frames_ = 0;
-  void fail(const std::string& what);
+  const std::atomic<bool>* stop_;
+  std::unique_ptr<Encoder> enc_;
+  [[noreturn]] void fail(const std::string& what, int av_error);
+  void drain(bool flushing);
 };
 
 }  // namespace mot3d::viewer

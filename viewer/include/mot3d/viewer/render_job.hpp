@@ -7,6 +7,7 @@
 #include "mot3d/viewer/sequence.hpp"
 #include "mot3d/viewer/style.hpp"
 
+#include <atomic>
 #include <functional>
 #include <optional>
 #include <set>
@@ -28,6 +29,9 @@ struct RenderJob {
   /// Read the next cloud and encode the previous frame on other threads while rendering
   /// (unset: on whenever the machine has 2 or more cores).
   std::optional<bool> overlap;
+  /// Once true (a SIGINT/SIGTERM handler sets it), the render stops at the next frame with
+  /// "<output>: interrupted" and the video's temporary is removed. Null: never.
+  const std::atomic<bool>* stop = nullptr;
 
   // Association debugging (docs/readme-debug-visual.md).
   std::string trace;             ///< SSSS.trace.jsonl or a folder of them: merges marked on the frames
