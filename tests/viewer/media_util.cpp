@@ -7,6 +7,7 @@ extern "C" {
 #include <libswscale/swscale.h>
 }
 
+#include <algorithm>
 #include <memory>
 
 namespace mot3d::test {
@@ -45,10 +46,18 @@ int receive_all(Decoder& d, DecodedMedia& out) {
     d.sws = sws_getCachedContext(d.sws, d.frame->width, d.frame->height, fmt, d.frame->width, d.frame->height,
                                  AV_PIX_FMT_RGB24, SWS_POINT, nullptr, nullptr, nullptr);
     if (!d.sws) return AVERROR(EINVAL);
-    std::vector<std::uint8_t> rgb(static_cast<std::size_t>(d.frame->width) * d.frame->height * 3);
-    std::uint8_t* dst[1] = {rgb.data()};
-    const int stride[1] = {d.frame->width * 3};
-    sws_scale(d.sws, d.frame->data, d.frame->linesize, 0, d.frame->height, dst, stride);
+    // Into a frame FFmpeg allocates: its SIMD converters need its stride and padding.
+    std::unique_ptr<AVFrame, void (*)(AVFrame*)> conv(av_frame_alloc(), [](AVFrame* f) { av_frame_free(&f); });
+    conv->format = AV_PIX_FMT_RGB24;
+    conv->width = d.frame->width;
+    conv->height = d.frame->height;
+    if (const int rc = av_frame_get_buffer(conv.get(), 0); rc < 0) return rc;
+    sws_scale(d.sws, d.frame->data, d.frame->linesize, 0, d.frame->height, conv->data, conv->linesize);
+    const std::size_t row = static_cast<std::size_t>(d.frame->width) * 3;
+    std::vector<std::uint8_t> rgb(row * static_cast<std::size_t>(d.frame->height));
+    for (int y = 0; y < d.frame->height; ++y)
+      std::copy_n(conv->data[0] + static_cast<std::ptrdiff_t>(conv->linesize[0]) * y, row,
+                  rgb.data() + row * static_cast<std::size_t>(y));
     out.frames.push_back(std::move(rgb));
     av_frame_unref(d.frame);
   }

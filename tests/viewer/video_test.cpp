@@ -104,6 +104,8 @@ TEST(Video, KnownSequenceDecodesBackFrameByFrame) {
   for (std::size_t i = 0; i < 7; ++i) {  // BT.601 limited range and crf 20: a few levels off
     EXPECT_TRUE(near(m.rgb(i, 8, 24), colour_of_frame(static_cast<int>(i)), 6)) << "frame " << i;
     EXPECT_TRUE(near(m.rgb(i, 56, 24), {10, 10, 240}, 6)) << "frame " << i;
+    EXPECT_TRUE(near(m.rgb(i, 8, 47), colour_of_frame(static_cast<int>(i)), 6)) << "frame " << i << ", last row";
+    EXPECT_TRUE(near(m.rgb(i, 63, 0), {10, 10, 240}, 6)) << "frame " << i << ", first row";
   }
   // faststart: the index ("moov") precedes the samples ("mdat").
   std::ifstream in(path, std::ios::binary);

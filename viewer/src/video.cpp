@@ -26,7 +26,7 @@ struct VideoWriter::Encoder {
   SwsContext* sws = nullptr;
   AVFrame* frame = nullptr;
   AVPacket* packet = nullptr;
-  std::vector<std::uint8_t> padded;  // odd sizes: the frame with its last column/row repeated
+  std::vector<std::uint8_t> scratch;  // the last rows (all of them for odd sizes), see to_yuv420p
   int even_w = 0, even_h = 0;
 
   ~Encoder() {
@@ -45,18 +45,31 @@ int on_interrupt(void* stop) {
   return stop && static_cast<const std::atomic<bool>*>(stop)->load() ? 1 : 0;
 }
 
-// Source pointer of an RGB frame padded to even_w x even_h (a copy only for odd sizes).
-const std::uint8_t* even_rgb(const Image& in, int even_w, int even_h, std::vector<std::uint8_t>& padded) {
-  if (in.width == even_w && in.height == even_h) return in.rgb.data();
+// Converts RGB rows into the yuv420p frame. swscale's SIMD converters read a little past
+// the end of each row, so the last two rows (one chroma row) come from `scratch`, which
+// has slack, never from the end of the caller's buffer. Odd sizes are padded in scratch by
+// repeating the last column/row.
+// Returns false if swscale refused a slice.
+bool to_yuv420p(SwsContext* sws, const Image& in, int even_w, int even_h, std::vector<std::uint8_t>& scratch,
+                AVFrame* out) {
+  constexpr std::size_t kSlack = 64;  // bytes, as FFmpeg's own input buffers
   const std::size_t row = static_cast<std::size_t>(in.width) * 3, even_row = static_cast<std::size_t>(even_w) * 3;
-  padded.resize(even_row * static_cast<std::size_t>(even_h));
-  for (int y = 0; y < even_h; ++y) {
+  const int stride[1] = {static_cast<int>(even_row)};
+  int first = 0;  // first row taken from scratch
+  if (in.width == even_w && in.height == even_h) {
+    first = even_h - 2;
+    const std::uint8_t* src[1] = {in.rgb.data()};
+    if (first > 0 && sws_scale(sws, src, stride, 0, first, out->data, out->linesize) <= 0) return false;
+  }
+  scratch.resize(even_row * static_cast<std::size_t>(even_h - first) + kSlack);
+  for (int y = first; y < even_h; ++y) {
     const std::uint8_t* src = in.rgb.data() + row * static_cast<std::size_t>(std::min(y, in.height - 1));
-    std::uint8_t* dst = padded.data() + even_row * static_cast<std::size_t>(y);
+    std::uint8_t* dst = scratch.data() + even_row * static_cast<std::size_t>(y - first);
     std::memcpy(dst, src, row);
     if (even_w != in.width) std::memcpy(dst + row, src + row - 3, 3);
   }
-  return padded.data();
+  const std::uint8_t* tail[1] = {scratch.data()};
+  return sws_scale(sws, tail, stride, first, even_h - first, out->data, out->linesize) > 0;
 }
 
 }  // namespace
@@ -173,9 +186,8 @@ void VideoWriter::write(const Image& frame) {
   Encoder& e = *enc_;
   int rc = av_frame_make_writable(e.frame);  // the encoder may still hold the previous one
   if (rc < 0) fail("cannot allocate a frame", rc);
-  const std::uint8_t* src[1] = {even_rgb(frame, e.even_w, e.even_h, e.padded)};
-  const int stride[1] = {e.even_w * 3};
-  sws_scale(e.sws, src, stride, 0, e.even_h, e.frame->data, e.frame->linesize);
+  if (!to_yuv420p(e.sws, frame, e.even_w, e.even_h, e.scratch, e.frame))
+    fail("converting frame " + std::to_string(frames_) + " to yuv420p", 0);
   e.frame->pts = frames_;
   rc = avcodec_send_frame(e.codec, e.frame);
   if (rc < 0) fail("encoding frame " + std::to_string(frames_), rc);
