@@ -5,12 +5,11 @@
 #include "mot3d/types.hpp"
 
 #include <array>
+#include <stdexcept>
 #include <string>
 
 namespace mot3d {
 
-/// Which motion model a class uses.
-enum class MotionModelKind { CTRV, CV };
 /// Linear assignment solver used by both association stages.
 enum class LapSolverKind { Hungarian, Greedy };
 /// Cost of terminating a low-confidence tracklet in the global association (block B).
@@ -55,7 +54,7 @@ struct ClassConfig {
   MeasurementNoise measurement;
   InitialUncertainty initial;
   double beta = 5.35;                  ///< confidence decay with missed/length (eq. 2)
-  double tau_c = 0.45;                 ///< high/low confidence split
+  double tau_c = 0.45;                 ///< high when confidence > tau_c (strictly), else low
   double gate_log_affinity = -6.5;     ///< pairs with affinity <= gate are infeasible
   int size_window = 15;                ///< size = mean of the last N associated sizes
   double termination_constant = 0.6;   ///< c of TerminationCost::SeedCode
@@ -91,12 +90,19 @@ struct TrackerConfig {
   bool report_prediction = true;  ///< fill TrackReport::predicted_* (one step ahead)
   double predict_dt = 0.1;        ///< seconds, horizon of that prediction
 
-  const ClassConfig& of(Category c) const { return classes[static_cast<int>(c)]; }
-  ClassConfig& of(Category c) { return classes[static_cast<int>(c)]; }
+  /// Category::Unknown has no configuration (it is never tracked): std::invalid_argument.
+  const ClassConfig& of(Category c) const { return classes[index_of(c)]; }
+  ClassConfig& of(Category c) { return classes[index_of(c)]; }
+  static std::size_t index_of(Category c) {
+    const auto i = static_cast<std::size_t>(c);
+    if (i >= static_cast<std::size_t>(kNumCategories)) throw std::invalid_argument("no class configuration for Category::Unknown");
+    return i;
+  }
 };
 
 /// Paper / seed-code values for KITTI (10 Hz): beta 5.35, tau_c 0.45, gate -6.5,
-/// size window 15, termination constant 0.6; CTRV for Car/Cyclist, CV for Pedestrian.
+/// size window 15, termination constant 0.6; CTRV for Car, CV for Pedestrian and
+/// Cyclist (CV measured better for cyclists on the KITTI train split).
 TrackerConfig kitti_preset();
 /// Paper / seed-code values for nuScenes (2 Hz keyframes): beta 1.35, tau_c 0.45,
 /// gate -4.5, size window 5, termination constant 0.05.

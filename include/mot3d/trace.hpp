@@ -5,6 +5,8 @@
 #include "mot3d/types.hpp"
 
 #include <cstdint>
+#include <optional>
+#include <string>
 #include <vector>
 
 namespace mot3d {
@@ -20,19 +22,46 @@ struct TraceTracklet {
   Eigen::MatrixXd covariance;   ///< predicted covariance
 };
 
+/// Which block of a cost matrix an entry lies in. The local matrix is one block; the
+/// global matrix (rows: low tracklets, then left-over detections; columns: high
+/// tracklets, then low tracklets) has three: Merge (low x high, the paper's A),
+/// Terminate (a low tracklet's own column, B) and Extend (detection x low tracklet, C).
+enum class TraceBlock : std::uint8_t { Local, Merge, Terminate, Extend };
+
 /// One gated (feasible) pair of a cost matrix, with its affinity terms.
 struct TraceEntry {
   int row = 0, col = 0;
   double position = 0;  ///< position (Mahalanobis) term of the affinity, <= 0
   double size = 0;      ///< size term, <= 0
   double cost = 0;      ///< what the LAP saw
-  char block = 'L';     ///< 'L' local; global blocks 'A' (merge), 'B' (terminate), 'C' (extend)
+  TraceBlock block = TraceBlock::Local;
 };
 
-/// A cost matrix. Row/column labels are tracklet IDs, or -(1 + detection index) for
-/// detections (global rows after the low tracklets are detections).
+/// A row or column of a traced cost matrix: a tracklet, or one of the frame's detections.
+struct TraceLabel {
+  enum class Kind : std::uint8_t { Tracklet, Detection };
+  Kind kind = Kind::Tracklet;
+  std::int64_t value = 0;  ///< the tracklet's ID, or the index into the frame's detections
+
+  static TraceLabel tracklet(std::int64_t id) { return {Kind::Tracklet, id}; }
+  static TraceLabel detection(std::int64_t index) { return {Kind::Detection, index}; }
+  bool is_tracklet() const { return kind == Kind::Tracklet; }
+  bool is_detection() const { return kind == Kind::Detection; }
+  friend bool operator==(const TraceLabel& a, const TraceLabel& b) { return a.kind == b.kind && a.value == b.value; }
+  friend bool operator!=(const TraceLabel& a, const TraceLabel& b) { return !(a == b); }
+  friend bool operator<(const TraceLabel& a, const TraceLabel& b) {
+    return a.kind != b.kind ? a.kind < b.kind : a.value < b.value;
+  }
+};
+
+/// "t12" (tracklet 12) or "d3" (detection 3): the spelling of trace files and drawings.
+std::string to_string(const TraceLabel& label);
+/// Inverse of to_string; nullopt for anything else (negative numbers included).
+std::optional<TraceLabel> trace_label_from_string(const std::string& s);
+
+/// A cost matrix with its row and column labels.
 struct TraceMatrix {
-  std::vector<std::int64_t> row_labels, col_labels;
+  std::vector<TraceLabel> row_labels, col_labels;
   std::vector<TraceEntry> entries;
   std::vector<std::pair<int, int>> assignment;  ///< (row, col) chosen
   int gated_out = 0;                            ///< pairs rejected by the gate (not in entries)

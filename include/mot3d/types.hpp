@@ -24,6 +24,19 @@ const char* to_string(Category c);
 /// Case-insensitive parse; returns Unknown for anything else.
 Category category_from_string(const std::string& s);
 
+/// Which motion model a class uses (state layouts: StateField, state_index).
+enum class MotionModelKind { CTRV, CV };
+
+/// Named quantities of a filter state. CTRV: x = [x, y, z, yaw, v, yaw_rate, vz];
+/// CV: x = [x, y, z, yaw, vx, vy, vz, yaw_rate] (metres, radians, m/s, rad/s). The
+/// first four, the measured pose, are the same in both.
+enum class StateField { X, Y, Z, Yaw, V, YawRate, Vx, Vy, Vz };
+/// Index of `f` in the state of `model`, or -1 where the model does not hold it as a
+/// state (V for CV, Vx and Vy for CTRV: TrackReport derives those).
+int state_index(MotionModelKind model, StateField f);
+/// Number of states: 7 (CTRV) or 8 (CV).
+int state_size(MotionModelKind model);
+
 /// Upright 3D box in the ground-plane frame.
 struct Box3D {
   double x = 0, y = 0, z = 0;  ///< geometric centre, metres (z is the centre, not the bottom)
@@ -51,13 +64,15 @@ struct EgoPose {
   double yaw = 0;              ///< radians
 };
 
-/// What the tracker reports about one tracklet after a frame.
+/// What the tracker reports about one tracklet after a frame. Everything is in the frame
+/// the detections were given in (the ego frame when Tracker::step got an ego pose, which
+/// the tracker tracks in the world frame and converts back).
 struct TrackReport {
   std::int64_t id = 0;
   Category category = Category::Unknown;
-  Box3D box;                    ///< filtered box, in the frame detections were given in
+  Box3D box;                    ///< filtered box
   double confidence = 0;        ///< paper eq. 2, in [0, 1]
-  bool high_confidence = false; ///< confidence >= tau_c
+  bool high_confidence = false; ///< confidence > tau_c (strictly)
   bool associated = false;      ///< got a detection this frame (local or global stage)
   bool reported = false;        ///< passes the output policy (see OutputPolicy)
   double score = 0;             ///< score written to result files (OutputPolicy::score)
@@ -65,13 +80,33 @@ struct TrackReport {
   std::int64_t birth_frame = 0;
   int num_associated = 0;       ///< L: frames with an associated detection
   int num_missed = 0;           ///< W: frames since birth without one
-  double speed = 0;             ///< metres per second (ground plane)
-  Eigen::VectorXd state;        ///< full filter state (see MotionModelKind for indices)
-  Eigen::MatrixXd covariance;   ///< full filter covariance
+  double speed = 0;             ///< metres per second (ground plane), |v()|
+  MotionModelKind motion = MotionModelKind::CTRV;  ///< the model that produced state and covariance
+  /// Full filter state and covariance, laid out as StateField says for `motion`; prefer
+  /// the named accessors below, which do not depend on the layout.
+  Eigen::VectorXd state;
+  Eigen::MatrixXd covariance;
   /// Prediction to the next frame (t + predict_dt): position mean and 2x2 covariance
   /// of (x, y), metres and square metres. Filled when TrackerConfig::report_prediction.
   Eigen::Vector2d predicted_xy = Eigen::Vector2d::Zero();
   Eigen::Matrix2d predicted_cov_xy = Eigen::Matrix2d::Zero();
+
+  double x() const { return state(0); }    ///< metres
+  double y() const { return state(1); }    ///< metres
+  double z() const { return state(2); }    ///< metres
+  double yaw() const { return state(3); }  ///< radians, (-pi, pi]
+  /// Speed along the heading, m/s: CTRV's v (negative when moving backwards); for CV
+  /// the norm of (vx, vy).
+  double v() const { return value(StateField::V); }
+  double yaw_rate() const { return value(StateField::YawRate); }  ///< rad/s
+  double vz() const { return value(StateField::Vz); }             ///< m/s
+  /// Any field, including the derived ones (CTRV's vx = v cos(yaw), CV's v).
+  double value(StateField f) const;
+  /// Covariance of (x, y, z, yaw): metres^2, metres x radians, radians^2.
+  Eigen::Matrix4d pose_covariance() const { return covariance.topLeftCorner<4, 4>(); }
+  /// Covariance of the listed fields, in that order (J P J^T; derived fields linearised
+  /// at the current state).
+  Eigen::MatrixXd covariance_of(const std::vector<StateField>& fields) const;
 };
 
 /// Result of one Tracker::step.

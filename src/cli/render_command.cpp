@@ -28,7 +28,7 @@ struct RenderOptions {
   std::string format = "kitti", view, size = "1280x720", frames;
   bool no_frames = false, quiet = false, no_overlap = false;
   // Association debugging.
-  std::string results, category = "Car", failure_kinds = "id-switch,fragmentation,merge";
+  std::string results, category = "Car", failure_kinds = "id_switch,fragmentation,merge";
   double iou = 0.25;
   bool only_failures = false;
   std::optional<int> sheet, context;
@@ -39,16 +39,10 @@ std::set<viewer::MarkKind> parse_kinds(const std::string& list) {
   std::set<viewer::MarkKind> out;
   std::stringstream ss(list);
   for (std::string k; std::getline(ss, k, ',');) {
-    if (k == "id-switch") out.insert(viewer::MarkKind::IdSwitch);
-    else if (k == "fragmentation") out.insert(viewer::MarkKind::Fragmentation);
-    else if (k == "false-positive") out.insert(viewer::MarkKind::FalsePositive);
-    else if (k == "miss") out.insert(viewer::MarkKind::Miss);
-    else if (k == "merge") out.insert(viewer::MarkKind::Merge);
-    else if (k == "termination") out.insert(viewer::MarkKind::Termination);
-    else if (k == "birth") out.insert(viewer::MarkKind::Birth);
-    else
-      throw std::invalid_argument("--failure-kinds: unknown kind '" + k +
-                                  "' (id-switch, fragmentation, false-positive, miss, merge, termination, birth)");
+    const auto kind = parse_name(viewer::mark_kind_names(), k, /*dashes_as_underscores=*/true);
+    if (!kind)
+      throw std::invalid_argument("--failure-kinds: unknown kind '" + k + "' (" + joined_names(viewer::mark_kind_names()) + ")");
+    out.insert(*kind);
   }
   return out;
 }
@@ -176,7 +170,8 @@ void add_render_command(CLI::App& app) {
   cmd->add_flag("--lifecycle", j.lifecycle_marks, "Also mark terminations and births from the trace");
   cmd->add_flag("--only-failures", o->only_failures, "Draw only frames with events, with --context frames around each");
   cmd->add_option("--failure-kinds", o->failure_kinds,
-                  "Events --only-failures keeps: id-switch,fragmentation,false-positive,miss,merge,termination,birth")
+                  "Events --only-failures keeps: id_switch,fragmentation,false_positive,miss,merge,termination,birth "
+                  "(or with dashes)")
       ->capture_default_str();
   cmd->add_option("--context", o->context,
                   "Frames of context around each event (default 3 for --only-failures, 1 for --sheet)");

@@ -16,17 +16,6 @@
 
 namespace mot3d {
 
-const char* to_string(TraceEvent e) {
-  switch (e) {
-    case TraceEvent::LocalMatch: return "local_match";
-    case TraceEvent::Extend: return "extend";
-    case TraceEvent::Merge: return "merge";
-    case TraceEvent::Terminate: return "terminate";
-    case TraceEvent::Birth: return "birth";
-    case TraceEvent::Missed: return "missed";
-  }
-  return "?";
-}
 
 namespace {
 
@@ -220,7 +209,7 @@ void Tracker::Impl::process_class(Category c, std::int64_t frame, double time,
     decide(TraceEvent::LocalMatch, high[static_cast<std::size_t>(p.a)]->id, -1, det, p.terms);
   }
   if (ct) {
-    for (auto& l : ct->local.col_labels) l = -1 - det_ids[static_cast<std::size_t>(-1 - l)];
+    for (auto& l : ct->local.col_labels) l.value = det_ids[static_cast<std::size_t>(l.value)];  // frame index
   }
 
   // 2. Global association: low tracklets <-> high tracklets / termination / left-overs.
@@ -234,7 +223,7 @@ void Tracker::Impl::process_class(Category c, std::int64_t frame, double time,
   const GlobalDecisions g = global_association(low, high, leftovers, cc, R, cfg, ct ? &ct->global : nullptr);
   if (ct) {
     for (auto& l : ct->global.row_labels)
-      if (l < 0) l = -1 - leftover_ids[static_cast<std::size_t>(-1 - l)];
+      if (l.is_detection()) l.value = leftover_ids[static_cast<std::size_t>(l.value)];  // frame index
   }
   for (const Pair& p : g.extensions) {
     const int det = leftover_ids[static_cast<std::size_t>(p.b)];
@@ -299,6 +288,7 @@ FrameResult Tracker::Impl::report(std::int64_t frame, double time, const std::op
     o.birth_frame = t.head_frame;
     o.num_associated = t.num_associated;
     o.num_missed = t.missed(frame);
+    o.motion = est.kind();
     o.speed = est.speed();
     o.state = est.x();
     o.covariance = est.P();

@@ -1,6 +1,7 @@
 // find_failures: read the trace and the KITTI folders, evaluate with per-frame
 // matches, replay the trace, attribute every failure.
 #include "mot3d/debug/attribution.hpp"
+#include "mot3d/strings.hpp"
 #include "mot3d/io/trace_io.hpp"
 
 #include <algorithm>
@@ -15,10 +16,6 @@ namespace mot3d::debug {
 namespace {
 
 constexpr const char* kSuffix = ".trace.jsonl";
-
-bool ends_with(const std::string& s, const std::string& t) {
-  return s.size() >= t.size() && s.compare(s.size() - t.size(), t.size(), t) == 0;
-}
 
 // sequence -> frames, from a trace file or a folder of SSSS.trace.jsonl.
 std::map<std::string, std::vector<FrameTrace>> load_traces(const std::string& path,

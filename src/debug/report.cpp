@@ -12,15 +12,7 @@
 
 namespace mot3d::debug {
 
-const char* to_string(FailureKind k) {
-  switch (k) {
-    case FailureKind::IdSwitch: return "id_switch";
-    case FailureKind::Fragmentation: return "fragmentation";
-    case FailureKind::FalsePositive: return "false_positive";
-    case FailureKind::Miss: return "miss";
-  }
-  return "?";
-}
+const char* to_string(FailureKind k) { return name_in(failure_kind_names(), k); }
 
 const char* to_string(FailureStage s) {
   switch (s) {

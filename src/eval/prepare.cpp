@@ -1,6 +1,7 @@
 #include "prepared.hpp"
 
 #include "mot3d/io/errors.hpp"
+#include "mot3d/strings.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -14,11 +15,6 @@ namespace mot3d::eval::detail {
 
 namespace {
 
-std::string lower(const std::string& s) {
-  std::string r = s;
-  for (auto& c : r) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return r;
-}
 
 // The reference keeps a line if any name of the family is a substring of its type.
 std::vector<std::string> family(Category c) {
@@ -67,7 +63,7 @@ PreparedSequence prepare_sequence(const SequenceData& data, const EvalOptions& o
   std::unordered_map<int, int> trajectory_of;
   for (std::size_t i = 0; i < data.gt.size(); ++i) {
     const auto& o = data.gt[i];
-    const std::string type = lower(o.type);
+    const std::string type = to_lower(o.type);
     if (!in_family(type, names)) continue;
     if (type == "dontcare") {
       dontcare[static_cast<std::size_t>(o.frame)].push_back(o.image_box);
@@ -94,7 +90,7 @@ PreparedSequence prepare_sequence(const SequenceData& data, const EvalOptions& o
   std::set<std::pair<int, int>> seen;  // (frame, track id)
   for (std::size_t i = 0; i < data.results.size(); ++i) {
     const auto& o = data.results[i];
-    const std::string type = lower(o.type);
+    const std::string type = to_lower(o.type);
     if (!in_family(type, names) || type == "dontcare") continue;
     if (o.track_id == -1) continue;
     if (o.track_id < -1)

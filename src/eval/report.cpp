@@ -3,6 +3,8 @@
 
 #include "mot3d/io/atomic_file.hpp"
 
+#include "mot3d/strings.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <cctype>
@@ -16,11 +18,7 @@ namespace {
 
 using nlohmann::json;
 
-std::string class_name(Category c) {
-  std::string s = to_string(c);
-  for (auto& ch : s) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  return s;
-}
+std::string class_name(Category c) { return to_lower(to_string(c)); }
 
 json num(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 

@@ -1,196 +1,122 @@
 #include "mot3d/io/config_yaml.hpp"
 
 #include "mot3d/io/errors.hpp"
+#include "mot3d/io/yaml_reader.hpp"
+#include "mot3d/names.hpp"
 #include "text_fields.hpp"
 
-#include <yaml-cpp/yaml.h>
-
-#include <functional>
 #include <map>
-#include <sstream>
 
 namespace mot3d::io {
 
 namespace {
 
-struct Ctx {
-  std::string name;
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& msg) const {
-    throw ParseError(name, static_cast<std::size_t>(n.Mark().line + 1), msg);
-  }
-  template <class T>
-  T as(const YAML::Node& n, const std::string& key) const {
-    try {
-      return n.as<T>();
-    } catch (const YAML::Exception&) {
-      fail(n, "bad value for '" + key + "'");
-    }
-  }
-  double number(const YAML::Node& n, const std::string& key) const {
-    const double v = as<double>(n, key);
-    if (!std::isfinite(v)) fail(n, "'" + key + "' must be finite");
-    return v;
-  }
-};
+using Field = YamlReader::Field;
 
-using Setter = std::function<void(const YAML::Node&)>;
-
-ReportScore parse_score(const Ctx& ctx, const YAML::Node& n) {
-  const auto v = ctx.as<std::string>(n, "score");
-  if (v == "detection") return ReportScore::Detection;
-  if (v == "confidence") return ReportScore::Confidence;
-  if (v == "product") return ReportScore::Product;
-  ctx.fail(n, "score must be detection, confidence or product");
-}
-
-const char* score_name(ReportScore s) {
-  return s == ReportScore::Detection ? "detection" : s == ReportScore::Confidence ? "confidence" : "product";
-}
-
-void apply_map(const Ctx& ctx, const YAML::Node& node, const std::string& where,
-               const std::map<std::string, Setter>& setters) {
-  if (!node.IsMap()) ctx.fail(node, "'" + where + "' must be a mapping");
-  for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
-    auto it = setters.find(key);
-    if (it == setters.end()) ctx.fail(kv.first, "unknown key '" + where + (where.empty() ? "" : ".") + key + "'");
-    it->second(kv.second);
-  }
-}
-
-void apply_class(const Ctx& ctx, const YAML::Node& node, ClassConfig& c, const std::string& where) {
-  auto num = [&](double& field, const std::string& key) {
-    return Setter([&ctx, &field, key](const YAML::Node& n) { field = ctx.number(n, key); });
-  };
-  apply_map(ctx, node, where,
-            {{"motion",
-              [&](const YAML::Node& n) {
-                const auto s = ctx.as<std::string>(n, "motion");
-                if (s == "ctrv" || s == "CTRV") c.motion = MotionModelKind::CTRV;
-                else if (s == "cv" || s == "CV") c.motion = MotionModelKind::CV;
-                else ctx.fail(n, "motion must be ctrv or cv");
-              }},
-             {"beta", num(c.beta, "beta")},
-             {"tau_c", num(c.tau_c, "tau_c")},
-             {"gate_log_affinity", num(c.gate_log_affinity, "gate_log_affinity")},
-             {"size_window", [&](const YAML::Node& n) { c.size_window = ctx.as<int>(n, "size_window"); }},
-             {"termination_constant", num(c.termination_constant, "termination_constant")},
-             {"birth_confidence_factor", num(c.birth_confidence_factor, "birth_confidence_factor")},
-             {"min_report_confidence", num(c.min_report_confidence, "min_report_confidence")},
-             {"max_missed_seconds", num(c.max_missed_seconds, "max_missed_seconds")},
-             {"score", [&](const YAML::Node& s) { c.score = parse_score(ctx, s); }},
+void apply_class(const YamlReader& r, const YAML::Node& node, ClassConfig& c, const std::string& path) {
+  auto num = [&r](double& field) { return Field([&r, &field](const YAML::Node& v, const std::string& k) { field = r.number(v, k); }); };
+  r.section(node, path,
+            {{"motion", [&](const YAML::Node& v, const std::string& k) { c.motion = r.choice(v, k, motion_model_names()); }},
+             {"beta", num(c.beta)},
+             {"tau_c", num(c.tau_c)},
+             {"gate_log_affinity", num(c.gate_log_affinity)},
+             {"size_window", [&](const YAML::Node& v, const std::string& k) { c.size_window = r.integer(v, k, -1000000000, 1000000000); }},
+             {"termination_constant", num(c.termination_constant)},
+             {"birth_confidence_factor", num(c.birth_confidence_factor)},
+             {"min_report_confidence", num(c.min_report_confidence)},
+             {"max_missed_seconds", num(c.max_missed_seconds)},
+             {"score", [&](const YAML::Node& v, const std::string& k) { c.score = r.choice(v, k, score_names()); }},
              {"process",
-              [&](const YAML::Node& n) {
-                apply_map(ctx, n, where + ".process",
-                          {{"accel", num(c.process.accel, "accel")},
-                           {"yaw_accel", num(c.process.yaw_accel, "yaw_accel")},
-                           {"vertical_accel", num(c.process.vertical_accel, "vertical_accel")},
-                           {"position", num(c.process.position, "position")},
-                           {"yaw", num(c.process.yaw, "yaw")},
-                           {"sensor_frame_position", num(c.process.sensor_frame_position, "sensor_frame_position")}});
+              [&](const YAML::Node& n, const std::string& p) {
+                r.section(n, p,
+                          {{"accel", num(c.process.accel)},
+                           {"yaw_accel", num(c.process.yaw_accel)},
+                           {"vertical_accel", num(c.process.vertical_accel)},
+                           {"position", num(c.process.position)},
+                           {"yaw", num(c.process.yaw)},
+                           {"sensor_frame_position", num(c.process.sensor_frame_position)}});
               }},
              {"measurement",
-              [&](const YAML::Node& n) {
-                apply_map(ctx, n, where + ".measurement",
-                          {{"xy", num(c.measurement.xy, "xy")},
-                           {"z", num(c.measurement.z, "z")},
-                           {"yaw", num(c.measurement.yaw, "yaw")}});
+              [&](const YAML::Node& n, const std::string& p) {
+                r.section(n, p, {{"xy", num(c.measurement.xy)}, {"z", num(c.measurement.z)}, {"yaw", num(c.measurement.yaw)}});
               }},
-             {"initial", [&](const YAML::Node& n) {
-                apply_map(ctx, n, where + ".initial",
-                          {{"speed", num(c.initial.speed, "speed")},
-                           {"yaw_rate", num(c.initial.yaw_rate, "yaw_rate")},
-                           {"vertical", num(c.initial.vertical, "vertical")}});
+             {"initial", [&](const YAML::Node& n, const std::string& p) {
+                r.section(n, p,
+                          {{"speed", num(c.initial.speed)},
+                           {"yaw_rate", num(c.initial.yaw_rate)},
+                           {"vertical", num(c.initial.vertical)}});
               }}});
 }
 
-void apply_root(const Ctx& ctx, const YAML::Node& root, TrackerConfig& t) {
+void apply_root(const YamlReader& r, TrackerConfig& t) {
+  const YAML::Node& root = r.root();
   if (!root || root.IsNull()) return;
-  auto flag = [&](bool& field, const std::string& key) {
-    return Setter([&ctx, &field, key](const YAML::Node& n) { field = ctx.as<bool>(n, key); });
-  };
-  apply_map(
-      ctx, root, "",
-      {{"preset", [&](const YAML::Node&) {}},  // handled by the caller
-       {"solver",
-        [&](const YAML::Node& n) {
-          const auto s = ctx.as<std::string>(n, "solver");
-          if (s == "greedy") t.solver = LapSolverKind::Greedy;
-          else if (s == "hungarian") t.solver = LapSolverKind::Hungarian;
-          else ctx.fail(n, "solver must be greedy or hungarian");
-        }},
-       {"termination",
-        [&](const YAML::Node& n) {
-          const auto s = ctx.as<std::string>(n, "termination");
-          if (s == "seed") t.termination = TerminationCost::SeedCode;
-          else if (s == "paper") t.termination = TerminationCost::Paper;
-          else ctx.fail(n, "termination must be seed or paper");
-        }},
-       {"history_length", [&](const YAML::Node& n) { t.history_length = ctx.as<int>(n, "history_length"); }},
-       {"max_dt", [&](const YAML::Node& n) { t.max_dt = ctx.number(n, "max_dt"); }},
-       {"predict_dt", [&](const YAML::Node& n) { t.predict_dt = ctx.number(n, "predict_dt"); }},
-       {"report_prediction", flag(t.report_prediction, "report_prediction")},
+  auto flag = [&r](bool& field) { return Field([&r, &field](const YAML::Node& v, const std::string& k) { field = r.boolean(v, k); }); };
+  r.section(
+      root, "",
+      {{"preset", [](const YAML::Node&, const std::string&) {}},  // handled by the caller
+       {"solver", [&](const YAML::Node& v, const std::string& k) { t.solver = r.choice(v, k, solver_names()); }},
+       {"termination", [&](const YAML::Node& v, const std::string& k) { t.termination = r.choice(v, k, termination_names()); }},
+       {"history_length", [&](const YAML::Node& v, const std::string& k) { t.history_length = r.integer(v, k, -1000000000, 1000000000); }},
+       {"max_dt", [&](const YAML::Node& v, const std::string& k) { t.max_dt = r.number(v, k); }},
+       {"predict_dt", [&](const YAML::Node& v, const std::string& k) { t.predict_dt = r.number(v, k); }},
+       {"report_prediction", flag(t.report_prediction)},
        {"output",
-        [&](const YAML::Node& n) {
-          apply_map(ctx, n, "output",
-                    {{"skip_newborn", flag(t.output.skip_newborn, "skip_newborn")},
-                     {"only_associated", flag(t.output.only_associated, "only_associated")},
-                     {"only_high", flag(t.output.only_high, "only_high")},
-                     {"score", [&](const YAML::Node& s) {  // every class at once
-                        const ReportScore v = parse_score(ctx, s);
-                        for (auto& c : t.classes) c.score = v;
+        [&](const YAML::Node& n, const std::string& p) {
+          r.section(n, p,
+                    {{"skip_newborn", flag(t.output.skip_newborn)},
+                     {"only_associated", flag(t.output.only_associated)},
+                     {"only_high", flag(t.output.only_high)},
+                     {"score", [&](const YAML::Node& v, const std::string& k) {  // every class at once
+                        const ReportScore s = r.choice(v, k, score_names());
+                        for (auto& c : t.classes) c.score = s;
                       }}});
         }},
        {"ablation",
-        [&](const YAML::Node& n) {
-          apply_map(ctx, n, "ablation",
-                    {{"reidentification", flag(t.ablation.reidentification, "reidentification")},
-                     {"local_stage", flag(t.ablation.local_stage, "local_stage")},
-                     {"force_cv", flag(t.ablation.force_cv, "force_cv")},
-                     {"size_affinity", flag(t.ablation.size_affinity, "size_affinity")}});
+        [&](const YAML::Node& n, const std::string& p) {
+          r.section(n, p,
+                    {{"reidentification", flag(t.ablation.reidentification)},
+                     {"local_stage", flag(t.ablation.local_stage)},
+                     {"force_cv", flag(t.ablation.force_cv)},
+                     {"size_affinity", flag(t.ablation.size_affinity)}});
         }},
-       {"classes", [&](const YAML::Node& n) {
-          if (!n.IsMap()) ctx.fail(n, "'classes' must be a mapping");
-          if (n["all"])
-            for (auto& c : t.classes) apply_class(ctx, n["all"], c, "classes.all");
-          for (const auto& kv : n) {
-            const std::string key = kv.first.as<std::string>();
-            if (key == "all") continue;
-            const Category cat = category_from_string(key);
-            if (cat == Category::Unknown) ctx.fail(kv.first, "unknown class '" + key + "' (all, Car, Pedestrian, Cyclist)");
-            apply_class(ctx, kv.second, t.of(cat), "classes." + key);
+       {"classes", [&](const YAML::Node& n, const std::string& p) {
+          // "all" first, then each class, whatever their order in the file.
+          std::map<std::string, YamlReader::Field> classes{
+              {"all", [&](const YAML::Node& v, const std::string& k) {
+                 for (auto& c : t.classes) apply_class(r, v, c, k);
+               }}};
+          for (const auto& [name, cat] : category_names()) {
+            const Category c = cat;
+            classes[name] = [&r, &t, c](const YAML::Node& v, const std::string& k) { apply_class(r, v, t.of(c), k); };
           }
+          if (n.IsMap() && n["all"]) classes.at("all")(n["all"], p + ".all");
+          auto later = classes;
+          later["all"] = [](const YAML::Node&, const std::string&) {};
+          r.section(n, p, later);
         }}});
-}
-
-YAML::Node parse_yaml(const std::string& text, const std::string& name) {
-  try {
-    return YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw ParseError(name, static_cast<std::size_t>(e.mark.line + 1), e.msg);
-  }
 }
 
 }  // namespace
 
 TrackerConfig apply_tracker_config_yaml(const TrackerConfig& base, const std::string& yaml_text,
                                         const std::string& name) {
-  const Ctx ctx{name};
-  const YAML::Node root = parse_yaml(yaml_text, name);
+  const YamlReader r(yaml_text, name);
+  const YAML::Node& root = r.root();
   TrackerConfig t = base;
   if (root && root.IsMap() && root["preset"]) {
-    const auto p = ctx.as<std::string>(root["preset"], "preset");
+    const std::string p = r.text(root["preset"], "preset");
     try {
       t = preset(p);
     } catch (const std::invalid_argument& e) {
-      ctx.fail(root["preset"], e.what());
+      r.fail(root["preset"], "preset", e.what());
     }
   }
-  apply_root(ctx, root, t);
+  apply_root(r, t);
   try {
     validate(t);
   } catch (const std::invalid_argument& e) {
-    throw ParseError(name, 0, e.what());
+    r.fail_file(e.what());
   }
   return t;
 }
@@ -225,8 +151,8 @@ std::string tracker_config_to_yaml(const TrackerConfig& t) {
   YAML::Emitter e;
   auto b = [](bool v) { return v ? "true" : "false"; };
   e << YAML::BeginMap;
-  e << YAML::Key << "solver" << YAML::Value << (t.solver == LapSolverKind::Greedy ? "greedy" : "hungarian");
-  e << YAML::Key << "termination" << YAML::Value << (t.termination == TerminationCost::SeedCode ? "seed" : "paper");
+  e << YAML::Key << "solver" << YAML::Value << name_in(solver_names(), t.solver);
+  e << YAML::Key << "termination" << YAML::Value << name_in(termination_names(), t.termination);
   e << YAML::Key << "history_length" << YAML::Value << t.history_length;
   e << YAML::Key << "max_dt" << YAML::Value << t.max_dt;
   e << YAML::Key << "predict_dt" << YAML::Value << t.predict_dt;
@@ -245,7 +171,7 @@ std::string tracker_config_to_yaml(const TrackerConfig& t) {
   for (int i = 0; i < kNumCategories; ++i) {
     const ClassConfig& c = t.classes[static_cast<std::size_t>(i)];
     e << YAML::Key << to_string(static_cast<Category>(i)) << YAML::Value << YAML::BeginMap;
-    e << YAML::Key << "motion" << YAML::Value << (c.motion == MotionModelKind::CTRV ? "ctrv" : "cv");
+    e << YAML::Key << "motion" << YAML::Value << name_in(motion_model_names(), c.motion);
     e << YAML::Key << "beta" << YAML::Value << c.beta;
     e << YAML::Key << "tau_c" << YAML::Value << c.tau_c;
     e << YAML::Key << "gate_log_affinity" << YAML::Value << c.gate_log_affinity;
@@ -254,7 +180,7 @@ std::string tracker_config_to_yaml(const TrackerConfig& t) {
     e << YAML::Key << "birth_confidence_factor" << YAML::Value << c.birth_confidence_factor;
     e << YAML::Key << "min_report_confidence" << YAML::Value << c.min_report_confidence;
     e << YAML::Key << "max_missed_seconds" << YAML::Value << c.max_missed_seconds;
-    e << YAML::Key << "score" << YAML::Value << score_name(c.score);
+    e << YAML::Key << "score" << YAML::Value << name_in(score_names(), c.score);
     e << YAML::Key << "process" << YAML::Value << YAML::Flow << YAML::BeginMap;
     e << YAML::Key << "accel" << YAML::Value << c.process.accel << YAML::Key << "yaw_accel" << YAML::Value
       << c.process.yaw_accel << YAML::Key << "vertical_accel" << YAML::Value << c.process.vertical_accel

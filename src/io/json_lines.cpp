@@ -7,7 +7,7 @@
 
 namespace mot3d::io::detail {
 
-void for_each_json_line(const std::string& path, const std::string& format,
+void for_each_json_line(const std::string& path, const std::string& format, int version,
                         const std::function<void(const nlohmann::json&)>& fn) {
   const std::string text = read_text_file(path);
   bool header = false;
@@ -22,6 +22,11 @@ void for_each_json_line(const std::string& path, const std::string& format,
       if (!header) {
         if (!j.is_object() || j.value("format", "") != format)
           throw std::runtime_error("not a " + format + " file (missing header line)");
+        const nlohmann::json& v = j.contains("version") ? j.at("version") : nlohmann::json();
+        if (!v.is_number_integer() || v.get<long long>() != version)
+          throw std::runtime_error(format + " version " + (v.is_null() ? std::string("(none)") : v.dump()) +
+                                   " is not supported: this build reads version " + std::to_string(version) +
+                                   " only (write the file again with this build)");
         header = true;
         return;
       }

@@ -11,9 +11,10 @@
 
 namespace mot3d::io::detail {
 
-/// Calls fn for every line after the header {"format": format, ...}. Any exception
-/// thrown by fn becomes ParseError(path, line, what); a missing header is an error too.
-void for_each_json_line(const std::string& path, const std::string& format,
+/// Calls fn for every line after the header {"format": format, "version": version}. Any
+/// exception thrown by fn becomes ParseError(path, line, what); a missing header or another
+/// version is an error too.
+void for_each_json_line(const std::string& path, const std::string& format, int version,
                         const std::function<void(const nlohmann::json&)>& fn);
 
 /// [x, y, z, l, w, h, yaw]

@@ -1,6 +1,7 @@
 #include "mot3d/io/state_export.hpp"
 
 #include "mot3d/io/errors.hpp"
+#include "mot3d/names.hpp"
 #include "json_lines.hpp"
 
 #include <nlohmann/json.hpp>
@@ -46,6 +47,7 @@ std::string state_export_line(const std::string& sequence, const FrameResult& re
     o["L"] = t.num_associated;
     o["W"] = t.num_missed;
     o["speed"] = t.speed;
+    o["motion"] = name_in(motion_model_names(), t.motion);
     o["state"] = matrix_json(t.state);
     o["cov"] = matrix_json(t.covariance);
     o["pred_xy"] = {t.predicted_xy.x(), t.predicted_xy.y()};
@@ -59,7 +61,7 @@ std::string state_export_line(const std::string& sequence, const FrameResult& re
 
 StateExportWriter::StateExportWriter(const std::string& path) : file_(path) {
   json h = {{"format", "mot3d-states"},
-            {"version", 1},
+            {"version", kStateExportVersion},
             {"frame_convention", "ground plane: x, y on the ground, z up; metres, radians"}};
   file_.stream() << h.dump() << '\n';
 }
@@ -73,7 +75,7 @@ void StateExportWriter::commit() { file_.commit(); }
 
 std::vector<ExportedFrame> read_state_export(const std::string& path) {
   std::vector<ExportedFrame> out;
-  detail::for_each_json_line(path, "mot3d-states", [&](const json& j) {
+  detail::for_each_json_line(path, "mot3d-states", kStateExportVersion, [&](const json& j) {
     ExportedFrame f;
     f.sequence = j.at("sequence").get<std::string>();
     f.result.frame = j.at("frame").get<std::int64_t>();
@@ -100,11 +102,16 @@ std::vector<ExportedFrame> read_state_export(const std::string& path) {
       t.num_associated = o.at("L").get<int>();
       t.num_missed = o.at("W").get<int>();
       t.speed = o.at("speed").get<double>();
+      const std::string motion = o.at("motion").get<std::string>();
+      const auto model = parse_name(motion_model_names(), motion);
+      if (!model) throw std::runtime_error("unknown motion model '" + motion + "'");
+      t.motion = *model;
       const auto& s = o.at("state");
       t.state.resize(static_cast<Eigen::Index>(s.size()));
       for (std::size_t i = 0; i < s.size(); ++i) t.state(static_cast<Eigen::Index>(i)) = s[i].get<double>();
       const auto& c = o.at("cov");
       const auto n = t.state.size();
+      if (n != state_size(t.motion)) throw std::runtime_error("state size does not match motion model '" + motion + "'");
       if (static_cast<Eigen::Index>(c.size()) != n * n) throw std::runtime_error("cov size != state size squared");
       t.covariance.resize(n, n);
       for (Eigen::Index r = 0; r < n; ++r)

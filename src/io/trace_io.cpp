@@ -1,6 +1,7 @@
 #include "mot3d/io/trace_io.hpp"
 
 #include "mot3d/io/errors.hpp"
+#include "mot3d/names.hpp"
 #include "json_lines.hpp"
 
 #include <nlohmann/json.hpp>
@@ -13,25 +14,47 @@ using nlohmann::json;
 
 namespace {
 
+json labels_json(const std::vector<TraceLabel>& labels) {
+  json out = json::array();
+  for (const auto& l : labels) out.push_back(to_string(l));
+  return out;
+}
+
+std::vector<TraceLabel> labels_from(const json& j) {
+  std::vector<TraceLabel> out;
+  for (const auto& l : j) {
+    const std::string s = l.get<std::string>();
+    const auto label = trace_label_from_string(s);
+    if (!label) throw std::runtime_error("label '" + s + "' is neither t<tracklet id> nor d<detection index>");
+    out.push_back(*label);
+  }
+  return out;
+}
+
 json matrix_json(const TraceMatrix& m) {
   json entries = json::array();
   for (const auto& e : m.entries)
-    entries.push_back({e.row, e.col, e.position, e.size, e.cost, std::string(1, e.block)});
+    entries.push_back({e.row, e.col, e.position, e.size, e.cost, name_in(trace_block_names(), e.block)});
   json asg = json::array();
   for (const auto& [r, c] : m.assignment) asg.push_back({r, c});
-  return {{"rows", m.row_labels}, {"cols", m.col_labels}, {"entries", std::move(entries)},
+  return {{"rows", labels_json(m.row_labels)}, {"cols", labels_json(m.col_labels)}, {"entries", std::move(entries)},
           {"assignment", std::move(asg)}, {"gated_out", m.gated_out}};
 }
 
 TraceMatrix matrix_from(const json& j) {
   TraceMatrix m;
-  m.row_labels = j.at("rows").get<std::vector<std::int64_t>>();
-  m.col_labels = j.at("cols").get<std::vector<std::int64_t>>();
+  m.row_labels = labels_from(j.at("rows"));
+  m.col_labels = labels_from(j.at("cols"));
+  const auto rows = static_cast<int>(m.row_labels.size()), cols = static_cast<int>(m.col_labels.size());
   for (const auto& e : j.at("entries")) {
-    const std::string block = e.at(5).get<std::string>();
-    if (block.size() != 1) throw std::runtime_error("entry block must be one letter");
-    m.entries.push_back({e.at(0).get<int>(), e.at(1).get<int>(), e.at(2).get<double>(), e.at(3).get<double>(),
-                         e.at(4).get<double>(), block[0]});
+    const std::string name = e.at(5).get<std::string>();
+    const auto block = parse_name(trace_block_names(), name);
+    if (!block) throw std::runtime_error("unknown block '" + name + "' (" + joined_names(trace_block_names()) + ")");
+    TraceEntry te{e.at(0).get<int>(), e.at(1).get<int>(), e.at(2).get<double>(), e.at(3).get<double>(),
+                  e.at(4).get<double>(), *block};
+    if (te.row < 0 || te.row >= rows || te.col < 0 || te.col >= cols)
+      throw std::runtime_error("entry (" + std::to_string(te.row) + ", " + std::to_string(te.col) + ") outside the matrix");
+    m.entries.push_back(te);
   }
   for (const auto& a : j.at("assignment")) m.assignment.emplace_back(a.at(0).get<int>(), a.at(1).get<int>());
   m.gated_out = j.at("gated_out").get<int>();
@@ -43,10 +66,8 @@ json vector_json(const Eigen::VectorXd& v) { return std::vector<double>(v.data()
 }  // namespace
 
 TraceEvent trace_event_from_string(const std::string& s) {
-  for (TraceEvent e : {TraceEvent::LocalMatch, TraceEvent::Extend, TraceEvent::Merge, TraceEvent::Terminate,
-                       TraceEvent::Birth, TraceEvent::Missed})
-    if (s == to_string(e)) return e;
-  throw std::invalid_argument("unknown trace event '" + s + "'");
+  if (const auto e = parse_name(trace_event_names(), s)) return *e;
+  throw std::invalid_argument("unknown trace event '" + s + "' (" + joined_names(trace_event_names()) + ")");
 }
 
 std::string trace_line(const std::string& sequence, const FrameTrace& t) {
@@ -79,7 +100,7 @@ std::string trace_line(const std::string& sequence, const FrameTrace& t) {
 }
 
 TraceWriter::TraceWriter(const std::string& path) : file_(path) {
-  file_.stream() << json{{"format", "mot3d-trace"}, {"version", 1}}.dump() << '\n';
+  file_.stream() << json{{"format", "mot3d-trace"}, {"version", kTraceVersion}}.dump() << '\n';
 }
 
 void TraceWriter::write(const std::string& sequence, const FrameTrace& trace) {
@@ -90,7 +111,7 @@ void TraceWriter::commit() { file_.commit(); }
 
 std::vector<TracedFrame> read_trace(const std::string& path) {
   std::vector<TracedFrame> out;
-  detail::for_each_json_line(path, "mot3d-trace", [&](const json& j) {
+  detail::for_each_json_line(path, "mot3d-trace", kTraceVersion, [&](const json& j) {
     TracedFrame f;
     f.sequence = j.at("sequence").get<std::string>();
     FrameTrace& t = f.trace;

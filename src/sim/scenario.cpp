@@ -65,15 +65,18 @@ std::optional<MotionState> motion_state(const Motion& m, double t) {
   return s;
 }
 
-const char* to_string(ActorType t) {
-  switch (t) {
-    case ActorType::Car: return "Car";
-    case ActorType::Truck: return "Truck";
-    case ActorType::Pedestrian: return "Pedestrian";
-    case ActorType::Cyclist: return "Cyclist";
-  }
-  return "Car";
+const NameTable<ActorType>& actor_type_names() {
+  static const NameTable<ActorType> t{{"Car", ActorType::Car}, {"Truck", ActorType::Truck},
+                                      {"Pedestrian", ActorType::Pedestrian}, {"Cyclist", ActorType::Cyclist}};
+  return t;
 }
+
+const NameTable<Shape>& shape_names() {
+  static const NameTable<Shape> t{{"box", Shape::Box}, {"car", Shape::Car}, {"truck", Shape::Truck}};
+  return t;
+}
+
+const char* to_string(ActorType t) { return name_in(actor_type_names(), t); }
 
 std::optional<Category> detected_category(ActorType t) {
   switch (t) {

@@ -94,7 +94,7 @@ TEST(TrackCli, BadConfigAndOverrideAreErrors) {
   EXPECT_EQ(run_mot3d("track --detections " + dir + "/det --output " + dir + "/out --config " + dir + "/bad.yaml --quiet",
                 dir + "/log"),
             1);
-  EXPECT_NE(slurp(dir + "/log").find("bad.yaml:3: bad value for 'beta'"), std::string::npos) << slurp(dir + "/log");
+  EXPECT_NE(slurp(dir + "/log").find("bad.yaml:3: key 'classes.Car.beta': expected a number, not 'fast'"), std::string::npos) << slurp(dir + "/log");
   EXPECT_EQ(run_mot3d("track --detections " + dir + "/det --output " + dir + "/out --set classes.Car.tau_c=2 --quiet",
                 dir + "/log2"),
             1);

@@ -1,10 +1,11 @@
 // LAP solvers: Hungarian against brute force on random sparse matrices, greedy order.
-#include "lap/lap.hpp"
+#include "mot3d/lap.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numeric>
 #include <random>
 
@@ -138,4 +139,78 @@ TEST(Hungarian, LargeSparseMatrixIsCheap) {
   const Assignment a = solve_hungarian(m);
   check_consistent(a, m);
   EXPECT_EQ(a.size(), 2000);
+}
+
+TEST(Hungarian, EvaluatorStyleTiesMatchBruteForce) {
+  // The evaluator's two uses: cost 1 - IoU without a limit (CLEAR MOT) and -weight with
+  // limit 0 (HOTA), IoUs in quarter steps so that ties and zero weights are common.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int trial = 0; trial < 400; ++trial) {
+    SparseCost m;
+    m.clear(1 + static_cast<int>(rng() % 6), 1 + static_cast<int>(rng() % 6));
+    const bool clear_mot = trial % 2 == 0;
+    for (int r = 0; r < m.rows; ++r)
+      for (int c = 0; c < m.cols; ++c)
+        if (u(rng) < 0.6) {
+          const double w = std::round(u(rng) * 4) / 4;
+          m.add(r, c, clear_mot ? 1.0 - w : -w);
+        }
+    const double limit = clear_mot ? kNoLimit : 0.0;
+    const Assignment a = solve_hungarian(m, limit);
+    check_consistent(a, m);
+    const auto [n, best] = brute_force(m, limit);
+    if (clear_mot) {
+      ASSERT_EQ(a.size(), n) << "trial " << trial;
+    }
+    ASSERT_NEAR(a.total_cost, best, 1e-12) << "trial " << trial;
+  }
+}
+
+TEST(Hungarian, TiesDoNotDependOnEntryOrder) {
+  std::mt19937 rng(5);
+  Workspace ws;
+  for (int trial = 0; trial < 200; ++trial) {
+    SparseCost m;
+    m.clear(6, 6);
+    for (int r = 0; r < 6; ++r)
+      for (int c = 0; c < 6; ++c)
+        if (rng() % 2) m.add(r, c, static_cast<double>(rng() % 3));
+    SparseCost shuffled = m;
+    std::shuffle(shuffled.entries.begin(), shuffled.entries.end(), rng);
+    for (double limit : {kNoLimit, 1.5}) {
+      Assignment a, b;
+      solve_hungarian(m, limit, ws, a);
+      solve_hungarian(shuffled, limit, ws, b);
+      ASSERT_EQ(a.row_to_col, b.row_to_col) << "trial " << trial;
+    }
+  }
+}
+
+TEST(Hungarian, AllEqualSquareGivesTheDiagonal) {
+  SparseCost m;
+  m.clear(4, 4);
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) m.add(r, c, 0.5);
+  EXPECT_EQ(solve_hungarian(m).row_to_col, (std::vector<int>{0, 1, 2, 3}));
+}
+
+TEST(Components, SplitsByUnionFindWithSortedRowsAndColumns) {
+  // Two components: {r2, r0; c3, c1} through r2-c3, r0-c3, r0-c1 and {r1; c0}.
+  SparseCost m;
+  m.clear(3, 4);
+  m.add(2, 3, 1);
+  m.add(1, 0, 1);
+  m.add(0, 3, 1);
+  m.add(0, 1, 1);
+  Components cc;
+  std::vector<int> scratch;
+  split_components(m, cc, scratch);
+  ASSERT_EQ(cc.count(), 2);
+  EXPECT_EQ(cc.entries, (std::vector<int>{0, 2, 3, 1}));
+  EXPECT_EQ(cc.entry_begin, (std::vector<int>{0, 3, 4}));
+  EXPECT_EQ(cc.rows, (std::vector<int>{0, 2, 1}));
+  EXPECT_EQ(cc.row_begin, (std::vector<int>{0, 2, 3}));
+  EXPECT_EQ(cc.cols, (std::vector<int>{1, 3, 0}));
+  EXPECT_EQ(cc.col_begin, (std::vector<int>{0, 2, 3}));
 }

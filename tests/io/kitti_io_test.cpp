@@ -145,12 +145,24 @@ TEST(ConfigYaml, LoadsOverridesAndRejectsUnknownKeys) {
   apply_override(c, "classes.Car.process.accel=4.5");
   EXPECT_DOUBLE_EQ(c.of(Category::Car).process.accel, 4.5);
   EXPECT_NE(expect_parse_error([] { apply_tracker_config_yaml(kitti_preset(), "solver: greedy\nclasses:\n  Car:\n    betta: 1\n", "c.yaml"); })
-                .find("c.yaml:4: unknown key 'classes.Car.betta'"),
+                .find("c.yaml:4: unknown key 'classes.Car.betta' (known: beta, "),
+            std::string::npos);
+  EXPECT_NE(expect_parse_error([] { apply_tracker_config_yaml(kitti_preset(), "classes:\n  Bus:\n    beta: 1\n", "c.yaml"); })
+                .find("c.yaml:2: unknown key 'classes.Bus' (known: Car, Cyclist, Pedestrian, all)"),
+            std::string::npos);
+  EXPECT_NE(expect_parse_error([] { apply_tracker_config_yaml(kitti_preset(), "solver: munkres\n", "c.yaml"); })
+                .find("c.yaml:1: key 'solver': 'munkres' is not one of greedy, hungarian"),
+            std::string::npos);
+  EXPECT_NE(expect_parse_error([] { apply_tracker_config_yaml(kitti_preset(), "\nclasses:\n  all:\n    beta: .inf\n", "c.yaml"); })
+                .find("c.yaml:4: key 'classes.all.beta': expected a number, not '.inf'"),
+            std::string::npos);
+  EXPECT_NE(expect_parse_error([] { apply_tracker_config_yaml(kitti_preset(), "ablation:\n  force_cv: maybe\n", "c.yaml"); })
+                .find("c.yaml:2: key 'ablation.force_cv': expected true or false"),
             std::string::npos);
   EXPECT_NE(expect_parse_error([] { apply_tracker_config_yaml(kitti_preset(), "classes:\n  Car:\n    tau_c: 1.5\n", "c.yaml"); })
                 .find("tau_c must be in (0, 1)"),
             std::string::npos);
-  EXPECT_NE(expect_parse_error([] { apply_tracker_config_yaml(kitti_preset(), "solver: [\n", "bad.yaml"); }).find("bad.yaml:"),
+  EXPECT_NE(expect_parse_error([] { apply_tracker_config_yaml(kitti_preset(), "solver: [\n", "bad.yaml"); }).find("bad.yaml:2: YAML syntax error"),
             std::string::npos);
   const TrackerConfig n = apply_tracker_config_yaml(kitti_preset(), "preset: nuscenes\n", "n.yaml");
   EXPECT_DOUBLE_EQ(n.of(Category::Car).beta, 1.35);
@@ -194,6 +206,7 @@ TEST(StateExport, RoundTrip) {
   t.category = Category::Cyclist;
   t.box = {1, 2, 3, 4, 5, 6, 0.5};
   t.confidence = 0.7;
+  t.motion = MotionModelKind::CV;
   t.state = Eigen::VectorXd::LinSpaced(8, 0, 7);
   t.covariance = Eigen::MatrixXd::Identity(8, 8) * 2;
   t.predicted_cov_xy << 1, 0.5, 0.5, 2;
@@ -211,6 +224,12 @@ TEST(StateExport, RoundTrip) {
   EXPECT_DOUBLE_EQ(back[0].result.tracks[0].covariance(7, 7), 2);
   EXPECT_DOUBLE_EQ(back[0].result.tracks[0].predicted_cov_xy(1, 0), 0.5);
   EXPECT_DOUBLE_EQ(back[0].detections[0].box.z, 9);
-  write(dir + "/bad.jsonl", "{\"format\":\"mot3d-states\",\"version\":1}\n{\"sequence\":\"0000\"}\n");
+  EXPECT_EQ(back[0].result.tracks[0].motion, MotionModelKind::CV);
+  EXPECT_DOUBLE_EQ(back[0].result.tracks[0].yaw_rate(), 7);
+  write(dir + "/bad.jsonl", "{\"format\":\"mot3d-states\",\"version\":2}\n{\"sequence\":\"0000\"}\n");
   EXPECT_NE(expect_parse_error([&] { read_state_export(dir + "/bad.jsonl"); }).find("bad.jsonl:2:"), std::string::npos);
+  write(dir + "/old.jsonl", "{\"format\":\"mot3d-states\",\"version\":1}\n");
+  EXPECT_NE(expect_parse_error([&] { read_state_export(dir + "/old.jsonl"); })
+                .find("old.jsonl:1: mot3d-states version 1 is not supported: this build reads version 2"),
+            std::string::npos);
 }

@@ -49,7 +49,7 @@ TEST(TraceIo, RoundTripOfARealTrackerTrace) {
 
 TEST(TraceIo, MalformedLinesNameTheLine) {
   const std::string dir = mot3d::test::temp_dir("tracebad");
-  std::ofstream(dir + "/t.jsonl") << "{\"format\":\"mot3d-trace\",\"version\":1}\n{\"sequence\":\"0000\",\"frame\":1}\n";
+  std::ofstream(dir + "/t.jsonl") << "{\"format\":\"mot3d-trace\",\"version\":2}\n{\"sequence\":\"0000\",\"frame\":1}\n";
   try {
     io::read_trace(dir + "/t.jsonl");
     FAIL() << "no error";
@@ -59,4 +59,73 @@ TEST(TraceIo, MalformedLinesNameTheLine) {
   std::ofstream(dir + "/empty.jsonl") << "";
   EXPECT_THROW(io::read_trace(dir + "/empty.jsonl"), io::ParseError);
   EXPECT_THROW(io::trace_event_from_string("teleport"), std::invalid_argument);
+}
+
+namespace {
+
+std::string trace_error(const std::string& dir, const std::string& name, const std::string& text) {
+  std::ofstream(dir + "/" + name) << text;
+  try {
+    io::read_trace(dir + "/" + name);
+  } catch (const io::ParseError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+const char* kFrameHead = "{\"sequence\":\"0000\",\"frame\":1,\"time\":0.1,\"tracklets\":[],\"decisions\":[],";
+
+}  // namespace
+
+TEST(TraceIo, OldAndUnknownVersionsAreRejected) {
+  const std::string dir = mot3d::test::temp_dir("tracever");
+  EXPECT_EQ(trace_error(dir, "v1.jsonl", "{\"format\":\"mot3d-trace\",\"version\":1}\n")
+                .rfind("v1.jsonl:1: mot3d-trace version 1 is not supported: this build reads version 2", 0),
+            0u);
+  EXPECT_EQ(trace_error(dir, "v9.jsonl", "{\"format\":\"mot3d-trace\",\"version\":9}\n").rfind("v9.jsonl:1: mot3d-trace version 9", 0), 0u);
+  EXPECT_EQ(trace_error(dir, "none.jsonl", "{\"format\":\"mot3d-trace\"}\n").rfind("none.jsonl:1: mot3d-trace version (none)", 0), 0u);
+}
+
+TEST(TraceIo, TypedLabelsAndBlocksAreWrittenByName) {
+  FrameTrace t;
+  CategoryTrace c;
+  c.category = Category::Car;
+  c.global.row_labels = {TraceLabel::tracklet(4), TraceLabel::detection(2)};
+  c.global.col_labels = {TraceLabel::tracklet(7), TraceLabel::tracklet(4)};
+  c.global.entries = {{0, 0, -1, 0, 1, TraceBlock::Merge}, {0, 1, 0, 0, 0.3, TraceBlock::Terminate},
+                      {1, 1, -2, 0, 2, TraceBlock::Extend}};
+  t.categories.push_back(c);
+  const std::string line = io::trace_line("0000", t);
+  EXPECT_NE(line.find("\"rows\":[\"t4\",\"d2\"]"), std::string::npos) << line;
+  EXPECT_NE(line.find("\"merge\""), std::string::npos) << line;
+  EXPECT_NE(line.find("\"terminate\""), std::string::npos) << line;
+  EXPECT_NE(line.find("\"extend\""), std::string::npos) << line;
+  const std::string dir = mot3d::test::temp_dir("tracetyped");
+  {
+    io::TraceWriter w(dir + "/0000.trace.jsonl");
+    w.write("0000", t);
+    w.commit();
+  }
+  const auto back = io::read_trace(dir + "/0000.trace.jsonl");
+  ASSERT_EQ(back.size(), 1u);
+  const TraceMatrix& g = back[0].trace.categories.at(0).global;
+  EXPECT_EQ(g.row_labels, c.global.row_labels);
+  EXPECT_TRUE(g.row_labels[1].is_detection());
+  EXPECT_EQ(g.row_labels[1].value, 2);
+  EXPECT_EQ(g.entries.at(2).block, TraceBlock::Extend);
+  // Bad labels and blocks name the line.
+  const std::string head = "{\"format\":\"mot3d-trace\",\"version\":2}\n";
+  const std::string matrix_tail = "\"entries\":[],\"assignment\":[],\"gated_out\":0}";
+  EXPECT_EQ(trace_error(dir, "lab.jsonl",
+                        head + kFrameHead + "\"categories\":[{\"category\":\"Car\",\"local\":{\"rows\":[\"-1\"],\"cols\":[]," +
+                            matrix_tail + ",\"global\":{\"rows\":[],\"cols\":[]," + matrix_tail + "}]}\n")
+                .rfind("lab.jsonl:2: label '-1' is neither", 0),
+            0u);
+  EXPECT_EQ(trace_error(dir, "blk.jsonl",
+                        head + kFrameHead +
+                            "\"categories\":[{\"category\":\"Car\",\"local\":{\"rows\":[\"t1\"],\"cols\":[\"d0\"],"
+                            "\"entries\":[[0,0,0,0,0,\"L\"]],\"assignment\":[],\"gated_out\":0},\"global\":{\"rows\":[],\"cols\":[]," +
+                            matrix_tail + "}]}\n")
+                .rfind("blk.jsonl:2: unknown block 'L'", 0),
+            0u);
 }

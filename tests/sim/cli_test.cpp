@@ -38,7 +38,7 @@ TEST(SimulateCli, BadScenarioNamesFileAndLineAndWritesNothing) {
   const int rc = sh("'" MOT3D_BINARY "' simulate --scenario '" + dir + "/bad.yaml' --output '" + dir + "/out'",
                     dir + "/log");
   EXPECT_EQ(rc, 1);
-  EXPECT_NE(slurp(dir + "/log").find("bad.yaml:4: speed_mps: 'fast' is not a finite number"), std::string::npos)
+  EXPECT_NE(slurp(dir + "/log").find("bad.yaml:4: key 'actors[0].speed_mps': expected a number, not 'fast'"), std::string::npos)
       << slurp(dir + "/log");
   EXPECT_FALSE(fs::exists(dir + "/out"));
   fs::remove_all(dir);

@@ -102,25 +102,34 @@ TEST(Motion, AccelerationStopsAndSpawn) {
 }
 
 TEST(ScenarioErrors, NameFileAndLine) {
-  EXPECT_EQ(error_of("name: x\nduration_s: 5\nbogus_key: 1\n").rfind("s.yaml:3: unknown key 'bogus_key'", 0), 0u)
+  EXPECT_EQ(error_of("name: x\nduration_s: 5\nbogus_key: 1\n").rfind("s.yaml:3: unknown key 'bogus_key' (known: ", 0), 0u)
       << error_of("name: x\nduration_s: 5\nbogus_key: 1\n");
-  EXPECT_EQ(error_of("duration_s: abc\n").rfind("s.yaml:1: duration_s: 'abc' is not a finite number", 0), 0u);
+  EXPECT_EQ(error_of("duration_s: abc\n").rfind("s.yaml:1: key 'duration_s': expected a number, not 'abc'", 0), 0u);
   EXPECT_EQ(error_of("duration_s: .nan\n").rfind("s.yaml:1:", 0), 0u);
-  EXPECT_EQ(error_of("\n\nframe_rate_hz: -10\n").rfind("s.yaml:3: frame_rate_hz = -10 is out of range", 0), 0u);
+  EXPECT_EQ(error_of("\n\nframe_rate_hz: -10\n").rfind("s.yaml:3: key 'frame_rate_hz': value -10 out of range (0, 1000]", 0), 0u);
   const std::string neg_size = "actors:\n  - name: a\n    type: Car\n    size_m: [4, -1, 1.5]\n";
-  EXPECT_EQ(error_of(neg_size).rfind("s.yaml:4: size_m = -1 is out of range", 0), 0u) << error_of(neg_size);
+  EXPECT_EQ(error_of(neg_size).rfind("s.yaml:4: key 'actors[0].size_m': value -1 out of range (0, inf]", 0), 0u) << error_of(neg_size);
   const std::string bad_type = "actors:\n  - {name: a, type: Bus}\n";
-  EXPECT_EQ(error_of(bad_type).rfind("s.yaml:2: unknown actor type 'Bus'", 0), 0u) << error_of(bad_type);
+  EXPECT_EQ(error_of(bad_type).rfind("s.yaml:2: key 'actors[0].type': 'Bus' is not one of Car, Truck, Pedestrian, Cyclist", 0), 0u) << error_of(bad_type);
   const std::string no_dur = "ego:\n  segments:\n    - {speed_mps: 3}\n";
-  EXPECT_EQ(error_of(no_dur).rfind("s.yaml:3: segment needs duration_s", 0), 0u) << error_of(no_dur);
+  EXPECT_EQ(error_of(no_dur).rfind("s.yaml:3: key 'ego.segments[0]': missing key 'duration_s'", 0), 0u) << error_of(no_dur);
   const std::string typo = "lidar:\n  beams: 64\n  azimuth_step: 0.2\n";
-  EXPECT_EQ(error_of(typo).rfind("s.yaml:3: unknown key 'azimuth_step' in lidar", 0), 0u) << error_of(typo);
+  EXPECT_EQ(error_of(typo).rfind("s.yaml:3: unknown key 'lidar.azimuth_step' (known: ", 0), 0u) << error_of(typo);
   const std::string frac = "lidar: {beams: 6.5}\n";
-  EXPECT_EQ(error_of(frac).rfind("s.yaml:1: beams must be an integer", 0), 0u) << error_of(frac);
+  EXPECT_EQ(error_of(frac).rfind("s.yaml:1: key 'lidar.beams': expected an integer", 0), 0u) << error_of(frac);
   const std::string list = "static:\n  - {size_m: [1, 2]}\n";
-  EXPECT_EQ(error_of(list).rfind("s.yaml:2: size_m must be a list of 3 numbers", 0), 0u) << error_of(list);
+  EXPECT_EQ(error_of(list).rfind("s.yaml:2: key 'static[0].size_m': expected a list of 3 numbers", 0), 0u) << error_of(list);
   const std::string range = "lidar: {min_range_m: 50, max_range_m: 10}\n";
-  EXPECT_EQ(error_of(range).rfind("s.yaml:1: max_range_m must be > min_range_m", 0), 0u) << error_of(range);
+  EXPECT_EQ(error_of(range).rfind("s.yaml:1: key 'lidar.max_range_m': must be > min_range_m", 0), 0u) << error_of(range);
+}
+
+TEST(ScenarioErrors, NestedMappingsRejectUnknownKeysToo) {
+  // Unknown keys are found after the mapping is read (no destructor throws): deep ones too,
+  // and a bad value is reported before an unknown key that follows it.
+  const std::string deep = "actors:\n  - type: Car\n    repeat: {count: 2, cuont: 3}\n";
+  EXPECT_EQ(error_of(deep).rfind("s.yaml:3: unknown key 'actors[0].repeat.cuont' (known: ", 0), 0u) << error_of(deep);
+  const std::string both = "lidar:\n  beams: many\n  bogus: 1\n";
+  EXPECT_EQ(error_of(both).rfind("s.yaml:2: key 'lidar.beams': expected a number, not 'many'", 0), 0u) << error_of(both);
 }
 
 TEST(ScenarioErrors, MalformedYamlEmptyAndMissingFile) {
@@ -130,7 +139,7 @@ TEST(ScenarioErrors, MalformedYamlEmptyAndMissingFile) {
   EXPECT_NE(e.find(':', 7), std::string::npos);
   EXPECT_NE(e.substr(7, 1), "0") << "a YAML syntax error should carry its line: " << e;
   EXPECT_EQ(error_of("").rfind("s.yaml:0: empty scenario", 0), 0u);
-  EXPECT_EQ(error_of("- just\n- a list\n").rfind("s.yaml:1: scenario must be a mapping", 0), 0u);
+  EXPECT_EQ(error_of("- just\n- a list\n").rfind("s.yaml:1: expected a mapping (key: value)", 0), 0u);
   try {
     load_scenario("/nonexistent/dir/none.yaml");
     FAIL() << "no error for a missing file";

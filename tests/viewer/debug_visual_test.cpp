@@ -60,9 +60,9 @@ bool found_near(const Image& img, double x, double y, Rgb c, int radius, int tol
 // A 2 x 3 local matrix: rows tracklets 7 and 8, columns detections 0..2.
 TraceMatrix local_matrix() {
   TraceMatrix m;
-  m.row_labels = {7, 8};
-  m.col_labels = {-1, -2, -3};
-  m.entries = {{0, 0, -0.1, 0, 0.0, 'L'}, {0, 1, -2, 0, 2.0, 'L'}, {1, 2, -4, 0, 4.0, 'L'}};
+  m.row_labels = {TraceLabel::tracklet(7), TraceLabel::tracklet(8)};
+  m.col_labels = {TraceLabel::detection(0), TraceLabel::detection(1), TraceLabel::detection(2)};
+  m.entries = {{0, 0, -0.1, 0, 0.0, TraceBlock::Local}, {0, 1, -2, 0, 2.0, TraceBlock::Local}, {1, 2, -4, 0, 4.0, TraceBlock::Local}};
   m.assignment = {{0, 0}, {1, 2}};
   m.gated_out = 3;
   return m;
@@ -106,9 +106,9 @@ TEST(CostHeatmap, AssignmentOutlinedOnlyOnChosenCells) {
 TEST(CostHeatmap, GlobalBlocksSeparated) {
   // 1 low tracklet (id 5) + 1 detection rows; 2 high (1, 2) + the low one columns.
   TraceMatrix m;
-  m.row_labels = {5, -1};
-  m.col_labels = {1, 2, 5};
-  m.entries = {{0, 0, -1, 0, 1.0, 'A'}, {0, 2, 0, 0, 2.0, 'B'}, {1, 2, -0.5, 0, 0.5, 'C'}};
+  m.row_labels = {TraceLabel::tracklet(5), TraceLabel::detection(0)};
+  m.col_labels = {TraceLabel::tracklet(1), TraceLabel::tracklet(2), TraceLabel::tracklet(5)};
+  m.entries = {{0, 0, -1, 0, 1.0, TraceBlock::Merge}, {0, 2, 0, 0, 2.0, TraceBlock::Terminate}, {1, 2, -0.5, 0, 0.5, TraceBlock::Extend}};
   m.assignment = {{0, 0}};
   HeatmapStyle hs;
   hs.numbers = false;
@@ -128,13 +128,13 @@ TEST(CostHeatmap, GlobalBlocksSeparated) {
 
 TEST(CostHeatmap, BigMatricesKeepTheEventRows) {
   TraceMatrix m;
-  for (int i = 0; i < 30; ++i) m.row_labels.push_back(100 + i);
-  m.col_labels = {-1};
-  m.entries = {{25, 0, -1, 0, 1.0, 'L'}};
+  for (int i = 0; i < 30; ++i) m.row_labels.push_back(TraceLabel::tracklet(100 + i));
+  m.col_labels = {TraceLabel::detection(0)};
+  m.entries = {{25, 0, -1, 0, 1.0, TraceBlock::Local}};
   HeatmapStyle hs;
   hs.max_rows = 10;
   HeatmapLayout lay;
-  build_cost_heatmap(m, false, "local", 480, 320, {125}, hs, &lay);
+  build_cost_heatmap(m, false, "local", 480, 320, {TraceLabel::tracklet(125)}, hs, &lay);
   ASSERT_EQ(lay.rows.size(), 10u);
   EXPECT_NE(std::find(lay.rows.begin(), lay.rows.end(), 25), lay.rows.end());
   EXPECT_TRUE(std::is_sorted(lay.rows.begin(), lay.rows.end()));

@@ -24,8 +24,6 @@ Rgb cost_color(double cost, double scale, const HeatmapStyle& style) {
 
 namespace {
 
-std::string label_text(std::int64_t l) { return l >= 0 ? "T" + std::to_string(l) : "d" + std::to_string(-1 - l); }
-
 // Indices 0..n-1 to show: all if n <= cap, else the `first` ones (event related) then the
 // rest in order, at most cap, returned sorted so the matrix keeps its layout.
 std::vector<int> pick(int n, int cap, const std::set<int>& first) {
@@ -47,7 +45,7 @@ void quad(Layer& l, double x0, double y0, double x1, double y1, Rgb c, double z 
 }  // namespace
 
 FrameDrawing build_cost_heatmap(const TraceMatrix& m, bool global, const std::string& title, int width, int height,
-                                const std::set<std::int64_t>& highlight, const HeatmapStyle& style,
+                                const std::set<TraceLabel>& highlight, const HeatmapStyle& style,
                                 HeatmapLayout* layout_out) {
   FrameDrawing d;
   d.width = width;
@@ -59,7 +57,7 @@ FrameDrawing build_cost_heatmap(const TraceMatrix& m, bool global, const std::st
   // Global layout: l low tracklets (rows first, columns last), h high tracklets.
   int l = 0;
   if (global)
-    for (auto r : m.row_labels) l += r >= 0 ? 1 : 0;
+    for (const TraceLabel& r : m.row_labels) l += r.is_tracklet() ? 1 : 0;
   const int h = global ? n_cols - l : n_cols;
 
   // Event rows / columns first when the matrix is too big, then those linked to them.
@@ -175,14 +173,14 @@ FrameDrawing build_cost_heatmap(const TraceMatrix& m, bool global, const std::st
   const double row_dx = -1.8 * font / s;
   for (int r = 0; r < R; ++r) {
     const auto lab = m.row_labels[static_cast<std::size_t>(lay.rows[static_cast<std::size_t>(r)])];
-    d.scene.labels.push_back({{row_dx, -r - 0.5 - 0.4 * font / s, 1}, label_text(lab),
+    d.scene.labels.push_back({{row_dx, -r - 0.5 - 0.4 * font / s, 1}, to_string(lab),
                               highlight.count(lab) ? style.highlight : style.text, font, false, false});
   }
   const bool stagger = s < 2.6 * font;
   for (int c = 0; c < C; ++c) {
     const auto lab = m.col_labels[static_cast<std::size_t>(lay.cols[static_cast<std::size_t>(c)])];
     const double y = (0.3 * font + (stagger && c % 2 ? 1.1 * font : 0)) / s;
-    d.scene.labels.push_back({{c + 0.5, y, 1}, label_text(lab), highlight.count(lab) ? style.highlight : style.text, font,
+    d.scene.labels.push_back({{c + 0.5, y, 1}, to_string(lab), highlight.count(lab) ? style.highlight : style.text, font,
                               false, false});
   }
 

@@ -269,9 +269,11 @@ std::string render_debug_sheet(const DebugSheetRequest& rq) {
   for (const auto& c : at->categories)
     if (!ct && (!c.local.row_labels.empty() || !c.global.row_labels.empty())) ct = &c;
   if (!ct && !at->categories.empty()) ct = &at->categories.front();
-  std::set<std::int64_t> hot = focus;
+  std::set<TraceLabel> hot;
+  for (const std::int64_t id : focus) hot.insert(TraceLabel::tracklet(id));
   for (const auto& dc : at->decisions)
-    if ((focus.count(dc.track_id) || focus.count(dc.other_id)) && dc.detection >= 0) hot.insert(-1 - dc.detection);
+    if ((focus.count(dc.track_id) || focus.count(dc.other_id)) && dc.detection >= 0)
+      hot.insert(TraceLabel::detection(dc.detection));
 
   const int bottom_h = H - top_h - gap, local_w = W * 28 / 100, global_w = W * 42 / 100;
   const int text_w = W - local_w - global_w - 2 * gap;

@@ -8,18 +8,20 @@
 
 namespace mot3d::viewer {
 
-const char* mark_name(MarkKind k) {
-  switch (k) {
-    case MarkKind::IdSwitch: return "ID switch";
-    case MarkKind::Fragmentation: return "fragmentation";
-    case MarkKind::FalsePositive: return "false positive";
-    case MarkKind::Miss: return "miss";
-    case MarkKind::Merge: return "merge";
-    case MarkKind::Termination: return "termination";
-    case MarkKind::Birth: return "birth";
-  }
-  return "?";
+const NameTable<MarkKind>& mark_kind_names() {
+  using debug::FailureKind;
+  const auto& f = debug::failure_kind_names();
+  static const NameTable<MarkKind> t{{name_in(f, FailureKind::IdSwitch), MarkKind::IdSwitch},
+                                     {name_in(f, FailureKind::Fragmentation), MarkKind::Fragmentation},
+                                     {name_in(f, FailureKind::FalsePositive), MarkKind::FalsePositive},
+                                     {name_in(f, FailureKind::Miss), MarkKind::Miss},
+                                     {"merge", MarkKind::Merge},
+                                     {"termination", MarkKind::Termination},
+                                     {"birth", MarkKind::Birth}};
+  return t;
 }
+
+std::string mark_name(MarkKind k) { return display_name(name_in(mark_kind_names(), k)); }
 
 Rgb mark_color(MarkKind k, const EventStyle& s) {
   switch (k) {

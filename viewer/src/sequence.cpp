@@ -4,6 +4,7 @@
 // ego drives through a still scene and trails show real motion.
 #include "mot3d/ego_pose.hpp"
 #include "mot3d/viewer/sequence.hpp"
+#include "mot3d/strings.hpp"
 
 #include "mot3d/angles.hpp"
 #include "mot3d/io/errors.hpp"
@@ -25,10 +26,6 @@ namespace fs = std::filesystem;
 namespace mot3d::viewer {
 
 namespace {
-
-bool ends_with(const std::string& s, const std::string& suf) {
-  return s.size() >= suf.size() && s.compare(s.size() - suf.size(), suf.size(), suf) == 0;
-}
 
 bool is_dir(const std::string& p) {
   std::error_code ec;

@@ -1,115 +1,53 @@
-// YAML style files: every key optional, unknown keys rejected (typos would otherwise be
-// silently ignored), each error naming file, line and key.
+// YAML style files with io's strict YAML reader: every key optional, unknown keys
+// rejected, each error naming file, line and key.
 #include "mot3d/viewer/style.hpp"
 
 #include "mot3d/io/errors.hpp"
+#include "mot3d/io/yaml_reader.hpp"
+#include "mot3d/names.hpp"
 #include "mot3d/viewer/colormap.hpp"
 
-#include <yaml-cpp/yaml.h>
-
-#include <cmath>
 #include <fstream>
-#include <functional>
-#include <map>
 #include <sstream>
 
 namespace mot3d::viewer {
 
+const NameTable<ViewMode>& view_mode_names() {
+  static const NameTable<ViewMode> t{{"bev", ViewMode::Bev}, {"chase", ViewMode::Chase}, {"both", ViewMode::Both}};
+  return t;
+}
+
 ViewMode view_mode_from_string(const std::string& s) {
-  if (s == "bev") return ViewMode::Bev;
-  if (s == "chase") return ViewMode::Chase;
-  if (s == "both") return ViewMode::Both;
-  throw std::invalid_argument("view must be bev, chase or both, not '" + s + "'");
+  if (const auto v = parse_name(view_mode_names(), s)) return *v;
+  throw std::invalid_argument("view must be " + joined_names(view_mode_names()) + ", not '" + s + "'");
 }
 
 namespace {
 
-using Field = std::function<void(const YAML::Node&, const std::string&)>;
+using io::YamlReader;
 
-class StyleReader {
- public:
-  explicit StyleReader(std::string name) : name_(std::move(name)) {}
+float size(const YamlReader& r, const YAML::Node& n, const std::string& key) {
+  return static_cast<float>(r.number(n, key, 0.1, 64));
+}
 
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& key, const std::string& msg) const {
-    throw io::ParseError(name_, n.Mark().line + 1, "key '" + key + "': " + msg);
-  }
+Rgb color(const YamlReader& r, const YAML::Node& n, const std::string& key) {
+  if (!n.IsSequence() || n.size() != 3) r.fail(n, key, "expected [r, g, b] with components 0..255");
+  return {static_cast<std::uint8_t>(r.integer(n[0], key, 0, 255)), static_cast<std::uint8_t>(r.integer(n[1], key, 0, 255)),
+          static_cast<std::uint8_t>(r.integer(n[2], key, 0, 255))};
+}
 
-  void section(const YAML::Node& n, const std::string& path, const std::map<std::string, Field>& fields) const {
-    if (!n.IsMap()) fail(n, path.empty() ? "(top level)" : path, "expected a mapping of keys");
-    for (const auto& kv : n) {
-      const std::string key = kv.first.as<std::string>();
-      const std::string full = path.empty() ? key : path + "." + key;
-      const auto it = fields.find(key);
-      if (it == fields.end()) {
-        std::string known;
-        for (const auto& [k, _] : fields) known += (known.empty() ? "" : ", ") + k;
-        throw io::ParseError(name_, kv.first.Mark().line + 1, "unknown key '" + full + "' (known: " + known + ")");
-      }
-      it->second(kv.second, full);
-    }
-  }
+// A number, or "auto" for unset.
+std::optional<double> number_or_auto(const YamlReader& r, const YAML::Node& n, const std::string& key, double lo, double hi) {
+  if (n.IsScalar() && n.Scalar() == "auto") return std::nullopt;
+  return r.number(n, key, lo, hi);
+}
 
-  double number(const YAML::Node& n, const std::string& key, double lo = -1e300, double hi = 1e300) const {
-    double v = 0;
-    if (!n.IsScalar() || !YAML::convert<double>::decode(n, v) || !std::isfinite(v)) fail(n, key, "expected a number");
-    if (v < lo || v > hi) {
-      std::ostringstream os;
-      os << "value " << v << " out of range [" << lo << ", " << hi << "]";
-      fail(n, key, os.str());
-    }
-    return v;
-  }
-  float size(const YAML::Node& n, const std::string& key) const {
-    return static_cast<float>(number(n, key, 0.1, 64));
-  }
-  int integer(const YAML::Node& n, const std::string& key, int lo, int hi) const {
-    const double v = number(n, key, lo, hi);
-    if (v != std::floor(v)) fail(n, key, "expected an integer");
-    return static_cast<int>(v);
-  }
-  bool boolean(const YAML::Node& n, const std::string& key) const {
-    bool v = false;
-    if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v)) fail(n, key, "expected true or false");
-    return v;
-  }
-  std::string text(const YAML::Node& n, const std::string& key) const {
-    if (!n.IsScalar()) fail(n, key, "expected a string");
-    return n.as<std::string>();
-  }
-  Rgb color(const YAML::Node& n, const std::string& key) const {
-    if (!n.IsSequence() || n.size() != 3) fail(n, key, "expected [r, g, b] with components 0..255");
-    return {static_cast<std::uint8_t>(integer(n[0], key, 0, 255)), static_cast<std::uint8_t>(integer(n[1], key, 0, 255)),
-            static_cast<std::uint8_t>(integer(n[2], key, 0, 255))};
-  }
-  template <class E>
-  E choice(const YAML::Node& n, const std::string& key, const std::map<std::string, E>& options) const {
-    const std::string s = text(n, key);
-    const auto it = options.find(s);
-    if (it == options.end()) {
-      std::string known;
-      for (const auto& [k, _] : options) known += (known.empty() ? "" : ", ") + k;
-      fail(n, key, "'" + s + "' is not one of " + known);
-    }
-    return it->second;
-  }
-  // A number, or "auto" for unset.
-  std::optional<double> number_or_auto(const YAML::Node& n, const std::string& key, double lo, double hi) const {
-    if (n.IsScalar() && n.as<std::string>() == "auto") return std::nullopt;
-    return number(n, key, lo, hi);
-  }
-
-  const std::string& name() const { return name_; }
-
- private:
-  std::string name_;
-};
-
-void read_style(const YAML::Node& root, const StyleReader& r, Style& s) {
+void read_style(const YAML::Node& root, const YamlReader& r, Style& s) {
   auto outline = [&r](OutlineStyle& o) {
     return [&r, &o](const YAML::Node& n, const std::string& p) {
       r.section(n, p, {{"show", [&](auto& v, auto& k) { o.show = r.boolean(v, k); }},
-                       {"color", [&](auto& v, auto& k) { o.color = r.color(v, k); }},
-                       {"line_width_px", [&](auto& v, auto& k) { o.line_width_px = r.size(v, k); }}});
+                       {"color", [&](auto& v, auto& k) { o.color = color(r, v, k); }},
+                       {"line_width_px", [&](auto& v, auto& k) { o.line_width_px = size(r, v, k); }}});
     };
   };
   auto colormap = [&r](const YAML::Node& v, const std::string& k) {
@@ -127,19 +65,19 @@ void read_style(const YAML::Node& root, const StyleReader& r, Style& s) {
   auto& G = s.grid;
   auto& E = s.ego;
   r.section(root, "", {
-    {"view", [&](auto& v, auto& k) { s.view = r.choice<ViewMode>(v, k, {{"bev", ViewMode::Bev}, {"chase", ViewMode::Chase}, {"both", ViewMode::Both}}); }},
-    {"background", [&](auto& v, auto& k) { s.background = r.color(v, k); }},
-    {"ground_z_m", [&](auto& v, auto& k) { s.ground_z_m = r.number_or_auto(v, k, -100, 100); }},
+    {"view", [&](auto& v, auto& k) { s.view = r.choice(v, k, view_mode_names()); }},
+    {"background", [&](auto& v, auto& k) { s.background = color(r, v, k); }},
+    {"ground_z_m", [&](auto& v, auto& k) { s.ground_z_m = number_or_auto(r, v, k, -100, 100); }},
     {"points", [&](auto& n, auto& p) { r.section(n, p, {
       {"show", [&](auto& v, auto& k) { P.show = r.boolean(v, k); }},
       {"color_by", [&](auto& v, auto& k) { P.color_by = r.choice<PointColoring>(v, k, {{"height", PointColoring::Height}, {"intensity", PointColoring::Intensity}, {"range", PointColoring::Range}, {"solid", PointColoring::Solid}}); }},
       {"colormap", [&](auto& v, auto& k) { P.colormap = colormap(v, k); }},
       {"height_min_m", [&](auto& v, auto& k) { P.height_min_m = r.number(v, k, -50, 50); }},
       {"height_max_m", [&](auto& v, auto& k) { P.height_max_m = r.number(v, k, -50, 50); }},
-      {"intensity_max", [&](auto& v, auto& k) { P.intensity_max = r.number_or_auto(v, k, 1e-6, 1e9); }},
+      {"intensity_max", [&](auto& v, auto& k) { P.intensity_max = number_or_auto(r, v, k, 1e-6, 1e9); }},
       {"range_max_m", [&](auto& v, auto& k) { P.range_max_m = r.number(v, k, 0.1, 1e4); }},
-      {"solid_color", [&](auto& v, auto& k) { P.solid = r.color(v, k); }},
-      {"size_px", [&](auto& v, auto& k) { P.size_px = r.size(v, k); }},
+      {"solid_color", [&](auto& v, auto& k) { P.solid = color(r, v, k); }},
+      {"size_px", [&](auto& v, auto& k) { P.size_px = size(r, v, k); }},
       {"voxel_m", [&](auto& v, auto& k) { P.voxel_m = r.number(v, k, 0, 10); }},
       {"min_range_m", [&](auto& v, auto& k) { P.min_range_m = r.number(v, k, 0, 1e4); }},
       {"max_range_m", [&](auto& v, auto& k) { P.max_range_m = r.number(v, k, 0, 1e4); }},
@@ -150,13 +88,13 @@ void read_style(const YAML::Node& root, const StyleReader& r, Style& s) {
       {"which", [&](auto& v, auto& k) { T.which = r.choice<TrackSelection>(v, k, {{"all", TrackSelection::All}, {"reported", TrackSelection::Reported}}); }},
       {"color_by", [&](auto& v, auto& k) { T.color_by = r.choice<TrackColoring>(v, k, {{"confidence", TrackColoring::Confidence}, {"id", TrackColoring::Id}}); }},
       {"colormap", [&](auto& v, auto& k) { T.colormap = colormap(v, k); }},
-      {"line_width_px", [&](auto& v, auto& k) { T.line_width_px = r.size(v, k); }},
+      {"line_width_px", [&](auto& v, auto& k) { T.line_width_px = size(r, v, k); }},
       {"low_dash_m", [&](auto& v, auto& k) { T.low_dash_m = r.number(v, k, 0, 10); }},
       {"heading", [&](auto& v, auto& k) { T.heading = r.boolean(v, k); }},
       {"labels", [&](auto& v, auto& k) { T.labels = r.choice<LabelSelection>(v, k, {{"none", LabelSelection::None}, {"high", LabelSelection::High}, {"all", LabelSelection::All}}); }},
       {"label_font_px", [&](auto& v, auto& k) { T.label_font_px = r.integer(v, k, 4, 200); }},
       {"trail_frames", [&](auto& v, auto& k) { T.trail_frames = r.integer(v, k, 0, 100000); }},
-      {"trail_width_px", [&](auto& v, auto& k) { T.trail_width_px = r.size(v, k); }}}); }},
+      {"trail_width_px", [&](auto& v, auto& k) { T.trail_width_px = size(r, v, k); }}}); }},
     {"prediction", [&](auto& n, auto& p) { r.section(n, p, {
       {"show", [&](auto& v, auto& k) { Q.show = r.boolean(v, k); }},
       {"sigmas", [&](auto& v, auto& k) {
@@ -164,7 +102,7 @@ void read_style(const YAML::Node& root, const StyleReader& r, Style& s) {
         Q.sigmas.clear();
         for (const auto& e : v) Q.sigmas.push_back(r.number(e, k, 0.01, 10));
       }},
-      {"line_width_px", [&](auto& v, auto& k) { Q.line_width_px = r.size(v, k); }},
+      {"line_width_px", [&](auto& v, auto& k) { Q.line_width_px = size(r, v, k); }},
       {"fade_per_sigma", [&](auto& v, auto& k) { Q.fade_per_sigma = r.number(v, k, 0, 1); }},
       {"line_to_prediction", [&](auto& v, auto& k) { Q.line_to_prediction = r.boolean(v, k); }}}); }},
     {"detections", outline(s.detections)},
@@ -173,10 +111,10 @@ void read_style(const YAML::Node& root, const StyleReader& r, Style& s) {
       {"show", [&](auto& v, auto& k) { G.show = r.boolean(v, k); }},
       {"spacing_m", [&](auto& v, auto& k) { G.spacing_m = r.number(v, k, 0.1, 1e4); }},
       {"extent_m", [&](auto& v, auto& k) { G.extent_m = r.number(v, k, 0, 1e5); }},
-      {"color", [&](auto& v, auto& k) { G.color = r.color(v, k); }},
+      {"color", [&](auto& v, auto& k) { G.color = color(r, v, k); }},
       {"ring_spacing_m", [&](auto& v, auto& k) { G.ring_spacing_m = r.number(v, k, 0, 1e4); }},
       {"ring_max_m", [&](auto& v, auto& k) { G.ring_max_m = r.number(v, k, 0, 1e5); }},
-      {"ring_color", [&](auto& v, auto& k) { G.ring_color = r.color(v, k); }},
+      {"ring_color", [&](auto& v, auto& k) { G.ring_color = color(r, v, k); }},
       {"ring_labels", [&](auto& v, auto& k) { G.ring_labels = r.boolean(v, k); }}}); }},
     {"ego", [&](auto& n, auto& p) { r.section(n, p, {
       {"show", [&](auto& v, auto& k) { E.show = r.boolean(v, k); }},
@@ -184,7 +122,7 @@ void read_style(const YAML::Node& root, const StyleReader& r, Style& s) {
       {"width_m", [&](auto& v, auto& k) { E.width_m = r.number(v, k, 0, 100); }},
       {"height_m", [&](auto& v, auto& k) { E.height_m = r.number(v, k, 0, 100); }},
       {"offset_x_m", [&](auto& v, auto& k) { E.offset_x_m = r.number(v, k, -100, 100); }},
-      {"color", [&](auto& v, auto& k) { E.color = r.color(v, k); }}}); }},
+      {"color", [&](auto& v, auto& k) { E.color = color(r, v, k); }}}); }},
     {"bev", [&](auto& n, auto& p) { r.section(n, p, {
       {"half_height_m", [&](auto& v, auto& k) { s.bev.half_height_m = r.number(v, k, 0.1, 1e5); }},
       {"ahead_m", [&](auto& v, auto& k) { s.bev.ahead_m = r.number(v, k, -1e5, 1e5); }},
@@ -200,7 +138,7 @@ void read_style(const YAML::Node& root, const StyleReader& r, Style& s) {
     {"hud", [&](auto& n, auto& p) { r.section(n, p, {
       {"show", [&](auto& v, auto& k) { s.hud.show = r.boolean(v, k); }},
       {"font_px", [&](auto& v, auto& k) { s.hud.font_px = r.integer(v, k, 4, 400); }},
-      {"color", [&](auto& v, auto& k) { s.hud.color = r.color(v, k); }},
+      {"color", [&](auto& v, auto& k) { s.hud.color = color(r, v, k); }},
       {"color_bar", [&](auto& v, auto& k) { s.hud.color_bar = r.boolean(v, k); }},
       {"legend", [&](auto& v, auto& k) { s.hud.legend = r.boolean(v, k); }}}); }},
     {"encode", [&](auto& n, auto& p) { r.section(n, p, {
@@ -209,22 +147,16 @@ void read_style(const YAML::Node& root, const StyleReader& r, Style& s) {
       {"video_preset", [&](auto& v, auto& k) { s.encode.video_preset = r.text(v, k); }},
       {"video_crf", [&](auto& v, auto& k) { s.encode.video_crf = r.integer(v, k, 0, 51); }}}); }},
   });
-  if (P.height_max_m <= P.height_min_m)
-    throw io::ParseError(r.name(), 0, "points.height_max_m must be greater than points.height_min_m");
+  if (P.height_max_m <= P.height_min_m) r.fail_file("points.height_max_m must be greater than points.height_min_m");
 }
 
 }  // namespace
 
 Style parse_style(const std::string& yaml_text, const std::string& name) {
   Style s;
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw io::ParseError(name, e.mark.line + 1, "YAML syntax error: " + e.msg);
-  }
-  if (root.IsNull()) return s;  // an empty file keeps every default
-  read_style(root, StyleReader(name), s);
+  const YamlReader r(yaml_text, name);
+  if (r.root().IsNull()) return s;  // an empty file keeps every default
+  read_style(r.root(), r, s);
   return s;
 }
 

@@ -1,13 +1,16 @@
 // Per-frame export of what the tracker knew, for the renderer and for later analysis:
 // a JSON-lines file (`mot3d track --export-states FILE`). Line 1 is a header
-// {"format":"mot3d-states","version":1,...}; every further line is one frame:
+// {"format":"mot3d-states","version":2,...}; every further line is one frame:
 //   {"sequence":"0000","frame":12,"time":1.2,
 //    "detections":[{"category":"Car","score":..,"box":[x,y,z,l,w,h,yaw]}, ...],
 //    "tracks":[{"id":..,"category":..,"box":[x,y,z,l,w,h,yaw],"confidence":..,
 //               "high":true,"associated":true,"reported":true,"score":..,"det":3,
-//               "birth":..,"L":..,"W":..,"speed":..,"state":[..],"cov":[row-major],
+//               "birth":..,"L":..,"W":..,"speed":..,"motion":"ctrv"|"cv",
+//               "state":[..],"cov":[row-major] (layout: mot3d/types.hpp StateField),
 //               "pred_xy":[x,y],"pred_cov":[xx,xy,yx,yy]}, ...]}
-// All boxes in the tracker's ground-plane frame (x, y on the ground, z up; metres, radians).
+// Boxes, states and covariances are in the frame the detections were given in (the ego
+// frame when poses are given: TrackReport's frame, not the tracking frame); a ground-plane
+// frame, x, y on the ground, z up; metres, radians.
 #pragma once
 
 #include "mot3d/io/atomic_file.hpp"
@@ -18,6 +21,9 @@
 #include <vector>
 
 namespace mot3d::io {
+
+/// The version written and the only one read (1 had no "motion").
+constexpr int kStateExportVersion = 2;
 
 struct ExportedFrame {
   std::string sequence;

@@ -1,16 +1,20 @@
 // The association trace as a JSON-lines file (`mot3d track --trace DIR` writes
-// DIR/SSSS.trace.jsonl). Line 1 is a header {"format":"mot3d-trace","version":1};
+// DIR/SSSS.trace.jsonl). Line 1 is a header {"format":"mot3d-trace","version":2};
 // every further line is one FrameTrace (include/mot3d/trace.hpp):
 //   {"sequence":"0000","frame":12,"time":1.2,
 //    "tracklets":[{"id","category","high","confidence","box":[x,y,z,l,w,h,yaw],
 //                  "state":[..],"cov":[row-major]}],
 //    "categories":[{"category":"Car",
-//       "local": {"rows":[labels],"cols":[labels],"entries":[[row,col,position,size,cost,"L"],..],
+//       "local": {"rows":["t3",..],"cols":["d0",..],
+//                 "entries":[[row,col,position,size,cost,"local"],..],
 //                 "assignment":[[row,col],..],"gated_out":N},
-//       "global":{... same, blocks "A"/"B"/"C" ...}}],
+//       "global":{... same, blocks "merge"/"terminate"/"extend" ...}}],
 //    "decisions":[{"event":"merge","category":"Car","track":3,"other":9,"det":-1,
 //                  "position":-1.2,"size":-0.01}]}
-// Labels: tracklet IDs, or -(1 + detection index). Tracking frame (world frame with poses).
+// Labels (TraceLabel): "t<tracklet id>" or "d<index into the frame's detections>"; blocks
+// (TraceBlock) by their names in mot3d/names.hpp. Boxes, states and covariances are in the
+// tracking frame (the world frame when poses are given). Version 1 (integer labels with
+// -(1 + index) for detections, one-letter blocks) is rejected with a message.
 #pragma once
 
 #include "mot3d/io/atomic_file.hpp"
@@ -20,6 +24,9 @@
 #include <vector>
 
 namespace mot3d::io {
+
+/// The trace format version written and the only one read.
+constexpr int kTraceVersion = 2;
 
 struct TracedFrame {
   std::string sequence;

@@ -3,6 +3,7 @@
 // yaw about +z) in metres, seconds and radians; the YAML loader converts degrees.
 #pragma once
 
+#include "mot3d/names.hpp"
 #include "mot3d/types.hpp"
 
 #include <array>
@@ -50,12 +51,16 @@ std::optional<MotionState> motion_state(const Motion& m, double t);
 /// KITTI label types the simulator produces. Truck is labelled but never detected
 /// (the KITTI evaluator does not load it), like a PointRCNN car detector ignores trucks.
 enum class ActorType { Car, Truck, Pedestrian, Cyclist };
+/// Car, Truck, Pedestrian, Cyclist (the KITTI label types).
+const NameTable<ActorType>& actor_type_names();
 const char* to_string(ActorType t);
 /// The tracker category a type is detected as (nullopt: never detected).
 std::optional<Category> detected_category(ActorType t);
 
 /// Geometry used by the ray caster; the labelled box is always the whole l x w x h.
 enum class Shape { Box, Car, Truck };
+/// box, car, truck
+const NameTable<Shape>& shape_names();
 
 struct Actor {
   std::string name;

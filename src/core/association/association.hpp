@@ -2,7 +2,7 @@
 #pragma once
 
 #include "affinity.hpp"
-#include "lap/lap.hpp"
+#include "mot3d/lap.hpp"
 #include "mot3d/config.hpp"
 #include "mot3d/trace.hpp"
 #include "tracklet.hpp"

@@ -43,8 +43,8 @@ GlobalDecisions global_association(const std::vector<Tracklet*>& low, const std:
   lap::SparseCost cost;
   cost.clear(l + d, h + l);
   std::vector<AffinityTerms> terms;
-  std::vector<char> blocks;
-  auto add = [&](int r, int c, AffinityTerms a, double value, char block) {
+  std::vector<TraceBlock> blocks;
+  auto add = [&](int r, int c, AffinityTerms a, double value, TraceBlock block) {
     cost.add(r, c, value);
     terms.push_back(a);
     blocks.push_back(block);
@@ -65,18 +65,18 @@ GlobalDecisions global_association(const std::vector<Tracklet*>& low, const std:
         if (!forward_may_pass_gate(later, fwd, cfg.gate_log_affinity)) continue;
         const motion::Ekf& bwd = backward.get(later, later.head, -gap);
         const AffinityTerms t = tracklet_affinity_from(first, later, fwd, bwd, tc.ablation.size_affinity);
-        if (t.total() > cfg.gate_log_affinity) add(i, j, t, -t.total(), 'A');
+        if (t.total() > cfg.gate_log_affinity) add(i, j, t, -t.total(), TraceBlock::Merge);
       }
   }
   // B: terminate low tracklet i (diagonal only).
   for (int i = 0; i < l; ++i)
-    add(i, h + i, {}, termination_cost(low[static_cast<std::size_t>(i)]->confidence, cfg, tc.termination), 'B');
+    add(i, h + i, {}, termination_cost(low[static_cast<std::size_t>(i)]->confidence, cfg, tc.termination), TraceBlock::Terminate);
   // C: left-over detection k extends low tracklet i.
   for_each_candidate(low, leftovers, R, cfg.gate_log_affinity, [&](int i, int k) {
     const AffinityTerms t = detection_affinity(*low[static_cast<std::size_t>(i)],
                                                *leftovers[static_cast<std::size_t>(k)], R,
                                                tc.ablation.size_affinity);
-    if (t.total() > cfg.gate_log_affinity) add(l + k, h + i, t, -t.total(), 'C');
+    if (t.total() > cfg.gate_log_affinity) add(l + k, h + i, t, -t.total(), TraceBlock::Extend);
   });
 
   const lap::Assignment asg = lap::solve(tc.solver, cost, -cfg.gate_log_affinity);
@@ -85,8 +85,8 @@ GlobalDecisions global_association(const std::vector<Tracklet*>& low, const std:
   for (std::size_t e = 0; e < cost.entries.size(); ++e) {
     const auto& ce = cost.entries[e];
     if (asg.row_to_col[static_cast<std::size_t>(ce.row)] != ce.col) continue;
-    if (blocks[e] == 'A') out.merges.push_back({ce.row, ce.col, terms[e]});
-    else if (blocks[e] == 'B') out.terminations.push_back(ce.row);
+    if (blocks[e] == TraceBlock::Merge) out.merges.push_back({ce.row, ce.col, terms[e]});
+    else if (blocks[e] == TraceBlock::Terminate) out.terminations.push_back(ce.row);
     else out.extensions.push_back({ce.col - h, ce.row - l, terms[e]});
   }
   for (int k = 0; k < d; ++k)
@@ -95,10 +95,10 @@ GlobalDecisions global_association(const std::vector<Tracklet*>& low, const std:
   if (trace) {
     trace->row_labels.clear();
     trace->col_labels.clear();
-    for (const Tracklet* t : low) trace->row_labels.push_back(t->id);
-    for (int k = 0; k < d; ++k) trace->row_labels.push_back(-1 - k);
-    for (const Tracklet* t : high) trace->col_labels.push_back(t->id);
-    for (const Tracklet* t : low) trace->col_labels.push_back(t->id);
+    for (const Tracklet* t : low) trace->row_labels.push_back(TraceLabel::tracklet(t->id));
+    for (int k = 0; k < d; ++k) trace->row_labels.push_back(TraceLabel::detection(k));  // index into leftovers
+    for (const Tracklet* t : high) trace->col_labels.push_back(TraceLabel::tracklet(t->id));
+    for (const Tracklet* t : low) trace->col_labels.push_back(TraceLabel::tracklet(t->id));
     for (std::size_t e = 0; e < cost.entries.size(); ++e) {
       const auto& ce = cost.entries[e];
       trace->entries.push_back({ce.row, ce.col, terms[e].position, terms[e].size, ce.cost, blocks[e]});

@@ -30,11 +30,12 @@ std::vector<Pair> local_association(const std::vector<Tracklet*>& high,
   if (trace) {
     trace->row_labels.clear();
     trace->col_labels.clear();
-    for (const Tracklet* t : high) trace->row_labels.push_back(t->id);
-    for (std::size_t d = 0; d < detections.size(); ++d) trace->col_labels.push_back(-1 - static_cast<std::int64_t>(d));
+    for (const Tracklet* t : high) trace->row_labels.push_back(TraceLabel::tracklet(t->id));
+    for (std::size_t d = 0; d < detections.size(); ++d)  // index into `detections`
+      trace->col_labels.push_back(TraceLabel::detection(static_cast<std::int64_t>(d)));
     for (std::size_t e = 0; e < cost.entries.size(); ++e) {
       const auto& ce = cost.entries[e];
-      trace->entries.push_back({ce.row, ce.col, terms[e].position, terms[e].size, ce.cost, 'L'});
+      trace->entries.push_back({ce.row, ce.col, terms[e].position, terms[e].size, ce.cost, TraceBlock::Local});
     }
     for (const Pair& p : out) trace->assignment.emplace_back(p.a, p.b);
     trace->gated_out = static_cast<int>(high.size() * detections.size()) - static_cast<int>(cost.entries.size());

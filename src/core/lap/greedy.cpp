@@ -1,4 +1,4 @@
-#include "lap/lap.hpp"
+#include "mot3d/lap.hpp"
 
 #include <algorithm>
 

@@ -1,155 +1,143 @@
-#include "lap/lap.hpp"
+#include "mot3d/lap.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <numeric>
 
 namespace mot3d::lap {
 
 namespace {
 
-struct DisjointSets {
-  std::vector<int> parent;
-  explicit DisjointSets(int n) : parent(static_cast<std::size_t>(n)) { std::iota(parent.begin(), parent.end(), 0); }
-  int find(int i) {
-    while (parent[static_cast<std::size_t>(i)] != i) {
-      parent[static_cast<std::size_t>(i)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(i)])];
-      i = parent[static_cast<std::size_t>(i)];
-    }
-    return i;
-  }
-  void unite(int a, int b) { parent[static_cast<std::size_t>(find(a))] = find(b); }
-};
+std::size_t at(int i) { return static_cast<std::size_t>(i); }
 
-// Shortest augmenting path Hungarian (Kuhn-Munkres with potentials) on a dense
-// n x m matrix, n <= m; returns for each row its column.
-std::vector<int> dense_hungarian(const std::vector<double>& a, int n, int m) {
+// Shortest augmenting path Hungarian (Kuhn-Munkres with potentials) on the dense n x m
+// matrix cell(i, j), n <= m. Leaves in ws.p[j] (j = 1..m) the 1-based row of column j, or 0.
+template <class Cell>
+void dense_hungarian(int n, int m, Cell&& cell, Workspace& ws) {
   const double inf = std::numeric_limits<double>::infinity();
-  std::vector<double> u(static_cast<std::size_t>(n + 1), 0), v(static_cast<std::size_t>(m + 1), 0);
-  std::vector<int> p(static_cast<std::size_t>(m + 1), 0), way(static_cast<std::size_t>(m + 1), 0);
-  auto A = [&](int i, int j) { return a[static_cast<std::size_t>((i - 1) * m + (j - 1))]; };
+  ws.u.assign(at(n + 1), 0.0);
+  ws.v.assign(at(m + 1), 0.0);
+  ws.minv.resize(at(m + 1));
+  ws.used.resize(at(m + 1));
+  ws.p.assign(at(m + 1), 0);
+  ws.way.assign(at(m + 1), 0);
   for (int i = 1; i <= n; ++i) {
-    p[0] = i;
+    ws.p[0] = i;
     int j0 = 0;
-    std::vector<double> minv(static_cast<std::size_t>(m + 1), inf);
-    std::vector<char> used(static_cast<std::size_t>(m + 1), 0);
+    std::fill(ws.minv.begin(), ws.minv.end(), inf);
+    std::fill(ws.used.begin(), ws.used.end(), 0);
     do {
-      used[static_cast<std::size_t>(j0)] = 1;
-      const int i0 = p[static_cast<std::size_t>(j0)];
+      ws.used[at(j0)] = 1;
+      const int i0 = ws.p[at(j0)];
       double delta = inf;
       int j1 = 0;
       for (int j = 1; j <= m; ++j) {
-        if (used[static_cast<std::size_t>(j)]) continue;
-        const double cur = A(i0, j) - u[static_cast<std::size_t>(i0)] - v[static_cast<std::size_t>(j)];
-        if (cur < minv[static_cast<std::size_t>(j)]) {
-          minv[static_cast<std::size_t>(j)] = cur;
-          way[static_cast<std::size_t>(j)] = j0;
+        if (ws.used[at(j)]) continue;
+        const double cur = cell(i0 - 1, j - 1) - ws.u[at(i0)] - ws.v[at(j)];
+        if (cur < ws.minv[at(j)]) {
+          ws.minv[at(j)] = cur;
+          ws.way[at(j)] = j0;
         }
-        if (minv[static_cast<std::size_t>(j)] < delta) {
-          delta = minv[static_cast<std::size_t>(j)];
+        if (ws.minv[at(j)] < delta) {
+          delta = ws.minv[at(j)];
           j1 = j;
         }
       }
       for (int j = 0; j <= m; ++j) {
-        if (used[static_cast<std::size_t>(j)]) {
-          u[static_cast<std::size_t>(p[static_cast<std::size_t>(j)])] += delta;
-          v[static_cast<std::size_t>(j)] -= delta;
+        if (ws.used[at(j)]) {
+          ws.u[at(ws.p[at(j)])] += delta;
+          ws.v[at(j)] -= delta;
         } else {
-          minv[static_cast<std::size_t>(j)] -= delta;
+          ws.minv[at(j)] -= delta;
         }
       }
       j0 = j1;
-    } while (p[static_cast<std::size_t>(j0)] != 0);
+    } while (ws.p[at(j0)] != 0);
     do {
-      const int j1 = way[static_cast<std::size_t>(j0)];
-      p[static_cast<std::size_t>(j0)] = p[static_cast<std::size_t>(j1)];
+      const int j1 = ws.way[at(j0)];
+      ws.p[at(j0)] = ws.p[at(j1)];
       j0 = j1;
     } while (j0);
   }
-  std::vector<int> row_to_col(static_cast<std::size_t>(n), -1);
-  for (int j = 1; j <= m; ++j)
-    if (p[static_cast<std::size_t>(j)] > 0) row_to_col[static_cast<std::size_t>(p[static_cast<std::size_t>(j)] - 1)] = j - 1;
-  return row_to_col;
+}
+
+void take(const CostEntry& e, Assignment& out) {
+  out.row_to_col[at(e.row)] = e.col;
+  out.col_to_row[at(e.col)] = e.row;
+  out.total_cost += e.cost;
 }
 
 }  // namespace
 
-Assignment solve_hungarian(const SparseCost& m, double max_cost) {
-  Assignment out;
-  out.row_to_col.assign(static_cast<std::size_t>(m.rows), -1);
-  out.col_to_row.assign(static_cast<std::size_t>(m.cols), -1);
-  // Connected components over rows [0, rows) and columns [rows, rows + cols).
-  DisjointSets sets(m.rows + m.cols);
-  std::vector<const CostEntry*> feasible;
-  for (const auto& e : m.entries) {
-    if (!(e.cost <= max_cost) || !std::isfinite(e.cost)) continue;
-    feasible.push_back(&e);
-    sets.unite(e.row, m.rows + e.col);
+void solve_hungarian(const SparseCost& m, double max_cost, Workspace& ws, Assignment& out) {
+  out.row_to_col.assign(at(m.rows), -1);
+  out.col_to_row.assign(at(m.cols), -1);
+  out.total_cost = 0;
+  ws.feasible.clear(m.rows, m.cols);
+  for (const CostEntry& e : m.entries)
+    if (e.cost <= max_cost && std::isfinite(e.cost)) ws.feasible.entries.push_back(e);
+  const std::vector<CostEntry>& edges = ws.feasible.entries;
+  if (edges.empty()) return;
+  split_components(ws.feasible, ws.components, ws.scratch);
+  const Components& cc = ws.components;
+  const bool optional = std::isfinite(max_cost);
+  // Position of each row / column inside its component (rows first, then columns).
+  ws.local.resize(at(m.rows + m.cols));
+  for (int k = 0; k < cc.count(); ++k) {
+    for (int i = cc.row_begin[at(k)]; i < cc.row_begin[at(k + 1)]; ++i)
+      ws.local[at(cc.rows[at(i)])] = i - cc.row_begin[at(k)];
+    for (int j = cc.col_begin[at(k)]; j < cc.col_begin[at(k + 1)]; ++j)
+      ws.local[at(m.rows + cc.cols[at(j)])] = j - cc.col_begin[at(k)];
   }
-  if (feasible.empty()) return out;
-  std::vector<int> comp_of(static_cast<std::size_t>(m.rows + m.cols), -1);
-  std::vector<std::vector<int>> comp_rows, comp_cols;
-  auto comp_index = [&](int node) {
-    const int root = sets.find(node);
-    int& c = comp_of[static_cast<std::size_t>(root)];
-    if (c < 0) {
-      c = static_cast<int>(comp_rows.size());
-      comp_rows.emplace_back();
-      comp_cols.emplace_back();
+  for (int k = 0; k < cc.count(); ++k) {
+    const int e0 = cc.entry_begin[at(k)], e1 = cc.entry_begin[at(k + 1)];
+    if (e1 - e0 == 1) {  // a lone pair: always taken for the most pairs, else if it pays
+      const CostEntry& e = edges[at(cc.entries[at(e0)])];
+      if (!optional || e.cost - max_cost < 0) take(e, out);
+      continue;
     }
-    return c;
-  };
-  std::vector<int> local(static_cast<std::size_t>(m.rows + m.cols), -1);
-  for (const CostEntry* e : feasible) {
-    const int c = comp_index(e->row);
-    if (local[static_cast<std::size_t>(e->row)] < 0) {
-      local[static_cast<std::size_t>(e->row)] = static_cast<int>(comp_rows[static_cast<std::size_t>(c)].size());
-      comp_rows[static_cast<std::size_t>(c)].push_back(e->row);
+    const int nr = cc.row_begin[at(k + 1)] - cc.row_begin[at(k)];
+    const int nc = cc.col_begin[at(k + 1)] - cc.col_begin[at(k)];
+    const int n = std::min(nr, nc);
+    // Cells without an entry: "unassigned" (0) with a limit, entries shifted by -max_cost
+    // so that only a pair that pays for itself is negative; without one, a cost above
+    // any difference one pair more can make, so the most pairs are taken.
+    double missing = 0.0;
+    if (!optional) {
+      double lo = 0.0, hi = 0.0;
+      for (int i = e0; i < e1; ++i) {
+        lo = std::min(lo, edges[at(cc.entries[at(i)])].cost);
+        hi = std::max(hi, edges[at(cc.entries[at(i)])].cost);
+      }
+      missing = 2.0 + n * std::max(1.0, hi - lo);
     }
-    const int cn = m.rows + e->col;
-    if (local[static_cast<std::size_t>(cn)] < 0) {
-      local[static_cast<std::size_t>(cn)] = static_cast<int>(comp_cols[static_cast<std::size_t>(c)].size());
-      comp_cols[static_cast<std::size_t>(c)].push_back(e->col);
+    ws.dense.assign(at(nr * nc), missing);
+    ws.cell_entry.assign(at(nr * nc), -1);
+    for (int i = e0; i < e1; ++i) {
+      const int id = cc.entries[at(i)];
+      const CostEntry& e = edges[at(id)];
+      const std::size_t cell = at(ws.local[at(e.row)] * nc + ws.local[at(m.rows + e.col)]);
+      ws.dense[cell] = optional ? e.cost - max_cost : e.cost;
+      ws.cell_entry[cell] = id;
+    }
+    // The dense solver needs rows <= columns: a tall component is solved transposed.
+    const bool tall = nr > nc;
+    const double* a = ws.dense.data();
+    if (tall) dense_hungarian(nc, nr, [&](int i, int j) { return a[j * nc + i]; }, ws);
+    else dense_hungarian(nr, nc, [&](int i, int j) { return a[i * nc + j]; }, ws);
+    const int width = tall ? nr : nc;
+    for (int j = 1; j <= width; ++j) {
+      if (ws.p[at(j)] == 0) continue;
+      const int r = tall ? j - 1 : ws.p[at(j)] - 1, c = tall ? ws.p[at(j)] - 1 : j - 1;
+      const int id = ws.cell_entry[at(r * nc + c)];
+      if (id >= 0) take(edges[at(id)], out);
     }
   }
-  // Entries grouped per component.
-  std::vector<std::vector<const CostEntry*>> comp_entries(comp_rows.size());
-  for (const CostEntry* e : feasible) comp_entries[static_cast<std::size_t>(comp_index(e->row))].push_back(e);
+}
 
-  for (std::size_t c = 0; c < comp_rows.size(); ++c) {
-    const int nr = static_cast<int>(comp_rows[c].size()), nc = static_cast<int>(comp_cols[c].size());
-    const bool transpose = nr > nc;  // dense solver needs rows <= cols
-    const int n = transpose ? nc : nr, mm = transpose ? nr : nc;
-    // With a finite max_cost, leaving a row or a column unassigned costs max_cost / 2
-    // each, so a pair is taken only where it lowers the total: dense cells hold
-    // cost - max_cost and every row has a private zero-cost "unassigned" column. Without
-    // a limit, the most pairs are taken, and among those the cheapest.
-    const bool optional = std::isfinite(max_cost);
-    const double shift = optional ? max_cost : 0.0;
-    const int width = optional ? mm + n : mm;
-    double sum = 0;
-    for (const CostEntry* e : comp_entries[c]) sum += std::abs(e->cost - shift);
-    // Larger than any total of real cells: minimising the total first avoids "big" cells.
-    const double big = 2.0 * sum + 1.0;
-    std::vector<double> dense(static_cast<std::size_t>(n * width), big);
-    for (const CostEntry* e : comp_entries[c]) {
-      const int r = local[static_cast<std::size_t>(e->row)];
-      const int k = local[static_cast<std::size_t>(m.rows + e->col)];
-      const int i = transpose ? k : r, j = transpose ? r : k;
-      dense[static_cast<std::size_t>(i * width + j)] = e->cost - shift;
-    }
-    if (optional)
-      for (int i = 0; i < n; ++i) dense[static_cast<std::size_t>(i * width + mm + i)] = 0.0;
-    const std::vector<int> assign = dense_hungarian(dense, n, width);
-    for (int i = 0; i < n; ++i) {
-      const int j = assign[static_cast<std::size_t>(i)];
-      if (j < 0 || j >= mm || dense[static_cast<std::size_t>(i * width + j)] >= big) continue;
-      const int r = transpose ? comp_rows[c][static_cast<std::size_t>(j)] : comp_rows[c][static_cast<std::size_t>(i)];
-      const int k = transpose ? comp_cols[c][static_cast<std::size_t>(i)] : comp_cols[c][static_cast<std::size_t>(j)];
-      out.row_to_col[static_cast<std::size_t>(r)] = k;
-      out.col_to_row[static_cast<std::size_t>(k)] = r;
-      out.total_cost += dense[static_cast<std::size_t>(i * width + j)] + shift;
-    }
-  }
+Assignment solve_hungarian(const SparseCost& m, double max_cost) {
+  Workspace ws;
+  Assignment out;
+  solve_hungarian(m, max_cost, ws, out);
   return out;
 }
 

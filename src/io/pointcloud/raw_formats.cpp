@@ -3,6 +3,7 @@
 #include "mot3d/io/atomic_file.hpp"
 #include "mot3d/io/errors.hpp"
 #include "mot3d/io/pointcloud.hpp"
+#include "mot3d/strings.hpp"
 
 #include <cctype>
 #include <cmath>
@@ -29,14 +30,6 @@ void PointCloud::push_back(float px, float py, float pz, float pi) {
 
 namespace {
 
-bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-std::string lower(std::string s) {
-  for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
 
 std::string read_binary_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -72,7 +65,7 @@ PointCloud read_float_records(const std::string& path, std::size_t floats_per_po
 }  // namespace
 
 PointCloudFormat point_cloud_format_from_name(const std::string& path) {
-  const std::string p = lower(path);
+  const std::string p = to_lower(path);
   if (ends_with(p, ".pcd.bin")) return PointCloudFormat::NuScenesBin;
   if (ends_with(p, ".pcd")) return PointCloudFormat::Pcd;
   if (ends_with(p, ".bin")) return PointCloudFormat::KittiBin;

@@ -1,6 +1,6 @@
 // A cost matrix of the association trace (local or global stage) as a heatmap drawing:
 // one cell per (row, column) of the LAP, coloured by cost, gated-out pairs left dark, the
-// chosen assignment outlined, rows and columns labelled by tracklet ID ("T12") and
+// chosen assignment outlined, rows and columns labelled by tracklet ID ("t12") and
 // detection index ("d3"); in the global matrix the blocks A (merge), B (terminate) and
 // C (extend) are separated by lines and named. Pure C++; rendered by Renderer.
 #pragma once
@@ -41,10 +41,9 @@ struct HeatmapLayout {
 Rgb cost_color(double cost, double scale, const HeatmapStyle& style);
 
 /// `global`: the matrix has the global layout (rows: low tracklets then detections;
-/// columns: high tracklets then low tracklets). `highlight`: labels to emphasise (the
-/// same encoding as the trace: tracklet ID, or -(1 + detection index)).
+/// columns: high tracklets then low tracklets). `highlight`: rows and columns to emphasise.
 FrameDrawing build_cost_heatmap(const TraceMatrix& m, bool global, const std::string& title, int width, int height,
-                                const std::set<std::int64_t>& highlight, const HeatmapStyle& style = {},
+                                const std::set<TraceLabel>& highlight, const HeatmapStyle& style = {},
                                 HeatmapLayout* layout = nullptr);
 
 }  // namespace mot3d::viewer

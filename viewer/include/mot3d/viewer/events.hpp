@@ -19,7 +19,10 @@
 namespace mot3d::viewer {
 
 enum class MarkKind { IdSwitch, Fragmentation, FalsePositive, Miss, Merge, Termination, Birth };
-const char* mark_name(MarkKind k);
+/// The failure kinds' names (debug::failure_kind_names), then merge, termination, birth.
+const NameTable<MarkKind>& mark_kind_names();
+/// Label drawn on images: display_name of the table's name ("id switch").
+std::string mark_name(MarkKind k);
 
 struct EventMark {
   MarkKind kind = MarkKind::Merge;

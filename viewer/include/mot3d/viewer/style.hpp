@@ -3,6 +3,7 @@
 // colours as [r, g, b] with 0..255 components.
 #pragma once
 
+#include "mot3d/names.hpp"
 #include "mot3d/viewer/image.hpp"
 
 #include <optional>
@@ -18,7 +19,9 @@ enum class TrackSelection { All, Reported };
 enum class CameraFollow { Fixed, Smooth };
 enum class LabelSelection { None, High, All };
 
-ViewMode view_mode_from_string(const std::string& s);  ///< "bev", "chase", "both"
+/// bev, chase, both
+const NameTable<ViewMode>& view_mode_names();
+ViewMode view_mode_from_string(const std::string& s);
 
 struct PointStyle {
   bool show = true;
