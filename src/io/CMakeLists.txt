@@ -1,7 +1,8 @@
 # Readers and writers, one file per format, and the dataset layout. Point clouds (PCL)
-# are a separate library so that only programs that read clouds load PCL.
+# are a separate library so that only programs that read clouds load PCL. yaml-cpp is
+# public: the strict YAML reader (yaml_reader.hpp) hands yaml-cpp nodes to the layers above.
 file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-mot3d_add_library(io SOURCES ${_srcs} PUBLIC mot3d_core PRIVATE nlohmann_json::nlohmann_json yaml-cpp)
+mot3d_add_library(io SOURCES ${_srcs} PUBLIC mot3d_core yaml-cpp PRIVATE nlohmann_json::nlohmann_json)
 if(MOT3D_WITH_POINTCLOUD)
   add_subdirectory(pointcloud)
 endif()
