@@ -15,6 +15,23 @@ set(MOT3D_GL "OSMESA" CACHE STRING "Headless GL context for the viewer: OSMESA o
 set_property(CACHE MOT3D_GL PROPERTY STRINGS OSMESA EGL)
 option(MOT3D_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(MOT3D_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(MOT3D_SANITIZE "AddressSanitizer + UndefinedBehaviorSanitizer (+ float-cast-overflow) on every target" OFF)
+option(MOT3D_FUZZ "libFuzzer targets for every parser (clang only; see scripts/fuzz.sh)" OFF)
+
+# Sanitizers: any report aborts (no recovery), so a test that triggers one fails.
+# float-cast-overflow is not part of GCC's `undefined` group and is named on its own.
+if(MOT3D_SANITIZE OR MOT3D_FUZZ)
+  set(MOT3D_SANITIZER_FLAGS -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
+                            -fno-omit-frame-pointer)
+  add_compile_options(${MOT3D_SANITIZER_FLAGS})
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
+endif()
+if(MOT3D_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "MOT3D_FUZZ needs clang (CXX=clang++-14); see scripts/fuzz.sh")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -51,4 +68,7 @@ if(MOT3D_BUILD_TESTS)
 endif()
 if(MOT3D_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(MOT3D_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -19,7 +19,7 @@ function(mot3d_add_test_suite name)
 endfunction()
 
 mot3d_add_test_suite(core mot3d_core)
-mot3d_add_test_suite(io mot3d_io mot3d_core)
+mot3d_add_test_suite(io mot3d_pointcloud mot3d_io mot3d_core)
 mot3d_add_test_suite(eval mot3d_eval mot3d_io mot3d_core)
 mot3d_add_test_suite(debug mot3d_debug mot3d_eval mot3d_io mot3d_core)
 mot3d_add_test_suite(sim mot3d_sim mot3d_io mot3d_core)

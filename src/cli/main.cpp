@@ -1,9 +1,14 @@
 #include "commands.hpp"
 
+#include "mot3d/io/output_run.hpp"
+
 #include <exception>
+#include <new>
 #include <iostream>
 
 int main(int argc, char** argv) {
+  // First, before any thread exists: SIGINT/SIGTERM remove this run's temporaries.
+  mot3d::io::install_interrupt_cleanup();
   CLI::App app{"mot3d: online 3D multi-object tracking (Dao & Fremont two-stage association), "
                "KITTI evaluation, headless rendering and a synthetic LiDAR demo"};
   app.require_subcommand(1);
@@ -18,6 +23,9 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  } catch (const std::bad_alloc&) {
+    std::cerr << "mot3d: error: out of memory (an input declares more data than this machine can hold)\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "mot3d: error: " << e.what() << "\n";
     return 1;

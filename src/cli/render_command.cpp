@@ -9,6 +9,7 @@
 
 #include "mot3d/debug/failures.hpp"
 #include "mot3d/viewer/debug_sheet.hpp"
+#include "mot3d/io/output_run.hpp"
 #include "mot3d/viewer/render_job.hpp"
 
 #include <filesystem>
@@ -106,6 +107,12 @@ void run(RenderOptions& o) {
     throw std::invalid_argument(o.only_failures ? "--only-failures needs --trace" : "--sheet needs --trace");
   o.job.context_frames = o.context.value_or(3);
   find_ground_truth_failures(o);
+  // Frames, figures and the video are written into staging folders and moved into place
+  // only when the whole render succeeded.
+  io::OutputRuns runs;
+  const std::string final_output = o.job.output_dir, video = o.job.video;
+  o.job.output_dir = runs.for_folder(final_output)->staging();
+  if (!o.job.video.empty()) o.job.video = runs.stage_file(o.job.video);
   if (o.sheet) {
     viewer::DebugSheetRequest rq;
     rq.trace = o.job.trace;
@@ -124,7 +131,10 @@ void run(RenderOptions& o) {
     rq.failures = o.failures ? &*o.failures : nullptr;
     rq.output_dir = o.job.output_dir;
     if (o.size != "1280x720") parse_size(o.size, rq.width, rq.height);
-    const std::string path = viewer::render_debug_sheet(rq);
+    const std::string staged = viewer::render_debug_sheet(rq);
+    runs.commit_all();
+    const std::string path = (std::filesystem::path(final_output) /
+                              std::filesystem::path(staged).lexically_relative(o.job.output_dir)).string();
     if (!o.quiet) std::cerr << "mot3d render: debugging sheet " << path << "\n";
     return;
   }
@@ -134,10 +144,11 @@ void run(RenderOptions& o) {
     if (!bar) bar = std::make_unique<Progress>("render", total, o.quiet);
     bar->update(done);
   });
+  runs.commit_all();
   if (!o.quiet)
     std::cerr << "mot3d render: " << stats.frames << " frames, median " << static_cast<int>(stats.median_frame_ms + 0.5)
               << " ms/frame (" << stats.context << ")"
-              << (o.job.video.empty() ? "" : ", video " + o.job.video) << "\n";
+              << (video.empty() ? "" : ", video " + video) << "\n";
 }
 
 }  // namespace

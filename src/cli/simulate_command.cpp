@@ -1,6 +1,7 @@
 // `mot3d simulate`: scenario YAML -> KITTI-like dataset (src/sim does the work).
 #include "commands.hpp"
 
+#include "mot3d/io/output_run.hpp"
 #include "mot3d/sim/scenario_yaml.hpp"
 #include "mot3d/sim/writer.hpp"
 
@@ -22,13 +23,17 @@ struct SimulateArgs {
 
 void run_simulate(const SimulateArgs& a) {
   const sim::Scenario s = a.scenario.empty() ? sim::default_scenario() : sim::load_scenario(a.scenario);
+  // The dataset is written into a staging folder and moved into place when complete,
+  // the manifest last (a manifest means the folder is complete).
+  io::OutputRun run(a.output);
   sim::SimulateOptions o;
-  o.output_dir = a.output;
+  o.output_dir = run.staging();
   o.seed = a.seed_given ? a.seed : s.seed;
   o.sequence = a.sequence;
   o.write_clouds = !a.no_clouds;
   o.scenario_source = a.scenario.empty() ? sim::kDefaultScenarioName : a.scenario;
   const auto r = sim::write_simulation(s, o);
+  run.commit({"manifest.json"});
   if (a.quiet) return;
   std::printf("mot3d simulate: scenario '%s' (seed %llu): %d frames, %zu points, %zu labels, "
               "detections Car %zu / Pedestrian %zu / Cyclist %zu (%zu false positives) in %.2f s\n"

@@ -6,6 +6,7 @@
 
 #include "mot3d/io/config_yaml.hpp"
 #include "mot3d/io/kitti_sequence.hpp"
+#include "mot3d/io/output_run.hpp"
 #include "mot3d/io/trace_io.hpp"
 
 #include <algorithm>
@@ -14,6 +15,7 @@
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <mutex>
 #include <sstream>
 #include <set>
@@ -91,7 +93,7 @@ int run_track(const TrackOptions& o) {
     bool any = false;
     for (const auto& [c, folder] : folders) {
       const std::string path = folder + "/" + name + ".txt";
-      if (!fs::exists(path)) continue;
+      if (!fs::exists(fs::symlink_status(path))) continue;
       any = true;
       for (auto& d : io::read_kitti_detections(path))
         if (d.detection.category == c || folder == o.detections) {
@@ -106,15 +108,20 @@ int run_track(const TrackOptions& o) {
     in.num_frames = in.detections.empty() ? 0 : in.detections.back().frame + 1;
     if (!o.calib.empty()) in.calib = io::read_kitti_calib(o.calib + "/" + name + ".txt");
     if (!o.poses.empty()) {
-      in.poses = io::read_poses(o.poses + "/" + name + ".txt");
+      in.poses_source = o.poses + "/" + name + ".txt";
+      in.poses = io::read_poses(in.poses_source);
       if (!in.poses.empty()) in.num_frames = std::max(in.num_frames, in.poses.rbegin()->first + 1);
     }
+    io::validate_sequence_input(in);
     inputs.push_back(std::move(in));
   }
 
-  fs::create_directories(o.output);
-  if (!o.export_states.empty()) fs::create_directories(o.export_states);
-  if (!o.trace.empty()) fs::create_directories(o.trace);
+  // Every input is read and checked above; results go to staging folders that are moved
+  // into place only when every sequence succeeded (one folder may serve several outputs).
+  io::OutputRuns runs;
+  io::OutputRun* results_run = runs.for_folder(o.output);
+  io::OutputRun* states_run = runs.for_folder(o.export_states);
+  io::OutputRun* trace_run = runs.for_folder(o.trace);
   const auto t0 = std::chrono::steady_clock::now();
   std::atomic<int> next{0}, done{0};
   std::atomic<long> frames{0}, tracks{0};
@@ -127,9 +134,9 @@ int run_track(const TrackOptions& o) {
       try {
         const io::SequenceInput& in = inputs[static_cast<std::size_t>(i)];
         std::optional<io::StateExportWriter> states;
-        if (!o.export_states.empty()) states.emplace(o.export_states + "/" + in.name + ".jsonl");
+        if (states_run) states.emplace(states_run->path(in.name + ".jsonl"));
         std::optional<io::TraceWriter> trace;
-        if (!o.trace.empty()) trace.emplace(o.trace + "/" + in.name + ".trace.jsonl");
+        if (trace_run) trace.emplace(trace_run->path(in.name + ".trace.jsonl"));
         std::function<void(const FrameTrace&)> on_trace;
         if (trace) on_trace = [&](const FrameTrace& t) { trace->write(in.name, t); };
         const auto out = io::track_sequence(
@@ -138,7 +145,7 @@ int run_track(const TrackOptions& o) {
               if (states) states->write(in.name, r, d);
             },
             on_trace);
-        io::write_kitti_tracking(o.output + "/" + in.name + ".txt", out.results);
+        io::write_kitti_tracking(results_run->path(in.name + ".txt"), out.results);
         if (states) states->commit();
         if (trace) trace->commit();
         frames += out.frames;
@@ -157,7 +164,8 @@ int run_track(const TrackOptions& o) {
   std::vector<std::thread> pool;
   for (int j = 0; j < jobs; ++j) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
+  if (error) std::rethrow_exception(error);  // the staging folders go with `runs`
+  runs.commit_all();
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("mot3d track: %zu sequences, %ld frames, %ld tracks, %.2f s, %.0f frames/s -> %s\n", inputs.size(),
               frames.load(), tracks.load(), secs, secs > 0 ? frames.load() / secs : 0.0, o.output.c_str());

@@ -1,4 +1,5 @@
 #include "mot3d/config.hpp"
+#include "mot3d/config_limits.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -75,6 +76,12 @@ TrackerConfig preset(const std::string& name) {
   throw std::invalid_argument("unknown preset '" + name + "' (kitti or nuscenes)");
 }
 
+namespace {
+// Upper bounds keep memory and time per frame bounded whatever a configuration says.
+constexpr double kMaxSeconds = 3600.0;
+constexpr double kMaxNoise = 1e6;
+}  // namespace
+
 void validate(const TrackerConfig& t) {
   auto need = [](bool ok, const std::string& what) {
     if (!ok) throw std::invalid_argument("invalid configuration: " + what);
@@ -85,7 +92,8 @@ void validate(const TrackerConfig& t) {
     need(std::isfinite(c.beta) && c.beta >= 0, p + "beta must be >= 0");
     need(c.tau_c > 0 && c.tau_c < 1, p + "tau_c must be in (0, 1)");
     need(std::isfinite(c.gate_log_affinity) && c.gate_log_affinity < 0, p + "gate_log_affinity must be < 0");
-    need(c.size_window >= 1, p + "size_window must be >= 1");
+    need(c.size_window >= 1 && c.size_window <= kMaxSizeWindow,
+         p + "size_window must be in [1, " + std::to_string(kMaxSizeWindow) + "]");
     need(c.termination_constant > 0, p + "termination_constant must be > 0");
     need(c.birth_confidence_factor > 0 && c.birth_confidence_factor <= 1,
          p + "birth_confidence_factor must be in (0, 1]");
@@ -96,11 +104,18 @@ void validate(const TrackerConfig& t) {
          p + "process noise must be >= 0");
     need(c.initial.speed > 0 && c.initial.yaw_rate > 0 && c.initial.vertical > 0,
          p + "initial uncertainty must be > 0");
-    need(c.max_missed_seconds > 0, p + "max_missed_seconds must be > 0");
+    need(c.max_missed_seconds > 0 && c.max_missed_seconds <= kMaxSeconds,
+         p + "max_missed_seconds must be in (0, 3600]");
+    const double noise[] = {c.measurement.xy, c.measurement.z, c.measurement.yaw, c.process.accel,
+                            c.process.yaw_accel, c.process.vertical_accel, c.process.position, c.process.yaw,
+                            c.process.sensor_frame_position, c.initial.speed, c.initial.yaw_rate,
+                            c.initial.vertical, c.beta, c.termination_constant};
+    for (double v : noise) need(std::isfinite(v) && v <= kMaxNoise, p + "noise, beta and termination constants must be <= 1e6");
   }
-  need(t.history_length >= 2, "history_length must be >= 2");
-  need(t.max_dt > 0, "max_dt must be > 0");
-  need(t.predict_dt > 0, "predict_dt must be > 0");
+  need(t.history_length >= 2 && t.history_length <= kMaxHistoryLength,
+       "history_length must be in [2, " + std::to_string(kMaxHistoryLength) + "]");
+  need(t.max_dt > 0 && t.max_dt <= kMaxSeconds, "max_dt must be in (0, 3600] s");
+  need(t.predict_dt > 0 && t.predict_dt <= kMaxSeconds, "predict_dt must be in (0, 3600] s");
 }
 
 }  // namespace mot3d

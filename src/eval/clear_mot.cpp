@@ -142,8 +142,20 @@ PassResult run_pass(std::vector<PreparedSequence>& seqs, double threshold, doubl
     TrajectoryBuilder traj(seq.trajectory_ids.size());
     std::vector<FrameMatches>* rec = record ? &(*record)[si] : nullptr;
     std::unordered_map<int, int> previous;  // GT track id -> result track id, last frame
+    long next_slot = 0;
+    // A slot without boxes adds MODP 1 and ends continuity, in slot order as the reference.
+    auto empty_slots_until = [&](long end) {
+      for (; next_slot < end; ++next_slot) {
+        modp_sum += 1.0;
+        seq_modp += 1.0;
+        previous.clear();
+        if (rec) rec->push_back(FrameMatches{static_cast<int>(next_slot), {}, {}});
+      }
+    };
     for (std::size_t fi = 0; fi < seq.frames.size(); ++fi) {
       Frame& f = seq.frames[fi];
+      empty_slots_until(f.slot);
+      ++next_slot;
       const int G = static_cast<int>(f.gt.size()), T = static_cast<int>(f.trk.size());
       active.assign(static_cast<std::size_t>(T), 0);
       int n_active = 0;
@@ -236,11 +248,11 @@ PassResult run_pass(std::vector<PreparedSequence>& seqs, double threshold, doubl
       modp_sum += modp_t;
       seq_modp += modp_t;
 
-      traj.add_frame(static_cast<int>(fi), f, pair_of_g);
+      traj.add_frame(f.slot, f, pair_of_g);
 
       if (rec) {
         FrameMatches fm;
-        fm.frame = static_cast<int>(fi);
+        fm.frame = f.slot;
         for (int t = 0; t < T; ++t) {
           TrackerMatch tm;
           tm.object = f.trk[t].object;
@@ -266,6 +278,7 @@ PassResult run_pass(std::vector<PreparedSequence>& seqs, double threshold, doubl
         rec->push_back(std::move(fm));
       }
     }
+    empty_slots_until(seq.frame_slots);
     s.traj = traj.finish(rec);
     out.per_sequence.push_back(finish(s, seq_cost, seq_modp, threshold, recall_point));
     add(all, s);

@@ -2,6 +2,8 @@
 #include "mot3d/eval.hpp"
 
 #include "mot3d/io/errors.hpp"
+#include "mot3d/io/input_file.hpp"
+#include "mot3d/io/limits.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -27,16 +29,16 @@ std::string normalise_name(const std::string& s) {
 }
 
 int parse_frame_field(const std::string& f, const std::string& path, std::size_t ln, const char* what) {
-  if (!all_digits(f) || f.size() > 9)
-    throw io::ParseError(path, ln, std::string("seqmap: ") + what + " must be a non-negative integer, got '" + f + "'");
+  if (!all_digits(f) || f.size() > 9 || std::stol(f) > io::limits::kMaxFrame)
+    throw io::ParseError(path, ln, std::string("seqmap: ") + what + " must be an integer in [0, " +
+                                       std::to_string(io::limits::kMaxFrame) + "], got '" + f.substr(0, 40) + "'");
   return std::stoi(f);
 }
 
 }  // namespace
 
 std::vector<SeqmapEntry> read_seqmap(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw io::ParseError(path, 0, "cannot open seqmap file");
+  std::istringstream in(io::read_input_file(path, io::limits::kMaxTextFileBytes));
   std::vector<SeqmapEntry> out;
   std::string line;
   std::size_t ln = 0;
@@ -54,6 +56,11 @@ std::vector<SeqmapEntry> read_seqmap(const std::string& path) {
     e.first_frame = parse_frame_field(f[2], path, ln, "first frame");
     e.last_frame = parse_frame_field(f[3], path, ln, "frame count");
     if (e.last_frame < e.first_frame) throw io::ParseError(path, ln, "seqmap: last frame before first frame");
+    // The KITTI reference indexes frames from 0 whatever this column says; a sequence
+    // evaluated from another frame would silently count the frames before it.
+    if (e.first_frame != 0)
+      throw io::ParseError(path, ln, "seqmap: first frame " + f[2] + " is not supported (sequences are evaluated "
+                                     "from frame 0; cut the label and result files instead)");
     out.push_back(e);
   }
   if (out.empty()) throw io::ParseError(path, 0, "seqmap lists no sequences");
@@ -81,11 +88,22 @@ std::vector<SequenceData> load_kitti_sequences(const KittiEvalRequest& req, std:
     SequenceData s;
     s.name = e.name;
     const std::string gt_path = (fs::path(req.gt_dir) / (e.name + ".txt")).string();
-    if (!fs::exists(gt_path)) throw io::ParseError(gt_path, 0, "ground-truth file not found");
+    if (!fs::exists(fs::symlink_status(gt_path))) throw io::ParseError(gt_path, 0, "ground-truth file not found");
     s.gt = io::read_kitti_tracking(gt_path);
     if (from_seqmap) {
       s.first_frame = e.first_frame;
       s.last_frame = e.last_frame;
+      int beyond = -1;
+      std::size_t count = 0;
+      for (const auto& o : s.gt)
+        if (o.frame > e.last_frame) {
+          beyond = std::max(beyond, o.frame);
+          ++count;
+        }
+      if (count > 0 && warnings)
+        warnings->push_back(gt_path + ": " + std::to_string(count) + " ground-truth lines after the seqmap's last frame " +
+                            std::to_string(e.last_frame) + " (up to frame " + std::to_string(beyond) +
+                            "); they are evaluated, as the reference does");
     } else {
       // N = max GT frame + 1, read like a seqmap entry (frames 0..N, the last empty).
       int max_frame = -1;

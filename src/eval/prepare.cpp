@@ -62,15 +62,31 @@ PreparedSequence prepare_sequence(const SequenceData& data, const EvalOptions& o
   // Ground truth: class family boxes (ids -1 dropped) and DontCare regions per frame.
   long slots = seq.nominal_slots;
   for (const auto& o : data.gt) slots = std::max<long>(slots, o.frame + 1L);
-  seq.frames.resize(static_cast<std::size_t>(slots));
-  std::vector<std::vector<Box2D>> dontcare(static_cast<std::size_t>(slots));
+  seq.frame_slots = slots;
+  // Storage follows the frames that hold boxes (a lone line at frame 900000 costs one
+  // entry, not 900000); empty slots are accounted for in run_pass.
+  std::set<int> used;
+  for (const auto& o : data.gt) {
+    const std::string type = lower(o.type);
+    if (in_family(type, names) && type != "dontcare" && o.track_id != -1) used.insert(o.frame);
+  }
+  for (const auto& o : data.results)
+    if (o.frame < slots && o.track_id != -1 && in_family(lower(o.type), names)) used.insert(o.frame);
+  std::unordered_map<int, std::size_t> index_of;
+  seq.frames.resize(used.size());
+  for (const int f : used) {
+    seq.frames[index_of.size()].slot = f;
+    index_of.emplace(f, index_of.size());
+  }
+  std::vector<std::vector<Box2D>> dontcare(used.size());
   std::unordered_map<int, int> trajectory_of;
   for (std::size_t i = 0; i < data.gt.size(); ++i) {
     const auto& o = data.gt[i];
     const std::string type = lower(o.type);
     if (!in_family(type, names)) continue;
     if (type == "dontcare") {
-      dontcare[static_cast<std::size_t>(o.frame)].push_back(o.image_box);
+      const auto it = index_of.find(o.frame);
+      if (it != index_of.end()) dontcare[it->second].push_back(o.image_box);
       continue;
     }
     if (o.track_id == -1) continue;
@@ -85,7 +101,7 @@ PreparedSequence prepare_sequence(const SequenceData& data, const EvalOptions& o
     g.ignored = truncation > opt.max_truncation || o.occluded > opt.max_occlusion ||
                 (neutral && type == neutral);
     g.box = prepare_box(o.box);
-    seq.frames[static_cast<std::size_t>(o.frame)].gt.push_back(g);
+    seq.frames[index_of.at(o.frame)].gt.push_back(g);
     ++seq.gt_total;
   }
 
@@ -126,13 +142,13 @@ PreparedSequence prepare_sequence(const SequenceData& data, const EvalOptions& o
     const double height = std::fabs(o.image_box.y1 - o.image_box.y2);
     t.ignorable = (neutral && type == neutral) || height <= opt.min_height_px;
     if (!t.ignorable)
-      for (const auto& d : dontcare[static_cast<std::size_t>(o.frame)])
+      for (const auto& d : dontcare[index_of.at(o.frame)])
         if (overlap_of_a(o.image_box, d) > 0.5) {
           t.ignorable = true;
           break;
         }
     t.box = prepare_box(o.box);
-    seq.frames[static_cast<std::size_t>(o.frame)].trk.push_back(t);
+    seq.frames[index_of.at(o.frame)].trk.push_back(t);
   }
 
   // IoU once per pair; every pass reuses it with a subset of the result boxes.

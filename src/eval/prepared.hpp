@@ -36,6 +36,7 @@ struct Pair {
 };
 
 struct Frame {
+  int slot = 0;             ///< frame number (slot index) this entry stands for
   std::vector<GtBox> gt;
   std::vector<TrkBox> trk;
   std::vector<Pair> pairs;  ///< sorted by g, then t
@@ -52,7 +53,8 @@ struct Track {
 struct PreparedSequence {
   std::string name;
   long nominal_slots = 0;      ///< seqmap frame slots (FAR / MODP divisor)
-  std::vector<Frame> frames;   ///< evaluated frame slots
+  long frame_slots = 0;        ///< evaluated frame slots 0 .. frame_slots-1
+  std::vector<Frame> frames;   ///< only the slots holding boxes, in slot order (the others are empty)
   std::vector<Track> tracks;
   std::vector<int> trajectory_ids;  ///< GT track id per trajectory, first-appearance order
   long gt_total = 0;           ///< loaded GT boxes (class family, not DontCare)

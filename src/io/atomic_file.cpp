@@ -1,5 +1,7 @@
 #include "mot3d/io/atomic_file.hpp"
 
+#include "mot3d/io/output_run.hpp"
+
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
@@ -11,15 +13,20 @@ AtomicFile::AtomicFile(std::string path, bool binary)
     : path_(std::move(path)), temp_(path_ + ".tmp." + std::to_string(::getpid())) {
   const auto parent = std::filesystem::path(path_).parent_path();
   if (!parent.empty()) std::filesystem::create_directories(parent);
+  register_temporary(temp_);
   out_.open(temp_, binary ? std::ios::out | std::ios::binary | std::ios::trunc
                           : std::ios::out | std::ios::trunc);
-  if (!out_) throw std::runtime_error(path_ + ": cannot open for writing");
+  if (!out_) {
+    unregister_temporary(temp_);
+    throw std::runtime_error(path_ + ": cannot open for writing");
+  }
 }
 
 AtomicFile::~AtomicFile() {
   if (!committed_) {
     out_.close();
     std::remove(temp_.c_str());
+    unregister_temporary(temp_);
   }
 }
 
@@ -32,6 +39,7 @@ void AtomicFile::commit() {
   std::filesystem::rename(temp_, path_, ec);
   if (ec) throw std::runtime_error(path_ + ": rename failed: " + ec.message());
   committed_ = true;
+  unregister_temporary(temp_);
 }
 
 void write_file_atomic(const std::string& path, const std::string& content) {

@@ -1,5 +1,6 @@
 #include "mot3d/io/config_yaml.hpp"
 
+#include "mot3d/config_limits.hpp"
 #include "mot3d/io/errors.hpp"
 #include "text_fields.hpp"
 
@@ -25,6 +26,13 @@ struct Ctx {
     } catch (const YAML::Exception&) {
       fail(n, "bad value for '" + key + "'");
     }
+  }
+  int integer(const YAML::Node& n, const std::string& key, int lo, int hi) const {
+    const long long v = as<long long>(n, key);
+    if (v < lo || v > hi)
+      fail(n, "'" + key + "' = " + std::to_string(v) + " is outside [" + std::to_string(lo) + ", " +
+                  std::to_string(hi) + "]");
+    return static_cast<int>(v);
   }
   double number(const YAML::Node& n, const std::string& key) const {
     const double v = as<double>(n, key);
@@ -73,7 +81,7 @@ void apply_class(const Ctx& ctx, const YAML::Node& node, ClassConfig& c, const s
              {"beta", num(c.beta, "beta")},
              {"tau_c", num(c.tau_c, "tau_c")},
              {"gate_log_affinity", num(c.gate_log_affinity, "gate_log_affinity")},
-             {"size_window", [&](const YAML::Node& n) { c.size_window = ctx.as<int>(n, "size_window"); }},
+             {"size_window", [&](const YAML::Node& n) { c.size_window = ctx.integer(n, "size_window", 1, kMaxSizeWindow); }},
              {"termination_constant", num(c.termination_constant, "termination_constant")},
              {"birth_confidence_factor", num(c.birth_confidence_factor, "birth_confidence_factor")},
              {"min_report_confidence", num(c.min_report_confidence, "min_report_confidence")},
@@ -126,7 +134,7 @@ void apply_root(const Ctx& ctx, const YAML::Node& root, TrackerConfig& t) {
           else if (s == "paper") t.termination = TerminationCost::Paper;
           else ctx.fail(n, "termination must be seed or paper");
         }},
-       {"history_length", [&](const YAML::Node& n) { t.history_length = ctx.as<int>(n, "history_length"); }},
+       {"history_length", [&](const YAML::Node& n) { t.history_length = ctx.integer(n, "history_length", 2, kMaxHistoryLength); }},
        {"max_dt", [&](const YAML::Node& n) { t.max_dt = ctx.number(n, "max_dt"); }},
        {"predict_dt", [&](const YAML::Node& n) { t.predict_dt = ctx.number(n, "predict_dt"); }},
        {"report_prediction", flag(t.report_prediction, "report_prediction")},
@@ -186,7 +194,12 @@ TrackerConfig apply_tracker_config_yaml(const TrackerConfig& base, const std::st
       ctx.fail(root["preset"], e.what());
     }
   }
-  apply_root(ctx, root, t);
+  try {
+    apply_root(ctx, root, t);
+  } catch (const YAML::Exception& e) {
+    // yaml-cpp's own conversion errors ("bad conversion") get the file and line here.
+    throw ParseError(name, static_cast<std::size_t>(e.mark.line + 1), "malformed value: " + e.msg);
+  }
   try {
     validate(t);
   } catch (const std::invalid_argument& e) {

@@ -3,6 +3,7 @@
 #include "mot3d/io/errors.hpp"
 #include "text_fields.hpp"
 
+#include <cstdint>
 #include <stdexcept>
 
 namespace mot3d::io::detail {
@@ -33,6 +34,29 @@ void for_each_json_line(const std::string& path, const std::string& format,
     }
   });
   if (!header) throw ParseError(path, 0, "empty file (no " + format + " header)");
+}
+
+std::int64_t int_of(const nlohmann::json& j, std::int64_t lo, std::int64_t hi) {
+  std::int64_t v = 0;
+  if (j.is_number_unsigned()) {
+    const auto u = j.get<std::uint64_t>();
+    if (u > static_cast<std::uint64_t>(hi)) throw std::runtime_error("integer " + std::to_string(u) + " out of range");
+    v = static_cast<std::int64_t>(u);
+  } else if (j.is_number_integer()) {
+    v = j.get<std::int64_t>();
+  } else {
+    throw std::runtime_error("expected an integer, got " + std::string(j.type_name()));
+  }
+  if (v < lo || v > hi) throw std::runtime_error("integer " + std::to_string(v) + " out of range");
+  return v;
+}
+
+std::vector<std::int64_t> ints_of(const nlohmann::json& j) {
+  if (!j.is_array()) throw std::runtime_error("expected an array of integers");
+  std::vector<std::int64_t> out;
+  out.reserve(j.size());
+  for (const auto& e : j) out.push_back(int_of(e, INT64_MIN, INT64_MAX));
+  return out;
 }
 
 nlohmann::json box_to_json(const Box3D& b) { return nlohmann::json::array({b.x, b.y, b.z, b.l, b.w, b.h, b.yaw}); }

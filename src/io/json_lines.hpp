@@ -6,7 +6,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstdint>
 #include <functional>
+#include <vector>
 #include <string>
 
 namespace mot3d::io::detail {
@@ -15,6 +17,11 @@ namespace mot3d::io::detail {
 /// thrown by fn becomes ParseError(path, line, what); a missing header is an error too.
 void for_each_json_line(const std::string& path, const std::string& format,
                         const std::function<void(const nlohmann::json&)>& fn);
+
+/// An integer in [lo, hi]; a float, string or out-of-range value throws (no narrowing cast).
+std::int64_t int_of(const nlohmann::json& j, std::int64_t lo, std::int64_t hi);
+inline int int32_of(const nlohmann::json& j) { return static_cast<int>(int_of(j, -2147483647 - 1, 2147483647)); }
+std::vector<std::int64_t> ints_of(const nlohmann::json& j);
 
 /// [x, y, z, l, w, h, yaw]
 nlohmann::json box_to_json(const Box3D& b);

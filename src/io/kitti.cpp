@@ -3,6 +3,8 @@
 #include "mot3d/angles.hpp"
 #include "mot3d/io/atomic_file.hpp"
 #include "mot3d/io/errors.hpp"
+#include "mot3d/io/limits.hpp"
+#include "mot3d/io/text_format.hpp"
 #include "text_fields.hpp"
 
 #include <algorithm>
@@ -12,8 +14,9 @@
 
 namespace mot3d::io {
 
-using detail::to_double;
-using detail::to_long;
+using detail::to_double_in;
+using detail::to_int_in;
+namespace lim = limits;
 
 Box3D camera_to_ground(const CameraBox& c) {
   Box3D g;
@@ -41,9 +44,29 @@ CameraBox ground_to_camera(const Box3D& g) {
 
 namespace {
 
-void check_size(const CameraBox& b, const std::string& path, std::size_t line) {
-  if (b.h < 0 || b.w < 0 || b.l < 0)
-    throw ParseError(path, line, "negative box size (h w l must be >= 0)");
+// Fields h w l x y z ry at f[first..first+6]. DontCare lines (`placeholder`) carry the
+// devkit's -1000 sizes and positions: only finiteness and magnitude are checked there.
+CameraBox parse_camera_box(const std::vector<std::string_view>& f, std::size_t first, const std::string& path,
+                           std::size_t ln, bool placeholder) {
+  const double smin = placeholder ? -lim::kMaxSensorCoordinate_m : 0.0;
+  const double smax = placeholder ? lim::kMaxSensorCoordinate_m : lim::kMaxBoxSize_m;
+  const double p = lim::kMaxSensorCoordinate_m;
+  CameraBox c;
+  c.h = to_double_in(f[first + 0], path, ln, "h", smin, smax);
+  c.w = to_double_in(f[first + 1], path, ln, "w", smin, smax);
+  c.l = to_double_in(f[first + 2], path, ln, "l", smin, smax);
+  c.x = to_double_in(f[first + 3], path, ln, "x", -p, p);
+  c.y = to_double_in(f[first + 4], path, ln, "y", -p, p);
+  c.z = to_double_in(f[first + 5], path, ln, "z", -p, p);
+  c.ry = to_double_in(f[first + 6], path, ln, "rotation_y", -lim::kMaxAngle_rad, lim::kMaxAngle_rad);
+  return c;
+}
+
+Box2D parse_image_box(const std::vector<std::string_view>& f, std::size_t first, const std::string& path,
+                      std::size_t ln) {
+  const double m = lim::kMaxPixel;
+  return {to_double_in(f[first], path, ln, "x1", -m, m), to_double_in(f[first + 1], path, ln, "y1", -m, m),
+          to_double_in(f[first + 2], path, ln, "x2", -m, m), to_double_in(f[first + 3], path, ln, "y2", -m, m)};
 }
 
 }  // namespace
@@ -56,28 +79,19 @@ std::vector<KittiObject> parse_kitti_tracking(const std::string& text, const std
     if (f.size() != 17 && f.size() != 18)
       throw ParseError(name, ln, "expected 17 or 18 fields, got " + std::to_string(f.size()));
     KittiObject o;
-    o.frame = static_cast<int>(to_long(f[0], name, ln, "frame"));
-    o.track_id = static_cast<int>(to_long(f[1], name, ln, "track_id"));
+    o.frame = detail::to_frame(f[0], name, ln);
+    o.track_id = static_cast<int>(to_int_in(f[1], name, ln, "track_id", -lim::kMaxTrackId, lim::kMaxTrackId));
     o.type = std::string(f[2]);
-    o.truncated = to_double(f[3], name, ln, "truncated");
-    o.occluded = static_cast<int>(to_double(f[4], name, ln, "occluded"));
-    o.alpha = to_double(f[5], name, ln, "alpha");
-    o.image_box = {to_double(f[6], name, ln, "x1"), to_double(f[7], name, ln, "y1"),
-                   to_double(f[8], name, ln, "x2"), to_double(f[9], name, ln, "y2")};
-    o.box.h = to_double(f[10], name, ln, "h");
-    o.box.w = to_double(f[11], name, ln, "w");
-    o.box.l = to_double(f[12], name, ln, "l");
-    o.box.x = to_double(f[13], name, ln, "x");
-    o.box.y = to_double(f[14], name, ln, "y");
-    o.box.z = to_double(f[15], name, ln, "z");
-    o.box.ry = to_double(f[16], name, ln, "rotation_y");
-    if (f.size() == 18) o.score = to_double(f[17], name, ln, "score");
-    if (o.frame < 0) throw ParseError(name, ln, "negative frame index");
+    o.truncated = to_double_in(f[3], name, ln, "truncated", -1, 1e3);
+    o.occluded = static_cast<int>(to_double_in(f[4], name, ln, "occluded", -1, 1e3));
+    o.alpha = to_double_in(f[5], name, ln, "alpha", -lim::kMaxAngle_rad, lim::kMaxAngle_rad);
+    o.image_box = parse_image_box(f, 6, name, ln);
+    // DontCare lines carry the -1000 placeholder sizes of the KITTI devkit.
+    o.box = parse_camera_box(f, 10, name, ln, o.type == "DontCare");
+    if (f.size() == 18) o.score = to_double_in(f[17], name, ln, "score", -lim::kMaxScore, lim::kMaxScore);
     if (o.frame < last_frame)
       throw ParseError(name, ln, "frames not sorted: frame " + std::to_string(o.frame) +
                                      " after frame " + std::to_string(last_frame));
-    // DontCare lines carry the -1000 placeholder sizes of the KITTI devkit.
-    if (o.type != "DontCare") check_size(o.box, name, ln);
     last_frame = o.frame;
     out.push_back(std::move(o));
   });
@@ -89,17 +103,11 @@ std::vector<KittiObject> read_kitti_tracking(const std::string& path) {
 }
 
 std::string format_kitti_object(const KittiObject& o) {
-  char buf[512];
-  int n = std::snprintf(buf, sizeof buf,
-                        "%d %d %s %g %d %.6f %.4f %.4f %.4f %.4f %.6f %.6f %.6f %.6f %.6f %.6f %.6f",
-                        o.frame, o.track_id, o.type.c_str(), o.truncated, o.occluded, o.alpha,
-                        o.image_box.x1, o.image_box.y1, o.image_box.x2, o.image_box.y2, o.box.h,
-                        o.box.w, o.box.l, o.box.x, o.box.y, o.box.z, o.box.ry);
-  std::string s(buf, static_cast<std::size_t>(std::max(n, 0)));
-  if (o.score) {
-    std::snprintf(buf, sizeof buf, " %.6f", *o.score);
-    s += buf;
-  }
+  std::string s = format_text("%d %d %s %g %d %.6f %.4f %.4f %.4f %.4f %.6f %.6f %.6f %.6f %.6f %.6f %.6f",
+                              o.frame, o.track_id, o.type.c_str(), o.truncated, o.occluded, o.alpha,
+                              o.image_box.x1, o.image_box.y1, o.image_box.x2, o.image_box.y2, o.box.h,
+                              o.box.w, o.box.l, o.box.x, o.box.y, o.box.z, o.box.ry);
+  if (o.score) append_format(s, " %.6f", *o.score);
   return s;
 }
 
@@ -126,26 +134,16 @@ std::vector<KittiDetection> parse_kitti_detections(const std::string& text, cons
     if (f.size() != 15)
       throw ParseError(name, ln, "expected 15 comma-separated fields, got " + std::to_string(f.size()));
     KittiDetection d;
-    d.frame = static_cast<int>(to_long(f[0], name, ln, "frame"));
-    const int type_id = static_cast<int>(to_long(f[1], name, ln, "type_id"));
-    d.detection.category = category_from_kitti_type_id(type_id);
+    d.frame = detail::to_frame(f[0], name, ln);
+    const auto type_id = to_int_in(f[1], name, ln, "type_id", -1000, 1000);
+    d.detection.category = category_from_kitti_type_id(static_cast<int>(type_id));
     if (d.detection.category == Category::Unknown)
       throw ParseError(name, ln, "unknown type_id " + std::to_string(type_id) + " (1 Pedestrian, 2 Car, 3 Cyclist)");
-    Box2D ib{to_double(f[2], name, ln, "x1"), to_double(f[3], name, ln, "y1"),
-             to_double(f[4], name, ln, "x2"), to_double(f[5], name, ln, "y2")};
-    d.detection.image_box = ib;
-    d.detection.score = to_double(f[6], name, ln, "score");
-    CameraBox c;
-    c.h = to_double(f[7], name, ln, "h");
-    c.w = to_double(f[8], name, ln, "w");
-    c.l = to_double(f[9], name, ln, "l");
-    c.x = to_double(f[10], name, ln, "x");
-    c.y = to_double(f[11], name, ln, "y");
-    c.z = to_double(f[12], name, ln, "z");
-    c.ry = to_double(f[13], name, ln, "rotation_y");
-    d.alpha = to_double(f[14], name, ln, "alpha");
-    check_size(c, name, ln);
-    if (d.frame < 0) throw ParseError(name, ln, "negative frame index");
+    d.detection.image_box = parse_image_box(f, 2, name, ln);
+    d.detection.score = to_double_in(f[6], name, ln, "score", -lim::kMaxScore, lim::kMaxScore);
+    // Fields 7..13 are h w l x y z ry, the order of the label files.
+    const CameraBox c = parse_camera_box(f, 7, name, ln, false);
+    d.alpha = to_double_in(f[14], name, ln, "alpha", -lim::kMaxAngle_rad, lim::kMaxAngle_rad);
     if (d.frame < last_frame)
       throw ParseError(name, ln, "frames not sorted: frame " + std::to_string(d.frame) +
                                      " after frame " + std::to_string(last_frame));
@@ -174,7 +172,7 @@ KittiCalib read_kitti_calib(const std::string& path) {
         throw ParseError(path, ln, key + ": expected " + std::to_string(n) + " values, got " +
                                        std::to_string(f.size() - 1));
       std::vector<double> v;
-      for (std::size_t i = 1; i <= n; ++i) v.push_back(to_double(f[i], path, ln, key.c_str()));
+      for (std::size_t i = 1; i <= n; ++i) v.push_back(to_double_in(f[i], path, ln, key.c_str(), -1e7, 1e7));
       return v;
     };
     if (key == "P2") {

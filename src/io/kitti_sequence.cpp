@@ -1,9 +1,31 @@
 #include "mot3d/io/kitti_sequence.hpp"
 
+#include "mot3d/io/errors.hpp"
+
+#include <algorithm>
 #include <set>
 #include <stdexcept>
 
 namespace mot3d::io {
+
+void validate_sequence_input(const SequenceInput& in) {
+  for (std::size_t i = 0; i < in.detections.size(); ++i) {
+    const int f = in.detections[i].frame;
+    if (f < 0 || f >= in.num_frames || (i > 0 && f < in.detections[i - 1].frame))
+      throw std::invalid_argument("sequence " + in.name + ": detection frames must be sorted and in 0.." +
+                                  std::to_string(in.num_frames - 1) + " (got " + std::to_string(f) + ")");
+  }
+  if (in.poses.empty() || in.num_frames == 0) return;
+  // Keys are unique and sorted, so full coverage of 0..N-1 means: N keys, first 0, last N-1.
+  const std::string src = in.poses_source.empty() ? "sequence " + in.name + " poses" : in.poses_source;
+  const int first = in.poses.begin()->first, last = in.poses.rbegin()->first;
+  if (first != 0 || last < in.num_frames - 1 || static_cast<long>(in.poses.size()) != last + 1L) {
+    int missing = 0;
+    while (missing < in.num_frames && in.poses.count(missing)) ++missing;
+    throw ParseError(src, 0, "no ego pose for frame " + std::to_string(missing) + " (poses must cover frames 0.." +
+                                 std::to_string(in.num_frames - 1) + ")");
+  }
+}
 
 SequenceOutput track_sequence(
     Tracker& tracker, const SequenceInput& in,
@@ -17,6 +39,13 @@ SequenceOutput track_sequence(
   std::vector<Detection> dets;
   std::vector<const KittiDetection*> raw;
   for (int frame = 0; frame < in.num_frames; ++frame) {
+    if (tracker.size() == 0 && (next == in.detections.size() || in.detections[next].frame > frame)) {
+      // Nothing alive and nothing seen: jump to the next frame with detections.
+      const int to = next == in.detections.size() ? in.num_frames : std::min(in.detections[next].frame, in.num_frames);
+      out.frames += to - frame;
+      frame = to;
+      if (frame >= in.num_frames) break;
+    }
     dets.clear();
     raw.clear();
     while (next < in.detections.size() && in.detections[next].frame == frame) {

@@ -1,6 +1,8 @@
 #include "mot3d/io/poses.hpp"
 
 #include "mot3d/io/atomic_file.hpp"
+#include "mot3d/io/limits.hpp"
+#include "mot3d/io/text_format.hpp"
 #include "text_fields.hpp"
 
 #include <cstdio>
@@ -17,13 +19,14 @@ std::map<int, StampedPose> read_poses(const std::string& path) {
       return;
     const auto f = detail::split_fields(line, ' ');
     if (f.size() != 6) throw ParseError(path, ln, "expected 6 fields (frame time x y z yaw), got " + std::to_string(f.size()));
-    const int frame = static_cast<int>(detail::to_long(f[0], path, ln, "frame"));
+    const int frame = detail::to_frame(f[0], path, ln);
+    const double w = limits::kMaxWorldCoordinate_m;
     StampedPose p;
-    p.time = detail::to_double(f[1], path, ln, "time");
-    p.pose.x = detail::to_double(f[2], path, ln, "x");
-    p.pose.y = detail::to_double(f[3], path, ln, "y");
-    p.pose.z = detail::to_double(f[4], path, ln, "z");
-    p.pose.yaw = detail::to_double(f[5], path, ln, "yaw");
+    p.time = detail::to_double_in(f[1], path, ln, "time", -limits::kMaxTime_s, limits::kMaxTime_s);
+    p.pose.x = detail::to_double_in(f[2], path, ln, "x", -w, w);
+    p.pose.y = detail::to_double_in(f[3], path, ln, "y", -w, w);
+    p.pose.z = detail::to_double_in(f[4], path, ln, "z", -w, w);
+    p.pose.yaw = detail::to_double_in(f[5], path, ln, "yaw", -limits::kMaxAngle_rad, limits::kMaxAngle_rad);
     if (frame <= last_frame) throw ParseError(path, ln, "frames must increase");
     if (!out.empty() && p.time <= last_time) throw ParseError(path, ln, "times must increase");
     last_frame = frame;
@@ -36,12 +39,9 @@ std::map<int, StampedPose> read_poses(const std::string& path) {
 void write_poses(const std::string& path, const std::map<int, StampedPose>& poses) {
   AtomicFile f(path);
   f.stream() << "# frame time_s x_m y_m z_m yaw_rad (world <- ego)\n";
-  char buf[256];
-  for (const auto& [frame, p] : poses) {
-    std::snprintf(buf, sizeof buf, "%d %.6f %.6f %.6f %.6f %.8f\n", frame, p.time, p.pose.x, p.pose.y, p.pose.z,
-                  p.pose.yaw);
-    f.stream() << buf;
-  }
+  for (const auto& [frame, p] : poses)
+    f.stream() << format_text("%d %.6f %.6f %.6f %.6f %.8f\n", frame, p.time, p.pose.x, p.pose.y, p.pose.z,
+                              p.pose.yaw);
   f.commit();
 }
 

@@ -76,7 +76,7 @@ std::vector<ExportedFrame> read_state_export(const std::string& path) {
   detail::for_each_json_line(path, "mot3d-states", [&](const json& j) {
     ExportedFrame f;
     f.sequence = j.at("sequence").get<std::string>();
-    f.result.frame = j.at("frame").get<std::int64_t>();
+    f.result.frame = detail::int_of(j.at("frame"), INT64_MIN, INT64_MAX);
     f.result.time = j.at("time").get<double>();
     for (const auto& d : j.at("detections")) {
       Detection det;
@@ -87,7 +87,7 @@ std::vector<ExportedFrame> read_state_export(const std::string& path) {
     }
     for (const auto& o : j.at("tracks")) {
       TrackReport t;
-      t.id = o.at("id").get<std::int64_t>();
+      t.id = detail::int_of(o.at("id"), INT64_MIN, INT64_MAX);
       t.category = category_from_string(o.at("category").get<std::string>());
       t.box = detail::box_from_json(o.at("box"));
       t.confidence = o.at("confidence").get<double>();
@@ -95,10 +95,10 @@ std::vector<ExportedFrame> read_state_export(const std::string& path) {
       t.associated = o.at("associated").get<bool>();
       t.reported = o.at("reported").get<bool>();
       t.score = o.at("score").get<double>();
-      t.detection_index = o.at("det").get<int>();
-      t.birth_frame = o.at("birth").get<std::int64_t>();
-      t.num_associated = o.at("L").get<int>();
-      t.num_missed = o.at("W").get<int>();
+      t.detection_index = detail::int32_of(o.at("det"));
+      t.birth_frame = detail::int_of(o.at("birth"), INT64_MIN, INT64_MAX);
+      t.num_associated = detail::int32_of(o.at("L"));
+      t.num_missed = detail::int32_of(o.at("W"));
       t.speed = o.at("speed").get<double>();
       const auto& s = o.at("state");
       t.state.resize(static_cast<Eigen::Index>(s.size()));

@@ -1,12 +1,32 @@
 #include "text_fields.hpp"
 
+#include "mot3d/io/input_file.hpp"
+#include "mot3d/io/limits.hpp"
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <charconv>
+#include <cstdio>
 
 namespace mot3d::io::detail {
+
+namespace {
+
+std::string shown(std::string_view f) {
+  // Long garbage fields are cut in messages so that one line cannot flood the terminal.
+  return f.size() <= 40 ? std::string(f) : std::string(f.substr(0, 40)) + "...";
+}
+
+std::string number_text(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%g", v);  // %g of a double fits 64 bytes
+  return buf;
+}
+
+}  // namespace
 
 std::vector<std::string_view> split_fields(std::string_view line, char sep) {
   std::vector<std::string_view> out;
@@ -41,9 +61,9 @@ double to_double(std::string_view f, const std::string& path, std::size_t line, 
   errno = 0;
   const double v = std::strtod(s.c_str(), &end);
   if (s.empty() || end != s.c_str() + s.size())
-    throw ParseError(path, line, std::string("field '") + what + "' is not a number: '" + s + "'");
+    throw ParseError(path, line, std::string("field '") + what + "' is not a number: '" + shown(s) + "'");
   if (!std::isfinite(v))
-    throw ParseError(path, line, std::string("field '") + what + "' is not finite: '" + s + "'");
+    throw ParseError(path, line, std::string("field '") + what + "' is not finite: '" + shown(s) + "'");
   return v;
 }
 
@@ -57,12 +77,37 @@ long to_long(std::string_view f, const std::string& path, std::size_t line, cons
   return v;
 }
 
+
+double to_double_in(std::string_view f, const std::string& path, std::size_t line, const char* what, double lo,
+                    double hi) {
+  const double v = to_double(f, path, line, what);
+  if (v < lo || v > hi)
+    throw ParseError(path, line, std::string("field '") + what + "' = " + shown(f) + " is outside [" +
+                                     number_text(lo) + ", " + number_text(hi) + "]");
+  return v;
+}
+
+std::int64_t to_int_in(std::string_view f, const std::string& path, std::size_t line, const char* what,
+                       std::int64_t lo, std::int64_t hi) {
+  std::int64_t v = 0;
+  const char* b = f.data();
+  const char* e = f.data() + f.size();
+  if (b != e && *b == '+') ++b;
+  const auto r = std::from_chars(b, e, v);
+  if (f.empty() || r.ptr != e || (r.ec != std::errc() && r.ec != std::errc::result_out_of_range))
+    throw ParseError(path, line, std::string("field '") + what + "' is not an integer: '" + shown(f) + "'");
+  if (r.ec == std::errc::result_out_of_range || v < lo || v > hi)
+    throw ParseError(path, line, std::string("field '") + what + "' = " + shown(f) + " is outside [" +
+                                     std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  return v;
+}
+
+int to_frame(std::string_view f, const std::string& path, std::size_t line) {
+  return static_cast<int>(to_int_in(f, path, line, "frame", 0, limits::kMaxFrame));
+}
+
 std::string read_text_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ParseError(path, 0, "cannot open file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return read_input_file(path, limits::kMaxTextFileBytes);
 }
 
 }  // namespace mot3d::io::detail

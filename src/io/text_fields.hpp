@@ -4,6 +4,7 @@
 
 #include "mot3d/io/errors.hpp"
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -15,7 +16,16 @@ std::vector<std::string_view> split_fields(std::string_view line, char sep);
 /// Strict conversions: the whole field must parse and be finite.
 double to_double(std::string_view f, const std::string& path, std::size_t line, const char* what);
 long to_long(std::string_view f, const std::string& path, std::size_t line, const char* what);
-/// Reads a whole file; throws ParseError(path, 0, ...) if it cannot be opened.
+/// to_double, also rejecting values outside [lo, hi] (units in `what` where useful).
+double to_double_in(std::string_view f, const std::string& path, std::size_t line, const char* what, double lo,
+                    double hi);
+/// A 64-bit integer in [lo, hi]; the value is checked before any narrowing.
+std::int64_t to_int_in(std::string_view f, const std::string& path, std::size_t line, const char* what,
+                       std::int64_t lo, std::int64_t hi);
+/// A frame index in [0, limits::kMaxFrame].
+int to_frame(std::string_view f, const std::string& path, std::size_t line);
+/// Reads a whole regular file (at most limits::kMaxTextFileBytes); ParseError(path, 0, ...)
+/// if it is missing, not a regular file or too large.
 std::string read_text_file(const std::string& path);
 /// Calls fn(line_number, line) for every non-empty line (CR stripped).
 template <class Fn>

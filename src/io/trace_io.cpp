@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstdint>
 #include <stdexcept>
 
 namespace mot3d::io {
@@ -25,16 +26,16 @@ json matrix_json(const TraceMatrix& m) {
 
 TraceMatrix matrix_from(const json& j) {
   TraceMatrix m;
-  m.row_labels = j.at("rows").get<std::vector<std::int64_t>>();
-  m.col_labels = j.at("cols").get<std::vector<std::int64_t>>();
+  m.row_labels = detail::ints_of(j.at("rows"));
+  m.col_labels = detail::ints_of(j.at("cols"));
   for (const auto& e : j.at("entries")) {
     const std::string block = e.at(5).get<std::string>();
     if (block.size() != 1) throw std::runtime_error("entry block must be one letter");
-    m.entries.push_back({e.at(0).get<int>(), e.at(1).get<int>(), e.at(2).get<double>(), e.at(3).get<double>(),
+    m.entries.push_back({detail::int32_of(e.at(0)), detail::int32_of(e.at(1)), e.at(2).get<double>(), e.at(3).get<double>(),
                          e.at(4).get<double>(), block[0]});
   }
-  for (const auto& a : j.at("assignment")) m.assignment.emplace_back(a.at(0).get<int>(), a.at(1).get<int>());
-  m.gated_out = j.at("gated_out").get<int>();
+  for (const auto& a : j.at("assignment")) m.assignment.emplace_back(detail::int32_of(a.at(0)), detail::int32_of(a.at(1)));
+  m.gated_out = detail::int32_of(j.at("gated_out"));
   return m;
 }
 
@@ -94,11 +95,11 @@ std::vector<TracedFrame> read_trace(const std::string& path) {
     TracedFrame f;
     f.sequence = j.at("sequence").get<std::string>();
     FrameTrace& t = f.trace;
-    t.frame = j.at("frame").get<std::int64_t>();
+    t.frame = detail::int_of(j.at("frame"), INT64_MIN, INT64_MAX);
     t.time = j.at("time").get<double>();
     for (const auto& k : j.at("tracklets")) {
       TraceTracklet tt;
-      tt.id = k.at("id").get<std::int64_t>();
+      tt.id = detail::int_of(k.at("id"), INT64_MIN, INT64_MAX);
       tt.category = category_from_string(k.at("category").get<std::string>());
       tt.high = k.at("high").get<bool>();
       tt.confidence = k.at("confidence").get<double>();
@@ -122,9 +123,9 @@ std::vector<TracedFrame> read_trace(const std::string& path) {
       TraceDecision td;
       td.event = trace_event_from_string(d.at("event").get<std::string>());
       td.category = category_from_string(d.at("category").get<std::string>());
-      td.track_id = d.at("track").get<std::int64_t>();
-      td.other_id = d.at("other").get<std::int64_t>();
-      td.detection = d.at("det").get<int>();
+      td.track_id = detail::int_of(d.at("track"), INT64_MIN, INT64_MAX);
+      td.other_id = detail::int_of(d.at("other"), INT64_MIN, INT64_MAX);
+      td.detection = detail::int32_of(d.at("det"));
       td.position = d.at("position").get<double>();
       td.size = d.at("size").get<double>();
       t.decisions.push_back(td);

@@ -5,6 +5,9 @@
 #include "mot3d/angles.hpp"
 #include "mot3d/io/errors.hpp"
 
+#include "mot3d/io/input_file.hpp"
+#include "mot3d/io/limits.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <cerrno>
@@ -379,11 +382,8 @@ Scenario parse_scenario(const std::string& text, const std::string& name) {
 }
 
 Scenario load_scenario(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ParseError(path, 0, "cannot open scenario file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_scenario(ss.str(), path);
+  // Regular files only, size-checked: a FIFO or directory is refused, never read.
+  return parse_scenario(io::read_input_file(path, io::limits::kMaxTextFileBytes), path);
 }
 
 Scenario default_scenario() { return parse_scenario(default_scenario_text(), kDefaultScenarioName); }

@@ -2,6 +2,7 @@
 
 #include "mot3d/io/atomic_file.hpp"
 #include "mot3d/io/kitti.hpp"
+#include "mot3d/io/text_format.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -28,11 +29,7 @@ int kitti_type_id(Category c) {
 
 std::string matrix_line(const char* key, const double* v, int n) {
   std::string s = key;
-  char buf[32];
-  for (int i = 0; i < n; ++i) {
-    std::snprintf(buf, sizeof buf, " %.12e", v[i]);
-    s += buf;
-  }
+  for (int i = 0; i < n; ++i) io::append_format(s, " %.12e", v[i]);
   return s + "\n";
 }
 
@@ -44,11 +41,7 @@ std::string row_major(const char* key, const Eigen::Matrix<double, R, C>& m) {
   return matrix_line(key, v, R * C);
 }
 
-std::string frame_name(int frame) {
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "%06d", frame);
-  return buf;
-}
+std::string frame_name(int frame) { return io::format_text("%06d", frame); }
 
 void check_sequence(const std::string& s) {
   if (s.size() != 4 || s.find_first_not_of("0123456789") != std::string::npos)
@@ -60,12 +53,9 @@ void check_sequence(const std::string& s) {
 std::string format_ab3dmot_detection(int frame, const Detection& d) {
   const auto c = io::ground_to_camera(d.box);
   const Box2D ib = d.image_box.value_or(Box2D{});
-  char buf[512];
-  const int n = std::snprintf(buf, sizeof buf,
-                              "%d,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f",
-                              frame, kitti_type_id(d.category), ib.x1, ib.y1, ib.x2, ib.y2, d.score,
-                              c.h, c.w, c.l, c.x, c.y, c.z, c.ry, io::observation_angle(c));
-  return std::string(buf, static_cast<std::size_t>(n > 0 ? n : 0));
+  return io::format_text("%d,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f", frame,
+                         kitti_type_id(d.category), ib.x1, ib.y1, ib.x2, ib.y2, d.score, c.h, c.w, c.l, c.x, c.y,
+                         c.z, c.ry, io::observation_angle(c));
 }
 
 std::string format_calib(const io::KittiCalib& k) {
@@ -111,10 +101,8 @@ SimulationSummary write_simulation(const Scenario& scenario, const SimulateOptio
       ++sum.detections[static_cast<std::size_t>(d.detection.category)];
       if (d.actor < 0) ++sum.false_positives;
     }
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "%d %.6f %.6f %.6f %.6f %.9f\n", f, fr.time, fr.ego.x, fr.ego.y,
-                  fr.ego.z, fr.ego.yaw);
-    poses << buf;
+    poses << io::format_text("%d %.6f %.6f %.6f %.6f %.9f\n", f, fr.time, fr.ego.x, fr.ego.y, fr.ego.z,
+                             fr.ego.yaw);
   }
   sum.labels = labels.size();
   io::write_kitti_tracking((out / "label_02" / (seq + ".txt")).string(), labels);

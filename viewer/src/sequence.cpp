@@ -5,6 +5,9 @@
 #include "mot3d/ego_pose.hpp"
 #include "mot3d/viewer/sequence.hpp"
 
+#include "mot3d/io/errors.hpp"
+#include "mot3d/io/limits.hpp"
+
 #include "mot3d/angles.hpp"
 #include "mot3d/io/errors.hpp"
 #include "mot3d/io/poses.hpp"
@@ -127,7 +130,9 @@ void parse_frame_range(const std::string& text, std::optional<std::int64_t>& fir
                        std::optional<std::int64_t>& last) {
   auto num = [&](const std::string& s) -> std::optional<std::int64_t> {
     if (s.empty()) return std::nullopt;
-    if (!all_digits(s)) throw std::invalid_argument("--frames: expected A:B with frame numbers, got '" + text + "'");
+    if (!all_digits(s) || s.size() > 9 || std::stoll(s) > io::limits::kMaxFrame)
+      throw std::invalid_argument("--frames: expected A:B with frame numbers in [0, " +
+                                  std::to_string(io::limits::kMaxFrame) + "], got '" + text + "'");
     return std::stoll(s);
   };
   const auto colon = text.find(':');
@@ -247,8 +252,14 @@ Sequence load_sequence(const SequenceSources& src) {
     }
     if (files.empty()) throw std::runtime_error("no point clouds (.pcd .bin .pcd.bin .ply) in " + dir);
     const bool numbered = std::all_of(files.begin(), files.end(), [](const std::string& f) { return all_digits(stem_of(f)); });
+    if (files.size() > static_cast<std::size_t>(io::limits::kMaxFrame))
+      throw std::runtime_error(dir + ": more than " + std::to_string(io::limits::kMaxFrame) + " point clouds");
     for (std::size_t i = 0; i < files.size(); ++i) {
-      const std::int64_t frame = numbered ? std::stoll(stem_of(files[i])) : static_cast<std::int64_t>(i);
+      const std::string stem = stem_of(files[i]);
+      if (numbered && (stem.size() > 9 || std::stoll(stem) > io::limits::kMaxFrame))
+        throw io::ParseError(files[i], 0, "frame number in the file name is more than the cap of " +
+                                              std::to_string(io::limits::kMaxFrame));
+      const std::int64_t frame = numbered ? std::stoll(stem) : static_cast<std::int64_t>(i);
       out.point_files[frame] = files[i];
     }
   }

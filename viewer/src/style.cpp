@@ -5,6 +5,9 @@
 #include "mot3d/io/errors.hpp"
 #include "mot3d/viewer/colormap.hpp"
 
+#include "mot3d/io/input_file.hpp"
+#include "mot3d/io/limits.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -224,16 +227,16 @@ Style parse_style(const std::string& yaml_text, const std::string& name) {
     throw io::ParseError(name, e.mark.line + 1, "YAML syntax error: " + e.msg);
   }
   if (root.IsNull()) return s;  // an empty file keeps every default
-  read_style(root, StyleReader(name), s);
+  try {
+    read_style(root, StyleReader(name), s);
+  } catch (const YAML::Exception& e) {  // yaml-cpp conversion errors get the file and line
+    throw io::ParseError(name, e.mark.line + 1, "malformed value: " + e.msg);
+  }
   return s;
 }
 
 Style load_style(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw io::ParseError(path, 0, "cannot open style file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_style(ss.str(), path);
+  return parse_style(io::read_input_file(path, io::limits::kMaxTextFileBytes), path);
 }
 
 }  // namespace mot3d::viewer

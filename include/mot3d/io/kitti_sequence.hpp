@@ -23,7 +23,13 @@ struct SequenceInput {
   std::optional<KittiCalib> calib;        ///< for 2D boxes of coasting tracks
   std::map<int, StampedPose> poses;       ///< empty: no ego motion, time = frame / frame_rate
   double frame_rate = 10.0;               ///< Hz
+  std::string poses_source;               ///< poses file, for error messages
 };
+
+/// Checks what track_sequence would otherwise find only mid-run: detections sorted and
+/// inside 0 .. num_frames-1, and (with poses) one pose for every frame 0 .. num_frames-1.
+/// Throws ParseError naming the poses file (or std::invalid_argument for the sequence).
+void validate_sequence_input(const SequenceInput& in);
 
 struct SequenceOutput {
   std::vector<KittiObject> results;  ///< reported boxes, KITTI camera frame
@@ -31,7 +37,9 @@ struct SequenceOutput {
   int tracks = 0;                    ///< distinct reported track IDs
 };
 
-/// Steps `tracker` (reset first) through every frame. `on_frame` (optional) sees each
+/// Steps `tracker` (reset first) through the frames. Stretches of frames with neither
+/// detections nor live tracks are skipped (stepping them changes nothing), so the work
+/// follows the frames that hold data, not the largest frame number. `on_frame` (optional) sees each
 /// frame's result and detections in the tracking frame, e.g. for a state export;
 /// `on_trace` (optional) turns on the association trace and sees it every frame.
 SequenceOutput track_sequence(

@@ -2,7 +2,12 @@
 // PCL prints its own diagnostics on the console; they are silenced and replaced by one
 // ParseError naming the file.
 #include "mot3d/io/errors.hpp"
+#include "mot3d/io/input_file.hpp"
+#include "mot3d/io/limits.hpp"
+#include "mot3d/io/output_run.hpp"
 #include "mot3d/io/pointcloud.hpp"
+#include "pcd_header.hpp"
+#include "ply_header.hpp"
 
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/console/print.h>
@@ -26,10 +31,10 @@ void quiet_pcl() {
   std::call_once(once, [] { pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS); });
 }
 
-void check_readable(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw ParseError(path, 0, "cannot open point cloud file");
-  if (std::filesystem::file_size(path, ec) == 0) throw ParseError(path, 0, "empty point cloud file (0 bytes)");
+std::uintmax_t check_readable(const std::string& path) {
+  const std::uintmax_t size = require_regular_file(path);
+  if (size == 0) throw ParseError(path, 0, "empty point cloud file (0 bytes)");
+  return size;
 }
 
 const pcl::PCLPointField* find_field(const pcl::PCLPointCloud2& c, std::initializer_list<const char*> names) {
@@ -53,14 +58,43 @@ float load_scalar(const std::uint8_t* p, std::uint8_t type) {
   }
 }
 
+std::size_t scalar_size(std::uint8_t type) {
+  switch (type) {
+    case pcl::PCLPointField::INT8:
+    case pcl::PCLPointField::UINT8: return 1;
+    case pcl::PCLPointField::INT16:
+    case pcl::PCLPointField::UINT16: return 2;
+    case pcl::PCLPointField::INT32:
+    case pcl::PCLPointField::UINT32:
+    case pcl::PCLPointField::FLOAT32: return 4;
+    case pcl::PCLPointField::FLOAT64: return 8;
+    default: return 0;
+  }
+}
+
+// A field we read must be one known scalar lying inside the point record.
+void check_field(const pcl::PCLPointField& f, const pcl::PCLPointCloud2& blob, const std::string& path) {
+  const std::size_t size = scalar_size(f.datatype);
+  if (size == 0) throw ParseError(path, 0, "field '" + f.name + "' has an unsupported type");
+  if (static_cast<std::size_t>(f.offset) + size > blob.point_step)
+    throw ParseError(path, 0, "field '" + f.name + "' lies outside the point record (offset " +
+                                  std::to_string(f.offset) + ", point step " + std::to_string(blob.point_step) + ")");
+}
+
 PointCloud from_blob(const pcl::PCLPointCloud2& blob, const std::string& path) {
   const auto* fx = find_field(blob, {"x"});
   const auto* fy = find_field(blob, {"y"});
   const auto* fz = find_field(blob, {"z"});
   if (!fx || !fy || !fz) throw ParseError(path, 0, "point cloud has no x, y and z fields");
   const auto* fi = find_field(blob, {"intensity", "i", "scalar_intensity", "reflectance"});
-  const std::size_t n = static_cast<std::size_t>(blob.width) * blob.height;
-  if (blob.data.size() < n * blob.point_step) throw ParseError(path, 0, "point data shorter than its header says");
+  for (const auto* f : {fx, fy, fz, fi})
+    if (f) check_field(*f, blob, path);
+  const std::uint64_t n = static_cast<std::uint64_t>(blob.width) * blob.height;
+  if (n > limits::kMaxCloudPoints) throw ParseError(path, 0, "more than " + std::to_string(limits::kMaxCloudPoints) + " points");
+  if (blob.height > 0 && static_cast<std::uint64_t>(blob.row_step) < static_cast<std::uint64_t>(blob.width) * blob.point_step)
+    throw ParseError(path, 0, "row step shorter than width x point step");
+  if (blob.data.size() < static_cast<std::uint64_t>(blob.height) * blob.row_step)
+    throw ParseError(path, 0, "point data shorter than its header says");
   PointCloud cloud;
   cloud.has_intensity = fi != nullptr;
   cloud.reserve(n);
@@ -86,15 +120,15 @@ PointCloud from_blob(const pcl::PCLPointCloud2& blob, const std::string& path) {
 
 PointCloud read_pcd(const std::string& path) {
   quiet_pcl();
-  check_readable(path);
+  const std::uintmax_t size = check_readable(path);
   pcl::PCDReader reader;
   pcl::PCLPointCloud2 blob;
   Eigen::Vector4f origin;
   Eigen::Quaternionf orientation;
-  int version = 0, data_type = 0;
-  unsigned int data_idx = 0;
-  if (reader.readHeader(path, blob, origin, orientation, version, data_type, data_idx) < 0)
-    throw ParseError(path, 0, "malformed PCD header (expected VERSION/FIELDS/SIZE/TYPE/COUNT/WIDTH/HEIGHT/POINTS/DATA)");
+  int version = 0;
+  // Our own check first: PCL trusts the header (a one-byte file or a SIZE that does not
+  // match its TYPE crash or over-read inside PCL).
+  detail::validate_pcd_header(path, size);
   if (reader.read(path, blob, origin, orientation, version) < 0)
     throw ParseError(path, 0, "malformed or truncated PCD data (fewer points or bytes than the header says)");
   return from_blob(blob, path);
@@ -102,7 +136,9 @@ PointCloud read_pcd(const std::string& path) {
 
 PointCloud read_ply(const std::string& path) {
   quiet_pcl();
-  check_readable(path);
+  const std::uintmax_t size = check_readable(path);
+  // PCL sizes its buffers from the element counts: check them against the file first.
+  detail::validate_ply_header(path, size);
   pcl::PLYReader reader;
   pcl::PCLPointCloud2 blob;
   Eigen::Vector4f origin;
@@ -127,6 +163,11 @@ void write_pcd(const std::string& path, const PointCloud& cloud, PcdEncoding enc
   pc.height = 1;
   // PCL writes by file name, so the temporary + rename is done here (as AtomicFile does).
   const std::string temp = path + ".tmp." + std::to_string(::getpid());
+  register_temporary(temp);
+  struct Unregister {
+    std::string p;
+    ~Unregister() { unregister_temporary(p); }
+  } unregister{temp};
   pcl::PCDWriter writer;
   int rc = 0;
   switch (encoding) {

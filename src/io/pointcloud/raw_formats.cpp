@@ -2,6 +2,8 @@
 // dispatch and the PointCloud helpers. No PCL here.
 #include "mot3d/io/atomic_file.hpp"
 #include "mot3d/io/errors.hpp"
+#include "mot3d/io/input_file.hpp"
+#include "mot3d/io/limits.hpp"
 #include "mot3d/io/pointcloud.hpp"
 
 #include <cctype>
@@ -38,18 +40,16 @@ std::string lower(std::string s) {
   return s;
 }
 
-std::string read_binary_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ParseError(path, 0, "cannot open point cloud file");
-  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+std::string read_binary_file(const std::string& path, std::size_t record) {
+  std::string data = read_input_file(path, limits::kMaxCloudPoints * record);
   if (data.empty()) throw ParseError(path, 0, "empty point cloud file (0 bytes)");
   return data;
 }
 
 // `floats_per_point` float32 values per point, x y z intensity first.
 PointCloud read_float_records(const std::string& path, std::size_t floats_per_point, const char* layout) {
-  const std::string data = read_binary_file(path);
   const std::size_t record = floats_per_point * sizeof(float);
+  const std::string data = read_binary_file(path, record);
   if (data.size() % record != 0)
     throw ParseError(path, 0, "file size " + std::to_string(data.size()) + " bytes is not a multiple of " +
                                   std::to_string(record) + " (" + layout + "): truncated or not this format");

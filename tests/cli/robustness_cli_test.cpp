@@ -1,0 +1,169 @@
+// Bad inputs through the built binary: non-zero exit, `path:line: message`, nothing
+// under a final name in the output folder (no partial result, no temporaries), and a
+// second run into a locked folder refused. Inputs: tests/data/robustness/.
+#include "run_binary.hpp"
+#include "shared_data.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <csignal>
+#include <fcntl.h>
+#include <filesystem>
+#include <fstream>
+#include <sys/file.h>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using mot3d::test::run_mot3d;
+using mot3d::test::slurp;
+
+namespace {
+
+const std::string kData = std::string(MOT3D_SOURCE_DIR) + "/tests/data/robustness/";
+
+// Names under `dir` (recursive), for "nothing was left" checks.
+std::vector<std::string> entries(const std::string& dir) {
+  std::vector<std::string> out;
+  if (!fs::exists(dir)) return out;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) out.push_back(e.path().string());
+  return out;
+}
+
+struct Case {
+  const char* name;
+  std::string args;      // after "mot3d"; OUT is the output folder
+  std::string message;   // expected in the log
+};
+
+}  // namespace
+
+TEST(RobustCli, BadInputsFailCleanlyAndLeaveNothing) {
+  const std::string d = kData;
+  const std::vector<Case> cases = {
+      {"huge coordinate", "track --detections " + d + "huge_coordinate --output OUT --quiet",
+       d + "huge_coordinate/0000.txt:2: field 'x' = 1e308 is outside"},
+      {"frame 1e9", "track --detections " + d + "frame_1e9 --output OUT --quiet",
+       d + "frame_1e9/0000.txt:2: field 'frame' = 1000000000 is outside [0, 1000000]"},
+      {"frame overflow", "track --detections " + d + "frame_overflow --output OUT --quiet",
+       d + "frame_overflow/0000.txt:2: field 'frame' = 99999999999999999999 is outside"},
+      {"pose gap in the second sequence",
+       "track --detections " + d + "pose_gap/det --poses " + d + "pose_gap/poses --output OUT --quiet",
+       d + "pose_gap/poses/0001.txt:0: no ego pose for frame 2"},
+      {"unbounded history", "track --detections " + d + "pose_gap/det --config " + d +
+                                "config/history_length.yaml --output OUT --quiet",
+       d + "config/history_length.yaml:2: 'history_length' = 100000000 is outside"},
+      {"yaml bad conversion", "track --detections " + d + "pose_gap/det --config " + d +
+                                  "config/bad_conversion.yaml --output OUT --quiet",
+       d + "config/bad_conversion.yaml:1: "},
+      {"directory as config", "track --detections " + d + "pose_gap/det --config " + d + "config --output OUT --quiet",
+       d + "config:0: not a regular file (a directory)"},
+      {"seqmap first frame", "eval --gt " + d + "seqmap/gt --results " + d + "seqmap/res --seqmap " + d +
+                                 "seqmap/first_frame.seqmap --json OUT/m.json --quiet",
+       d + "seqmap/first_frame.seqmap:1: seqmap: first frame 000005 is not supported"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    const std::string dir = mot3d::test::temp_dir("robust_cli");
+    const std::string out = dir + "/out";
+    fs::create_directories(out);
+    std::ofstream(out + "/0000.txt") << "previous result\n";  // must survive a failed run
+    std::string args = c.args;
+    for (std::size_t p; (p = args.find("OUT")) != std::string::npos;) args.replace(p, 3, out);
+    const auto t0 = std::chrono::steady_clock::now();
+    const int rc = run_mot3d(args, dir + "/log");
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_NE(rc, 0);
+    EXPECT_LT(secs, 10.0);
+    const std::string log = slurp(dir + "/log");
+    EXPECT_NE(log.find(c.message), std::string::npos) << log;
+    EXPECT_EQ(log.find("bad_alloc"), std::string::npos) << log;
+    EXPECT_EQ(log.find("stoll"), std::string::npos) << log;
+    EXPECT_EQ(entries(out), std::vector<std::string>{out + "/0000.txt"});
+    EXPECT_EQ(slurp(out + "/0000.txt"), "previous result\n");
+  }
+}
+
+TEST(RobustCli, AFarLegalFrameWithATraceStaysSmall) {
+  const std::string dir = mot3d::test::temp_dir("robust_far");
+  ASSERT_EQ(run_mot3d("track --detections " + kData + "frame_far/det --output " + dir + "/out --trace " + dir +
+                          "/trace --quiet",
+                      dir + "/log"),
+            0)
+      << slurp(dir + "/log");
+  EXPECT_NE(slurp(dir + "/log").find("1000000 frames"), std::string::npos) << slurp(dir + "/log");
+  EXPECT_LT(fs::file_size(dir + "/trace/0000.trace.jsonl"), 1u << 20);
+  EXPECT_EQ(entries(dir + "/out"), std::vector<std::string>{dir + "/out/0000.txt"});
+}
+
+TEST(RobustCli, EvalWarnsAboutGroundTruthBeyondTheSeqmap) {
+  const std::string dir = mot3d::test::temp_dir("robust_seqmap");
+  fs::create_directories(dir + "/gt");
+  fs::copy_file(kData + "seqmap/gt/0000.txt", dir + "/gt/0000.txt");
+  ASSERT_EQ(run_mot3d("eval --gt " + dir + "/gt --results " + kData + "seqmap/res --seqmap " + kData +
+                          "seqmap/short.seqmap --quiet",
+                      dir + "/log"),
+            0)
+      << slurp(dir + "/log");
+  EXPECT_NE(slurp(dir + "/log").find("1 ground-truth lines after the seqmap's last frame 0"), std::string::npos)
+      << slurp(dir + "/log");
+  // A GT line at frame 3e7 is refused by the frame cap instead of costing seconds and gigabytes.
+  fs::copy_file(kData + "seqmap/gt_far.txt", dir + "/gt/0000.txt", fs::copy_options::overwrite_existing);
+  EXPECT_EQ(run_mot3d("eval --gt " + dir + "/gt --results " + kData + "seqmap/res --quiet", dir + "/log2"), 1);
+  EXPECT_NE(slurp(dir + "/log2").find(dir + "/gt/0000.txt:2: field 'frame' = 30000000 is outside"), std::string::npos)
+      << slurp(dir + "/log2");
+}
+
+TEST(RobustCli, ALockedOutputFolderIsRefused) {
+  const std::string dir = mot3d::test::temp_dir("robust_lock");
+  fs::create_directories(dir + "/out");
+  const int fd = ::open((dir + "/out").c_str(), O_RDONLY | O_DIRECTORY);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);  // as a concurrent run holds it
+  EXPECT_EQ(run_mot3d("track --detections " + kData + "pose_gap/det --output " + dir + "/out --quiet", dir + "/log"), 1);
+  EXPECT_NE(slurp(dir + "/log").find("another mot3d run is writing into this output folder"), std::string::npos)
+      << slurp(dir + "/log");
+  ::close(fd);
+  EXPECT_TRUE(entries(dir + "/out").empty());
+  EXPECT_EQ(run_mot3d("track --detections " + kData + "pose_gap/det --output " + dir + "/out --quiet", dir + "/log"), 0)
+      << slurp(dir + "/log");
+  EXPECT_TRUE(fs::exists(dir + "/out/0001.txt"));
+}
+
+TEST(RobustCli, SigintRemovesTemporaries) {
+  const std::string dir = mot3d::test::temp_dir("robust_sigint");
+  // Enough work to be interrupted: 4000 frames of 30 cars (seconds of tracking).
+  fs::create_directories(dir + "/det");
+  {
+    std::ofstream f(dir + "/det/0000.txt");
+    for (int i = 0; i < 4000; ++i)
+      for (int k = 0; k < 30; ++k)
+        f << i << ",2,500,150,600,250,0.9,1.5,1.6,3.9," << -60 + 4.0 * k << ",1.6," << 10 + 0.1 * i
+          << ",-1.5708,-1.6\n";
+  }
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    ::dup2(null, 1);
+    ::dup2(null, 2);
+    ::execl(MOT3D_BINARY, MOT3D_BINARY, "track", "--detections", (dir + "/det").c_str(), "--output",
+            (dir + "/out").c_str(), "--jobs", "1", "--quiet", static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // Wait until the run has started writing (its staging folder exists), then interrupt.
+  bool staged = false;
+  for (int i = 0; i < 400 && !staged; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+    for (const auto& e : entries(dir + "/out")) staged = staged || e.find(".mot3d-staging") != std::string::npos;
+  }
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(staged) << "the run never created its staging folder";
+  ASSERT_FALSE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "the run finished before it was interrupted";
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGINT);
+  EXPECT_TRUE(entries(dir + "/out").empty()) << entries(dir + "/out").front();
+}

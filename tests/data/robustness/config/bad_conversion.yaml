@@ -1,0 +1,1 @@
+history_length: [1, 2]

@@ -1,0 +1,2 @@
+preset: kitti
+history_length: 100000000

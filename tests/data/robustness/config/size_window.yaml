@@ -1,0 +1,3 @@
+classes:
+  Car:
+    size_window: 5000000

@@ -1,0 +1,15 @@
+# One libFuzzer program per parser: fuzz_<name> from fuzz_<name>.cpp (scripts/fuzz.sh).
+file(GLOB _fuzz_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)
+foreach(_src ${_fuzz_srcs})
+  get_filename_component(_name ${_src} NAME_WE)
+  add_executable(${_name} ${_src})
+  target_include_directories(${_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${_name} PRIVATE mot3d_pointcloud mot3d_io mot3d_core)
+  target_link_options(${_name} PRIVATE -fsanitize=fuzzer)
+  # Only the two targets that need them pull in the evaluator and the simulator.
+  if(_name STREQUAL "fuzz_seqmap")
+    target_link_libraries(${_name} PRIVATE mot3d_eval)
+  elseif(_name STREQUAL "fuzz_scenario_yaml")
+    target_link_libraries(${_name} PRIVATE mot3d_sim)
+  endif()
+endforeach()
