@@ -48,7 +48,7 @@ namespace {
 // devkit's -1000 sizes and positions: only finiteness and magnitude are checked there.
 CameraBox parse_camera_box(const std::vector<std::string_view>& f, std::size_t first, const std::string& path,
                            std::size_t ln, bool placeholder) {
-  const double smin = placeholder ? -lim::kMaxSensorCoordinate_m : 0.0;
+  const double smin = placeholder ? -lim::kMaxSensorCoordinate_m : -lim::kMaxBoxSize_m;
   const double smax = placeholder ? lim::kMaxSensorCoordinate_m : lim::kMaxBoxSize_m;
   const double p = lim::kMaxSensorCoordinate_m;
   CameraBox c;
@@ -59,6 +59,8 @@ CameraBox parse_camera_box(const std::vector<std::string_view>& f, std::size_t f
   c.y = to_double_in(f[first + 4], path, ln, "y", -p, p);
   c.z = to_double_in(f[first + 5], path, ln, "z", -p, p);
   c.ry = to_double_in(f[first + 6], path, ln, "rotation_y", -lim::kMaxAngle_rad, lim::kMaxAngle_rad);
+  if (!placeholder && (c.h < 0 || c.w < 0 || c.l < 0))
+    throw ParseError(path, ln, "negative box size (h w l must be >= 0)");
   return c;
 }
 

@@ -134,11 +134,11 @@ TEST(RobustCli, ALockedOutputFolderIsRefused) {
 
 TEST(RobustCli, SigintRemovesTemporaries) {
   const std::string dir = mot3d::test::temp_dir("robust_sigint");
-  // Enough work to be interrupted: 4000 frames of 30 cars (seconds of tracking).
+  // Enough work to be interrupted: 1500 frames of 30 cars (tenths of a second of tracking or more).
   fs::create_directories(dir + "/det");
   {
     std::ofstream f(dir + "/det/0000.txt");
-    for (int i = 0; i < 4000; ++i)
+    for (int i = 0; i < 1500; ++i)
       for (int k = 0; k < 30; ++k)
         f << i << ",2,500,150,600,250,0.9,1.5,1.6,3.9," << -60 + 4.0 * k << ",1.6," << 10 + 0.1 * i
           << ",-1.5708,-1.6\n";

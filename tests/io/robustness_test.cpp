@@ -70,7 +70,7 @@ TEST(DetectionReader, MagnitudesAndFramesAreBounded) {
   expect_error([] { io::read_kitti_detections(kData + "frame_overflow/0000.txt"); },
                kData + "frame_overflow/0000.txt:2: ", "is outside");
   expect_error([] { io::parse_kitti_detections("0,2,0,0,1,1,0.5,1.5,1.6,200,0,0,10,0,0\n", "d.txt"); }, "d.txt:1: ",
-               "field 'l' = 200 is outside [0, 100]");
+               "field 'l' = 200 is outside [-100, 100]");
   expect_error([] { io::parse_kitti_detections("0,1e30,0,0,1,1,0.5,1.5,1.6,2,0,0,10,0,0\n", "d.txt"); }, "d.txt:1: ",
                "field 'type_id' is not an integer");
   expect_error([] { io::parse_kitti_detections("0,2,0,0,1,1,1e9,1.5,1.6,2,0,0,10,0,0\n", "d.txt"); }, "d.txt:1: ",
