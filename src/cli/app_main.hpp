@@ -5,6 +5,7 @@
 
 #include <exception>
 #include <iostream>
+#include <new>
 
 namespace mot3d::cli {
 
@@ -19,6 +20,9 @@ inline int run_app(CLI::App& app, int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  } catch (const std::bad_alloc&) {
+    std::cerr << "mot3d: error: out of memory (an input declares more data than this machine can hold)\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "mot3d: error: " << e.what() << "\n";
     return 1;

@@ -2,9 +2,15 @@
 #include "commands.hpp"
 #include "visual_commands.hpp"
 
+#include "mot3d/io/output_run.hpp"
+
 int main(int argc, char** argv) {
   using namespace mot3d::cli;
   if (wants_visual(argc, argv)) return run_visual(argc, argv);
+  // Before any thread exists: SIGINT/SIGTERM remove this run's temporaries. (The plugin
+  // has its own copy of the io library, and so of the list of temporaries: it installs
+  // its own handler instead.)
+  mot3d::io::install_interrupt_cleanup();
   CLI::App app{kAppDescription};
   app.require_subcommand(1);
   app.set_version_flag("--version", "mot3d 0.1.0");

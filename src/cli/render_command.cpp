@@ -1,11 +1,11 @@
 // `mot3d render`: options -> mot3d::viewer::RenderJob -> run_render. Nothing else here.
 #include "commands.hpp"
 
-#include "interrupt.hpp"
 #include "progress.hpp"
 
 #include "mot3d/debug/failures.hpp"
 #include "mot3d/viewer/debug_sheet.hpp"
+#include "mot3d/io/output_run.hpp"
 #include "mot3d/viewer/render_job.hpp"
 
 #include <filesystem>
@@ -91,6 +91,12 @@ void run(RenderOptions& o) {
     throw std::invalid_argument(o.only_failures ? "--only-failures needs --trace" : "--sheet needs --trace");
   o.job.context_frames = o.context.value_or(3);
   find_ground_truth_failures(o);
+  // Frames, figures and the video are written into staging folders and moved into place
+  // only when the whole render succeeded.
+  io::OutputRuns runs;
+  const std::string final_output = o.job.output_dir, video = o.job.video;
+  o.job.output_dir = runs.for_folder(final_output)->staging();
+  if (!o.job.video.empty()) o.job.video = runs.stage_file(o.job.video);
   if (o.sheet) {
     viewer::DebugSheetRequest rq;
     rq.trace = o.job.trace;
@@ -109,29 +115,24 @@ void run(RenderOptions& o) {
     rq.failures = o.failures ? &*o.failures : nullptr;
     rq.output_dir = o.job.output_dir;
     if (o.size != "1280x720") parse_size(o.size, rq.width, rq.height);
-    const std::string path = viewer::render_debug_sheet(rq);
+    const std::string staged = viewer::render_debug_sheet(rq);
+    runs.commit_all();
+    const std::string path = (std::filesystem::path(final_output) /
+                              std::filesystem::path(staged).lexically_relative(o.job.output_dir)).string();
     if (!o.quiet) std::cerr << "mot3d render: debugging sheet " << path << "\n";
     return;
   }
   if (o.only_failures) o.job.only_kinds = parse_kinds(o.failure_kinds);
   std::unique_ptr<Progress> bar;
-  const InterruptFlag interrupt;
-  o.job.stop = interrupt.flag();
-  viewer::RenderStats stats;
-  try {
-    stats = viewer::run_render(o.job, [&](int done, int total) {
-      if (!bar) bar = std::make_unique<Progress>("render", total, o.quiet);
-      bar->update(done);
-    });
-  } catch (const std::exception& e) {
-    if (!interrupt.signal()) throw;
-    std::cerr << "mot3d: error: " << e.what() << "\n";  // temporaries already removed by the unwinding
-    interrupt.reraise();
-  }
+  const auto stats = viewer::run_render(o.job, [&](int done, int total) {
+    if (!bar) bar = std::make_unique<Progress>("render", total, o.quiet);
+    bar->update(done);
+  });
+  runs.commit_all();
   if (!o.quiet)
     std::cerr << "mot3d render: " << stats.frames << " frames, median " << static_cast<int>(stats.median_frame_ms + 0.5)
               << " ms/frame (" << stats.context << ")"
-              << (o.job.video.empty() ? "" : ", video " + o.job.video) << "\n";
+              << (video.empty() ? "" : ", video " + video) << "\n";
 }
 
 }  // namespace

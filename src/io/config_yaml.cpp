@@ -1,5 +1,6 @@
 #include "mot3d/io/config_yaml.hpp"
 
+#include "mot3d/config_limits.hpp"
 #include "mot3d/io/errors.hpp"
 #include "mot3d/io/yaml_reader.hpp"
 #include "mot3d/names.hpp"
@@ -20,7 +21,7 @@ void apply_class(const YamlReader& r, const YAML::Node& node, ClassConfig& c, co
              {"beta", num(c.beta)},
              {"tau_c", num(c.tau_c)},
              {"gate_log_affinity", num(c.gate_log_affinity)},
-             {"size_window", [&](const YAML::Node& v, const std::string& k) { c.size_window = r.integer(v, k, -1000000000, 1000000000); }},
+             {"size_window", [&](const YAML::Node& v, const std::string& k) { c.size_window = r.integer(v, k, 1, kMaxSizeWindow); }},
              {"termination_constant", num(c.termination_constant)},
              {"birth_confidence_factor", num(c.birth_confidence_factor)},
              {"min_report_confidence", num(c.min_report_confidence)},
@@ -57,7 +58,7 @@ void apply_root(const YamlReader& r, TrackerConfig& t) {
       {{"preset", [](const YAML::Node&, const std::string&) {}},  // handled by the caller
        {"solver", [&](const YAML::Node& v, const std::string& k) { t.solver = r.choice(v, k, solver_names()); }},
        {"termination", [&](const YAML::Node& v, const std::string& k) { t.termination = r.choice(v, k, termination_names()); }},
-       {"history_length", [&](const YAML::Node& v, const std::string& k) { t.history_length = r.integer(v, k, -1000000000, 1000000000); }},
+       {"history_length", [&](const YAML::Node& v, const std::string& k) { t.history_length = r.integer(v, k, 2, kMaxHistoryLength); }},
        {"max_dt", [&](const YAML::Node& v, const std::string& k) { t.max_dt = r.number(v, k); }},
        {"predict_dt", [&](const YAML::Node& v, const std::string& k) { t.predict_dt = r.number(v, k); }},
        {"report_prediction", flag(t.report_prediction)},

@@ -1,6 +1,7 @@
 #include "mot3d/pipeline/track_dataset.hpp"
 
 #include "mot3d/io/dataset_layout.hpp"
+#include "mot3d/io/output_run.hpp"
 #include "mot3d/io/state_export.hpp"
 #include "mot3d/io/trace_io.hpp"
 #include "mot3d/pipeline/track_sequence.hpp"
@@ -9,13 +10,10 @@
 #include <atomic>
 #include <chrono>
 #include <exception>
-#include <filesystem>
 #include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <thread>
-
-namespace fs = std::filesystem;
 
 namespace mot3d::pipeline {
 
@@ -35,9 +33,11 @@ std::vector<SequenceInput> read_inputs(const KittiTrackJob& job) {
     in.num_frames = in.detections.empty() ? 0 : in.detections.back().frame + 1;
     if (!job.calib.empty()) in.calib = io::read_kitti_calib(job.calib + "/" + name + ".txt");
     if (!job.poses.empty()) {
-      in.poses = io::read_poses(job.poses + "/" + name + ".txt");
+      in.poses_source = job.poses + "/" + name + ".txt";
+      in.poses = io::read_poses(in.poses_source);
       if (!in.poses.empty()) in.num_frames = std::max(in.num_frames, in.poses.rbegin()->first + 1);
     }
+    validate_sequence_input(in);
     inputs.push_back(std::move(in));
   }
   return inputs;
@@ -48,9 +48,12 @@ std::vector<SequenceInput> read_inputs(const KittiTrackJob& job) {
 TrackSummary track_kitti_dataset(const KittiTrackJob& job,
                                  const std::function<void(int, int, const std::string&)>& progress) {
   const std::vector<SequenceInput> inputs = read_inputs(job);
-  fs::create_directories(job.output);
-  if (!job.export_states.empty()) fs::create_directories(job.export_states);
-  if (!job.trace.empty()) fs::create_directories(job.trace);
+  // Every input is read and checked above; results go to staging folders that are moved
+  // into place only when every sequence succeeded (one folder may serve several outputs).
+  io::OutputRuns runs;
+  io::OutputRun* results_run = runs.for_folder(job.output);
+  io::OutputRun* states_run = runs.for_folder(job.export_states);
+  io::OutputRun* trace_run = runs.for_folder(job.trace);
 
   const auto t0 = std::chrono::steady_clock::now();
   std::atomic<int> next{0}, done{0};
@@ -64,9 +67,9 @@ TrackSummary track_kitti_dataset(const KittiTrackJob& job,
       try {
         const SequenceInput& in = inputs[static_cast<std::size_t>(i)];
         std::optional<io::StateExportWriter> states;
-        if (!job.export_states.empty()) states.emplace(job.export_states + "/" + in.name + ".jsonl");
+        if (states_run) states.emplace(states_run->path(in.name + ".jsonl"));
         std::optional<io::TraceWriter> trace;
-        if (!job.trace.empty()) trace.emplace(job.trace + "/" + in.name + ".trace.jsonl");
+        if (trace_run) trace.emplace(trace_run->path(in.name + ".trace.jsonl"));
         std::function<void(const FrameTrace&)> on_trace;
         if (trace) on_trace = [&](const FrameTrace& t) { trace->write(in.name, t); };
         const auto out = track_sequence(
@@ -75,7 +78,7 @@ TrackSummary track_kitti_dataset(const KittiTrackJob& job,
               if (states) states->write(in.name, r, d);
             },
             on_trace);
-        io::write_kitti_tracking(job.output + "/" + in.name + ".txt", out.results);
+        io::write_kitti_tracking(results_run->path(in.name + ".txt"), out.results);
         if (states) states->commit();
         if (trace) trace->commit();
         frames += out.frames;
@@ -95,6 +98,7 @@ TrackSummary track_kitti_dataset(const KittiTrackJob& job,
   for (int j = 0; j < jobs; ++j) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
   if (error) std::rethrow_exception(error);
+  runs.commit_all();
   TrackSummary s;
   s.sequences = inputs.size();
   s.frames = frames.load();

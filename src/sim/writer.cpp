@@ -3,6 +3,7 @@
 #include "mot3d/io/atomic_file.hpp"
 #include "mot3d/io/kitti.hpp"
 #include "mot3d/io/poses.hpp"
+#include "mot3d/io/text_format.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -19,11 +20,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string frame_name(int frame) {
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "%06d", frame);
-  return buf;
-}
+std::string frame_name(int frame) { return io::format_text("%06d", frame); }
 
 void check_sequence(const std::string& s) {
   if (s.size() != 4 || s.find_first_not_of("0123456789") != std::string::npos)

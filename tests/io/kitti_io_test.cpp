@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -255,10 +256,14 @@ TEST(KittiDetections, WriteReadRoundTripAndNoTruncation) {
   EXPECT_NEAR(back[0].detection.box.yaw, 0.25, 1e-4);
   EXPECT_NEAR(back[0].detection.score, 0.8125, 1e-9);
   EXPECT_NEAR(back[0].detection.image_box->y2, 220, 1e-9);
-  // A value whose text does not fit is an error, never a cut-off line.
+  // A value of any magnitude is written whole, never cut off: 15 fields, the last intact.
   KittiDetection huge = a;
   huge.detection.box.x = 1e300;
-  EXPECT_THROW(format_kitti_detection(huge), std::invalid_argument);
+  const std::string line = format_kitti_detection(huge);
+  EXPECT_EQ(std::count(line.begin(), line.end(), ','), 14);
+  EXPECT_GT(line.size(), 300u);
+  EXPECT_NE(line.find(",1000000000000000052504760255204420248704468581108159154915854115111802457"), std::string::npos)
+      << line;
 }
 
 TEST(KittiCalib, WriteReadRoundTripIsExact) {

@@ -7,6 +7,10 @@
 #include "mot3d/names.hpp"
 #include "mot3d/viewer/colormap.hpp"
 
+#include "mot3d/io/input_file.hpp"
+#include "mot3d/io/limits.hpp"
+
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -161,11 +165,7 @@ Style parse_style(const std::string& yaml_text, const std::string& name) {
 }
 
 Style load_style(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw io::ParseError(path, 0, "cannot open style file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_style(ss.str(), path);
+  return parse_style(io::read_input_file(path, io::limits::kMaxTextFileBytes), path);
 }
 
 }  // namespace mot3d::viewer

@@ -1,5 +1,7 @@
 #include "mot3d/viewer/temporary_file.hpp"
 
+#include "mot3d/io/output_run.hpp"
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -13,6 +15,7 @@ TemporaryFile::TemporaryFile(std::string final_path, std::string temporary)
   if (final_.empty()) throw std::invalid_argument("TemporaryFile: empty path");
   if (temp_.empty()) temp_ = final_ + ".tmp." + std::to_string(::getpid());
   if (temp_ == final_) throw std::invalid_argument(final_ + ": the temporary must differ from the final path");
+  io::register_temporary(temp_);  // removed on SIGINT/SIGTERM too
 }
 
 TemporaryFile::~TemporaryFile() { discard(); }
@@ -21,6 +24,7 @@ void TemporaryFile::discard() noexcept {
   if (done_) return;
   done_ = true;
   ::unlink(temp_.c_str());  // ENOENT (never created) is fine
+  io::unregister_temporary(temp_);
 }
 
 void TemporaryFile::commit() {
@@ -31,6 +35,7 @@ void TemporaryFile::commit() {
     throw std::runtime_error(final_ + ": cannot rename " + temp_ + " onto it: " + reason);
   }
   done_ = true;
+  io::unregister_temporary(temp_);
 }
 
 }  // namespace mot3d::viewer

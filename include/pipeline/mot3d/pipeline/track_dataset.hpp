@@ -32,7 +32,9 @@ struct TrackSummary {
   double seconds = 0;  ///< wall time of the tracking (after reading the inputs)
 };
 
-/// Reads and checks every input before anything is written, then tracks. `progress`
+/// Reads and checks every input before anything is written, then tracks into staging
+/// folders (io::OutputRun) that are renamed into place only when every sequence
+/// succeeded; a second run into the same folder fails at once. `progress`
 /// (optional) is called after each sequence with (done, total, name), serialised.
 TrackSummary track_kitti_dataset(const KittiTrackJob& job,
                                  const std::function<void(int, int, const std::string&)>& progress = {});
