@@ -11,11 +11,16 @@ std::string frame_file_name(std::int64_t frame, const char* extension) {
   return buf;
 }
 
-FrameSink::FrameSink(std::string frames_dir, int png_level, VideoWriter* video, bool async, std::size_t max_queued)
-    : dir_(std::move(frames_dir)), level_(png_level), video_(video), max_queued_(std::max<std::size_t>(1, max_queued)),
-      async_(async) {
+FrameSink::FrameSink(std::string frames_dir, int png_level, VideoInput video, bool async, std::size_t max_queued)
+    : dir_(std::move(frames_dir)), level_(png_level), video_(std::move(video)),
+      max_queued_(std::max<std::size_t>(1, max_queued)), async_(async) {
   if (async_) worker_ = std::thread([this] { run(); });
 }
+
+FrameSink::FrameSink(std::string frames_dir, int png_level, VideoWriter* video, bool async, std::size_t max_queued)
+    : FrameSink(std::move(frames_dir), png_level,
+                video ? VideoInput([video](const Image& image) { video->write(image); }) : VideoInput(), async,
+                max_queued) {}
 
 FrameSink::~FrameSink() {
   if (!async_) return;
@@ -29,7 +34,7 @@ FrameSink::~FrameSink() {
 
 void FrameSink::encode(std::int64_t frame, const Image& image) {
   if (!dir_.empty()) write_png(dir_ + "/" + frame_file_name(frame, ".png"), image, level_);
-  if (video_) video_->write(image);
+  if (video_) video_(image);
 }
 
 void FrameSink::push(std::int64_t frame, Image image) {

@@ -1,5 +1,5 @@
-// Frame output: frames pushed here are written as PNG (atomically) and/or fed to a
-// VideoWriter. Asynchronous, a worker thread encodes frame N while N+1 renders (on the
+// Frame output: frames pushed here are written as PNG (atomically) and/or fed to a video
+// encoder (VideoWriter::write). Asynchronous, a worker thread encodes frame N while N+1 renders (on the
 // idle 2-core machine 50 ms instead of 57 ms per frame, bench/render_bench.cpp);
 // synchronous, push() encodes on the caller's thread (simpler to reason about when the
 // machine is busy with other work, where the extra thread competes with llvmpipe's).
@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <deque>
 #include <exception>
+#include <functional>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -21,7 +22,11 @@ namespace mot3d::viewer {
 
 class FrameSink {
  public:
-  /// frames_dir empty: no PNG files; video null: no video. PNGs are DIR/NNNNNN.png.
+  /// Receives each frame in order on the encoding thread (e.g. VideoWriter::write).
+  using VideoInput = std::function<void(const Image&)>;
+  /// frames_dir empty: no PNG files; video empty: no video. PNGs are DIR/NNNNNN.png.
+  FrameSink(std::string frames_dir, int png_level, VideoInput video, bool async, std::size_t max_queued = 2);
+  /// Convenience: frames go to `video` (null: none), which must outlive the sink.
   FrameSink(std::string frames_dir, int png_level, VideoWriter* video, bool async, std::size_t max_queued = 2);
   ~FrameSink();
   FrameSink(const FrameSink&) = delete;
@@ -40,7 +45,7 @@ class FrameSink {
 
   std::string dir_;
   int level_;
-  VideoWriter* video_;
+  VideoInput video_;
   std::size_t max_queued_;
   mutable std::mutex m_;
   std::condition_variable cv_;
