@@ -6,6 +6,7 @@
 #include "shared_data.hpp"
 
 #include "mot3d/viewer/encode.hpp"
+#include "mot3d/viewer/frame_sink.hpp"
 
 #include <gtest/gtest.h>
 
@@ -112,6 +113,37 @@ TEST(Video, KnownSequenceDecodesBackFrameByFrame) {
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   ASSERT_NE(bytes.find("moov"), std::string::npos);
   EXPECT_LT(bytes.find("moov"), bytes.find("mdat"));
+  fs::remove_all(dir);
+}
+
+// The overlapped path of `mot3d render`: FrameSink's worker feeds the encoder, in order;
+// an encoder error on the worker reaches the caller and leaves no file.
+TEST(Video, FrameSinkWorkerEncodesInOrderAndReportsErrors) {
+  const std::string dir = test::temp_dir("video_sink");
+  {
+    VideoWriter v(dir + "/a.mp4", 64, 48, VideoOptions{});
+    {
+      FrameSink sink("", 1, &v, /*async=*/true);
+      for (int i = 0; i < 7; ++i) sink.push(i, two_colours(64, 48, colour_of_frame(i), colour_of_frame(i)));
+      sink.finish();
+    }
+    v.close();
+  }
+  const test::DecodedMedia m = test::decode_media(dir + "/a.mp4");
+  ASSERT_EQ(m.frames.size(), 7u) << m.error;
+  for (std::size_t i = 0; i < 7; ++i) EXPECT_TRUE(near(m.rgb(i, 32, 24), colour_of_frame(static_cast<int>(i)), 6)) << i;
+  std::atomic<bool> stop{false};
+  VideoOptions o;
+  o.stop = &stop;
+  const std::string e = error_of([&] {
+    VideoWriter v(dir + "/b.mp4", 64, 48, o);
+    FrameSink sink("", 1, &v, /*async=*/true);
+    stop = true;
+    for (int i = 0; i < 10; ++i) sink.push(i, two_colours(64, 48, {1, 2, 3}, {4, 5, 6}));
+    sink.finish();
+  });
+  EXPECT_EQ(e, dir + "/b.mp4: interrupted");
+  EXPECT_EQ(files_in(dir), std::set<std::string>{"a.mp4"});
   fs::remove_all(dir);
 }
 
@@ -263,6 +295,14 @@ TEST(Video, InterruptStopsAndRemovesTheTemporary) {
   EXPECT_EQ(e, dir + "/v.mp4: interrupted");
   EXPECT_TRUE(files_in(dir).empty());
   stop = false;
+  {  // a caller that ignores the error cannot close() its way to a file
+    VideoWriter v(dir + "/u.mp4", 64, 48, o);
+    stop = true;
+    EXPECT_THROW(v.write(two_colours(64, 48, {1, 2, 3}, {4, 5, 6})), std::runtime_error);
+    stop = false;
+    EXPECT_THROW(v.close(), std::logic_error);
+  }
+  EXPECT_TRUE(files_in(dir).empty());
   const std::string e2 = error_of([&] {
     VideoWriter v(dir + "/w.mp4", 64, 48, o);
     v.write(two_colours(64, 48, {1, 2, 3}, {4, 5, 6}));

@@ -30,7 +30,7 @@ void TemporaryFile::commit() {
     discard();
     throw std::runtime_error(final_ + ": cannot rename " + temp_ + " onto it: " + reason);
   }
-  done_ = true;
+  done_ = committed_ = true;
 }
 
 }  // namespace mot3d::viewer

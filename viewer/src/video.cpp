@@ -196,7 +196,8 @@ void VideoWriter::write(const Image& frame) {
 }
 
 void VideoWriter::close() {
-  if (!enc_) return;
+  if (temp_.committed()) return;
+  if (!enc_) throw std::logic_error(path_ + ": VideoWriter::close after an error");
   if (stop_ && stop_->load()) fail("interrupted", 0);
   if (frames_ == 0) fail("no frames were written", 0);
   Encoder& e = *enc_;

@@ -44,7 +44,8 @@ class VideoWriter {
 
   /// Encodes one RGB frame of the constructor's size.
   void write(const Image& frame);
-  /// Flushes the encoder, finishes the MP4 and renames it onto path(). Idempotent.
+  /// Flushes the encoder, finishes the MP4 and renames it onto path(). Idempotent once it
+  /// succeeded; after an error (already thrown by write() or close()) it throws logic_error.
   void close();
   int frames_written() const { return frames_; }
   const std::string& path() const { return path_; }

@@ -21,10 +21,11 @@ class TemporaryFile {
   void commit();
   /// Removes path() now (idempotent; a later commit() throws).
   void discard() noexcept;
+  bool committed() const { return committed_; }
 
  private:
   std::string final_, temp_;
-  bool done_ = false;
+  bool done_ = false, committed_ = false;
 };
 
 }  // namespace mot3d::viewer
