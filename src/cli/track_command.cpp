@@ -5,6 +5,7 @@
 #include "progress.hpp"
 
 #include "mot3d/io/config_yaml.hpp"
+#include "mot3d/io/dataset_layout.hpp"
 #include "mot3d/io/kitti_sequence.hpp"
 #include "mot3d/io/trace_io.hpp"
 
@@ -35,21 +36,6 @@ struct TrackOptions {
   int jobs = 0;
 };
 
-// Detection files of one class: DIR/<prefix>_<Class>/ if such a folder exists, else DIR.
-std::string class_folder(const std::string& dir, Category c) {
-  const std::string suffix = std::string("_") + to_string(c);
-  std::vector<std::string> hits;
-  for (const auto& e : fs::directory_iterator(dir))
-    if (e.is_directory()) {
-      const std::string n = e.path().filename().string();
-      if (n.size() > suffix.size() && n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0)
-        hits.push_back(e.path().string());
-    }
-  std::sort(hits.begin(), hits.end());
-  if (hits.size() > 1) throw std::invalid_argument(dir + ": several folders end in " + suffix);
-  return hits.empty() ? dir : hits.front();
-}
-
 TrackerConfig build_config(const TrackOptions& o) {
   TrackerConfig cfg = o.config.empty() ? preset(o.preset) : io::load_tracker_config(o.config);
   if (!o.solver.empty()) io::apply_override(cfg, "solver=" + o.solver);
@@ -74,7 +60,7 @@ int run_track(const TrackOptions& o) {
 
   // Gather and parse every input before writing anything.
   std::vector<std::pair<Category, std::string>> folders;
-  for (Category c : cats) folders.emplace_back(c, class_folder(o.detections, c));
+  for (Category c : cats) folders.emplace_back(c, io::class_folder(o.detections, c));
   std::vector<std::string> names = o.sequences.empty() ? std::vector<std::string>{} : split_list(o.sequences);
   if (names.empty()) {
     std::set<std::string> all;
