@@ -59,7 +59,7 @@ TEST(Compare, IdenticalSetsAgreeEverywhere) {
   EXPECT_EQ(r.total.matched, 20);
   EXPECT_EQ(r.total.frames, 10);
   EXPECT_EQ(r.total.differing_frames, 0);
-  EXPECT_DOUBLE_EQ(r.total.mean_iou(), 1.0);
+  EXPECT_NEAR(r.total.mean_iou(), 1.0, 1e-12);
   EXPECT_TRUE(r.differences.empty());
 }
 

@@ -1,6 +1,6 @@
 // The evaluator on the committed fixture (tests/eval/fixture): two hand-made sequences
-// whose expected metrics were computed by AB3DMOT's unmodified evaluate.py (see the
-// fixture's README.md). Needs nothing outside the repository.
+// whose expected metrics were computed by AB3DMOT's unmodified evaluate.py, and HOTA by
+// TrackEval's (see the fixture's README.md). Needs nothing outside the repository.
 #include "mot3d/eval.hpp"
 
 #include <gtest/gtest.h>
@@ -101,6 +101,24 @@ TEST(EvalFixture, EveryMetricAgreesWithTheReferenceEvaluator) {
     EXPECT_EQ(c.tracker_boxes, b["TRK_total"].get<long>());
     EXPECT_EQ(c.tracker_ignored, b["TRK_ignored"].get<long>());
     EXPECT_EQ(r.tracker_trajectories, b["TRK_trajectories"].get<long>());
+
+    // HOTA (all result boxes): TrackEval's HOTA class on evaluate.py's first-pass ignore
+    // decisions, full double precision; our sums may round differently in the last bits.
+    const json& h = e["hota"];
+    const eval::Hota& m = r.hota;
+    EXPECT_NEAR(m.hota, h["HOTA"].get<double>(), 1e-9);
+    EXPECT_NEAR(m.deta, h["DetA"].get<double>(), 1e-9);
+    EXPECT_NEAR(m.assa, h["AssA"].get<double>(), 1e-9);
+    EXPECT_NEAR(m.loca, h["LocA"].get<double>(), 1e-9);
+    EXPECT_NEAR(m.detre, h["DetRe"].get<double>(), 1e-9);
+    EXPECT_NEAR(m.detpr, h["DetPr"].get<double>(), 1e-9);
+    EXPECT_NEAR(m.assre, h["AssRe"].get<double>(), 1e-9);
+    EXPECT_NEAR(m.asspr, h["AssPr"].get<double>(), 1e-9);
+    for (int a = 0; a < eval::kHotaAlphas; ++a) {
+      EXPECT_EQ(m.tp_a[a], h["HOTA_TP"][a].get<long>()) << "alpha " << a;
+      EXPECT_EQ(m.fn_a[a], h["HOTA_FN"][a].get<long>()) << "alpha " << a;
+      EXPECT_EQ(m.fp_a[a], h["HOTA_FP"][a].get<long>()) << "alpha " << a;
+    }
   }
 }
 
