@@ -6,7 +6,6 @@
 #include "mot3d/io/errors.hpp"
 
 #include <algorithm>
-#include <map>
 #include <numeric>
 #include <stdexcept>
 #include <tuple>
