@@ -21,4 +21,5 @@ int main(int argc, char** argv) {
   // Listed in --help; they never run here (wants_visual sends them to the plugin).
   for (const auto& c : kVisualCommands) app.add_subcommand(c.name, c.description);
   return run_app(app, argc, argv);
+  add_compare_command(app);
 }

@@ -16,9 +16,12 @@ bool ends_with_class(const std::string& name, Category c) {
   return name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
+}  // namespace
+
 std::string class_folder(const std::string& dir, Category c) {
   std::vector<std::string> hits;
-  for (const auto& e : fs::directory_iterator(dir))
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec))
     if (e.is_directory() && ends_with_class(e.path().filename().string(), c)) hits.push_back(e.path().string());
   std::sort(hits.begin(), hits.end());
   if (hits.size() > 1)
@@ -27,7 +30,7 @@ std::string class_folder(const std::string& dir, Category c) {
   return hits.empty() ? dir : hits.front();
 }
 
-}  // namespace
+bool has_class_folder(const std::string& dir, Category c) { return class_folder(dir, c) != dir; }
 
 DetectionSource::DetectionSource(const std::string& path, const std::vector<Category>& classes)
     : path_(path), classes_(classes) {

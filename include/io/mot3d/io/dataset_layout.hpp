@@ -11,6 +11,13 @@
 
 namespace mot3d::io {
 
+/// The folder of class `c` in a KITTI-style folder: DIR/<prefix>_<Class> (e.g. pointrcnn_Car,
+/// twc_Pedestrian) when exactly one such sub-folder exists, else DIR itself (SSSS.txt files
+/// holding every class). Throws std::invalid_argument when several sub-folders end in `_<Class>`.
+std::string class_folder(const std::string& dir, Category c);
+/// True when class_folder(dir, c) is a sub-folder (its files hold class c only).
+bool has_class_folder(const std::string& dir, Category c);
+
 /// Detections given as a path: a single SSSS.txt file (one sequence, any classes), a
 /// folder of SSSS.txt files holding every class, or AB3DMOT's per-class layout
 /// DIR/<prefix>_<Class>/SSSS.txt (e.g. pointrcnn_Car). A class without its own folder
