@@ -3,7 +3,7 @@
 set -euo pipefail
 pkgs=(build-essential cmake ccache pkg-config
       libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
-      libcli11-dev nlohmann-json3-dev libyaml-cpp-dev
+      libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libsimdjson-dev
       libpcl-dev libvtk9-dev libosmesa6-dev libdeflate-dev
       ffmpeg)
 missing=()

@@ -4,7 +4,13 @@
 #include "commands.hpp"
 
 #include "mot3d/eval.hpp"
+#include "mot3d/eval/nuscenes.hpp"
+#include "mot3d/io/atomic_file.hpp"
+#include "mot3d/io/nuscenes_db.hpp"
+#include "mot3d/io/nuscenes_submission.hpp"
 
+#include <chrono>
+#include <cstdio>
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
@@ -15,13 +21,38 @@ namespace {
 
 struct EvalArgs {
   std::string format = "kitti", gt, results, category = "Car", sequences, seqmap, json, markdown;
+  std::string dataroot, version, scenes, split;
   bool markdown_header = false;
   double iou = 0.25;
   bool no_drift = false, continuity = false, quiet = false, no_per_sequence = false;
 };
 
+// nuScenes: the devkit's tracking evaluation on the database's scenes.
+void run_nuscenes(const EvalArgs& a) {
+  if (a.dataroot.empty() || a.version.empty()) throw std::invalid_argument("--format nuscenes needs --dataroot and --version");
+  if (!a.scenes.empty() && !a.split.empty()) throw std::invalid_argument("--scenes and --split exclude each other");
+  const auto t0 = std::chrono::steady_clock::now();
+  const io::nuscenes::Database db = io::nuscenes::load_database(a.dataroot, a.version);
+  const io::nuscenes::Submission sub = io::nuscenes::read_submission(a.results, io::nuscenes::SubmissionKind::Tracking);
+  std::vector<int> scenes;
+  if (!a.scenes.empty()) scenes = io::nuscenes::scenes_by_name(db, split_list(a.scenes));
+  else if (!a.split.empty()) scenes = io::nuscenes::scenes_by_name(db, io::nuscenes::read_split(a.dataroot, a.version, a.split));
+  else
+    for (std::size_t i = 0; i < db.scenes.size(); ++i) scenes.push_back(static_cast<int>(i));
+  const auto t1 = std::chrono::steady_clock::now();
+  const auto r = eval::nuscenes::evaluate_tracking(db, sub, scenes, {}, a.scenes.empty());
+  if (!a.json.empty()) io::write_file_atomic(a.json, eval::nuscenes::tracking_result_json(r));
+  if (!a.quiet) {
+    std::cout << eval::nuscenes::format_tracking_result(r);
+    std::printf("mot3d eval: %zu scenes; load %.3f s, evaluation %.3f s\n", r.scenes.size(),
+                std::chrono::duration<double>(t1 - t0).count(), r.seconds);
+  }
+}
+
 void run(const EvalArgs& a) {
-  if (a.format != "kitti") throw std::runtime_error("--format: only 'kitti' is supported");
+  if (a.format == "nuscenes") return run_nuscenes(a);
+  if (a.format != "kitti") throw std::runtime_error("--format: 'kitti' or 'nuscenes'");
+  if (a.gt.empty()) throw std::invalid_argument("--gt is required with --format kitti");
   eval::KittiEvalRequest req;
   req.gt_dir = a.gt;
   req.results_dir = a.results;
@@ -46,9 +77,14 @@ void add_eval_command(CLI::App& app) {
   auto args = std::make_shared<EvalArgs>();
   auto* cmd = app.add_subcommand("eval", "KITTI 3D MOT metrics (AB3DMOT protocol: sAMOTA, AMOTA, "
                                          "CLEAR MOT) and HOTA");
-  cmd->add_option("--format", args->format, "dataset format (kitti)")->capture_default_str();
-  cmd->add_option("--gt", args->gt, "ground-truth folder (label_02/SSSS.txt)")->required();
-  cmd->add_option("--results", args->results, "tracker output folder (SSSS.txt)")->required();
+  cmd->add_option("--format", args->format, "dataset format (kitti or nuscenes)")->capture_default_str();
+  cmd->add_option("--gt", args->gt, "ground-truth folder (label_02/SSSS.txt; kitti)");
+  cmd->add_option("--results", args->results, "tracker output folder (SSSS.txt), or the nuScenes tracking JSON")
+      ->required();
+  cmd->add_option("--dataroot", args->dataroot, "nuScenes: folder holding VERSION/ (and samples/)");
+  cmd->add_option("--version", args->version, "nuScenes: database version, e.g. v1.0-trainval");
+  cmd->add_option("--scenes", args->scenes, "nuScenes: comma-separated scene names (default: every scene)");
+  cmd->add_option("--split", args->split, "nuScenes: split name from VERSION/splits.json");
   cmd->add_option("--category", args->category, "Car, Pedestrian, Cyclist or all")->capture_default_str();
   cmd->add_option("--iou", args->iou, "3D IoU threshold of a match, in (0, 1]")->capture_default_str();
   auto* seqs = cmd->add_option("--sequences", args->sequences, "comma-separated sequences, e.g. 0000,0002");
