@@ -6,6 +6,10 @@
 
 #include "mot3d/io/config_yaml.hpp"
 #include "mot3d/io/kitti_sequence.hpp"
+#include "mot3d/io/nuscenes_db.hpp"
+#include "mot3d/io/nuscenes_submission.hpp"
+#include "mot3d/io/state_export.hpp"
+#include "mot3d/pipeline/nuscenes_track.hpp"
 #include "mot3d/io/trace_io.hpp"
 
 #include <algorithm>
@@ -14,6 +18,8 @@
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <map>
+#include <memory>
 #include <mutex>
 #include <sstream>
 #include <set>
@@ -33,6 +39,8 @@ struct TrackOptions {
   bool no_reid = false, global_only = false, cv_only = false, no_size = false, quiet = false;
   double frame_rate = 10.0;
   int jobs = 0;
+  std::string dataroot, version, scenes, split;  // nuScenes
+  std::vector<std::string> score_floors;         // nuScenes: class=score
 };
 
 // Detection files of one class: DIR/<prefix>_<Class>/ if such a folder exists, else DIR.
@@ -65,8 +73,56 @@ TrackerConfig build_config(const TrackOptions& o) {
   return cfg;
 }
 
+// nuScenes: one detection JSON in, one tracking JSON out (global frame, database timestamps).
+int run_track_nuscenes(const TrackOptions& o, bool preset_given) {
+  if (o.dataroot.empty() || o.version.empty()) throw std::invalid_argument("--format nuscenes needs --dataroot and --version");
+  if (!o.scenes.empty() && !o.split.empty()) throw std::invalid_argument("--scenes and --split exclude each other");
+  if (!o.sequences.empty()) throw std::invalid_argument("--sequences: use --scenes with --format nuscenes");
+  TrackOptions co = o;
+  if (!preset_given) co.preset = "nuscenes";
+  co.frame_rate = 2.0;  // keyframes; predict_dt = 0.5 s also gives the velocity horizon
+  pipeline::NuScenesTrackOptions opt;
+  opt.config = build_config(co);
+  for (const auto& kv : o.score_floors) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos) throw std::invalid_argument("--score-floor: expected class=score, got '" + kv + "'");
+    const std::string cls = kv.substr(0, eq);
+    pipeline::parameter_class(cls);  // throws for an unknown class
+    opt.score_floor[cls] = std::stod(kv.substr(eq + 1));
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const io::nuscenes::Database db = io::nuscenes::load_database(o.dataroot, o.version);
+  const io::nuscenes::Submission dets = io::nuscenes::read_submission(o.detections, io::nuscenes::SubmissionKind::Detection);
+  std::vector<int> scenes;
+  if (!o.scenes.empty()) scenes = io::nuscenes::scenes_by_name(db, split_list(o.scenes));
+  else if (!o.split.empty()) scenes = io::nuscenes::scenes_by_name(db, io::nuscenes::read_split(o.dataroot, o.version, o.split));
+  else
+    for (std::size_t i = 0; i < db.scenes.size(); ++i) scenes.push_back(static_cast<int>(i));
+  const auto t1 = std::chrono::steady_clock::now();
+  std::map<std::string, std::unique_ptr<io::StateExportWriter>> states;
+  if (!o.export_states.empty()) fs::create_directories(o.export_states);
+  pipeline::NuScenesFrameSink sink;
+  if (!o.export_states.empty())
+    sink = [&](const std::string& scene, const std::string& cls, const FrameResult& r, const std::vector<Detection>& d) {
+      auto& w = states[scene];
+      if (!w) w = std::make_unique<io::StateExportWriter>(o.export_states + "/" + scene + ".jsonl");
+      w->write(scene + "/" + cls, r, d);
+    };
+  pipeline::NuScenesTrackStats st;
+  const io::nuscenes::Submission out = pipeline::track_nuscenes(db, dets, scenes, opt, &st, sink);
+  io::nuscenes::write_tracking_submission(o.output, out);
+  for (auto& [scene, w] : states) w->commit();
+  const auto t2 = std::chrono::steady_clock::now();
+  if (!o.quiet)
+    std::printf("mot3d track: %d scenes, %d samples, %ld of %ld detections tracked, %ld boxes; load %.2f s, track %.2f s -> %s\n",
+                st.scenes, st.samples, st.detections_tracked, st.detections, st.boxes_written,
+                std::chrono::duration<double>(t1 - t0).count(), std::chrono::duration<double>(t2 - t1).count(),
+                o.output.c_str());
+  return 0;
+}
+
 int run_track(const TrackOptions& o) {
-  if (o.format != "kitti") throw std::invalid_argument("--format: only 'kitti' is supported");
+  if (o.format != "kitti") throw std::invalid_argument("--format: 'kitti' or 'nuscenes'");
   if (!(o.frame_rate > 0)) throw std::invalid_argument("--frame-rate must be > 0");
   if (!fs::is_directory(o.detections)) throw std::invalid_argument(o.detections + ": detection folder not found");
   const TrackerConfig cfg = build_config(o);
@@ -169,15 +225,24 @@ int run_track(const TrackOptions& o) {
 void add_track_command(CLI::App& app) {
   auto o = std::make_shared<TrackOptions>();
   auto* cmd = app.add_subcommand("track", "Track detections (KITTI format) and write KITTI result files");
-  cmd->add_option("--format", o->format, "Input format (kitti)")->capture_default_str();
-  cmd->add_option("--detections", o->detections, "Folder with <name>_<Class>/SSSS.txt or SSSS.txt detection files")
+  cmd->add_option("--format", o->format, "Input format (kitti or nuscenes)")->capture_default_str();
+  cmd->add_option("--detections", o->detections,
+                  "Folder with <name>_<Class>/SSSS.txt or SSSS.txt detection files; nuScenes: the detection JSON")
       ->required();
+  cmd->add_option("--dataroot", o->dataroot, "nuScenes: folder holding VERSION/");
+  cmd->add_option("--version", o->version, "nuScenes: database version, e.g. v1.0-trainval");
+  cmd->add_option("--scenes", o->scenes, "nuScenes: comma-separated scene names (default: every scene)");
+  cmd->add_option("--split", o->split, "nuScenes: split name from VERSION/splits.json");
+  cmd->add_option("--score-floor", o->score_floors,
+                  "nuScenes: drop detections of CLASS below SCORE (class=score; default 0.1 for every class)");
   cmd->add_option("--category", o->category, "Car, Pedestrian, Cyclist, a comma list, or all")->capture_default_str();
-  cmd->add_option("--output", o->output, "Folder for SSSS.txt results")->required();
+  cmd->add_option("--output", o->output, "Folder for SSSS.txt results; nuScenes: the tracking JSON to write")->required();
   cmd->add_option("--calib", o->calib, "Calibration folder (SSSS.txt): 2D boxes of coasting tracks from P2");
   cmd->add_option("--poses", o->poses, "Ego pose folder (SSSS.txt: frame time x y z yaw)");
   cmd->add_option("--config", o->config, "YAML configuration (see examples/config)");
-  cmd->add_option("--preset", o->preset, "kitti or nuscenes (ignored with --config)")->capture_default_str();
+  auto* preset_opt =
+      cmd->add_option("--preset", o->preset, "kitti or nuscenes (ignored with --config; nuscenes for --format nuscenes)")
+          ->capture_default_str();
   cmd->add_option("--sequences", o->sequences, "Comma-separated sequence names (default: all)");
   cmd->add_option("--solver", o->solver, "hungarian or greedy");
   cmd->add_option("--termination", o->termination, "seed (-log(c - conf)) or paper (-log(1 - conf))");
@@ -193,7 +258,10 @@ void add_track_command(CLI::App& app) {
   cmd->add_option("--trace", o->trace, "Folder for per-frame association traces (SSSS.trace.jsonl)");
   cmd->add_option("--jobs", o->jobs, "Sequences tracked in parallel (default: cores)");
   cmd->add_flag("--quiet", o->quiet, "No progress bar");
-  cmd->callback([o] { run_track(*o); });
+  cmd->callback([o, preset_opt] {
+    if (o->format == "nuscenes") run_track_nuscenes(*o, preset_opt->count() > 0);
+    else run_track(*o);
+  });
 }
 
 }  // namespace mot3d::cli
