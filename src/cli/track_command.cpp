@@ -41,6 +41,7 @@ struct TrackOptions {
   int jobs = 0;
   std::string dataroot, version, scenes, split;  // nuScenes
   std::vector<std::string> score_floors;         // nuScenes: class=score
+  bool detection_boxes = false;                  // nuScenes: write detection boxes
 };
 
 // Detection files of one class: DIR/<prefix>_<Class>/ if such a folder exists, else DIR.
@@ -80,9 +81,16 @@ int run_track_nuscenes(const TrackOptions& o, bool preset_given) {
   if (!o.sequences.empty()) throw std::invalid_argument("--sequences: use --scenes with --format nuscenes");
   TrackOptions co = o;
   if (!preset_given) co.preset = "nuscenes";
+  // The devkit averages each track's scores and interpolates its gaps, so the first box of
+  // a track and the detection score are what AMOTA rewards: report newborn tracklets and
+  // write detection scores (user --set overrides still come last).
+  if (o.config.empty())
+    co.overrides.insert(co.overrides.begin(), {"output.skip_newborn=false", "classes.Car.score=detection",
+                                               "classes.Pedestrian.score=detection", "classes.Cyclist.score=detection"});
   co.frame_rate = 2.0;  // keyframes; predict_dt = 0.5 s also gives the velocity horizon
   pipeline::NuScenesTrackOptions opt;
   opt.config = build_config(co);
+  opt.detection_boxes = o.detection_boxes;
   for (const auto& kv : o.score_floors) {
     const auto eq = kv.find('=');
     if (eq == std::string::npos) throw std::invalid_argument("--score-floor: expected class=score, got '" + kv + "'");
@@ -233,6 +241,8 @@ void add_track_command(CLI::App& app) {
   cmd->add_option("--version", o->version, "nuScenes: database version, e.g. v1.0-trainval");
   cmd->add_option("--scenes", o->scenes, "nuScenes: comma-separated scene names (default: every scene)");
   cmd->add_option("--split", o->split, "nuScenes: split name from VERSION/splits.json");
+  cmd->add_flag("--detection-boxes", o->detection_boxes,
+                "nuScenes: write the associated detection's box instead of the filtered one");
   cmd->add_option("--score-floor", o->score_floors,
                   "nuScenes: drop detections of CLASS below SCORE (class=score; default 0.1 for every class)");
   cmd->add_option("--category", o->category, "Car, Pedestrian, Cyclist, a comma list, or all")->capture_default_str();

@@ -4,6 +4,7 @@
 
 #include "nuscenes_json.hpp"
 
+#include <cstring>
 #include <filesystem>
 #include <limits>
 #include <stdexcept>
@@ -272,6 +273,15 @@ struct Loader {
   }
 
   void annotations() {
+    std::error_code ec;
+    const auto bytes = std::filesystem::file_size(path("sample_annotation"), ec);
+    if (!ec) {  // compact records are ~250 bytes: reserving for that avoids regrowth
+      const std::size_t guess = static_cast<std::size_t>(bytes / 250);
+      db.annotations.reserve(guess);
+      annotation_links.reserve(guess);
+      db.annotation_by_token.reserve(guess);
+      db.annotation_attributes.reserve(guess);
+    }
     detail::for_each_record(path("sample_annotation"), [&](object& o, const RecordContext& ctx) {
       Annotation a;
       Token prev, next;
@@ -392,10 +402,8 @@ bool parse_token(std::string_view text, Token& out) {
 
 std::size_t TokenHash::operator()(const Token& t) const noexcept {
   std::uint64_t a = 0, b = 0;
-  for (int i = 0; i < 8; ++i) {
-    a = (a << 8) | t.bytes[static_cast<std::size_t>(i)];
-    b = (b << 8) | t.bytes[static_cast<std::size_t>(i + 8)];
-  }
+  std::memcpy(&a, t.bytes.data(), 8);
+  std::memcpy(&b, t.bytes.data() + 8, 8);
   return static_cast<std::size_t>(a ^ (b * 0x9E3779B97F4A7C15ull));  // tokens are random hex already
 }
 

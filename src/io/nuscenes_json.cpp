@@ -1,6 +1,7 @@
 #include "nuscenes_json.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
@@ -150,17 +151,30 @@ class RecordCutter {
       out.push_back('{');
       break;
     }
+    // Inside the record: copy spans between the bytes that matter (quotes, escapes,
+    // brackets, newlines), which are found through a lookup table.
     int depth = 1;
-    bool in_string = false, escape = false;
+    bool in_string = false;
     while (depth > 0) {
-      int c = get();
-      if (c < 0) fail("unexpected end of file inside a record");
-      out.push_back(static_cast<char>(c));
-      if (c == '\n') ++line_;
-      if (in_string) {
-        if (escape) escape = false;
-        else if (c == '\\') escape = true;
-        else if (c == '"') in_string = false;
+      if (pos_ == len_ && !refill()) fail("unexpected end of file inside a record");
+      const char* p = buf_.data() + pos_;
+      const char* end = buf_.data() + len_;
+      const char* q = p;
+      while (q < end && !special(*q)) ++q;
+      out.append(p, q);
+      pos_ += static_cast<std::size_t>(q - p);
+      if (q == end) continue;
+      const char c = *q;
+      out.push_back(c);
+      ++pos_;
+      if (c == '\n') {
+        ++line_;
+      } else if (in_string) {
+        if (c == '"') in_string = false;
+        else if (c == '\\') {  // the escaped byte is copied as is
+          if (pos_ == len_ && !refill()) fail("unexpected end of file inside a string");
+          out.push_back(buf_[pos_++]);
+        }
       } else if (c == '"') {
         in_string = true;
       } else if (c == '{' || c == '[') {
@@ -175,15 +189,24 @@ class RecordCutter {
 
  private:
   [[noreturn]] void fail(const std::string& m) { throw ParseError(path_, line_, m); }
+  bool refill() {
+    if (!in_) return false;
+    in_.read(buf_.data(), static_cast<std::streamsize>(buf_.size()));
+    len_ = static_cast<std::size_t>(in_.gcount());
+    pos_ = 0;
+    return len_ > 0;
+  }
   int get() {
-    if (pos_ == len_) {
-      if (!in_) return -1;
-      in_.read(buf_.data(), static_cast<std::streamsize>(buf_.size()));
-      len_ = static_cast<std::size_t>(in_.gcount());
-      pos_ = 0;
-      if (len_ == 0) return -1;
-    }
+    if (pos_ == len_ && !refill()) return -1;
     return static_cast<unsigned char>(buf_[pos_++]);
+  }
+  static bool special(char c) {
+    static const auto table = [] {
+      std::array<bool, 256> t{};
+      for (unsigned char x : {'"', '\\', '{', '}', '[', ']', '\n'}) t[x] = true;
+      return t;
+    }();
+    return table[static_cast<unsigned char>(c)];
   }
 
   std::string path_;

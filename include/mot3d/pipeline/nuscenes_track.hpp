@@ -24,6 +24,9 @@ std::map<std::string, double> default_score_floors();
 struct NuScenesTrackOptions {
   TrackerConfig config = nuscenes_preset();
   std::map<std::string, double> score_floor = default_score_floors();
+  /// Write the associated detection's box (centre, size, heading) instead of the filtered
+  /// one; velocity and score are the same either way.
+  bool detection_boxes = false;
 };
 
 struct NuScenesTrackStats {
