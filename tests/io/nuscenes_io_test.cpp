@@ -1,0 +1,281 @@
+// nuScenes database and submission I/O: tokens, frames, table loading (chains, LIDAR_TOP
+// keyframes, shuffled rows), malformed files, submission round trip.
+#include "mot3d/io/errors.hpp"
+#include "mot3d/io/nuscenes_db.hpp"
+#include "mot3d/io/nuscenes_frames.hpp"
+#include "mot3d/io/nuscenes_submission.hpp"
+#include "shared_data.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+
+namespace ns = mot3d::io::nuscenes;
+
+namespace {
+
+std::string tok(int kind, int i) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%08x%08x%016x", kind, i, kind * 7 + i);
+  return buf;
+}
+
+void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+
+// A two-scene database: 3 + 2 samples, LIDAR_TOP keyframes, a CAM_FRONT keyframe and a
+// LIDAR_TOP sweep (whose poses must not be used), rows of sample/sample_data shuffled.
+std::string tiny_db(const std::string& name) {
+  const std::string root = mot3d::test::temp_dir(name), v = root + "/v1.0-tiny";
+  std::filesystem::create_directories(v);
+  write(v + "/category.json", "[{\"token\":\"" + tok(1, 0) + "\",\"name\":\"vehicle.car\",\"description\":\"\"},"
+                              "{\"token\":\"" + tok(1, 1) + "\",\"name\":\"static_object.bicycle_rack\",\"description\":\"\",\"index\":3}]");
+  write(v + "/attribute.json", "[{\"token\":\"" + tok(2, 0) + "\",\"name\":\"vehicle.moving\",\"description\":\"\"}]");
+  write(v + "/visibility.json", "[{\"token\":\"4\",\"level\":\"v80-100\",\"description\":\"\"}]");
+  write(v + "/sensor.json", "[{\"token\":\"" + tok(3, 0) + "\",\"channel\":\"LIDAR_TOP\",\"modality\":\"lidar\"},"
+                            "{\"token\":\"" + tok(3, 1) + "\",\"channel\":\"CAM_FRONT\",\"modality\":\"camera\"}]");
+  write(v + "/calibrated_sensor.json",
+        "[{\"token\":\"" + tok(4, 0) + "\",\"sensor_token\":\"" + tok(3, 0) +
+            "\",\"translation\":[0.9,0,1.8],\"rotation\":[1,0,0,0],\"camera_intrinsic\":[]},"
+            "{\"token\":\"" + tok(4, 1) + "\",\"sensor_token\":\"" + tok(3, 1) +
+            "\",\"translation\":[1.5,0,1.5],\"rotation\":[0.5,-0.5,0.5,-0.5],\"camera_intrinsic\":[[1,0,0],[0,1,0],[0,0,1]]}]");
+  write(v + "/scene.json",
+        "[{\"token\":\"" + tok(5, 0) + "\",\"log_token\":\"" + tok(6, 0) + "\",\"nbr_samples\":3,\"first_sample_token\":\"" +
+            tok(7, 0) + "\",\"last_sample_token\":\"" + tok(7, 2) + "\",\"name\":\"scene-a\",\"description\":\"x\"},"
+            "{\"token\":\"" + tok(5, 1) + "\",\"log_token\":\"" + tok(6, 0) + "\",\"nbr_samples\":2,\"first_sample_token\":\"" +
+            tok(7, 3) + "\",\"last_sample_token\":\"" + tok(7, 4) + "\",\"name\":\"scene-b\",\"description\":\"\"}]");
+  auto sample = [&](int i, int scene, int prev, int next) {
+    return "{\"token\":\"" + tok(7, i) + "\",\"timestamp\":" + std::to_string(1000000 + 500000 * i) + ",\"prev\":\"" +
+           (prev < 0 ? "" : tok(7, prev)) + "\",\"next\":\"" + (next < 0 ? "" : tok(7, next)) + "\",\"scene_token\":\"" +
+           tok(5, scene) + "\"}";
+  };
+  write(v + "/sample.json", "[\n" + sample(2, 0, 1, -1) + ",\n" + sample(0, 0, -1, 1) + ",\n" + sample(4, 1, 3, -1) + ",\n" +
+                                sample(1, 0, 0, 2) + ",\n" + sample(3, 1, -1, 4) + "\n]\n");
+  std::string sd = "[", ep = "[";
+  int d = 0;
+  auto data = [&](int smp, int calib, bool key, double x) {
+    if (d) {
+      sd += ",\n";
+      ep += ",\n";
+    }
+    sd += "{\"token\":\"" + tok(8, d) + "\",\"sample_token\":\"" + tok(7, smp) + "\",\"ego_pose_token\":\"" + tok(9, d) +
+          "\",\"calibrated_sensor_token\":\"" + tok(4, calib) + "\",\"timestamp\":" + std::to_string(1000000 + 500000 * smp) +
+          ",\"fileformat\":\"pcd\",\"is_key_frame\":" + (key ? "true" : "false") +
+          ",\"height\":0,\"width\":0,\"filename\":\"samples/LIDAR_TOP/" + tok(8, d) + ".pcd.bin\",\"prev\":\"\",\"next\":\"\"}";
+    ep += "{\"token\":\"" + tok(9, d) + "\",\"timestamp\":1,\"rotation\":[0.7071067811865476,0,0,0.7071067811865476],"
+          "\"translation\":[" + std::to_string(x) + ",20,0]}";
+    ++d;
+  };
+  for (int smp : {3, 0, 4, 2, 1}) {
+    data(smp, 1, true, 999);       // camera keyframe
+    data(smp, 0, false, 888);      // lidar sweep
+    data(smp, 0, true, 10.0 * smp);  // the LIDAR_TOP keyframe
+  }
+  write(v + "/sample_data.json", sd + "]");
+  write(v + "/ego_pose.json", ep + "]");
+  write(v + "/instance.json", "[{\"token\":\"" + tok(10, 0) + "\",\"category_token\":\"" + tok(1, 0) +
+                                  "\",\"nbr_annotations\":2,\"first_annotation_token\":\"" + tok(11, 0) +
+                                  "\",\"last_annotation_token\":\"" + tok(11, 1) + "\"},"
+                                  "{\"token\":\"" + tok(10, 1) + "\",\"category_token\":\"" + tok(1, 1) +
+                                  "\",\"nbr_annotations\":1,\"first_annotation_token\":\"" + tok(11, 2) +
+                                  "\",\"last_annotation_token\":\"" + tok(11, 2) + "\"}]");
+  auto ann = [&](int i, int smp, int inst, int prev, int next, double x) {
+    return "{\n\"token\": \"" + tok(11, i) + "\",\n\"sample_token\": \"" + tok(7, smp) + "\",\n\"instance_token\": \"" +
+           tok(10, inst) + "\",\n\"visibility_token\": \"4\",\n\"attribute_tokens\": [\"" + tok(2, 0) +
+           "\"],\n\"translation\": [" + std::to_string(x) + ", 21.5, 0.8],\n\"size\": [1.9, 4.5, 1.6],\n"
+           "\"rotation\": [0.9238795325112867, 0.0, 0.0, 0.3826834323650898],\n\"prev\": \"" +
+           (prev < 0 ? "" : tok(11, prev)) + "\",\n\"next\": \"" + (next < 0 ? "" : tok(11, next)) +
+           "\",\n\"num_lidar_pts\": 12,\n\"num_radar_pts\": 1\n}";
+  };
+  write(v + "/sample_annotation.json", "[\n" + ann(1, 1, 0, 0, -1, 13) + ",\n" + ann(2, 1, 1, -1, -1, 5) + ",\n" +
+                                           ann(0, 0, 0, -1, 1, 12) + "\n]\n");
+  return root;
+}
+
+std::string read_error(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const mot3d::io::ParseError& e) {
+    return e.what();
+  }
+  return "(no ParseError)";
+}
+
+}  // namespace
+
+TEST(NuScenesToken, ParsesHexAndEmpty) {
+  ns::Token t;
+  ASSERT_TRUE(ns::parse_token("00112233445566778899aabbccddeeff", t));
+  EXPECT_TRUE(t.set);
+  EXPECT_EQ(t.str(), "00112233445566778899aabbccddeeff");
+  ASSERT_TRUE(ns::parse_token("00112233445566778899AABBCCDDEEFF", t));
+  EXPECT_EQ(t.str(), "00112233445566778899aabbccddeeff");
+  ASSERT_TRUE(ns::parse_token("", t));
+  EXPECT_FALSE(t.set);
+  EXPECT_FALSE(ns::parse_token("0011", t));
+  EXPECT_FALSE(ns::parse_token("g0112233445566778899aabbccddeeff", t));
+}
+
+TEST(NuScenesFrames, BoxRoundTripThroughTheGroundPlaneFrame) {
+  for (double yaw : {0.0, 0.3, -2.9, 3.1, 1.5707963267948966}) {
+    const ns::Vec3 t{401.5, -1120.25, 0.9}, wlh{1.9, 4.6, 1.7};
+    const ns::Quat q = ns::quaternion_of_yaw(yaw);
+    const mot3d::Box3D b = ns::to_box3d(t, wlh, q);
+    EXPECT_DOUBLE_EQ(b.x, 401.5);
+    EXPECT_DOUBLE_EQ(b.y, -1120.25);
+    EXPECT_DOUBLE_EQ(b.l, 4.6);  // size is [w, l, h]
+    EXPECT_DOUBLE_EQ(b.w, 1.9);
+    EXPECT_NEAR(b.yaw, yaw, 1e-12);
+    ns::Vec3 t2, wlh2;
+    ns::Quat q2;
+    ns::from_box3d(b, t2, wlh2, q2);
+    EXPECT_EQ(t2, t);
+    EXPECT_EQ(wlh2, wlh);
+    for (int i = 0; i < 4; ++i) EXPECT_NEAR(q2[static_cast<std::size_t>(i)], q[static_cast<std::size_t>(i)], 1e-12);
+  }
+  // -q is the same rotation; a nuScenes quaternion of 45 degrees about +z.
+  EXPECT_NEAR(ns::yaw_of({-0.9238795325112867, 0, 0, -0.3826834323650898}), M_PI / 4, 1e-12);
+  EXPECT_NEAR(ns::yaw_of({0.9238795325112867, 0, 0, 0.3826834323650898}), M_PI / 4, 1e-12);
+}
+
+TEST(NuScenesDb, LoadsChainsKeyframesAndAnnotationsFromShuffledRows) {
+  const ns::Database db = ns::load_database(tiny_db("nsdb"), "v1.0-tiny");
+  ASSERT_EQ(db.scenes.size(), 2u);
+  const ns::Scene& a = db.scenes[0];
+  ASSERT_EQ(a.samples.size(), 3u);
+  for (int k = 0; k < 3; ++k)
+    EXPECT_EQ(db.samples[static_cast<std::size_t>(a.samples[static_cast<std::size_t>(k)])].token.str(), tok(7, k));
+  ASSERT_EQ(db.keyframes.size(), 5u);  // LIDAR_TOP keyframes only
+  for (int k = 0; k < 3; ++k) {
+    const ns::Sample& s = db.samples[static_cast<std::size_t>(a.samples[static_cast<std::size_t>(k)])];
+    const ns::LidarKeyframe& kf = db.lidar_of(s);
+    EXPECT_DOUBLE_EQ(kf.ego_translation[0], 10.0 * k) << "the sweep's or the camera's pose was taken";
+    EXPECT_DOUBLE_EQ(kf.sensor_translation[2], 1.8);
+    EXPECT_NEAR(ns::ego_pose_of(kf).yaw, M_PI / 2, 1e-12);
+  }
+  const ns::Sample& s1 = db.samples[static_cast<std::size_t>(a.samples[1])];
+  ASSERT_EQ(s1.annotations.size(), 2u);  // file order within the sample
+  EXPECT_EQ(db.annotations[static_cast<std::size_t>(s1.annotations[0])].token.str(), tok(11, 1));
+  EXPECT_EQ(db.annotations[static_cast<std::size_t>(s1.annotations[1])].token.str(), tok(11, 2));
+  const ns::Annotation& car = db.annotations[static_cast<std::size_t>(s1.annotations[0])];
+  EXPECT_EQ(db.category_of(car)->name, "vehicle.car");
+  EXPECT_EQ(car.num_lidar_pts, 12);
+  EXPECT_EQ(car.num_radar_pts, 1);
+  EXPECT_EQ(car.attributes_count, 1);
+  EXPECT_EQ(db.attributes[static_cast<std::size_t>(db.annotation_attributes[car.attributes_begin])].name, "vehicle.moving");
+  EXPECT_EQ(db.visibilities[static_cast<std::size_t>(car.visibility)].level, "v80-100");
+  ASSERT_GE(car.prev, 0);
+  EXPECT_EQ(db.annotations[static_cast<std::size_t>(car.prev)].token.str(), tok(11, 0));
+  EXPECT_EQ(db.categories[static_cast<std::size_t>(db.annotations[static_cast<std::size_t>(s1.annotations[1])].category)].index, 3);
+  EXPECT_EQ(ns::scenes_by_name(db, {"scene-b"}), std::vector<int>{1});
+  EXPECT_THROW(ns::scenes_by_name(db, {"scene-z"}), std::invalid_argument);
+}
+
+TEST(NuScenesDb, MalformedTablesNameFileLineAndRecord) {
+  const std::string root = tiny_db("nsbad");
+  const std::string anns = root + "/v1.0-tiny/sample_annotation.json";
+  std::ifstream in(anns);
+  const std::string good((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto with = [&](const std::string& from, const std::string& to) {
+    std::string s = good;
+    const auto p = s.rfind(from);
+    EXPECT_NE(p, std::string::npos) << from;
+    s.replace(p, from.size(), to);
+    write(anns, s);
+    return read_error([&] { ns::load_database(root, "v1.0-tiny"); });
+  };
+  // The third record starts on line 30 ("[" on line 1, 14 lines per record).
+  EXPECT_EQ(with("\"num_radar_pts\": 1", "\"num_radar_pts\": -1"),
+            anns + ":30: record 2: 'num_radar_pts' = -1 is outside [0, 1073741824]");
+  EXPECT_EQ(with("\"size\": [1.9, 4.5, 1.6]", "\"size\": [1.9, 4.5]"),
+            anns + ":30: record 2: 'size' must have 3 numbers, has 2");
+  EXPECT_EQ(with("\"num_radar_pts\": 1\n", "\"x\": 1\n"), anns + ":30: record 2: missing field 'num_radar_pts'");
+  EXPECT_EQ(with("\"instance_token\": \"" + tok(10, 0), "\"instance_token\": \"" + tok(10, 7)),
+            anns + ":30: record 2: 'instance_token' " + tok(10, 7) + " is not in instance.json");
+  EXPECT_EQ(with("\"rotation\": [0.9238795325112867", "\"rotation\": [0.5"),
+            anns + ":30: record 2: 'rotation' is not a unit quaternion (norm 0.629640)");
+  EXPECT_NE(with("\n]\n", "\n"), "(no ParseError)");  // truncated file
+  EXPECT_EQ(with("\"token\": \"" + tok(11, 0) + "\"", "\"token\": \"xyz\""),
+            anns + ":30: record 2: 'token' is not a token (32 hex digits or \"\"): \"xyz\"");
+  write(anns, good);
+  EXPECT_NO_THROW(ns::load_database(root, "v1.0-tiny"));
+  EXPECT_THROW(ns::load_database(root, "v1.0-none"), std::runtime_error);
+}
+
+TEST(NuScenesSubmission, TrackingRoundTripAndWriterChecks) {
+  ns::Submission sub;
+  sub.meta = {{"use_lidar", true}, {"use_camera", false}};
+  ns::Token a, b;
+  ns::parse_token(tok(7, 0), a);
+  ns::parse_token(tok(7, 1), b);
+  ns::SubmissionBox x;
+  x.translation = {400.125, 1100.5, 0.75};
+  x.size = {1.9, 4.6, 1.7};
+  x.rotation = ns::quaternion_of_yaw(0.4);
+  x.velocity = {1.5, -0.25};
+  x.name = "car";
+  x.score = 0.625;
+  x.tracking_id = "trk \"7\"";
+  sub.add_sample(a, {x});
+  sub.add_sample(b, {});
+  const std::string dir = mot3d::test::temp_dir("nssub");
+  ns::write_tracking_submission(dir + "/t.json", sub);
+  const ns::Submission back = ns::read_submission(dir + "/t.json", ns::SubmissionKind::Tracking);
+  ASSERT_EQ(back.samples.size(), 2u);
+  EXPECT_EQ(back.meta, sub.meta);
+  ASSERT_EQ(back.find(a)->size(), 1u);
+  EXPECT_TRUE(back.find(b)->empty());
+  const ns::SubmissionBox& y = back.find(a)->front();
+  EXPECT_EQ(y.translation, x.translation);
+  EXPECT_EQ(y.rotation, x.rotation);  // shortest round-trip formatting: exact
+  EXPECT_EQ(y.velocity, x.velocity);
+  EXPECT_EQ(y.tracking_id, x.tracking_id);
+  EXPECT_EQ(y.score, 0.625);
+  // A track id that changes class is refused, nothing is written.
+  ns::SubmissionBox z = x;
+  z.name = "truck";
+  sub.boxes[1] = {z};
+  EXPECT_THROW(ns::write_tracking_submission(dir + "/u.json", sub), std::invalid_argument);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/u.json"));
+}
+
+TEST(NuScenesSubmission, ReaderRejectsWhatTheDevkitRejects) {
+  const std::string dir = mot3d::test::temp_dir("nssubbad"), p = dir + "/r.json";
+  const std::string key = tok(7, 0);
+  auto box = [&](const std::string& name, const std::string& sample, const std::string& score) {
+    return "{\"sample_token\":\"" + sample + "\",\"translation\":[1,2,3],\"size\":[1,2,3],\"rotation\":[1,0,0,0],"
+           "\"velocity\":[0,0],\"tracking_id\":\"a\",\"tracking_name\":\"" + name + "\",\"tracking_score\":" + score + "}";
+  };
+  auto err = [&](const std::string& results) {
+    write(p, "{\"meta\":{\"use_lidar\":true},\n\"results\":{\"" + key + "\":[\n" + results + "]}}");
+    return read_error([&] { ns::read_submission(p, ns::SubmissionKind::Tracking, 2); });
+  };
+  EXPECT_EQ(err(box("car", key, "0.5")), "(no ParseError)");
+  EXPECT_EQ(err(box("barrier", key, "0.5")),
+            p + ":3: sample " + key + ": box 0: tracking_name \"barrier\" is not a nuScenes tracking class");
+  EXPECT_EQ(err(box("car", tok(7, 1), "0.5")), p + ":3: sample " + key + ": box 0: 'sample_token' differs from its key in 'results'");
+  EXPECT_EQ(err(box("car", key, "\"high\"")), p + ":3: sample " + key + ": box 0: 'tracking_score' must be a number");
+  EXPECT_EQ(err(box("car", key, "1") + ",\n" + box("car", key, "1") + ",\n" + box("car", key, "1")),
+            p + ":5: sample " + key + " has more than 2 boxes");
+  write(p, "{\"results\":{}}");
+  EXPECT_EQ(read_error([&] { ns::read_submission(p, ns::SubmissionKind::Tracking); }), p + ":0: missing 'meta'");
+}
+
+TEST(NuScenesDb, LoadsTheSyntheticReferenceDatabases) {
+  MOT3D_REQUIRE_SHARED("reference/nuscenes_synthetic/edge");
+  // Row counts from each case's expected_metrics.json -> counts (edge shuffles its rows).
+  const std::map<std::string, std::array<std::size_t, 4>> expect{
+      {"basic", {2, 80, 2279, 80}}, {"edge", {2, 50, 763, 50}}, {"dense", {1, 40, 5665, 40}}, {"perfect", {2, 60, 2014, 60}}};
+  for (const auto& [name, n] : expect) {
+    const ns::Database db = ns::load_database(mot3d::test::shared_path("reference/nuscenes_synthetic/" + name), "v1.0-synthetic");
+    EXPECT_EQ(db.scenes.size(), n[0]) << name;
+    EXPECT_EQ(db.samples.size(), n[1]) << name;
+    EXPECT_EQ(db.annotations.size(), n[2]) << name;
+    EXPECT_EQ(db.keyframes.size(), n[3]) << name;
+    for (const ns::Scene& s : db.scenes)
+      for (std::size_t k = 1; k < s.samples.size(); ++k)
+        EXPECT_LT(db.samples[static_cast<std::size_t>(s.samples[k - 1])].timestamp_us,
+                  db.samples[static_cast<std::size_t>(s.samples[k])].timestamp_us);
+  }
+}
