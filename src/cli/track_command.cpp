@@ -59,8 +59,9 @@ std::string class_folder(const std::string& dir, Category c) {
   return hits.empty() ? dir : hits.front();
 }
 
-TrackerConfig build_config(const TrackOptions& o) {
-  TrackerConfig cfg = o.config.empty() ? preset(o.preset) : io::load_tracker_config(o.config);
+// `base` replaces the named preset when given (and no --config file).
+TrackerConfig build_config(const TrackOptions& o, const TrackerConfig* base = nullptr) {
+  TrackerConfig cfg = !o.config.empty() ? io::load_tracker_config(o.config) : base ? *base : preset(o.preset);
   if (!o.solver.empty()) io::apply_override(cfg, "solver=" + o.solver);
   if (!o.termination.empty()) io::apply_override(cfg, "termination=" + o.termination);
   if (!o.score.empty()) io::apply_override(cfg, "output.score=" + o.score);
@@ -81,15 +82,10 @@ int run_track_nuscenes(const TrackOptions& o, bool preset_given) {
   if (!o.sequences.empty()) throw std::invalid_argument("--sequences: use --scenes with --format nuscenes");
   TrackOptions co = o;
   if (!preset_given) co.preset = "nuscenes";
-  // The devkit averages each track's scores and interpolates its gaps, so the first box of
-  // a track and the detection score are what AMOTA rewards: report newborn tracklets and
-  // write detection scores (user --set overrides still come last).
-  if (o.config.empty())
-    co.overrides.insert(co.overrides.begin(), {"output.skip_newborn=false", "classes.Car.score=detection",
-                                               "classes.Pedestrian.score=detection", "classes.Cyclist.score=detection"});
-  co.frame_rate = 2.0;  // keyframes; predict_dt = 0.5 s also gives the velocity horizon
+  co.frame_rate = 2.0;  // keyframes: predict_dt = 0.5 s, the velocity horizon
   pipeline::NuScenesTrackOptions opt;
-  opt.config = build_config(co);
+  const TrackerConfig base = pipeline::nuscenes_tracking_config(preset(co.preset));
+  opt.config = build_config(co, &base);
   opt.detection_boxes = o.detection_boxes;
   for (const auto& kv : o.score_floors) {
     const auto eq = kv.find('=');

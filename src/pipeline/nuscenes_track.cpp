@@ -17,6 +17,13 @@ Category parameter_class(const std::string& c) {
   throw std::invalid_argument("'" + c + "' is not a nuScenes tracking class");
 }
 
+TrackerConfig nuscenes_tracking_config(TrackerConfig base) {
+  base.output.skip_newborn = false;
+  for (auto& c : base.classes) c.score = ReportScore::Detection;
+  base.predict_dt = 0.5;  // keyframe period, seconds: the velocity horizon
+  return base;
+}
+
 std::map<std::string, double> default_score_floors() {
   std::map<std::string, double> f;
   for (const auto& c : ns::tracking_classes()) f[c] = 0.1;

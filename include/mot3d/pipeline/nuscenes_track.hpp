@@ -21,8 +21,13 @@ Category parameter_class(const std::string& tracking_class);
 /// Detection score floors per tracking class (detections below are dropped before tracking).
 std::map<std::string, double> default_score_floors();
 
+/// `base` (the nuscenes preset by default) with the output the devkit rewards: it averages
+/// each track's scores and interpolates its gaps, so newborn tracklets are reported and
+/// every class writes the detection score.
+TrackerConfig nuscenes_tracking_config(TrackerConfig base = nuscenes_preset());
+
 struct NuScenesTrackOptions {
-  TrackerConfig config = nuscenes_preset();
+  TrackerConfig config = nuscenes_tracking_config();
   std::map<std::string, double> score_floor = default_score_floors();
   /// Write the associated detection's box (centre, size, heading) instead of the filtered
   /// one; velocity and score are the same either way.

@@ -1,0 +1,146 @@
+// nuScenes tracking pipeline: a scripted object, the synthetic cases end to end through
+// the evaluator, and the CLI (track -> eval, malformed input).
+#include "mot3d/eval/nuscenes.hpp"
+#include "mot3d/io/nuscenes_frames.hpp"
+#include "mot3d/pipeline/nuscenes_track.hpp"
+#include "run_binary.hpp"
+#include "shared_data.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <set>
+
+namespace ns = mot3d::io::nuscenes;
+
+namespace {
+
+ns::Token token(int kind, int i) {
+  ns::Token t;
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%08x%08x%016x", kind, i, 5 * kind + i);
+  ns::parse_token(buf, t);
+  return t;
+}
+
+std::vector<int> all_scenes(const ns::Database& db) {
+  std::vector<int> s;
+  for (std::size_t i = 0; i < db.scenes.size(); ++i) s.push_back(static_cast<int>(i));
+  return s;
+}
+
+}  // namespace
+
+TEST(NuScenesTrack, OneCarAtConstantVelocityIsOneTrackWithItsVelocity) {
+  ns::Database db;
+  ns::Submission dets;
+  dets.kind = ns::SubmissionKind::Detection;
+  ns::Scene scene;
+  scene.name = "scene-x";
+  const int n = 12;
+  for (int k = 0; k < n; ++k) {
+    ns::Sample s;
+    s.token = token(1, k);
+    s.timestamp_us = 5000000 + 500000LL * k + (k == 6 ? 100000 : 0);  // one uneven interval
+    s.scene = 0;
+    s.lidar_top = k;
+    db.samples.push_back(s);
+    db.keyframes.push_back({});
+    scene.samples.push_back(k);
+    ns::SubmissionBox car;
+    const double t = static_cast<double>(s.timestamp_us - 5000000) * 1e-6;
+    car.translation = {600 + 8.0 * t, 1200 - 6.0 * t, 0.9};  // 10 m/s, heading atan2(-6, 8)
+    car.size = {1.9, 4.6, 1.7};
+    car.rotation = ns::quaternion_of_yaw(std::atan2(-6.0, 8.0));
+    car.name = "car";
+    car.score = 0.8;
+    ns::SubmissionBox cone = car;  // not a tracking class: ignored
+    cone.name = "traffic_cone";
+    dets.add_sample(s.token, k == 3 ? std::vector<ns::SubmissionBox>{} : std::vector<ns::SubmissionBox>{car, cone});
+  }
+  db.scenes.push_back(scene);
+  mot3d::pipeline::NuScenesTrackOptions opt;
+  const ns::Submission out = mot3d::pipeline::track_nuscenes(db, dets, {0}, opt);
+  ASSERT_EQ(out.samples.size(), static_cast<std::size_t>(n));
+  std::set<std::string> ids;
+  for (int k = 0; k < n; ++k) {
+    const auto& boxes = out.boxes[static_cast<std::size_t>(k)];
+    ASSERT_EQ(boxes.size(), k == 3 ? 0u : 1u) << "sample " << k;  // unassociated frames are not reported
+    for (const auto& b : boxes) {
+      ids.insert(b.tracking_id);
+      EXPECT_EQ(b.name, "car");
+      if (k >= 6) {
+        EXPECT_NEAR(b.velocity[0], 8.0, 0.8) << k;
+        EXPECT_NEAR(b.velocity[1], -6.0, 0.8) << k;
+        EXPECT_NEAR(ns::yaw_of(b.rotation), std::atan2(-6.0, 8.0), 0.05);
+      }
+    }
+  }
+  EXPECT_EQ(ids.size(), 1u);
+  // A sample missing from the detections is an error.
+  ns::Submission partial = dets;
+  partial.samples.pop_back();
+  partial.boxes.pop_back();
+  partial.index.erase(token(1, n - 1));
+  EXPECT_THROW(mot3d::pipeline::track_nuscenes(db, partial, {0}, opt), std::invalid_argument);
+}
+
+TEST(NuScenesTrack, SyntheticCasesGiveValidSubmissions) {
+  MOT3D_REQUIRE_SHARED("reference/nuscenes_synthetic/basic/detections.json");
+  for (const char* name : {"basic", "dense", "edge", "perfect"}) {
+    const std::string dir = mot3d::test::shared_path(std::string("reference/nuscenes_synthetic/") + name);
+    const ns::Database db = ns::load_database(dir, "v1.0-synthetic");
+    const ns::Submission dets = ns::read_submission(dir + "/detections.json", ns::SubmissionKind::Detection);
+    mot3d::pipeline::NuScenesTrackStats st;
+    const ns::Submission out = mot3d::pipeline::track_nuscenes(db, dets, all_scenes(db), {}, &st);
+    EXPECT_EQ(out.samples.size(), db.samples.size()) << name;
+    std::map<std::string, std::string> class_of;
+    for (const auto& boxes : out.boxes)
+      for (const auto& b : boxes) {
+        auto [it, fresh] = class_of.emplace(b.tracking_id, b.name);
+        EXPECT_EQ(it->second, b.name) << b.tracking_id;
+        EXPECT_TRUE(std::isfinite(b.score));
+        EXPECT_TRUE(std::isfinite(b.velocity[0]) && std::isfinite(b.velocity[1]));
+      }
+    const auto r = mot3d::eval::nuscenes::evaluate_tracking(db, out, all_scenes(db));
+    EXPECT_GT(r.overall.amota, 0.4) << name;  // a regression guard, not the target (docs/nuscenes.md)
+    EXPECT_GT(r.overall.mota, 0.4) << name;
+  }
+}
+
+TEST(NuScenesCli, TrackThenEvalAndMalformedInput) {
+  MOT3D_REQUIRE_SHARED("reference/nuscenes_synthetic/basic/detections.json");
+  const std::string ref = mot3d::test::shared_path("reference/nuscenes_synthetic/basic");
+  const std::string tmp = mot3d::test::temp_dir("nscli");
+  ASSERT_EQ(mot3d::test::run_mot3d("track --format nuscenes --dataroot '" + ref + "' --version v1.0-synthetic --detections '" +
+                                   ref + "/detections.json' --scenes scene-0003 --output " + tmp + "/t.json --export-states " +
+                                   tmp + "/states --quiet"),
+            0);
+  EXPECT_TRUE(std::filesystem::exists(tmp + "/states/scene-0003.jsonl"));
+  // Only scene-0003 was tracked: evaluating every scene must refuse (samples missing).
+  EXPECT_NE(mot3d::test::run_mot3d("eval --format nuscenes --dataroot '" + ref + "' --version v1.0-synthetic --results " + tmp +
+                                   "/t.json --quiet", tmp + "/err.txt"),
+            0);
+  EXPECT_NE(mot3d::test::slurp(tmp + "/err.txt").find("has no entry for sample"), std::string::npos);
+  ASSERT_EQ(mot3d::test::run_mot3d("eval --format nuscenes --dataroot '" + ref + "' --version v1.0-synthetic --results " + tmp +
+                                   "/t.json --scenes scene-0003 --json " + tmp + "/m.json --quiet"),
+            0);
+  EXPECT_NE(mot3d::test::slurp(tmp + "/m.json").find("\"amota\""), std::string::npos);
+  // The devkit's own submission through the CLI: AMOTA as the devkit says.
+  ASSERT_EQ(mot3d::test::run_mot3d("eval --format nuscenes --dataroot '" + ref + "' --version v1.0-synthetic --results '" + ref +
+                                   "/tracking_pred.json'", tmp + "/out.txt"),
+            0);
+  EXPECT_NE(mot3d::test::slurp(tmp + "/out.txt").find("overall      0.7340  0.7498  0.8913"), std::string::npos);
+  // A malformed submission: one message naming file and line, non-zero exit, no JSON left.
+  {
+    std::ofstream(tmp + "/bad.json") << "{\"meta\":{},\n\"results\":{\"abc\":[]}}";
+  }
+  EXPECT_NE(mot3d::test::run_mot3d("eval --format nuscenes --dataroot '" + ref + "' --version v1.0-synthetic --results " + tmp +
+                                   "/bad.json --json " + tmp + "/bad_m.json", tmp + "/bad.txt"),
+            0);
+  EXPECT_NE(mot3d::test::slurp(tmp + "/bad.txt").find(tmp + "/bad.json:2: results key \"abc\" is not a sample token"),
+            std::string::npos)
+      << mot3d::test::slurp(tmp + "/bad.txt");
+  EXPECT_FALSE(std::filesystem::exists(tmp + "/bad_m.json"));
+}
