@@ -4,12 +4,15 @@
 // 6 sample_data keyframes per sample, 60 000 instances). Baseline: reading the same
 // bytes without parsing. Peak RSS is the process high-water mark after the loads
 // (the generator streams, so it stays far below the loader's).
+#include "mot3d/eval/nuscenes.hpp"
 #include "mot3d/io/nuscenes_db.hpp"
+#include "mot3d/io/nuscenes_submission.hpp"
 
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
 #include <cstdio>
+#include <vector>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -228,6 +231,38 @@ void BM_LoadDatabase(benchmark::State& state) {
   state.counters["peak_rss_MB"] = peak_rss_mb();
 }
 
+// `mot3d eval --format nuscenes` on a synthetic reference case: tables, submission and
+// the evaluation (the devkit's TrackingEval.main takes ~3.5 s on `basic`).
+const char* kCases[] = {"basic", "dense", "edge", "perfect"};
+
+std::string case_dir(int i) { return std::string(MOT3D_SHARED_DIR) + "/reference/nuscenes_synthetic/" + kCases[i]; }
+
+void BM_EvalCaseEndToEnd(benchmark::State& state) {
+  const std::string dir = case_dir(static_cast<int>(state.range(0)));
+  if (!fs::exists(dir)) return state.SkipWithError("../shared/reference/nuscenes_synthetic not found");
+  for (auto _ : state) {
+    const auto db = mot3d::io::nuscenes::load_database(dir, "v1.0-synthetic");
+    const auto sub = mot3d::io::nuscenes::read_submission(dir + "/tracking_pred.json", mot3d::io::nuscenes::SubmissionKind::Tracking);
+    std::vector<int> scenes;
+    for (std::size_t i = 0; i < db.scenes.size(); ++i) scenes.push_back(static_cast<int>(i));
+    benchmark::DoNotOptimize(mot3d::eval::nuscenes::evaluate_tracking(db, sub, scenes));
+  }
+  state.SetLabel(kCases[state.range(0)]);
+}
+
+void BM_EvalCaseOnly(benchmark::State& state) {
+  const std::string dir = case_dir(static_cast<int>(state.range(0)));
+  if (!fs::exists(dir)) return state.SkipWithError("../shared/reference/nuscenes_synthetic not found");
+  const auto db = mot3d::io::nuscenes::load_database(dir, "v1.0-synthetic");
+  const auto sub = mot3d::io::nuscenes::read_submission(dir + "/tracking_pred.json", mot3d::io::nuscenes::SubmissionKind::Tracking);
+  std::vector<int> scenes;
+  for (std::size_t i = 0; i < db.scenes.size(); ++i) scenes.push_back(static_cast<int>(i));
+  for (auto _ : state) benchmark::DoNotOptimize(mot3d::eval::nuscenes::evaluate_tracking(db, sub, scenes));
+  state.SetLabel(kCases[state.range(0)]);
+}
+
+BENCHMARK(BM_EvalCaseEndToEnd)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_EvalCaseOnly)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_ReadAnnotationBytes)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3);
 BENCHMARK(BM_LoadDatabase)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3);
 
