@@ -25,6 +25,7 @@ mot3d_add_test_suite(debug mot3d_pipeline mot3d_debug mot3d_eval mot3d_io mot3d_
 mot3d_add_test_suite(sim mot3d_sim mot3d_io mot3d_core)
 mot3d_add_test_suite(pipeline mot3d_pipeline)
 mot3d_add_test_suite(cli mot3d_io mot3d_core)
+mot3d_add_test_suite(pipeline mot3d_pipeline mot3d_eval mot3d_io mot3d_core)
 if(MOT3D_WITH_VIEWER)
   mot3d_add_test_suite(viewer mot3d_viewer mot3d_io mot3d_core)
   # Videos and PNGs are decoded back with FFmpeg's libraries (tests/viewer/media_util.cpp).
