@@ -2,7 +2,7 @@
 file(GLOB MOT3D_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(mot3d ${MOT3D_CLI_SOURCES})
 target_include_directories(mot3d PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mot3d PRIVATE mot3d_debug mot3d_eval mot3d_sim mot3d_io mot3d_core CLI11::CLI11
+target_link_libraries(mot3d PRIVATE mot3d_pipeline mot3d_debug mot3d_eval mot3d_sim mot3d_io mot3d_core CLI11::CLI11
                       nlohmann_json::nlohmann_json mot3d_warnings)
 if(MOT3D_WITH_VIEWER)
   target_link_libraries(mot3d PRIVATE mot3d_viewer)

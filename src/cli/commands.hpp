@@ -11,5 +11,7 @@ void add_render_command(CLI::App& app);
 void add_simulate_command(CLI::App& app);
 void add_demo_command(CLI::App& app);
 void add_inspect_command(CLI::App& app);
+void add_detect_command(CLI::App& app);
+void add_run_command(CLI::App& app);
 
 }  // namespace mot3d::cli

@@ -2,6 +2,7 @@
 
 #include "mot3d/io/errors.hpp"
 #include "text_fields.hpp"
+#include "yaml_fields.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -13,27 +14,8 @@ namespace mot3d::io {
 
 namespace {
 
-struct Ctx {
-  std::string name;
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& msg) const {
-    throw ParseError(name, static_cast<std::size_t>(n.Mark().line + 1), msg);
-  }
-  template <class T>
-  T as(const YAML::Node& n, const std::string& key) const {
-    try {
-      return n.as<T>();
-    } catch (const YAML::Exception&) {
-      fail(n, "bad value for '" + key + "'");
-    }
-  }
-  double number(const YAML::Node& n, const std::string& key) const {
-    const double v = as<double>(n, key);
-    if (!std::isfinite(v)) fail(n, "'" + key + "' must be finite");
-    return v;
-  }
-};
-
-using Setter = std::function<void(const YAML::Node&)>;
+using Ctx = detail::YamlCtx;
+using Setter = detail::YamlSetter;
 
 ReportScore parse_score(const Ctx& ctx, const YAML::Node& n) {
   const auto v = ctx.as<std::string>(n, "score");
@@ -49,13 +31,7 @@ const char* score_name(ReportScore s) {
 
 void apply_map(const Ctx& ctx, const YAML::Node& node, const std::string& where,
                const std::map<std::string, Setter>& setters) {
-  if (!node.IsMap()) ctx.fail(node, "'" + where + "' must be a mapping");
-  for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
-    auto it = setters.find(key);
-    if (it == setters.end()) ctx.fail(kv.first, "unknown key '" + where + (where.empty() ? "" : ".") + key + "'");
-    it->second(kv.second);
-  }
+  detail::apply_yaml_map(ctx, node, where, setters);
 }
 
 void apply_class(const Ctx& ctx, const YAML::Node& node, ClassConfig& c, const std::string& where) {
@@ -163,13 +139,7 @@ void apply_root(const Ctx& ctx, const YAML::Node& root, TrackerConfig& t) {
         }}});
 }
 
-YAML::Node parse_yaml(const std::string& text, const std::string& name) {
-  try {
-    return YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw ParseError(name, static_cast<std::size_t>(e.mark.line + 1), e.msg);
-  }
-}
+YAML::Node parse_yaml(const std::string& text, const std::string& name) { return detail::parse_yaml_text(text, name); }
 
 }  // namespace
 

@@ -2,6 +2,7 @@
 
 #include "mot3d/io/atomic_file.hpp"
 #include "mot3d/io/kitti.hpp"
+#include "mot3d/io/kitti_detections.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -16,15 +17,6 @@ namespace mot3d::sim {
 namespace fs = std::filesystem;
 
 namespace {
-
-int kitti_type_id(Category c) {
-  switch (c) {
-    case Category::Pedestrian: return 1;
-    case Category::Car: return 2;
-    case Category::Cyclist: return 3;
-    default: return 0;
-  }
-}
 
 std::string matrix_line(const char* key, const double* v, int n) {
   std::string s = key;
@@ -58,14 +50,7 @@ void check_sequence(const std::string& s) {
 }  // namespace
 
 std::string format_ab3dmot_detection(int frame, const Detection& d) {
-  const auto c = io::ground_to_camera(d.box);
-  const Box2D ib = d.image_box.value_or(Box2D{});
-  char buf[512];
-  const int n = std::snprintf(buf, sizeof buf,
-                              "%d,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f",
-                              frame, kitti_type_id(d.category), ib.x1, ib.y1, ib.x2, ib.y2, d.score,
-                              c.h, c.w, c.l, c.x, c.y, c.z, c.ry, io::observation_angle(c));
-  return std::string(buf, static_cast<std::size_t>(n > 0 ? n : 0));
+  return io::format_kitti_detection(frame, d);
 }
 
 std::string format_calib(const io::KittiCalib& k) {

@@ -4,7 +4,7 @@
 find_package(MPI COMPONENTS C QUIET)
 find_package(PCL 1.10 REQUIRED COMPONENTS common io)
 
-add_library(mot3d_pointcloud STATIC raw_formats.cpp filters.cpp pcl_formats.cpp)
+add_library(mot3d_pointcloud STATIC raw_formats.cpp filters.cpp pcl_formats.cpp sequence_files.cpp)
 target_include_directories(mot3d_pointcloud PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(mot3d_pointcloud PUBLIC mot3d_io PRIVATE mot3d_warnings)
 # PCL's include paths and definitions only for the PCL translation unit.

@@ -1,0 +1,59 @@
+// `mot3d detect`: options -> mot3d::pipeline::detect_sequence. Nothing else here.
+#include "commands.hpp"
+#include "detect_options.hpp"
+#include "progress.hpp"
+
+#include "mot3d/pipeline/lidar_run.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+
+namespace mot3d::cli {
+
+namespace {
+
+struct DetectOptions {
+  std::string points, output, calib, sequence, config, preset = "hdl64";
+  bool quiet = false;
+};
+
+void run(const DetectOptions& o) {
+  pipeline::DetectRequest rq;
+  rq.points = o.points;
+  rq.output = o.output;
+  rq.sequence = o.sequence.empty() ? pipeline::sequence_name_for(o.points) : o.sequence;
+  rq.detector = detect_file_config(o.config, o.preset).detector;
+  if (!o.calib.empty()) rq.calib = pipeline::read_calib_for(o.calib, rq.sequence);
+  std::unique_ptr<Progress> bar;
+  rq.progress = [&](const std::string& stage, int done, int total) {
+    if (!bar) bar = std::make_unique<Progress>("mot3d " + stage, total, o.quiet);
+    bar->update(done);
+  };
+  const auto r = pipeline::detect_sequence(rq);
+  if (o.quiet) return;
+  std::vector<double> ms = r.detect_ms;
+  std::sort(ms.begin(), ms.end());
+  std::printf("mot3d detect: sequence %s, %d frames, Car %zu / Pedestrian %zu / Cyclist %zu detections, "
+              "median %.1f ms/frame -> %s/det_<Class>/%s.txt\n",
+              r.sequence.c_str(), r.frames, r.detections[0], r.detections[1], r.detections[2],
+              ms.empty() ? 0.0 : ms[ms.size() / 2], o.output.c_str(), r.sequence.c_str());
+}
+
+}  // namespace
+
+void add_detect_command(CLI::App& app) {
+  auto o = std::make_shared<DetectOptions>();
+  auto* cmd = app.add_subcommand("detect", "Point clouds -> 3D detections (AB3DMOT format) with a classical PCL pipeline");
+  cmd->add_option("--points", o->points, "Folder of point clouds (.pcd .bin .pcd.bin .ply)")->required();
+  cmd->add_option("--output", o->output, "Detection folder: det_<Class>/SSSS.txt")->required();
+  cmd->add_option("--calib", o->calib, "KITTI calib file or folder: write boxes in the camera frame");
+  cmd->add_option("--sequence", o->sequence, "Sequence name SSSS (default: the folder's name if four digits, else 0000)");
+  cmd->add_option("--config", o->config, "Detector YAML (examples/config/detect_hdl64.yaml)");
+  cmd->add_option("--preset", o->preset, "hdl64 or vlp32 (16/32 beams); a --config file's preset wins")
+      ->capture_default_str();
+  cmd->add_flag("--quiet", o->quiet, "No progress bar or summary");
+  cmd->callback([o] { run(*o); });
+}
+
+}  // namespace mot3d::cli

@@ -1,0 +1,14 @@
+# Point-cloud detector and LiDAR odometry on PCL. Like io's point-cloud target, PCL is
+# linked by library file, not through its exported targets (which pull in VTK and GL).
+find_package(MPI COMPONENTS C QUIET)
+find_package(PCL 1.10 REQUIRED COMPONENTS common kdtree search filters sample_consensus segmentation registration)
+
+add_library(mot3d_detect STATIC
+  detector.cpp box_fit.cpp classify.cpp ground.cpp ground_ransac.cpp ground_morphological.cpp cluster.cpp odometry.cpp)
+target_include_directories(mot3d_detect PUBLIC ${PROJECT_SOURCE_DIR}/include
+                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PCL_INCLUDE_DIRS})
+target_compile_definitions(mot3d_detect PRIVATE DISABLE_PCAP DISABLE_PNG)
+target_link_libraries(mot3d_detect PUBLIC mot3d_pointcloud mot3d_io mot3d_core Eigen3::Eigen PRIVATE mot3d_warnings
+  $<TARGET_FILE:pcl_registration> $<TARGET_FILE:pcl_segmentation> $<TARGET_FILE:pcl_features>
+  $<TARGET_FILE:pcl_sample_consensus> $<TARGET_FILE:pcl_filters> $<TARGET_FILE:pcl_search>
+  $<TARGET_FILE:pcl_kdtree> $<TARGET_FILE:pcl_octree> $<TARGET_FILE:pcl_common>)

@@ -1,0 +1,108 @@
+// Heading of a cluster from its bird's-eye view: rectangles around the convex hull, at
+// the hull's edge directions and a 1 degree sweep, scored by how close the points lie to
+// the rectangle's edges (L-shape fitting).
+#include "mot3d/angles.hpp"
+#include "mot3d/detect/detector.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace mot3d::detect {
+
+namespace {
+
+struct P2 {
+  double x, y;
+};
+
+double cross(const P2& o, const P2& a, const P2& b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
+
+// Andrew's monotone chain, counter-clockwise, no repeated end point.
+std::vector<P2> convex_hull(std::vector<P2> p) {
+  std::sort(p.begin(), p.end(), [](const P2& a, const P2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  p.erase(std::unique(p.begin(), p.end(), [](const P2& a, const P2& b) { return a.x == b.x && a.y == b.y; }), p.end());
+  if (p.size() < 3) return p;
+  std::vector<P2> h(2 * p.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
+    h[k++] = p[i];
+  }
+  for (std::size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
+    while (k >= t && cross(h[k - 2], h[k - 1], p[i - 1]) <= 0) --k;
+    h[k++] = p[i - 1];
+  }
+  h.resize(k - 1);
+  return h;
+}
+
+}  // namespace
+
+ClusterBox fit_box(const io::PointCloud& cloud, const std::vector<int>& indices, double ground_margin_m) {
+  ClusterBox out;
+  out.points = static_cast<int>(indices.size());
+  if (indices.empty()) return out;
+  std::vector<P2> pts;
+  pts.reserve(indices.size());
+  double zmin = std::numeric_limits<double>::max(), zmax = -zmin;
+  for (int i : indices) {
+    pts.push_back({cloud.x[static_cast<std::size_t>(i)], cloud.y[static_cast<std::size_t>(i)]});
+    zmin = std::min<double>(zmin, cloud.z[static_cast<std::size_t>(i)]);
+    zmax = std::max<double>(zmax, cloud.z[static_cast<std::size_t>(i)]);
+  }
+  const std::vector<P2> hull = convex_hull(pts);
+
+  // Candidate headings: every hull edge (the rotating-calipers set, exact for a full
+  // outline) and a 1 degree sweep (a noisy L has no single edge along each leg).
+  std::vector<double> angles;
+  for (std::size_t e = 0; hull.size() >= 2 && e < hull.size(); ++e) {
+    const P2& a = hull[e];
+    const P2& b = hull[(e + 1) % hull.size()];
+    angles.push_back(std::atan2(b.y - a.y, b.x - a.x));
+  }
+  for (int d = 0; d < 90; ++d) angles.push_back(d * kPi / 180);
+  // Closeness (L-shape fit): points of a box seen from one side lie on one or two of its
+  // edges, so the best rectangle has its points nearest its edges. Area alone cannot
+  // tell: for an L, the rectangle along the hypotenuse has the same area as along the legs.
+  double best_cost = std::numeric_limits<double>::max(), best_area = best_cost, best_angle = 0;
+  double lo_u = 0, hi_u = 0, lo_v = 0, hi_v = 0;
+  for (double angle : angles) {
+    const double c = std::cos(angle), s = std::sin(angle);
+    double u0 = std::numeric_limits<double>::max(), u1 = -u0, v0 = u0, v1 = -u0;
+    for (const P2& p : hull.size() >= 3 ? hull : pts) {
+      const double u = c * p.x + s * p.y, v = -s * p.x + c * p.y;
+      u0 = std::min(u0, u), u1 = std::max(u1, u), v0 = std::min(v0, v), v1 = std::max(v1, v);
+    }
+    double cost = 0;
+    for (const P2& p : pts) {
+      const double u = c * p.x + s * p.y, v = -s * p.x + c * p.y;
+      cost += std::min({u - u0, u1 - u, v - v0, v1 - v, 0.5});
+    }
+    const double area = (u1 - u0) * (v1 - v0);
+    if (cost < best_cost - 1e-9 || (cost < best_cost + 1e-9 && area < best_area)) {
+      best_cost = cost, best_area = area, best_angle = angle;
+      lo_u = u0, hi_u = u1, lo_v = v0, hi_v = v1;
+    }
+  }
+  double l = hi_u - lo_u, w = hi_v - lo_v, yaw = best_angle;
+  const double cu = 0.5 * (lo_u + hi_u), cv = 0.5 * (lo_v + hi_v);
+  const double c = std::cos(best_angle), s = std::sin(best_angle);
+  if (w > l) std::swap(l, w), yaw += kPi / 2;
+  // Heading has a 180 degree ambiguity; report it in (-pi/2, pi/2] (facing away from the sensor side).
+  yaw = wrap_angle(yaw);
+  if (yaw > kPi / 2) yaw -= kPi;
+  if (yaw <= -kPi / 2) yaw += kPi;
+  out.box.x = c * cu - s * cv;
+  out.box.y = s * cu + c * cv;
+  const double bottom = zmin - ground_margin_m;  // points this close to the road were removed as ground
+  out.box.z = 0.5 * (bottom + zmax);
+  out.box.h = zmax - bottom;
+  out.box.l = std::max(l, 0.05);
+  out.box.w = std::max(w, 0.05);
+  out.box.yaw = yaw;
+  out.range_m = std::hypot(out.box.x, out.box.y);
+  return out;
+}
+
+}  // namespace mot3d::detect

@@ -1,0 +1,85 @@
+// Class from the box the points fill, a score from how well the size matches the class
+// and how many points back it. Partly seen objects are smaller than they are, so only
+// sizes *above* a class's prior are penalised; height is seen fully and counts both ways.
+#include "mot3d/angles.hpp"
+#include "mot3d/detect/detector.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mot3d::detect {
+
+namespace {
+
+bool inside(double v, const std::array<double, 2>& w) { return v >= w[0] && v <= w[1]; }
+
+// Shape likelihood in (0, 1]: height both ways, footprint only when larger than the prior.
+double shape_score(const ClusterBox& s, const ClassShape& c, double height_sigma_m) {
+  const double dh = (s.box.h - c.prior_lwh_m[2]) / height_sigma_m;
+  const double dl = std::max(0.0, s.box.l - c.prior_lwh_m[0]) / (0.25 * c.prior_lwh_m[0]);
+  const double dw = std::max(0.0, s.box.w - c.prior_lwh_m[1]) / (0.25 * c.prior_lwh_m[1]);
+  return std::exp(-0.5 * (dh * dh + dl * dl + dw * dw));
+}
+
+// Points expected on an object at range r: beams and columns both thin out as 1/r.
+double density_score(const ClusterBox& s, const ClassShape& c) {
+  const double r = std::max(s.range_m, 1.0);
+  const double expected = c.full_score_points * std::min(1.0, (10.0 / r) * (10.0 / r));
+  return std::min(1.0, s.points / std::max(expected, 3.0));
+}
+
+// Grows a side of the seen box to `target` metres along unit axis (ax, ay), moving the
+// centre away from the sensor: the unseen part of an object is on its far side.
+void grow(Box3D& b, double& side, double target, double ax, double ay) {
+  if (side >= target) return;
+  const double sign = (ax * b.x + ay * b.y) >= 0 ? 1.0 : -1.0;
+  const double shift = 0.5 * (target - side) * sign;
+  b.x += shift * ax;
+  b.y += shift * ay;
+  side = target;
+}
+
+}  // namespace
+
+Detection classify_cluster(const ClusterBox& seen, const ClassifyConfig& cfg) {
+  Detection d;
+  d.box = seen.box;
+  if (seen.box.l > cfg.max_footprint_m) return d;  // walls, building fronts, hedges
+  struct Option {
+    Category cat;
+    const ClassShape* shape;
+    double height_sigma_m;
+  };
+  const Option options[] = {{Category::Car, &cfg.car, 0.3},
+                            {Category::Pedestrian, &cfg.pedestrian, 0.25},
+                            {Category::Cyclist, &cfg.cyclist, 0.2}};
+  double best = 0;
+  const Option* pick = nullptr;
+  for (const Option& o : options) {
+    const ClassShape& c = *o.shape;
+    if (!inside(seen.box.l, c.length_m) || !inside(seen.box.w, c.width_m) || !inside(seen.box.h, c.height_m)) continue;
+    const double s = shape_score(seen, c, o.height_sigma_m);
+    if (s > best) best = s, pick = &o;
+  }
+  if (!pick) return d;
+  const double score = std::sqrt(best) * (0.3 + 0.7 * density_score(seen, *pick->shape));
+  if (!(score >= cfg.min_score)) return d;
+  d.category = pick->cat;
+  d.score = std::clamp(score, 1e-3, 1.0);
+
+  // Complete the footprint with the class prior.
+  Box3D& b = d.box;
+  const ClassShape& c = *pick->shape;
+  if (pick->cat == Category::Car && b.l < c.prior_lwh_m[1] + 0.5 && b.w < 1.0) {
+    // A car seen from the front or back: the visible long side is its width.
+    std::swap(b.l, b.w);
+    b.yaw = wrap_angle(b.yaw + kPi / 2);
+    if (b.yaw > kPi / 2) b.yaw -= kPi;
+  }
+  const double ax = std::cos(b.yaw), ay = std::sin(b.yaw);
+  grow(b, b.l, c.prior_lwh_m[0], ax, ay);
+  grow(b, b.w, c.prior_lwh_m[1], -ay, ax);
+  return d;
+}
+
+}  // namespace mot3d::detect

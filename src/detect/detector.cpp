@@ -1,0 +1,59 @@
+#include "mot3d/detect/detector.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+namespace mot3d::detect {
+
+namespace {
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+io::PointCloud preprocess(const io::PointCloud& cloud, const DetectorConfig& cfg) {
+  io::CropBox box;
+  box.min_range_m = static_cast<float>(cfg.crop.min_range_m);
+  box.max_range_m = static_cast<float>(cfg.crop.max_range_m);
+  box.min_z_m = static_cast<float>(cfg.crop.min_z_m);
+  box.max_z_m = static_cast<float>(cfg.crop.max_z_m);
+  return io::voxel_downsample(io::crop(cloud, box), static_cast<float>(cfg.voxel_leaf_m));
+}
+
+std::vector<Detection> detect(const io::PointCloud& cloud, const DetectorConfig& cfg, DetectTimings* timings) {
+  DetectTimings t;
+  t.input_points = cloud.size();
+  auto t0 = std::chrono::steady_clock::now();
+  const io::PointCloud kept = preprocess(cloud, cfg);
+  t.preprocess_ms = ms_since(t0);
+  t.kept_points = kept.size();
+
+  t0 = std::chrono::steady_clock::now();
+  const std::vector<std::uint8_t> ground = classify_ground(kept, cfg.ground);
+  io::PointCloud obstacles;
+  obstacles.reserve(kept.size());
+  for (std::size_t i = 0; i < kept.size(); ++i)
+    if (!ground[i]) obstacles.push_back(kept.x[i], kept.y[i], kept.z[i], kept.intensity[i]);
+  t.ground_ms = ms_since(t0);
+  t.obstacle_points = obstacles.size();
+
+  t0 = std::chrono::steady_clock::now();
+  const auto clusters = cluster_points(obstacles, cfg.cluster);
+  t.cluster_ms = ms_since(t0);
+  t.clusters = clusters.size();
+
+  t0 = std::chrono::steady_clock::now();
+  std::vector<Detection> out;
+  for (const auto& c : clusters) {
+    const Detection d = classify_cluster(fit_box(obstacles, c, cfg.ground.distance_threshold_m), cfg.classify);
+    if (d.category != Category::Unknown) out.push_back(d);
+  }
+  std::stable_sort(out.begin(), out.end(), [](const Detection& a, const Detection& b) { return a.score > b.score; });
+  t.boxes_ms = ms_since(t0);
+  if (timings) *timings = t;
+  return out;
+}
+
+}  // namespace mot3d::detect

@@ -1,0 +1,64 @@
+// The detector's YAML section: presets written out, errors with file and line.
+#include "mot3d/io/detect_yaml.hpp"
+#include "mot3d/io/errors.hpp"
+
+#include <gtest/gtest.h>
+
+namespace mot3d::io {
+namespace {
+
+std::string example(const std::string& name) { return std::string(MOT3D_SOURCE_DIR) + "/examples/config/" + name; }
+
+void expect_same(const detect::DetectorConfig& a, const detect::DetectorConfig& b) {
+  EXPECT_EQ(a.preset, b.preset);
+  EXPECT_EQ(a.crop.max_range_m, b.crop.max_range_m);
+  EXPECT_EQ(a.voxel_leaf_m, b.voxel_leaf_m);
+  EXPECT_EQ(a.ground.band_edges_m, b.ground.band_edges_m);
+  EXPECT_EQ(a.ground.method, b.ground.method);
+  EXPECT_EQ(a.ground.min_cell_points, b.ground.min_cell_points);
+  EXPECT_EQ(a.cluster.method, b.cluster.method);
+  EXPECT_EQ(a.cluster.min_tolerance_m, b.cluster.min_tolerance_m);
+  EXPECT_EQ(a.cluster.tolerance_per_m, b.cluster.tolerance_per_m);
+  EXPECT_EQ(a.cluster.max_tolerance_m, b.cluster.max_tolerance_m);
+  EXPECT_EQ(a.cluster.min_points, b.cluster.min_points);
+  EXPECT_EQ(a.classify.car.prior_lwh_m, b.classify.car.prior_lwh_m);
+  EXPECT_EQ(a.classify.pedestrian.full_score_points, b.classify.pedestrian.full_score_points);
+  EXPECT_EQ(a.classify.cyclist.height_m, b.classify.cyclist.height_m);
+}
+
+TEST(DetectYaml, ExampleFilesAreThePresets) {
+  expect_same(load_detect_config(example("detect_hdl64.yaml")).detector, detect::detector_preset_64());
+  expect_same(load_detect_config(example("detect_vlp32.yaml")).detector, detect::detector_preset_16_32());
+  EXPECT_EQ(load_detect_config(example("detect_hdl64.yaml")).odometry.method, detect::OdometryMethod::Ndt);
+}
+
+TEST(DetectYaml, OverridesOnTopOfAPreset) {
+  const auto c = apply_detect_config_yaml({}, "detector:\n  preset: vlp32\n  cluster: {method: euclidean}\n"
+                                              "odometry: {method: gicp, voxel_leaf_m: 0.4}\n", "t.yaml");
+  EXPECT_EQ(c.detector.cluster.method, detect::ClusterMethod::Euclidean);
+  EXPECT_EQ(c.detector.cluster.min_tolerance_m, 0.2);  // from the preset
+  EXPECT_EQ(c.odometry.method, detect::OdometryMethod::Gicp);
+  EXPECT_EQ(c.odometry.voxel_leaf_m, 0.4);
+}
+
+void expect_error(const std::string& yaml, const std::string& what) {
+  try {
+    apply_detect_config_yaml({}, yaml, "bad.yaml");
+    ADD_FAILURE() << "no error for: " << yaml;
+  } catch (const ParseError& e) {
+    EXPECT_EQ(std::string(e.what()), what);
+  }
+}
+
+TEST(DetectYaml, BadInputNamesFileAndLine) {
+  expect_error("detector:\n  cluster:\n    tolerence_m: 0.3\n", "bad.yaml:3: unknown key 'detector.cluster.tolerence_m'");
+  expect_error("detector:\n  ground: {method: flat}\n", "bad.yaml:2: ground.method must be ransac_bands or morphological");
+  expect_error("detector:\n  voxel_leaf_m: abc\n", "bad.yaml:2: bad value for 'voxel_leaf_m'");
+  expect_error("detector:\n  preset: hdl128\n", "bad.yaml:2: unknown detector preset 'hdl128' (hdl64 or vlp32)");
+  expect_error("detector:\n  ground: {band_edges_m: [0, 10, 5]}\n", "bad.yaml:0: detector.ground.band_edges_m must increase");
+  expect_error("tracker: {}\n", "bad.yaml:1: unknown key 'tracker'");
+  expect_error("odometry: {method: icp}\n", "bad.yaml:1: odometry.method must be ndt or gicp");
+}
+
+}  // namespace
+}  // namespace mot3d::io

@@ -1,0 +1,56 @@
+// LiDAR odometry on the simulator, where the true poses are known: drift over a 120 m drive.
+#include "mot3d/detect/odometry.hpp"
+#include "mot3d/eval/odometry_drift.hpp"
+#include "mot3d/sim/scenario_yaml.hpp"
+#include "mot3d/sim/simulator.hpp"
+
+#include <gtest/gtest.h>
+
+namespace mot3d::detect {
+namespace {
+
+io::PointCloud to_cloud(const sim::Scan& scan) {
+  io::PointCloud c;
+  c.reserve(scan.points.size() / 4);
+  for (std::size_t i = 0; i + 3 < scan.points.size(); i += 4)
+    c.push_back(scan.points[i], scan.points[i + 1], scan.points[i + 2], scan.points[i + 3]);
+  return c;
+}
+
+TEST(OdometryDrift, StreetDriveStaysUnderTheBound) {
+  const sim::Scenario s = sim::load_scenario(std::string(MOT3D_SOURCE_DIR) + "/examples/scenarios/street_drive.yaml");
+  const sim::Simulator sim(s, s.seed);
+  LidarOdometry odo{OdometryConfig{}};
+  std::vector<EgoPose> truth, estimate;
+  for (int f = 0; f < sim.num_frames(); ++f) {
+    const sim::SimFrame fr = sim.frame(f, true);
+    truth.push_back(fr.ego);
+    estimate.push_back(to_ego_pose(odo.add_scan(to_cloud(fr.scan))));
+  }
+  const eval::OdometryDrift d = eval::odometry_drift(truth, estimate);
+  std::cout << "[ street_drive ] " << d.distance_m << " m: translation drift " << d.translation_per_100m
+            << " m/100 m, heading drift " << d.heading_per_100m_deg << " deg/100 m, max error "
+            << d.max_translation_error_m << " m\n";
+  EXPECT_GT(d.distance_m, 100.0);
+  // Measured (see docs/detect.md); the bounds leave twice that, and fail on a frame or
+  // sign error (which drifts by metres) or on a registration that stops converging.
+  EXPECT_LT(d.translation_per_100m, 1.0);
+  EXPECT_LT(d.heading_per_100m_deg, 0.5);
+}
+
+TEST(OdometryDrift, MetricOnAKnownOffset) {
+  // Truth: 100 m straight. Estimate: 2 m short and 1 degree off at the end.
+  std::vector<EgoPose> truth, est;
+  for (int k = 0; k <= 10; ++k) {
+    truth.push_back({10.0 * k, 0, 0, 0});
+    est.push_back({9.8 * k, 0, 0, k == 10 ? 3.14159265358979 / 180 : 0});
+  }
+  const auto d = eval::odometry_drift(truth, est);
+  EXPECT_NEAR(d.distance_m, 100, 1e-9);
+  EXPECT_NEAR(d.translation_per_100m, 2.0, 1e-9);
+  EXPECT_NEAR(d.heading_per_100m_deg, 1.0, 1e-9);
+  EXPECT_THROW(eval::odometry_drift(truth, {}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace mot3d::detect

@@ -1,0 +1,153 @@
+// Each detector stage on synthetic clouds with a known answer.
+#include "mot3d/angles.hpp"
+#include "mot3d/detect/detector.hpp"
+#include "synthetic.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace mot3d::detect {
+namespace {
+
+constexpr double kDeg = kPi / 180.0;
+constexpr double kGroundZ = -1.73;  // sensor 1.73 m above a flat road
+
+double flat(double, double) { return kGroundZ; }
+
+// Heading error modulo 180 degrees (a box has no front).
+double axis_error_deg(double a, double b) {
+  double d = std::fmod(std::abs(a - b), kPi);
+  return std::min(d, kPi - d) / kDeg;
+}
+
+io::PointCloud non_ground(const io::PointCloud& c, const DetectorConfig& cfg) {
+  const io::PointCloud kept = preprocess(c, cfg);
+  const auto g = classify_ground(kept, cfg.ground);
+  io::PointCloud out;
+  for (std::size_t i = 0; i < kept.size(); ++i)
+    if (!g[i]) out.push_back(kept.x[i], kept.y[i], kept.z[i], kept.intensity[i]);
+  return out;
+}
+
+TEST(DetectStages, BoxOfPointsIsOneClusterWithItsHeading) {
+  const DetectorConfig cfg = detector_preset_64();
+  for (double yaw_deg : {0.0, 17.0, 30.0, 62.0, -40.0}) {
+    io::PointCloud c;
+    test::add_ground(c, 30, 0.2, flat);
+    test::add_visible_box(c, 12, 4, kGroundZ, 4.2, 1.8, 1.5, yaw_deg * kDeg, 0.05);
+    const io::PointCloud obst = non_ground(c, cfg);
+    const auto clusters = cluster_points(obst, cfg.cluster);
+    ASSERT_EQ(clusters.size(), 1u) << "yaw " << yaw_deg;
+    const ClusterBox b = fit_box(obst, clusters[0], cfg.ground.distance_threshold_m);
+    EXPECT_LT(axis_error_deg(b.box.yaw, yaw_deg * kDeg), 5.0) << "yaw " << yaw_deg << " fitted " << b.box.yaw / kDeg;
+    EXPECT_NEAR(b.box.h, 1.5, 0.25);
+    // The whole chain: one Car, completed to the prior size, centre near the truth.
+    const auto dets = detect(c, cfg);
+    ASSERT_EQ(dets.size(), 1u) << "yaw " << yaw_deg;
+    EXPECT_EQ(dets[0].category, Category::Car);
+    EXPECT_GT(dets[0].score, 0.0);
+    EXPECT_LE(dets[0].score, 1.0);
+    EXPECT_LT(std::hypot(dets[0].box.x - 12, dets[0].box.y - 4), 0.6) << "yaw " << yaw_deg;
+    EXPECT_LT(axis_error_deg(dets[0].box.yaw, yaw_deg * kDeg), 5.0);
+  }
+}
+
+// Two people side by side, shoulders 0.45 m wide, centres 0.6 m apart (0.15 m gap).
+io::PointCloud two_people(double range) {
+  io::PointCloud c;
+  test::add_ground(c, range + 5, 0.2, flat);
+  test::add_visible_box(c, range, -0.3, kGroundZ, 0.3, 0.45, 1.75, 0, 0.04);
+  test::add_visible_box(c, range, 0.3, kGroundZ, 0.3, 0.45, 1.75, 0, 0.04);
+  return c;
+}
+
+TEST(DetectStages, TwoPeopleSixtyCentimetresApartAreTwoClusters) {
+  const DetectorConfig cfg = detector_preset_64();
+  ASSERT_EQ(cfg.cluster.method, ClusterMethod::Conditional);
+  for (double range : {5.0, 8.0, 10.0}) {
+    const io::PointCloud obst = non_ground(two_people(range), cfg);
+    const auto clusters = cluster_points(obst, cfg.cluster);
+    ASSERT_EQ(clusters.size(), 2u) << "range " << range;
+    for (const auto& cl : clusters) {
+      const Detection d = classify_cluster(fit_box(obst, cl, cfg.ground.distance_threshold_m), cfg.classify);
+      EXPECT_EQ(d.category, Category::Pedestrian) << "range " << range;
+    }
+  }
+  // The fixed-tolerance Euclidean extraction (0.45 m, what keeps a far car whole) merges them.
+  ClusterConfig euclid = cfg.cluster;
+  euclid.method = ClusterMethod::Euclidean;
+  EXPECT_EQ(cluster_points(non_ground(two_people(8.0), cfg), euclid).size(), 1u);
+}
+
+TEST(DetectStages, SlopedAndKerbedGroundIsRemoved) {
+  // Road rising at 8 % from x = 10 m, a 15 cm kerb to a sidewalk at y < -5 m, and a car.
+  auto height = [](double x, double y) { return kGroundZ + 0.08 * std::max(0.0, x - 10) + (y < -5 ? 0.15 : 0.0); };
+  io::PointCloud c;
+  test::add_ground(c, 40, 0.15, height);
+  const std::size_t ground_points = c.size();
+  test::add_visible_box(c, 25, 2, height(25, 2), 4.2, 1.8, 1.5, 0.2, 0.05);
+  DetectorConfig cfg = detector_preset_64();
+  cfg.voxel_leaf_m = 0;  // keep the index correspondence with `c`
+  cfg.crop.max_range_m = 100;
+  const auto g = classify_ground(c, cfg.ground);
+  std::size_t ground_hit = 0, car_kept = 0, car_above = 0;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    if (i < ground_points) ground_hit += g[i];
+    else if (c.z[i] > height(c.x[i], c.y[i]) + 0.25) ++car_above, car_kept += !g[i];
+  }
+  EXPECT_GT(static_cast<double>(ground_hit) / ground_points, 0.98);
+  EXPECT_GT(static_cast<double>(car_kept) / car_above, 0.98);
+  // And the chain finds the car on the slope, nothing else.
+  const auto dets = detect(c, detector_preset_64());
+  ASSERT_EQ(dets.size(), 1u);
+  EXPECT_EQ(dets[0].category, Category::Car);
+}
+
+TEST(DetectStages, EmptyAndAllGroundCloudsGiveNoDetection) {
+  const DetectorConfig cfg = detector_preset_64();
+  EXPECT_TRUE(detect(io::PointCloud{}, cfg).empty());
+  io::PointCloud ground;
+  test::add_ground(ground, 40, 0.2, flat);
+  DetectTimings t;
+  EXPECT_TRUE(detect(ground, cfg, &t).empty());
+  EXPECT_GT(t.kept_points, 1000u);
+  EXPECT_LT(t.obstacle_points, t.kept_points / 100);
+}
+
+TEST(DetectStages, WallsAndPolesAreNotObjects) {
+  io::PointCloud c;
+  test::add_ground(c, 30, 0.2, flat);
+  test::add_visible_box(c, 15, -8, kGroundZ, 20, 0.3, 3.0, 0, 0.1);   // building front
+  test::add_visible_box(c, 10, 5, kGroundZ, 0.2, 0.2, 5.0, 0, 0.04);  // pole
+  EXPECT_TRUE(detect(c, detector_preset_64()).empty());
+}
+
+TEST(DetectStages, ScoreOrdersFullViewsAboveSparseOnes) {
+  const DetectorConfig cfg = detector_preset_64();
+  ClusterBox dense, sparse;
+  dense.box = {10, 0, -1, 4.3, 1.8, 1.55, 0};
+  dense.points = 400, dense.range_m = 10;
+  sparse = dense;
+  sparse.points = 12;
+  const Detection a = classify_cluster(dense, cfg.classify), b = classify_cluster(sparse, cfg.classify);
+  ASSERT_EQ(a.category, Category::Car);
+  ASSERT_EQ(b.category, Category::Car);
+  EXPECT_GT(a.score, b.score);
+  EXPECT_LE(a.score, 1.0);
+}
+
+TEST(DetectStages, PartlySeenCarIsCompletedAwayFromTheSensor) {
+  const DetectorConfig cfg = detector_preset_64();
+  ClusterBox rear;  // only the back of a car, 10 m ahead: 1.8 m wide, 0.3 m deep
+  rear.box = {10, 0, -1, 1.8, 0.3, 1.5, kPi / 2};
+  rear.points = 300, rear.range_m = 10;
+  const Detection d = classify_cluster(rear, cfg.classify);
+  ASSERT_EQ(d.category, Category::Car);
+  EXPECT_NEAR(d.box.l, cfg.classify.car.prior_lwh_m[0], 1e-9);
+  EXPECT_LT(axis_error_deg(d.box.yaw, 0), 1e-6);  // along the line of sight
+  EXPECT_GT(d.box.x, 11.5);                        // grown to the far side
+}
+
+}  // namespace
+}  // namespace mot3d::detect
