@@ -11,10 +11,11 @@ set_target_properties(mot3d PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY
 install(TARGETS mot3d RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if(MOT3D_WITH_VIEWER)
-  add_library(mot3d_visual MODULE visual_plugin.cpp render_command.cpp demo_command.cpp inspect_command.cpp)
+  add_library(mot3d_visual MODULE visual_plugin.cpp render_command.cpp demo_command.cpp inspect_command.cpp
+              detect_command.cpp run_command.cpp)
   target_include_directories(mot3d_visual PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(mot3d_visual PRIVATE MOT3D_HAVE_VIEWER=1)
-  target_link_libraries(mot3d_visual PRIVATE mot3d_viewer mot3d_pipeline CLI11::CLI11 mot3d_warnings)
+  target_link_libraries(mot3d_visual PRIVATE mot3d_viewer mot3d_lidar mot3d_pipeline CLI11::CLI11 mot3d_warnings)
   set_target_properties(mot3d_visual PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}
                         CXX_VISIBILITY_PRESET hidden)
   add_dependencies(mot3d mot3d_visual)

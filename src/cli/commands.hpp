@@ -13,5 +13,7 @@ void add_compare_command(CLI::App& app);
 // In the visual plugin only (visual_commands.hpp).
 void add_render_command(CLI::App& app);
 void add_demo_command(CLI::App& app);
+void add_detect_command(CLI::App& app);
+void add_run_command(CLI::App& app);
 
 }  // namespace mot3d::cli

@@ -16,6 +16,8 @@ inline constexpr VisualCommand kVisualCommands[] = {
     {"render", "Render point clouds, tracks, covariance ellipses, detections and ground truth to PNG frames, "
                "an MP4 and figures (headless)"},
     {"demo", "Simulate a scenario, track it, evaluate and render it"},
+    {"detect", "Point clouds -> detections (PCL: ground removal, clustering, oriented boxes, classes)"},
+    {"run", "Point clouds -> detect -> odometry -> track -> state export -> render, one command"},
 };
 
 /// Whether this command line runs in the plugin: a visual sub-command, or

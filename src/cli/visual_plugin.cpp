@@ -11,5 +11,7 @@ extern "C" __attribute__((visibility("default"))) int mot3d_visual_main(int argc
   mot3d::cli::add_render_command(app);
   mot3d::cli::add_demo_command(app);
   mot3d::cli::add_inspect_command(app);
+  mot3d::cli::add_detect_command(app);
+  mot3d::cli::add_run_command(app);
   return mot3d::cli::run_app(app, argc, argv);
 }
