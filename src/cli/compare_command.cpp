@@ -14,7 +14,7 @@ namespace {
 
 struct CompareArgs {
   std::string a, b, category = "all", sequences, json;
-  double iou = 0.9;
+  double iou = 0.9, moved_iou = 0.25;
   std::size_t frames = 20;
   bool quiet = false, no_per_sequence = false;
 };
@@ -22,6 +22,7 @@ struct CompareArgs {
 void run(const CompareArgs& args) {
   eval::CompareOptions opt;
   opt.iou_threshold = args.iou;
+  opt.moved_iou = args.moved_iou;
   opt.categories = categories_of(args.category);
   opt.sequences = split_list(args.sequences);
   opt.max_listed_frames = args.frames;
@@ -48,6 +49,9 @@ void add_compare_command(CLI::App& app) {
       ->required();
   cmd->add_option("B", a->b, "second result folder or file, same layouts")->required();
   cmd->add_option("--iou", a->iou, "3D IoU a box pair needs to count as the same box, in (0, 1]")
+      ->capture_default_str();
+  cmd->add_option("--moved-iou", a->moved_iou,
+                  "unmatched A and B boxes overlapping this much are listed as one moved box (0: off)")
       ->capture_default_str();
   cmd->add_option("--class,--category", a->category, "Car, Pedestrian, Cyclist, a comma list, or all")
       ->capture_default_str();

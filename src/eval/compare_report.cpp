@@ -13,10 +13,10 @@ namespace {
 
 std::string row(const std::string& cls, const std::string& seq, const CompareCounts& n) {
   char buf[256];
-  std::snprintf(buf, sizeof buf, "%-10s %-8s %7ld %7ld %8ld %8ld %8ld %7ld %7ld %6.1f %6.1f %6ld %6ld %6.3f\n",
+  std::snprintf(buf, sizeof buf, "%-10s %-8s %7ld %7ld %8ld %8ld %8ld %7ld %7ld %6ld %6.1f %6.1f %6ld %6ld %6.3f\n",
                 cls.c_str(), seq.c_str(), n.frames, n.differing_frames, n.boxes_a, n.boxes_b, n.matched, n.only_a,
-                n.only_b, 100 * n.matched_fraction_a(), 100 * n.matched_fraction_b(), n.id_changes_a, n.id_changes_b,
-                n.mean_iou());
+                n.only_b, n.moved, 100 * n.matched_fraction_a(), 100 * n.matched_fraction_b(), n.id_changes_a,
+                n.id_changes_b, n.mean_iou());
   return buf;
 }
 
@@ -34,6 +34,19 @@ std::string changes(const std::vector<IdChange>& v, const char* kept_side, const
   return s;
 }
 
+std::string fixed(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", v);
+  return buf;
+}
+
+std::string moved(const std::vector<MovedBox>& v) {
+  std::string s;
+  for (const auto& m : v)
+    s += (s.empty() ? "A " : ", A ") + std::to_string(m.a) + " ~ B " + std::to_string(m.b) + " (IoU " + fixed(m.iou) + ")";
+  return s;
+}
+
 nlohmann::json counts_json(const CompareCounts& n) {
   return {{"frames", n.frames},
           {"differing_frames", n.differing_frames},
@@ -42,6 +55,7 @@ nlohmann::json counts_json(const CompareCounts& n) {
           {"matched", n.matched},
           {"only_a", n.only_a},
           {"only_b", n.only_b},
+          {"moved", n.moved},
           {"id_changes_a", n.id_changes_a},
           {"id_changes_b", n.id_changes_b},
           {"matched_fraction_a", n.matched_fraction_a()},
@@ -55,6 +69,12 @@ nlohmann::json changes_json(const std::vector<IdChange>& v) {
   return out;
 }
 
+nlohmann::json moved_json(const std::vector<MovedBox>& v) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& m : v) out.push_back({{"a", m.a}, {"b", m.b}, {"iou", m.iou}});
+  return out;
+}
+
 }  // namespace
 
 std::string format_comparison(const ComparisonReport& r, bool per_sequence) {
@@ -62,8 +82,8 @@ std::string format_comparison(const ComparisonReport& r, bool per_sequence) {
   std::snprintf(buf, sizeof buf, "A: %s\nB: %s\nmatch: 3D IoU >= %.3g, one-to-one per frame and class\n\n",
                 r.label_a.c_str(), r.label_b.c_str(), r.iou_threshold);
   std::string s = buf;
-  s += "class      sequence  frames  differ  A boxes  B boxes  matched  only A  only B  A% mt  B% mt  idA    idB   "
-       " IoU\n";
+  s += "class      sequence  frames  differ  A boxes  B boxes  matched  only A  only B  moved  A% mt  B% mt    idA    idB"
+       "    IoU\n";
   for (const auto& c : r.classes) {
     if (per_sequence)
       for (const auto& q : r.sequences)
@@ -71,7 +91,8 @@ std::string format_comparison(const ComparisonReport& r, bool per_sequence) {
     s += row(to_string(c.category), "all", c.counts);
   }
   if (r.classes.size() > 1) s += row("total", "all", r.total);
-  s += "(A% mt, B% mt: share of A's and B's boxes matched; idA: B keeps an id where A changes; idB: the reverse)\n";
+  s += "(moved: only-A/only-B pairs on one object, IoU >= " + fixed(r.moved_iou) +
+       "; A% mt, B% mt: share of A's and B's boxes matched;\n idA: B keeps an id where A changes; idB: the reverse)\n";
   if (!r.differences.empty()) {
     s += "\nfirst differing frames (sequence class frame: what differs):\n";
     for (const auto& d : r.differences) {
@@ -81,6 +102,7 @@ std::string format_comparison(const ComparisonReport& r, bool per_sequence) {
       auto add = [&](const std::string& part) { what += (what.empty() ? " " : "; ") + part; };
       if (!d.only_a.empty()) add("only in A: " + ids(d.only_a));
       if (!d.only_b.empty()) add("only in B: " + ids(d.only_b));
+      if (!d.moved.empty()) add("moved: " + moved(d.moved));
       if (!d.id_changes_a.empty()) add("A changes id: " + changes(d.id_changes_a, "B", "A"));
       if (!d.id_changes_b.empty()) add("B changes id: " + changes(d.id_changes_b, "A", "B"));
       s += what + "\n";
@@ -97,6 +119,7 @@ std::string comparison_to_json(const ComparisonReport& r) {
   j["a"] = r.label_a;
   j["b"] = r.label_b;
   j["iou_threshold"] = r.iou_threshold;
+  j["moved_iou"] = r.moved_iou;
   j["total"] = counts_json(r.total);
   j["classes"] = nlohmann::json::array();
   for (const auto& c : r.classes) {
@@ -118,6 +141,7 @@ std::string comparison_to_json(const ComparisonReport& r) {
                                 {"frame", d.frame},
                                 {"only_a", d.only_a},
                                 {"only_b", d.only_b},
+                                {"moved", moved_json(d.moved)},
                                 {"id_changes_a", changes_json(d.id_changes_a)},
                                 {"id_changes_b", changes_json(d.id_changes_b)}});
   j["warnings"] = r.warnings;

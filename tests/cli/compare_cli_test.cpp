@@ -27,7 +27,8 @@ std::string car_line(int frame, int id, double x) {
   return mot3d::io::format_kitti_object(o) + "\n";
 }
 
-// A: one car, frames 0-4, id 1. B: the same, but id 2 from frame 3 and an extra box at 4.
+// A: one car, frames 0-5, id 1. B: the same, but id 2 from frame 3, an extra box at 4 and
+// its frame-5 box moved.
 std::string make_pair(const std::string& name) {
   const std::string dir = mot3d::test::temp_dir(name);
   fs::create_directories(dir + "/a");
@@ -38,6 +39,8 @@ std::string make_pair(const std::string& name) {
     b << car_line(f, f < 3 ? 1 : 2, 0.2 * f);
   }
   b << car_line(4, 5, 30);
+  b << car_line(5, 1, 1.5);  // frame 5: A at x 1.0, B 0.5 m further (IoU 0.77): a moved box
+  a << car_line(5, 1, 1.0);
   return dir;
 }
 
@@ -52,10 +55,13 @@ TEST(CompareCli, TextAndJson) {
   EXPECT_NE(text.find("only in B: 5"), std::string::npos) << text;
   const auto j = nlohmann::json::parse(slurp(dir + "/out.json"));
   EXPECT_EQ(j["total"]["matched"], 5);
-  EXPECT_EQ(j["total"]["only_b"], 1);
+  EXPECT_EQ(j["total"]["moved"], 1);
+  EXPECT_NE(text.find("5: only in A: 1; only in B: 1; moved: A 1 ~ B 1 (IoU 0.77)"), std::string::npos) << text;
+  EXPECT_EQ(j["total"]["only_b"], 2);  // the extra box and the moved one
+  EXPECT_EQ(j["total"]["only_a"], 1);
   EXPECT_EQ(j["total"]["id_changes_b"], 1);
   EXPECT_EQ(j["total"]["id_changes_a"], 0);
-  ASSERT_EQ(j["differences"].size(), 2u);
+  ASSERT_EQ(j["differences"].size(), 3u);
   EXPECT_EQ(j["differences"][1]["frame"], 4);
   // --json - prints the JSON instead of the table; --frames 0 lists no frame.
   ASSERT_EQ(run_mot3d("compare " + dir + "/a " + dir + "/b --json - --frames 0", dir + "/log2"), 0);

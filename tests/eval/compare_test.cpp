@@ -76,6 +76,7 @@ TEST(Compare, ExtraBoxInB) {
   EXPECT_EQ(r.differences[0].only_b, std::vector<int>{9});
   EXPECT_TRUE(r.differences[0].only_a.empty());
   EXPECT_DOUBLE_EQ(r.total.matched_fraction_b(), 20.0 / 21.0);
+  EXPECT_EQ(r.total.moved, 0);  // 20 m from anything
 }
 
 TEST(Compare, MissingBoxInBKeepsIdentitiesAcrossTheGap) {
@@ -141,6 +142,11 @@ TEST(Compare, FramesShiftedByOne) {
   EXPECT_EQ(r.total.only_b, 8);
   EXPECT_EQ(r.total.frames, 9);
   EXPECT_EQ(r.total.differing_frames, 9);
+  EXPECT_EQ(r.total.moved, 7);  // frames 1..7: the same car, IoU 0.59 in [0.25, 0.9)
+  ASSERT_EQ(r.differences[1].moved.size(), 1u);
+  EXPECT_NEAR(r.differences[1].moved[0].iou, 2.9 / 4.9, 1e-9);
+  o.moved_iou = 0;
+  EXPECT_EQ(eval::compare_results(one_sequence(a), one_sequence(b), o).total.moved, 0);
   o.iou_threshold = 0.5;
   r = eval::compare_results(one_sequence(a), one_sequence(b), o);
   EXPECT_EQ(r.total.matched, 7);  // frames 1..7
@@ -229,6 +235,8 @@ TEST(Compare, JsonHoldsCountsAndDifferences) {
   ASSERT_EQ(j["differences"].size(), 1u);
   EXPECT_EQ(j["differences"][0]["frame"], 3);
   EXPECT_EQ(j["differences"][0]["only_b"][0], 9);
+  EXPECT_EQ(j["total"]["moved"], 0);
+  EXPECT_TRUE(j["differences"][0]["moved"].empty());
   const std::string text = eval::format_comparison(r);
   EXPECT_NE(text.find("only in B: 9"), std::string::npos) << text;
 }

@@ -29,6 +29,10 @@ struct CompareOptions {
   /// default: "the same output box" (the reproduction criterion of an implementation
   /// against the code it re-implements), not "the same object" (use 0.25-0.5 for that).
   double iou_threshold = 0.9;
+  /// Boxes left without a match that overlap one-to-one with IoU >= this are reported as
+  /// "moved" (the same object, another box); 0 turns it off. They still count as only A
+  /// and only B. 0.25: the evaluator's usual "same object" threshold.
+  double moved_iou = 0.25;
   std::vector<Category> categories = {Category::Car, Category::Pedestrian, Category::Cyclist};
   std::vector<std::string> sequences;  ///< empty: every sequence of either set
   std::size_t max_listed_frames = 20;  ///< first differing frames kept in the report
@@ -59,6 +63,7 @@ struct CompareCounts {
   long boxes_a = 0, boxes_b = 0;
   long matched = 0;           ///< one-to-one pairs with IoU >= threshold
   long only_a = 0, only_b = 0;
+  long moved = 0;             ///< only-A/only-B pairs with moved_iou <= IoU < threshold
   long id_changes_a = 0;      ///< B keeps an id where A changes (see the header comment)
   long id_changes_b = 0;      ///< A keeps an id where B changes
   double iou_sum = 0;         ///< over matched pairs
@@ -75,12 +80,19 @@ struct IdChange {
   int kept = -1, from = -1, to = -1;
 };
 
+/// An only-A box and an only-B box on the same object (moved_iou <= IoU < threshold).
+struct MovedBox {
+  int a = -1, b = -1;  ///< track ids
+  double iou = 0;
+};
+
 /// What differs in one frame of one class.
 struct FrameDifference {
   std::string sequence;
   Category category = Category::Car;
   int frame = 0;
   std::vector<int> only_a, only_b;           ///< track ids, file order
+  std::vector<MovedBox> moved;               ///< pairs among only_a x only_b
   std::vector<IdChange> id_changes_a, id_changes_b;
 };
 
@@ -98,6 +110,7 @@ struct ClassComparison {
 struct ComparisonReport {
   std::string label_a, label_b;
   double iou_threshold = 0.9;
+  double moved_iou = 0.25;
   std::vector<SequenceComparison> sequences;  ///< per class, then sequence name
   std::vector<ClassComparison> classes;       ///< in the order of CompareOptions::categories
   CompareCounts total;
