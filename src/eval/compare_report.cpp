@@ -34,9 +34,10 @@ std::string changes(const std::vector<IdChange>& v, const char* kept_side, const
   return s;
 }
 
+// IoU with 3 decimals: 2 would print 0.8996 (below a 0.9 threshold) as 0.90.
 std::string fixed(double v) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", v);
+  std::snprintf(buf, sizeof buf, "%.3f", v);
   return buf;
 }
 

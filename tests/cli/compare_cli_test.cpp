@@ -56,7 +56,7 @@ TEST(CompareCli, TextAndJson) {
   const auto j = nlohmann::json::parse(slurp(dir + "/out.json"));
   EXPECT_EQ(j["total"]["matched"], 5);
   EXPECT_EQ(j["total"]["moved"], 1);
-  EXPECT_NE(text.find("5: only in A: 1; only in B: 1; moved: A 1 ~ B 1 (IoU 0.77)"), std::string::npos) << text;
+  EXPECT_NE(text.find("5: only in A: 1; only in B: 1; moved: A 1 ~ B 1 (IoU 0.773)"), std::string::npos) << text;
   EXPECT_EQ(j["total"]["only_b"], 2);  // the extra box and the moved one
   EXPECT_EQ(j["total"]["only_a"], 1);
   EXPECT_EQ(j["total"]["id_changes_b"], 1);
