@@ -3,11 +3,21 @@
 
 #include "mot3d/eval.hpp"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <optional>
 #include <string>
 
 namespace mot3d::test {
+
+/// evaluate.py prints fractions with 4 decimals: ours agrees when within half a unit of the
+/// last digit, or equal once rounded to 4 decimals.
+inline void expect_fraction(const std::string& what, double mine, double ref) {
+  const bool close = std::fabs(mine - ref) <= 0.00005 + 1e-12;
+  const bool rounded = std::fabs(std::round(mine * 1e4) / 1e4 - ref) < 1e-9;
+  EXPECT_TRUE(close || rounded) << what << ": ours " << mine << ", evaluate.py " << ref;
+}
 
 /// A KITTI object: box l x w x h (metres) with bottom centre (x, y, z), ry radians.
 /// The image box is 100 px tall (above the 25 px minimum) unless changed.

@@ -1,6 +1,7 @@
 // The evaluator on the committed fixture (tests/eval/fixture): two hand-made sequences
 // whose expected metrics were computed by AB3DMOT's unmodified evaluate.py, and HOTA by
 // TrackEval's (see the fixture's README.md). Needs nothing outside the repository.
+#include "eval_test_util.hpp"
 #include "mot3d/eval.hpp"
 
 #include <gtest/gtest.h>
@@ -34,10 +35,7 @@ std::vector<eval::SequenceData> fixture_sequences() {
   return data;
 }
 
-// evaluate.py prints 4 decimals: the exact value lies within half a unit of the last digit.
-void expect_fraction(const char* what, double mine, const json& ref) {
-  EXPECT_LE(std::fabs(mine - ref.get<double>()), 0.00005 + 1e-12) << what << ": ours " << mine << ", evaluate.py " << ref;
-}
+using test::expect_fraction;  // 4 printed decimals
 
 void expect_pass(const eval::ClearMot& c, const json& ref) {
   expect_fraction("MOTA", c.mota, ref["MOTA"]);

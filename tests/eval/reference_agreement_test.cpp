@@ -1,6 +1,7 @@
 // Agreement with the reference evaluator (AB3DMOT evaluate.py) on the KITTI train
 // split: every class/IoU in ../shared/reference/kitti_train/metrics.json, the GT
 // self-check row, and the drift-free diagnostic variant. Skipped without ../shared.
+#include "eval_test_util.hpp"
 #include "shared_data.hpp"
 
 #include "mot3d/eval.hpp"
@@ -25,12 +26,7 @@ json load_json(const std::string& path) {
 
 Category category_of(const std::string& name) { return category_from_string(name); }
 
-// Reference values are printed with 4 decimals: within 0.00005, or equal once rounded.
-void expect_fraction(const std::string& what, double mine, double ref) {
-  const bool close = std::fabs(mine - ref) <= 0.00005 + 1e-12;
-  const bool rounded = std::fabs(std::round(mine * 1e4) / 1e4 - ref) < 1e-9;
-  EXPECT_TRUE(close || rounded) << what << ": mine " << mine << " reference " << ref;
-}
+using test::expect_fraction;  // 4 printed decimals
 
 void compare(const eval::ClassResult& r, const json& ref, bool details) {
   const auto& b = r.best;
