@@ -23,6 +23,4 @@ std::string class_folder(const std::string& dir, Category c) {
   return hits.empty() ? dir : hits.front();
 }
 
-bool has_class_folder(const std::string& dir, Category c) { return class_folder(dir, c) != dir; }
-
 }  // namespace mot3d::io

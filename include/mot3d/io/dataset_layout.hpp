@@ -13,7 +13,4 @@ namespace mot3d::io {
 /// Throws std::invalid_argument when several sub-folders end in `_<Class>`.
 std::string class_folder(const std::string& dir, Category c);
 
-/// True when class_folder(dir, c) is a sub-folder (its files hold class c only).
-bool has_class_folder(const std::string& dir, Category c);
-
 }  // namespace mot3d::io
