@@ -34,11 +34,7 @@ void run_nuscenes(const EvalArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
   const io::nuscenes::Database db = io::nuscenes::load_database(a.dataroot, a.version);
   const io::nuscenes::Submission sub = io::nuscenes::read_submission(a.results, io::nuscenes::SubmissionKind::Tracking);
-  std::vector<int> scenes;
-  if (!a.scenes.empty()) scenes = io::nuscenes::scenes_by_name(db, split_list(a.scenes));
-  else if (!a.split.empty()) scenes = io::nuscenes::scenes_by_name(db, io::nuscenes::read_split(a.dataroot, a.version, a.split));
-  else
-    for (std::size_t i = 0; i < db.scenes.size(); ++i) scenes.push_back(static_cast<int>(i));
+  const std::vector<int> scenes = io::nuscenes::select_scenes(db, split_list(a.scenes), a.split);
   const auto t1 = std::chrono::steady_clock::now();
   const auto r = eval::nuscenes::evaluate_tracking(db, sub, scenes, {}, a.scenes.empty());
   if (!a.json.empty()) io::write_file_atomic(a.json, eval::nuscenes::tracking_result_json(r));

@@ -97,11 +97,7 @@ int run_track_nuscenes(const TrackOptions& o, bool preset_given) {
   const auto t0 = std::chrono::steady_clock::now();
   const io::nuscenes::Database db = io::nuscenes::load_database(o.dataroot, o.version);
   const io::nuscenes::Submission dets = io::nuscenes::read_submission(o.detections, io::nuscenes::SubmissionKind::Detection);
-  std::vector<int> scenes;
-  if (!o.scenes.empty()) scenes = io::nuscenes::scenes_by_name(db, split_list(o.scenes));
-  else if (!o.split.empty()) scenes = io::nuscenes::scenes_by_name(db, io::nuscenes::read_split(o.dataroot, o.version, o.split));
-  else
-    for (std::size_t i = 0; i < db.scenes.size(); ++i) scenes.push_back(static_cast<int>(i));
+  const std::vector<int> scenes = io::nuscenes::select_scenes(db, split_list(o.scenes), o.split);
   const auto t1 = std::chrono::steady_clock::now();
   std::map<std::string, std::unique_ptr<io::StateExportWriter>> states;
   if (!o.export_states.empty()) fs::create_directories(o.export_states);

@@ -458,6 +458,15 @@ std::vector<int> scenes_by_name(const Database& db, const std::vector<std::strin
   return out;
 }
 
+std::vector<int> select_scenes(const Database& db, const std::vector<std::string>& names, const std::string& split) {
+  if (!names.empty() && !split.empty()) throw std::invalid_argument("a scene list and a split exclude each other");
+  if (!names.empty()) return scenes_by_name(db, names);
+  if (!split.empty()) return scenes_by_name(db, read_split(db.dataroot, db.version, split));
+  std::vector<int> all(db.scenes.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  return all;
+}
+
 std::vector<std::string> read_split(const std::string& dataroot, const std::string& version, const std::string& name) {
   const std::string p = dataroot + "/" + version + "/splits.json";
   if (!std::filesystem::exists(p))

@@ -5,6 +5,7 @@
 #include "eval/nuscenes_tracks.hpp"
 #include "mot3d/eval/nuscenes.hpp"
 #include "mot3d/io/nuscenes_frames.hpp"
+#include "nuscenes_tokens.hpp"
 #include "shared_data.hpp"
 
 #include <gtest/gtest.h>
@@ -19,13 +20,7 @@ namespace nd = mot3d::eval::nuscenes::detail;
 
 namespace {
 
-ns::Token token(int kind, int i) {
-  ns::Token t;
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%08x%08x%016x", kind, i, 3 * kind + i);
-  ns::parse_token(buf, t);
-  return t;
-}
+using mot3d::test::token;
 
 // One scene of `n` samples at 2 Hz with the ego at the origin; categories car,
 // pedestrian, bicycle, bicycle rack, barrier.

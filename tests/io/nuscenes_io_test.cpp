@@ -4,6 +4,7 @@
 #include "mot3d/io/nuscenes_db.hpp"
 #include "mot3d/io/nuscenes_frames.hpp"
 #include "mot3d/io/nuscenes_submission.hpp"
+#include "nuscenes_tokens.hpp"
 #include "shared_data.hpp"
 
 #include <gtest/gtest.h>
@@ -16,11 +17,7 @@ namespace ns = mot3d::io::nuscenes;
 
 namespace {
 
-std::string tok(int kind, int i) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%08x%08x%016x", kind, i, kind * 7 + i);
-  return buf;
-}
+std::string tok(int kind, int i) { return mot3d::test::token_text(kind, i); }
 
 void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 

@@ -4,6 +4,7 @@
 #include "mot3d/io/nuscenes_frames.hpp"
 #include "mot3d/pipeline/nuscenes_track.hpp"
 #include "run_binary.hpp"
+#include "nuscenes_tokens.hpp"
 #include "shared_data.hpp"
 
 #include <gtest/gtest.h>
@@ -16,13 +17,7 @@ namespace ns = mot3d::io::nuscenes;
 
 namespace {
 
-ns::Token token(int kind, int i) {
-  ns::Token t;
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%08x%08x%016x", kind, i, 5 * kind + i);
-  ns::parse_token(buf, t);
-  return t;
-}
+using mot3d::test::token;
 
 std::vector<int> all_scenes(const ns::Database& db) {
   std::vector<int> s;

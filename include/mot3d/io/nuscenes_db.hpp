@@ -132,6 +132,10 @@ Database load_database(const std::string& dataroot, const std::string& version);
 /// unknown scene.
 std::vector<int> scenes_by_name(const Database& db, const std::vector<std::string>& names);
 
+/// The scenes to work on: `names` if given, else split `split` (read_split) if given, else
+/// every scene in table order. Throws std::invalid_argument when both are given.
+std::vector<int> select_scenes(const Database& db, const std::vector<std::string>& names, const std::string& split);
+
 /// Scene names of split NAME from DATAROOT/VERSION/splits.json ({"name": [scene, ...]}, the
 /// devkit's custom-split file). Throws when the file or the split is missing.
 std::vector<std::string> read_split(const std::string& dataroot, const std::string& version, const std::string& name);
