@@ -1,7 +1,7 @@
-// Parameters of the point-cloud detector and of the LiDAR odometry: plain data, no
-// dependencies, so that io's YAML reader (mot3d/io/detect_yaml.hpp) can fill it like it
-// fills TrackerConfig. Sensor frame everywhere: x forward, y left, z up, origin at the
-// LiDAR; metres, degrees where the name says so.
+// Parameters of the point-cloud detector and of the LiDAR odometry: plain data with no
+// dependencies, kept with the core's other configuration so that io's YAML reader
+// (mot3d/io/detect_yaml.hpp) can fill it like TrackerConfig. Sensor frame everywhere:
+// x forward, y left, z up, origin at the LiDAR; metres, degrees where the name says so.
 #pragma once
 
 #include <array>
