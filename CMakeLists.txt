@@ -18,7 +18,7 @@ endif()
 set(MOT3D_GL "OSMESA" CACHE STRING "Headless GL context for the viewer: OSMESA or EGL")
 set_property(CACHE MOT3D_GL PROPERTY STRINGS OSMESA EGL)
 option(MOT3D_BUILD_TESTS "Build the GoogleTest suites" ON)
-option(MOT3D_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(MOT3D_BUILD_BENCH "Build the Google Benchmark programs (bench/)" OFF)
 option(MOT3D_SANITIZE "AddressSanitizer + UndefinedBehaviorSanitizer (+ float-cast-overflow) on every target" OFF)
 option(MOT3D_FUZZ "libFuzzer targets for every parser (clang only; see scripts/fuzz.sh)" OFF)
 
