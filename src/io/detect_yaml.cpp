@@ -41,7 +41,7 @@ struct Fields {
 };
 
 void apply_class(const Fields& F, const YAML::Node& n, detect::ClassShape& c, const std::string& where) {
-  r.section(n, where,
+  F.r.section(n, where,
                          {{"length_m", F.numbers(c.length_m)},
                           {"width_m", F.numbers(c.width_m)},
                           {"height_m", F.numbers(c.height_m)},
