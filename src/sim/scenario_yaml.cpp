@@ -241,7 +241,7 @@ Scenario parse_scenario(const std::string& text, const std::string& name) {
 
 Scenario load_scenario(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw ParseError(path, 0, "cannot open scenario file");
+  if (!in) throw io::ParseError(path, 0, "cannot open scenario file");
   std::ostringstream ss;
   ss << in.rdbuf();
   return parse_scenario(ss.str(), path);

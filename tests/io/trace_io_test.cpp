@@ -68,7 +68,8 @@ std::string trace_error(const std::string& dir, const std::string& name, const s
   try {
     io::read_trace(dir + "/" + name);
   } catch (const io::ParseError& e) {
-    return e.what();
+    const std::string what = e.what(), prefix = dir + "/";
+    return what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what;  // "name:line: ..."
   }
   return "no error";
 }
