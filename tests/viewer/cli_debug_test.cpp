@@ -89,7 +89,7 @@ TEST(CliDebug, SheetAndErrors) {
   EXPECT_EQ(r.rc, 1) << r.log;
   EXPECT_NE(r.log.find("bogus"), std::string::npos) << r.log;
   // A malformed trace: path:line, nothing written.
-  std::ofstream(d + "/bad.trace.jsonl") << "{\"format\":\"mot3d-trace\",\"version\":1}\n{not json\n";
+  std::ofstream(d + "/bad.trace.jsonl") << "{\"format\":\"mot3d-trace\",\"version\":2}\n{not json\n";
   r = render("--tracks " + d + "/states --trace " + d + "/bad.trace.jsonl --output " + d + "/bad");
   EXPECT_EQ(r.rc, 1) << r.log;
   EXPECT_NE(r.log.find("bad.trace.jsonl:2"), std::string::npos) << r.log;
