@@ -75,11 +75,7 @@ StateMat Ctrv::process_noise(const StateVec& x, double dt, const ProcessNoise& q
   const Eigen::Vector3d var(q.accel * q.accel, q.yaw_accel * q.yaw_accel,
                             q.vertical_accel * q.vertical_accel);
   StateMat Q = G * var.asDiagonal() * G.transpose();
-  // Random walk for model mismatch (detector centre jitter, slips), variance grows with T.
-  Q(X, X) += q.position * q.position * T;
-  Q(Y, Y) += q.position * q.position * T;
-  Q(Z, Z) += q.position * q.position * T;
-  Q(YAW, YAW) += q.yaw * q.yaw * T;
+  add_pose_random_walk(Q, q.position, q.yaw, T);
   return Q;
 }
 

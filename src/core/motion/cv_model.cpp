@@ -38,10 +38,7 @@ StateMat Cv::process_noise(const StateVec&, double dt, const ProcessNoise& q) {
   block(Y, VY, q.accel);
   block(Z, VZ, q.vertical_accel);
   block(YAW, YAW_RATE, q.yaw_accel);
-  Q(X, X) += q.position * q.position * T;
-  Q(Y, Y) += q.position * q.position * T;
-  Q(Z, Z) += q.position * q.position * T;
-  Q(YAW, YAW) += q.yaw * q.yaw * T;
+  add_pose_random_walk(Q, q.position, q.yaw, T);
   return Q;
 }
 

@@ -26,4 +26,13 @@ inline void initialise_measured(const MeasVec& z, double sigma_xy, double sigma_
   P(MYAW, MYAW) = sigma_yaw * sigma_yaw;
 }
 
+/// Random walk on the measured pose for model mismatch (detector centre jitter, slips):
+/// variance grows with T (seconds). Both models hold the pose in the first four states.
+inline void add_pose_random_walk(StateMat& Q, double position, double yaw, double T) {
+  Q(MX, MX) += position * position * T;
+  Q(MY, MY) += position * position * T;
+  Q(MZ, MZ) += position * position * T;
+  Q(MYAW, MYAW) += yaw * yaw * T;
+}
+
 }  // namespace mot3d::motion
