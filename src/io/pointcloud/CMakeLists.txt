@@ -6,9 +6,13 @@ find_package(PCL 1.10 REQUIRED COMPONENTS common io)
 
 mot3d_add_library(pointcloud SOURCES raw_formats.cpp filters.cpp pcd_header.cpp ply_header.cpp pcl_formats.cpp sequence_files.cpp
                   PUBLIC mot3d_io)
-# PCL's include paths and definitions only for the PCL translation unit.
+# PCL's include paths and definitions only for the PCL translation unit. /usr/include is
+# dropped: other targets mark it as a system folder, and `-isystem /usr/include` breaks
+# libstdc++'s #include_next.
+set(MOT3D_PCL_INCLUDE_DIRS ${PCL_INCLUDE_DIRS})
+list(REMOVE_ITEM MOT3D_PCL_INCLUDE_DIRS /usr/include)
 set_source_files_properties(pcl_formats.cpp PROPERTIES
-  INCLUDE_DIRECTORIES "${PCL_INCLUDE_DIRS}"
+  INCLUDE_DIRECTORIES "${MOT3D_PCL_INCLUDE_DIRS}"
   COMPILE_DEFINITIONS "DISABLE_PCAP;DISABLE_PNG")
 # Link the two PCL shared libraries by file, not through the pcl_io target: its link
 # interface lists every VTK module PCL was built with (Qt, RenderingOpenGL2 -> libGL),
