@@ -6,10 +6,14 @@
 #                    Its objects are added to every *executable* that links mot3d_viewer
 #                    (INTERFACE sources), because nothing references the glX* symbols at
 #                    link time: from a static archive they would silently be left out.
-#   mot3d_viewer     STATIC: scene building (pure C++), VTK drawing (renderer.cpp, the only
-#                    VTK translation unit), PNG/MP4/SVG output, sequence loading, render job.
+#   mot3d_viewer     STATIC: scene building (pure C++), VTK drawing (renderer.cpp, chart.cpp:
+#                    the only VTK translation units), PNG/MP4 and vector (GL2PS) output,
+#                    metric plots, sequence loading, render job.
+# Vector output: IOExportGL2PS + RenderingGL2PSOpenGL2 (the GL2PS capture of every actor);
+# plots: ChartsCore on RenderingContext2D/ContextOpenGL2. All in Debian's libvtk9.
 find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel RenderingCore RenderingOpenGL2
-             RenderingFreeType RenderingAnnotation)
+             RenderingFreeType RenderingAnnotation RenderingContext2D RenderingContextOpenGL2
+             ChartsCore IOExportGL2PS RenderingGL2PSOpenGL2)
 # libdeflate for PNG frames: 4x faster than zlib at level 1 (see src/png.cpp).
 find_library(MOT3D_LIBDEFLATE libdeflate.so REQUIRED)
 find_path(MOT3D_LIBDEFLATE_INCLUDE libdeflate.h REQUIRED)
@@ -60,7 +64,6 @@ add_library(mot3d_viewer STATIC
   src/style.cpp
   src/scene.cpp
   src/trajectories.cpp
-  src/svg.cpp
   src/png.cpp
   src/video.cpp
   src/sequence.cpp
@@ -69,6 +72,10 @@ add_library(mot3d_viewer STATIC
   src/events.cpp
   src/cost_heatmap.cpp
   src/debug_sheet.cpp
+  src/plots.cpp
+  src/figure.cpp
+  src/chart.cpp
+  src/vector_overlay.cpp
   src/renderer.cpp)
 target_include_directories(mot3d_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
@@ -78,6 +85,8 @@ target_link_libraries(mot3d_viewer PUBLIC ${_gl_libs})
 target_link_libraries(mot3d_viewer PUBLIC mot3d_pointcloud mot3d_io mot3d_core mot3d_viewer_gl_kind
                       PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore
                       VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::RenderingAnnotation
+                      VTK::RenderingContext2D VTK::RenderingContextOpenGL2 VTK::ChartsCore
+                      VTK::IOExportGL2PS VTK::RenderingGL2PSOpenGL2
                       yaml-cpp ${MOT3D_LIBDEFLATE} Threads::Threads mot3d_warnings)
 target_include_directories(mot3d_viewer PRIVATE ${MOT3D_LIBDEFLATE_INCLUDE})
 # The viewer uses only the failure report's types (mot3d/debug/failures.hpp), not
@@ -99,4 +108,6 @@ target_link_options(mot3d_viewer INTERFACE
   "LINKER:--export-dynamic-symbol=glXQueryVersion"
   "LINKER:--export-dynamic-symbol=glXGetClientString")
 vtk_module_autoinit(TARGETS mot3d_viewer MODULES VTK::RenderingCore VTK::RenderingOpenGL2
-                    VTK::RenderingFreeType VTK::RenderingAnnotation)
+                    VTK::RenderingFreeType VTK::RenderingAnnotation VTK::RenderingContext2D
+                    VTK::RenderingContextOpenGL2 VTK::ChartsCore VTK::IOExportGL2PS
+                    VTK::RenderingGL2PSOpenGL2)

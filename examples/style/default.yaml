@@ -4,6 +4,7 @@
 view: both              # bev | chase | both (side by side); --view overrides it
 background: [18, 18, 24]
 ground_z_m: auto        # road height in the scene frame; auto = estimated once per sequence
+dpi: auto               # set (e.g. 300): every *_px size is in points (1/72 in) at this DPI; auto = pixels of a 720p frame, scaled with the height
 
 points:
   show: true

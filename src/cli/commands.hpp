@@ -11,5 +11,7 @@ void add_render_command(CLI::App& app);
 void add_simulate_command(CLI::App& app);
 void add_demo_command(CLI::App& app);
 void add_inspect_command(CLI::App& app);
+void add_plot_command(CLI::App& app);
+void add_figure_command(CLI::App& app);
 
 }  // namespace mot3d::cli

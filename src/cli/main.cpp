@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   mot3d::cli::add_simulate_command(app);
   mot3d::cli::add_demo_command(app);
   mot3d::cli::add_inspect_command(app);
+  mot3d::cli::add_plot_command(app);
+  mot3d::cli::add_figure_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -27,6 +27,8 @@ struct RenderOptions {
   viewer::RenderJob job;
   std::string format = "kitti", view, size = "1280x720", frames;
   bool no_frames = false, quiet = false, no_overlap = false;
+  bool pdf = false, svg = false, eps = false, points_vector = false, points_raster = false, text_as_paths = false;
+  std::optional<double> dpi;
   // Association debugging.
   std::string results, category = "Car", failure_kinds = "id-switch,fragmentation,merge";
   double iou = 0.25;
@@ -101,6 +103,14 @@ void run(RenderOptions& o) {
   if (!o.view.empty()) o.job.view = viewer::view_mode_from_string(o.view);
   if (!o.frames.empty()) viewer::parse_frame_range(o.frames, o.job.sources.first_frame, o.job.sources.last_frame);
   o.job.write_frames = !o.no_frames;
+  if (o.pdf) o.job.vector_formats.insert(viewer::VectorFormat::Pdf);
+  if (o.svg) o.job.vector_formats.insert(viewer::VectorFormat::Svg);
+  if (o.eps) o.job.vector_formats.insert(viewer::VectorFormat::Eps);
+  if (o.points_vector && o.points_raster) throw std::invalid_argument("--points-vector and --points-raster exclude each other");
+  o.job.vector.points_as_vectors = o.points_vector;
+  o.job.vector.text_as_paths = o.text_as_paths;
+  if (o.job.vector.point_budget == 0) throw std::invalid_argument("--point-budget must be at least 1");
+  o.job.dpi = o.dpi;
   if (o.no_overlap) o.job.overlap = false;
   if ((o.only_failures || o.sheet) && o.job.trace.empty())
     throw std::invalid_argument(o.only_failures ? "--only-failures needs --trace" : "--sheet needs --trace");
@@ -163,8 +173,19 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--style", j.style_file, "YAML style file (see examples/style/default.yaml)");
   cmd->add_option("--frames", o->frames, "Frame range A:B (inclusive; A: or :B open), or one frame A");
   cmd->add_option("--fps", j.fps, "Video frame rate (default: from the timestamps, else 10)");
-  cmd->add_flag("--svg", j.write_svg, "Also write svg/NNNNNN.svg: the bird's-eye view as vector graphics");
-  cmd->add_flag("--trajectories", j.trajectories, "Also write trajectories.png/.svg: the whole sequence in BEV");
+  cmd->add_flag("--pdf", o->pdf, "Also write pdf/NNNNNN.pdf: every view as vector graphics (VTK GL2PS)");
+  cmd->add_flag("--svg", o->svg, "Also write svg/NNNNNN.svg: every view as vector graphics");
+  cmd->add_flag("--eps", o->eps, "Also write eps/NNNNNN.eps: every view as vector graphics");
+  cmd->add_flag("--points-raster", o->points_raster, "Vector files: points as one raster image inside the page (default)");
+  cmd->add_flag("--points-vector", o->points_vector, "Vector files: points as vector dots, subsampled to --point-budget");
+  cmd->add_option("--point-budget", j.vector.point_budget, "Most vector points per file with --points-vector")
+      ->capture_default_str();
+  cmd->add_flag("--text-as-paths", o->text_as_paths,
+                "EPS: text as outlines (identical everywhere, not searchable); PDF/SVG keep base-14 font text");
+  cmd->add_option("--dpi", o->dpi, "Line widths, point sizes and fonts in points at this DPI (default: scaled for 720p)")
+      ->check(CLI::Range(10.0, 2400.0));
+  cmd->add_flag("--trajectories", j.trajectories,
+                "Also write trajectories.png (and .pdf/.svg/.eps as asked): the whole sequence in BEV");
   cmd->add_flag("--no-frames", o->no_frames, "Do not write PNG frames (e.g. video only)");
   cmd->add_flag("--no-overlap", o->no_overlap, "Read, render and encode on one thread (default: overlapped)");
   cmd->add_flag("--quiet", o->quiet, "No progress bar or summary");

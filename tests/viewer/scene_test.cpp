@@ -4,7 +4,6 @@
 
 #include "mot3d/viewer/colormap.hpp"
 #include "mot3d/viewer/scene.hpp"
-#include "mot3d/viewer/svg.hpp"
 
 #include <Eigen/LU>
 #include <gtest/gtest.h>
@@ -260,18 +259,6 @@ TEST(Scene, TrajectoriesHaveAPanelPerSource) {
   ASSERT_GE(d.hud.size(), 2u);
   EXPECT_NE(d.hud[0].text.find("tracks: 1 IDs"), std::string::npos) << d.hud[0].text;
   EXPECT_NE(d.hud[1].text.find("ground truth: 1 IDs"), std::string::npos) << d.hud[1].text;
-}
-
-TEST(Svg, BoxEdgeAtTheProjectedPixels) {
-  const Style s = bare_style();
-  FrameInput in;
-  in.tracks.push_back(make_track(1, 5.0, 0.0, 4.1, 2.0, 1.0, true));
-  const std::string svg = drawing_to_svg(build_frame(in, TrailBook(0), {}, 0, s, 200, 200));
-  // Front-left corner (7.05, +1) -> (90, 29.5) and front-right (7.05, -1) -> (110, 29.5):
-  // 10 px per metre, x up, y to the left, origin at the image centre.
-  EXPECT_NE(svg.find("M90.0 29.5L110.0 29.5"), std::string::npos) << svg.substr(0, 800);
-  EXPECT_NE(svg.find("<svg"), std::string::npos);
-  EXPECT_NE(svg.find("fill='#0a141e'"), std::string::npos) << "background (10, 20, 30)";
 }
 
 }  // namespace

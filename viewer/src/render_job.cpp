@@ -7,7 +7,6 @@
 #include "mot3d/viewer/events.hpp"
 #include "mot3d/viewer/frame_sink.hpp"
 #include "mot3d/viewer/renderer.hpp"
-#include "mot3d/viewer/svg.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -40,6 +39,7 @@ RenderStats run_render(const RenderJob& job, const RenderProgress& progress) {
     throw std::invalid_argument("--size must be between 16x16 and 16384x16384 pixels");
   Style style = job.style_file.empty() ? Style{} : load_style(job.style_file);
   if (job.view) style.view = *job.view;
+  if (job.dpi) style.dpi = job.dpi;
 
   Sequence seq = load_sequence(job.sources);
   if (job.context_frames < 0) throw std::invalid_argument("--context must be >= 0 frames");
@@ -73,7 +73,7 @@ RenderStats run_render(const RenderJob& job, const RenderProgress& progress) {
   fs::create_directories(job.output_dir);
   const std::string frames_dir = job.write_frames ? job.output_dir + "/frames" : "";
   if (!frames_dir.empty()) fs::create_directories(frames_dir);
-  if (job.write_svg) fs::create_directories(job.output_dir + "/svg");
+  for (VectorFormat f : job.vector_formats) fs::create_directories(job.output_dir + "/" + (extension(f) + 1));
   if (!job.video.empty() && fs::path(job.video).has_parent_path()) fs::create_directories(fs::path(job.video).parent_path());
 
   Renderer renderer(job.width, job.height);
@@ -117,8 +117,10 @@ RenderStats run_render(const RenderJob& job, const RenderProgress& progress) {
       if (const auto m = marks.find(in.frame); m != marks.end()) draw_event_marks(drawing, in, m->second, ground_z);
       in.points.reset();  // keep memory flat over long sequences
       renderer.draw(drawing);
-      if (job.write_svg) write_svg(job.output_dir + "/svg/" + frame_file_name(in.frame, ".svg"), drawing);
       if (!frames_dir.empty() || video) sink.push(in.frame, renderer.read_back());
+      for (VectorFormat f : job.vector_formats)  // after the read-back: exporting renders again
+        renderer.export_vector(job.output_dir + "/" + (extension(f) + 1) + "/" + frame_file_name(in.frame, extension(f)),
+                               f, job.vector);
       frame_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
       ++stats.frames;
       if (progress) progress(stats.frames, static_cast<int>(total));
@@ -136,7 +138,8 @@ RenderStats run_render(const RenderJob& job, const RenderProgress& progress) {
     const std::vector<FrameInput> range(seq.frames.begin() + static_cast<std::ptrdiff_t>(seq.begin), seq.frames.end());
     const FrameDrawing fig = build_trajectories(range, ground_z, style, job.width, job.height);
     write_png(job.output_dir + "/trajectories.png", renderer.render(fig), style.encode.png_compression);
-    write_svg(job.output_dir + "/trajectories.svg", fig);
+    for (VectorFormat f : job.vector_formats)
+      renderer.export_vector(job.output_dir + "/trajectories" + extension(f), f, job.vector);
   }
   if (!frame_ms.empty()) {
     std::nth_element(frame_ms.begin(), frame_ms.begin() + frame_ms.size() / 2, frame_ms.end());

@@ -1,24 +1,34 @@
-// The only translation unit that includes VTK headers: converts a FrameDrawing into VTK
-// actors on a vtkGenericOpenGLRenderWindow and reads the pixels back. Actors, text actors
-// and renderers are pooled and reused from frame to frame; only their data changes.
+// Converts a FrameDrawing (or a Page of panels) into VTK actors on a
+// vtkGenericOpenGLRenderWindow, reads the pixels back and exports vector files with VTK's
+// GL2PS exporter. Actors, text actors and renderers are pooled and reused from frame to
+// frame; only their data changes. Plots are built by chart.cpp.
 #include "mot3d/viewer/renderer.hpp"
 
+#include "chart.hpp"
 #include "gl_context.hpp"
+#include "vector_overlay.hpp"
 
 #include <vtkActor.h>
+#include <vtkActor2DCollection.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
+#include <vtkChartXY.h>
+#include <vtkContextActor.h>
+#include <vtkContextScene.h>
 #include <vtkCoordinate.h>
 #include <vtkFloatArray.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkIdTypeArray.h>
 #include <vtkLookupTable.h>
+#include <vtkMatrix4x4.h>
 #include <vtkNew.h>
+#include <vtkOpenGLGL2PSExporter.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
+#include <vtkRect.h>
 #include <vtkRenderer.h>
 #include <vtkRendererCollection.h>
 #include <vtkScalarBarActor.h>
@@ -28,7 +38,10 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <filesystem>
+#include <unistd.h>
 #include <stdexcept>
 
 namespace mot3d::viewer {
@@ -46,6 +59,7 @@ struct LayerActor {
   vtkNew<vtkPolyDataMapper> mapper;
   vtkNew<vtkActor> actor;
   Layer::Kind kind = Layer::Kind::Lines;
+  vtkIdType vertices = 0;
 
   LayerActor() {
     coords->SetNumberOfComponents(3);
@@ -69,6 +83,8 @@ struct LayerActor {
 
   void set(const Layer& layer) {
     const vtkIdType n = static_cast<vtkIdType>(layer.vertex_count());
+    kind = layer.kind;
+    vertices = n;
     coords->SetNumberOfTuples(n);
     std::memcpy(coords->GetPointer(0), layer.xyz.data(), sizeof(float) * 3 * n);
     colors->SetNumberOfTuples(n);
@@ -125,11 +141,9 @@ void configure_camera(vtkCamera* cam, const Camera& c) {
   cam->SetClippingRange(c.near_m, c.far_m);
 }
 
-}  // namespace
-
-struct Renderer::Impl {
-  std::unique_ptr<detail::GlContext> gl;
-  vtkNew<vtkGenericOpenGLRenderWindow> window;
+// One FrameDrawing's actors: its views' renderers, its layers (shown in its views only),
+// labels, HUD text and colour bar.
+struct FrameSlot {
   std::vector<vtkSmartPointer<vtkRenderer>> renderers;
   std::vector<std::unique_ptr<LayerActor>> layers;
   // Per view. Labels and HUD text have pools of their own: a text actor that changes role
@@ -138,21 +152,10 @@ struct Renderer::Impl {
   vtkNew<vtkScalarBarActor> bar;
   vtkNew<vtkLookupTable> bar_lut;
   std::string bar_colormap;
-  int width = 0, height = 0;
+  std::optional<ColorBar> bar_spec;  // what the bar shows, for the vector export's own bar
+  Rgb bar_text;
 
-  Impl(int w, int h) : gl(detail::GlContext::create(w, h)) {
-    window->SetIsDirect(1);
-    window->SetSupportsOpenGL(1);
-    window->SetIsCurrent(true);
-    window->SetReadyForRendering(true);
-    window->SetFrameBlitModeToNoBlit();  // read back from VTK's own framebuffer
-    window->SetMultiSamples(0);          // 8x MSAA doubles the software render time
-    window->SetPointSmoothing(false);
-    window->SetLineSmoothing(false);
-    window->SetPolygonSmoothing(false);
-    window->SetAlphaBitPlanes(0);
-    window->SetDPI(72);  // font sizes in points are then pixels
-    resize(w, h);
+  FrameSlot() {
     bar->SetLookupTable(bar_lut);
     bar->SetNumberOfLabels(6);  // 0.0, 0.2, ... 1.0
     bar->SetLabelFormat("%.1f");
@@ -162,28 +165,8 @@ struct Renderer::Impl {
     bar->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
   }
 
-  ~Impl() {
-    // VTK releases its GL objects in Finalize(); the context must still exist and be current.
-    try {
-      gl->make_current(width, height);
-      window->Finalize();
-    } catch (const std::exception&) {
-      // Nothing sensible to do while destroying; the context goes away next anyway.
-    }
-  }
-
-  void resize(int w, int h) {
-    if (w == width && h == height) return;
-    gl->make_current(w, h);
-    window->SetSize(w, h);
-    window->SetScreenSize(w, h);
-    width = w;
-    height = h;
-  }
-
   void ensure_views(std::size_t n) {
     if (renderers.size() == n) return;
-    for (auto& r : renderers) window->RemoveRenderer(r);
     renderers.clear();
     label_pool.assign(n, {});
     hud_pool.assign(n, {});
@@ -192,7 +175,6 @@ struct Renderer::Impl {
       r->AutomaticLightCreationOff();
       r->SetUseFXAA(false);
       for (auto& l : layers) r->AddActor(l->actor);
-      window->AddRenderer(r);
       renderers.push_back(r);
     }
   }
@@ -217,6 +199,8 @@ struct Renderer::Impl {
 
   void set_color_bar(const std::optional<ColorBar>& cb, const Rgb& text_color) {
     for (auto& r : renderers) r->RemoveActor2D(bar);
+    bar_spec = cb;
+    bar_text = text_color;
     if (!cb || cb->view >= renderers.size()) return;
     if (bar_colormap != cb->colormap) {
       const auto& lut = Colormap::get(cb->colormap).table();
@@ -235,9 +219,8 @@ struct Renderer::Impl {
     renderers[cb->view]->AddActor2D(bar);
   }
 
-  void draw(const FrameDrawing& d) {
-    resize(d.width, d.height);
-    gl->make_current(width, height);
+  /// Fills the actors from `d`, its views placed inside `area` of a window `height` pixels high.
+  void set(const FrameDrawing& d, const Viewport& area, int height) {
     ensure_views(d.views.size());
     // Empty layers are skipped: VTK 9.1 crashes computing the bounds of a cell-less polydata.
     std::size_t used_layers = 0;
@@ -245,10 +228,12 @@ struct Renderer::Impl {
       if (l.vertex_count() > 0) layer_actor(used_layers++).set(l);
     for (std::size_t i = used_layers; i < layers.size(); ++i) layers[i]->actor->VisibilityOff();
 
+    const double aw = area.x1 - area.x0, ah = area.y1 - area.y0;
     for (std::size_t v = 0; v < d.views.size(); ++v) {
       const View& view = d.views[v];
       vtkRenderer* r = renderers[v];
-      r->SetViewport(view.viewport.x0, view.viewport.y0, view.viewport.x1, view.viewport.y1);
+      r->SetViewport(area.x0 + aw * view.viewport.x0, area.y0 + ah * view.viewport.y0, area.x0 + aw * view.viewport.x1,
+                     area.y0 + ah * view.viewport.y1);
       r->SetBackground(d.background.r / 255.0, d.background.g / 255.0, d.background.b / 255.0);
       configure_camera(r->GetActiveCamera(), view.camera);
       std::size_t used = 0, used_hud = 0;
@@ -265,23 +250,292 @@ struct Renderer::Impl {
         t->GetPositionCoordinate()->SetCoordinateSystemToWorld();
         t->GetPositionCoordinate()->SetValue(l.position.x(), l.position.y(), l.position.z());
       }
+      // One text actor per line: GL2PS cannot put a line break into PDF/SVG text.
+      const double view_px = std::max(1.0, (view.viewport.y1 - view.viewport.y0) * ah * height);
       for (const HudText& h : d.hud) {
         if (h.view != v) continue;
-        vtkTextActor* t = text_actor(hud_pool[v], v, used_hud++);
-        t->SetInput(h.text.c_str());
-        set_text_style(t->GetTextProperty(), h.color, h.font_px, h.bold);
-        set_backdrop(t->GetTextProperty(), d.background);
-        if (h.align_right) t->GetTextProperty()->SetJustificationToRight();
-        else t->GetTextProperty()->SetJustificationToLeft();
-        t->GetTextProperty()->SetVerticalJustificationToTop();
-        t->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-        t->GetPositionCoordinate()->SetValue(h.x, 1.0 - h.y);
+        std::size_t start = 0;
+        for (int line = 0; start <= h.text.size(); ++line) {
+          std::size_t end = h.text.find('\n', start);
+          if (end == std::string::npos) end = h.text.size();
+          vtkTextActor* t = text_actor(hud_pool[v], v, used_hud++);
+          t->SetInput(h.text.substr(start, end - start).c_str());
+          set_text_style(t->GetTextProperty(), h.color, h.font_px, h.bold);
+          set_backdrop(t->GetTextProperty(), d.background);
+          if (h.align_right) t->GetTextProperty()->SetJustificationToRight();
+          else t->GetTextProperty()->SetJustificationToLeft();
+          t->GetTextProperty()->SetVerticalJustificationToTop();
+          t->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+          t->GetPositionCoordinate()->SetValue(h.x, 1.0 - h.y - line * 1.25 * h.font_px / view_px);
+          start = end + 1;
+        }
       }
       for (std::size_t i = used; i < label_pool[v].size(); ++i) label_pool[v][i]->VisibilityOff();
       for (std::size_t i = used_hud; i < hud_pool[v].size(); ++i) hud_pool[v][i]->VisibilityOff();
     }
     set_color_bar(d.color_bar, d.hud.empty() ? Rgb{235, 235, 235} : d.hud.front().color);
+  }
+};
+
+std::string lower_ext(VectorFormat f) { return extension(f) + 1; }
+
+}  // namespace
+
+VectorFormat vector_format_from_string(const std::string& s) {
+  if (s == "pdf") return VectorFormat::Pdf;
+  if (s == "svg") return VectorFormat::Svg;
+  if (s == "eps") return VectorFormat::Eps;
+  throw std::invalid_argument("vector format must be pdf, svg or eps, not '" + s + "'");
+}
+
+const char* extension(VectorFormat f) {
+  switch (f) {
+    case VectorFormat::Pdf: return ".pdf";
+    case VectorFormat::Svg: return ".svg";
+    case VectorFormat::Eps: return ".eps";
+  }
+  return "";
+}
+
+Page single_frame_page(const FrameDrawing& drawing) {
+  Page p;
+  p.width = drawing.width;
+  p.height = drawing.height;
+  p.background = drawing.background;
+  p.frames.push_back({drawing, {0, 0, 1, 1}});
+  return p;
+}
+
+struct Renderer::Impl {
+  std::unique_ptr<detail::GlContext> gl;
+  vtkNew<vtkGenericOpenGLRenderWindow> window;
+  vtkNew<vtkRenderer> page_renderer;  // page background and page text, under the panels
+  std::vector<vtkSmartPointer<vtkTextActor>> page_text;
+  // All plots, placed on the page: one full-window context actor under the frame panels,
+  // because GL2PS places Context2D text of a renderer with an offset viewport at the
+  // window origin (VTK 9.1), which would move every label of a chart in a side panel.
+  vtkNew<vtkContextActor> plots;
+  std::vector<std::unique_ptr<FrameSlot>> frames;
+  std::vector<vtkRenderer*> attached;  // the window's renderers, in drawing order
+  int width = 0, height = 0;
+
+  Impl(int w, int h) : gl(detail::GlContext::create(w, h)) {
+    window->SetIsDirect(1);
+    window->SetSupportsOpenGL(1);
+    window->SetIsCurrent(true);
+    window->SetReadyForRendering(true);
+    window->SetFrameBlitModeToNoBlit();  // read back from VTK's own framebuffer
+    window->SetMultiSamples(0);          // 8x MSAA doubles the software render time
+    window->SetPointSmoothing(false);
+    window->SetLineSmoothing(false);
+    window->SetPolygonSmoothing(false);
+    window->SetAlphaBitPlanes(0);
+    window->SetDPI(72);  // font sizes in points are then pixels
+    resize(w, h);
+    page_renderer->AutomaticLightCreationOff();
+    page_renderer->SetInteractive(false);
+    page_renderer->AddActor(plots);
+  }
+
+  ~Impl() {
+    // VTK releases its GL objects in Finalize(); the context must still exist and be current.
+    try {
+      gl->make_current(width, height);
+      window->Finalize();
+    } catch (const std::exception&) {
+      // Nothing sensible to do while destroying; the context goes away next anyway.
+    }
+  }
+
+  void resize(int w, int h) {
+    if (w == width && h == height) return;
+    gl->make_current(w, h);
+    window->SetSize(w, h);
+    window->SetScreenSize(w, h);
+    width = w;
+    height = h;
+  }
+
+  FrameSlot& frame_slot(std::size_t i) {
+    while (frames.size() <= i) frames.push_back(std::make_unique<FrameSlot>());
+    return *frames[i];
+  }
+
+  // Attaches exactly these renderers, in this order; untouched when nothing changed.
+  void attach(const std::vector<vtkRenderer*>& wanted) {
+    if (wanted == attached) return;
+    for (vtkRenderer* r : attached) window->RemoveRenderer(r);
+    for (vtkRenderer* r : wanted) window->AddRenderer(r);
+    attached = wanted;
+  }
+
+  void draw(const FrameDrawing& d) {
+    resize(d.width, d.height);
+    gl->make_current(width, height);
+    FrameSlot& slot = frame_slot(0);
+    slot.set(d, {0, 0, 1, 1}, height);
+    std::vector<vtkRenderer*> wanted;
+    for (auto& r : slot.renderers) wanted.push_back(r);
+    attach(wanted);
     window->Render();
+  }
+
+  void draw(const Page& page) {
+    resize(page.width, page.height);
+    gl->make_current(width, height);
+    std::vector<vtkRenderer*> wanted{page_renderer};
+    page_renderer->SetViewport(0, 0, 1, 1);
+    page_renderer->SetBackground(page.background.r / 255.0, page.background.g / 255.0, page.background.b / 255.0);
+    for (std::size_t i = 0; i < page.frames.size(); ++i) {
+      FrameSlot& slot = frame_slot(i);
+      slot.set(page.frames[i].drawing, page.frames[i].area, height);
+      for (auto& r : slot.renderers) wanted.push_back(r);
+    }
+    plots->GetScene()->ClearItems();
+    for (const PlotPanel& p : page.plots) {
+      vtkSmartPointer<vtkChartXY> chart = make_chart(p.plot, page.px_per_pt);
+      chart->SetAutoSize(false);
+      chart->SetSize(vtkRectf(static_cast<float>(p.area.x0 * width), static_cast<float>(p.area.y0 * height),
+                              static_cast<float>((p.area.x1 - p.area.x0) * width),
+                              static_cast<float>((p.area.y1 - p.area.y0) * height)));
+      plots->GetScene()->AddItem(chart);
+    }
+    while (page_text.size() < page.text.size()) {
+      page_text.push_back(vtkSmartPointer<vtkTextActor>::New());
+      page_renderer->AddActor2D(page_text.back());
+    }
+    for (std::size_t i = 0; i < page_text.size(); ++i) {
+      vtkTextActor* t = page_text[i];
+      if (i >= page.text.size()) {
+        t->VisibilityOff();
+        continue;
+      }
+      const HudText& h = page.text[i];
+      t->VisibilityOn();
+      t->SetInput(h.text.c_str());
+      set_text_style(t->GetTextProperty(), h.color, h.font_px, h.bold);
+      if (h.align_right) t->GetTextProperty()->SetJustificationToRight();
+      else t->GetTextProperty()->SetJustificationToLeft();
+      t->GetTextProperty()->SetVerticalJustificationToTop();
+      t->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+      t->GetPositionCoordinate()->SetValue(h.x, 1.0 - h.y);
+    }
+    attach(wanted);
+    window->Render();
+  }
+
+  void export_vector(const std::string& path, VectorFormat format, const VectorOptions& options) {
+    gl->make_current(width, height);
+    // GL2PS's SVG has no raster image (no background, no rasterised points): all vectors.
+    VectorOptions o = options;
+    if (format == VectorFormat::Svg) o.points_as_vectors = true;
+    // Point vertices in the attached frame slots, for the point budget.
+    std::size_t total_points = 0;
+    for (auto& f : frames)
+      if (is_attached(*f))
+        for (auto& l : f->layers)
+          if (l->actor->GetVisibility() && l->kind == Layer::Kind::Points) total_points += static_cast<std::size_t>(l->vertices);
+    const std::size_t budget = std::max<std::size_t>(1, o.point_budget);
+    const std::size_t step = o.points_as_vectors && total_points > budget ? (total_points + budget - 1) / budget : 1;
+
+    // Per view: the overlay replacing its 3D layers, inserted under the labels and HUD.
+    struct Swap {
+      vtkRenderer* renderer;
+      vtkSmartPointer<vtkContextActor> actor;
+    };
+    std::vector<Swap> swaps;
+    std::vector<vtkActor*> hidden;
+    std::vector<std::pair<vtkRenderer*, vtkScalarBarActor*>> bars;
+    std::vector<vtkTextProperty*> backdrops;
+    for (auto& f : frames) {
+      if (!is_attached(*f)) continue;
+      for (auto& r : f->renderers) {
+        auto overlay = vtkSmartPointer<detail::VectorOverlay>::New();
+        const int* size = r->GetSize();
+        vtkMatrix4x4* m = r->GetActiveCamera()->GetCompositeProjectionTransformMatrix(r->GetTiledAspectRatio(), -1, 1);
+        const double* bgd = r->GetBackground();
+        const Rgb bg{static_cast<std::uint8_t>(std::lround(bgd[0] * 255)), static_cast<std::uint8_t>(std::lround(bgd[1] * 255)),
+                     static_cast<std::uint8_t>(std::lround(bgd[2] * 255))};
+        for (auto& l : f->layers) {
+          if (!l->actor->GetVisibility() || (l->kind == Layer::Kind::Points && !o.points_as_vectors)) continue;
+          auto* p = l->actor->GetProperty();
+          overlay->add_layer(l->kind, l->coords->GetPointer(0), l->colors->GetPointer(0),
+                             static_cast<std::size_t>(l->vertices),
+                             static_cast<float>(l->kind == Layer::Kind::Points ? p->GetPointSize() : p->GetLineWidth()),
+                             static_cast<float>(p->GetOpacity()), m, size[0], size[1], bg, step);
+        }
+        if (format == VectorFormat::Svg) overlay->set_background(bg, size[0], size[1]);
+        if (f->bar_spec && r->HasViewProp(f->bar)) {
+          const int* origin = r->GetOrigin();
+          overlay->set_color_bar(*f->bar_spec, f->bar_text, size[0], size[1], origin[0], origin[1]);
+          r->RemoveActor2D(f->bar);
+          bars.emplace_back(r, f->bar);
+        }
+        auto actor = vtkSmartPointer<vtkContextActor>::New();
+        actor->GetScene()->AddItem(overlay);
+        // The overlay goes first among the 2D props, so labels and HUD stay on top.
+        std::vector<vtkSmartPointer<vtkProp>> props2d;
+        vtkActor2DCollection* c2d = r->GetActors2D();
+        c2d->InitTraversal();
+        while (vtkActor2D* a = c2d->GetNextActor2D()) props2d.emplace_back(a);
+        for (auto& a : props2d) r->RemoveViewProp(a);
+        r->AddViewProp(actor);
+        for (auto& a : props2d) r->AddViewProp(a);
+        swaps.push_back({r, actor});
+      }
+      for (auto& l : f->layers)
+        if (l->actor->GetVisibility() && (l->kind != Layer::Kind::Points || o.points_as_vectors)) {
+          l->actor->VisibilityOff();
+          hidden.push_back(l->actor);
+        }
+      // Translucent backdrops become broken ExtGState references in GL2PS's PDF: opaque.
+      for (auto& pool : f->hud_pool)
+        for (auto& t : pool)
+          if (t->GetVisibility()) {
+            t->GetTextProperty()->SetBackgroundOpacity(1.0);
+            backdrops.push_back(t->GetTextProperty());
+          }
+    }
+
+    vtkNew<vtkOpenGLGL2PSExporter> ex;
+    ex->SetRenderWindow(window);
+    if (format == VectorFormat::Pdf) ex->SetFileFormatToPDF();
+    else if (format == VectorFormat::Svg) ex->SetFileFormatToSVG();
+    else ex->SetFileFormatToEPS();
+    ex->SetSortToOff();  // capture order is paint order (layer order); sorting 120k points is slow
+    ex->SetCompress(format == VectorFormat::Pdf);  // PDF streams; for SVG/EPS it would gzip the file
+    ex->SetTitle(o.title.c_str());
+    ex->SetTextAsPath(o.text_as_paths && format == VectorFormat::Eps);
+    ex->SetPointSizeFactor(1.0f);  // sizes are pixels = points (window DPI 72)
+    ex->SetLineWidthFactor(1.0f);
+    ex->SetSilent(true);
+    // GL2PS appends the extension to the prefix: write next to the target, then rename.
+    const std::string prefix = path + ".tmp." + std::to_string(::getpid());
+    const std::string written = prefix + extension(format);
+    ex->SetFilePrefix(prefix.c_str());
+    ex->Write();
+
+    for (auto& s : swaps) s.renderer->RemoveViewProp(s.actor);
+    for (auto* a : hidden) a->VisibilityOn();
+    for (auto& [r, b] : bars) r->AddActor2D(b);
+    for (auto* t : backdrops) t->SetBackgroundOpacity(0.7);
+
+    std::error_code ec;
+    if (!std::filesystem::exists(written, ec) || std::filesystem::file_size(written, ec) == 0) {
+      std::filesystem::remove(written, ec);
+      throw std::runtime_error("cannot write " + path + ": the " + lower_ext(format) + " export produced nothing");
+    }
+    std::filesystem::rename(written, path, ec);
+    if (ec) {
+      std::filesystem::remove(written, ec);
+      throw std::runtime_error("cannot write " + path + ": " + ec.message());
+    }
+  }
+
+  bool is_attached(const FrameSlot& f) const {
+    for (auto& r : f.renderers)
+      if (std::find(attached.begin(), attached.end(), r.Get()) != attached.end()) return true;
+    return false;
   }
 
   Image read_back() {
@@ -303,6 +557,10 @@ struct Renderer::Impl {
 Renderer::Renderer(int width, int height) : impl_(std::make_unique<Impl>(width, height)) {}
 Renderer::~Renderer() = default;
 void Renderer::draw(const FrameDrawing& drawing) { impl_->draw(drawing); }
+void Renderer::draw(const Page& page) { impl_->draw(page); }
+void Renderer::export_vector(const std::string& path, VectorFormat format, const VectorOptions& options) {
+  impl_->export_vector(path, format, options);
+}
 Image Renderer::read_back() { return impl_->read_back(); }
 std::string Renderer::context_description() const { return impl_->gl->description(); }
 

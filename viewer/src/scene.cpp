@@ -179,8 +179,8 @@ double guess_intensity_max(const io::PointCloud& cloud) {
 
 }  // namespace
 
-void scale_to_resolution(FrameDrawing& d) {
-  const double k = std::max(1.0, d.height / 720.0);
+void scale_to_resolution(FrameDrawing& d, std::optional<double> dpi) {
+  const double k = dpi ? *dpi / 72.0 : std::max(1.0, d.height / 720.0);
   if (k == 1.0) return;
   for (auto& l : d.scene.layers) l.size_px = static_cast<float>(l.size_px * k);
   for (auto& l : d.scene.labels) l.font_px = static_cast<int>(std::lround(l.font_px * k));
@@ -530,7 +530,7 @@ FrameDrawing build_frame(const FrameInput& in, const TrailBook& trails, const Eg
       d.color_bar = bar;
     }
   }
-  scale_to_resolution(d);
+  scale_to_resolution(d, style.dpi);
   return d;
 }
 

@@ -3,6 +3,7 @@
 #include "mot3d/viewer/style.hpp"
 
 #include "mot3d/io/errors.hpp"
+#include "mot3d/io/yaml_reader.hpp"
 #include "mot3d/viewer/colormap.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -24,84 +25,14 @@ ViewMode view_mode_from_string(const std::string& s) {
 
 namespace {
 
-using Field = std::function<void(const YAML::Node&, const std::string&)>;
-
-class StyleReader {
+// The project's strict YAML reader, plus colours as viewer Rgb.
+class StyleReader : public io::YamlReader {
  public:
-  explicit StyleReader(std::string name) : name_(std::move(name)) {}
-
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& key, const std::string& msg) const {
-    throw io::ParseError(name_, n.Mark().line + 1, "key '" + key + "': " + msg);
-  }
-
-  void section(const YAML::Node& n, const std::string& path, const std::map<std::string, Field>& fields) const {
-    if (!n.IsMap()) fail(n, path.empty() ? "(top level)" : path, "expected a mapping of keys");
-    for (const auto& kv : n) {
-      const std::string key = kv.first.as<std::string>();
-      const std::string full = path.empty() ? key : path + "." + key;
-      const auto it = fields.find(key);
-      if (it == fields.end()) {
-        std::string known;
-        for (const auto& [k, _] : fields) known += (known.empty() ? "" : ", ") + k;
-        throw io::ParseError(name_, kv.first.Mark().line + 1, "unknown key '" + full + "' (known: " + known + ")");
-      }
-      it->second(kv.second, full);
-    }
-  }
-
-  double number(const YAML::Node& n, const std::string& key, double lo = -1e300, double hi = 1e300) const {
-    double v = 0;
-    if (!n.IsScalar() || !YAML::convert<double>::decode(n, v) || !std::isfinite(v)) fail(n, key, "expected a number");
-    if (v < lo || v > hi) {
-      std::ostringstream os;
-      os << "value " << v << " out of range [" << lo << ", " << hi << "]";
-      fail(n, key, os.str());
-    }
-    return v;
-  }
-  float size(const YAML::Node& n, const std::string& key) const {
-    return static_cast<float>(number(n, key, 0.1, 64));
-  }
-  int integer(const YAML::Node& n, const std::string& key, int lo, int hi) const {
-    const double v = number(n, key, lo, hi);
-    if (v != std::floor(v)) fail(n, key, "expected an integer");
-    return static_cast<int>(v);
-  }
-  bool boolean(const YAML::Node& n, const std::string& key) const {
-    bool v = false;
-    if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v)) fail(n, key, "expected true or false");
-    return v;
-  }
-  std::string text(const YAML::Node& n, const std::string& key) const {
-    if (!n.IsScalar()) fail(n, key, "expected a string");
-    return n.as<std::string>();
-  }
+  using YamlReader::YamlReader;
   Rgb color(const YAML::Node& n, const std::string& key) const {
-    if (!n.IsSequence() || n.size() != 3) fail(n, key, "expected [r, g, b] with components 0..255");
-    return {static_cast<std::uint8_t>(integer(n[0], key, 0, 255)), static_cast<std::uint8_t>(integer(n[1], key, 0, 255)),
-            static_cast<std::uint8_t>(integer(n[2], key, 0, 255))};
+    const auto c = rgb(n, key);
+    return {c[0], c[1], c[2]};
   }
-  template <class E>
-  E choice(const YAML::Node& n, const std::string& key, const std::map<std::string, E>& options) const {
-    const std::string s = text(n, key);
-    const auto it = options.find(s);
-    if (it == options.end()) {
-      std::string known;
-      for (const auto& [k, _] : options) known += (known.empty() ? "" : ", ") + k;
-      fail(n, key, "'" + s + "' is not one of " + known);
-    }
-    return it->second;
-  }
-  // A number, or "auto" for unset.
-  std::optional<double> number_or_auto(const YAML::Node& n, const std::string& key, double lo, double hi) const {
-    if (n.IsScalar() && n.as<std::string>() == "auto") return std::nullopt;
-    return number(n, key, lo, hi);
-  }
-
-  const std::string& name() const { return name_; }
-
- private:
-  std::string name_;
 };
 
 void read_style(const YAML::Node& root, const StyleReader& r, Style& s) {
@@ -130,6 +61,7 @@ void read_style(const YAML::Node& root, const StyleReader& r, Style& s) {
     {"view", [&](auto& v, auto& k) { s.view = r.choice<ViewMode>(v, k, {{"bev", ViewMode::Bev}, {"chase", ViewMode::Chase}, {"both", ViewMode::Both}}); }},
     {"background", [&](auto& v, auto& k) { s.background = r.color(v, k); }},
     {"ground_z_m", [&](auto& v, auto& k) { s.ground_z_m = r.number_or_auto(v, k, -100, 100); }},
+    {"dpi", [&](auto& v, auto& k) { s.dpi = r.number_or_auto(v, k, 10, 2400); }},
     {"points", [&](auto& n, auto& p) { r.section(n, p, {
       {"show", [&](auto& v, auto& k) { P.show = r.boolean(v, k); }},
       {"color_by", [&](auto& v, auto& k) { P.color_by = r.choice<PointColoring>(v, k, {{"height", PointColoring::Height}, {"intensity", PointColoring::Intensity}, {"range", PointColoring::Range}, {"solid", PointColoring::Solid}}); }},
@@ -217,12 +149,7 @@ void read_style(const YAML::Node& root, const StyleReader& r, Style& s) {
 
 Style parse_style(const std::string& yaml_text, const std::string& name) {
   Style s;
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw io::ParseError(name, e.mark.line + 1, "YAML syntax error: " + e.msg);
-  }
+  const YAML::Node root = io::YamlReader::parse(yaml_text, name);
   if (root.IsNull()) return s;  // an empty file keeps every default
   read_style(root, StyleReader(name), s);
   return s;

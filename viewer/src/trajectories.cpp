@@ -165,7 +165,7 @@ FrameDrawing build_trajectories(const std::vector<FrameInput>& frames, double gr
     if (panels[i] == Kind::Dets)
       d.hud.push_back({"car blue, pedestrian orange, cyclist green", 0.02, 0.96, style.hud.color,
                        style.hud.font_px - 2, static_cast<std::size_t>(i), false, false});
-  scale_to_resolution(d);
+  scale_to_resolution(d, style.dpi);
   return d;
 }
 

@@ -1,6 +1,6 @@
 // What one rendered frame consists of, as plain data: geometry in the scene frame
 // (metres), cameras, viewports and overlay text. Built by scene.cpp (pure C++, testable),
-// drawn by renderer.cpp (VTK) and by svg.cpp (vector figures).
+// drawn by renderer.cpp (VTK; vector figures through its GL2PS export).
 #pragma once
 
 #include "mot3d/viewer/colormap.hpp"

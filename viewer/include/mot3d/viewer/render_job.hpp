@@ -1,9 +1,10 @@
 // `mot3d render` as a library call: load a sequence, draw every frame, write PNG frames,
-// an MP4, SVG figures and the trajectories figure. The CLI only fills RenderJob.
+// an MP4, vector figures (PDF/SVG/EPS) and the trajectories figure. The CLI only fills RenderJob.
 #pragma once
 
 #include "mot3d/debug/failures.hpp"
 #include "mot3d/viewer/events.hpp"
+#include "mot3d/viewer/renderer.hpp"
 #include "mot3d/viewer/sequence.hpp"
 #include "mot3d/viewer/style.hpp"
 
@@ -20,10 +21,13 @@ struct RenderJob {
   std::string video;             ///< MP4 path, empty = none
   std::string style_file;        ///< YAML, empty = defaults
   std::optional<ViewMode> view;  ///< overrides the style
+  std::optional<double> dpi;     ///< overrides the style's dpi (sizes in points)
   int width = 1280, height = 720;
   bool write_frames = true;
-  bool write_svg = false;        ///< also OUTPUT/svg/NNNNNN.svg (bird's-eye view)
-  bool trajectories = false;     ///< OUTPUT/trajectories.png and .svg
+  /// Also OUTPUT/<fmt>/NNNNNN.<fmt> for each: every view as vector graphics (GL2PS).
+  std::set<VectorFormat> vector_formats;
+  VectorOptions vector;
+  bool trajectories = false;     ///< OUTPUT/trajectories.png, and .<fmt> for each vector format
   std::optional<double> fps;     ///< video frame rate; default from the data
   /// Read the next cloud and encode the previous frame on other threads while rendering
   /// (unset: on whenever the machine has 2 or more cores).

@@ -4,11 +4,33 @@
 
 #include "mot3d/viewer/draw_list.hpp"
 #include "mot3d/viewer/image.hpp"
+#include "mot3d/viewer/page.hpp"
 
 #include <memory>
 #include <string>
 
 namespace mot3d::viewer {
+
+enum class VectorFormat { Pdf, Svg, Eps };
+/// "pdf", "svg", "eps"; throws std::invalid_argument otherwise.
+VectorFormat vector_format_from_string(const std::string& s);
+const char* extension(VectorFormat f);  ///< ".pdf", ".svg", ".eps"
+
+/// How export_vector() writes a page with VTK's GL2PS exporter. Lines, polygons and text
+/// are always vectors; 2D overlays (HUD, legend, colour bar, plots) too.
+struct VectorOptions {
+  /// false: the point layers are rasterised into one image inside the page (small files);
+  /// true: every point is a vector primitive, evenly subsampled to `point_budget`.
+  /// SVG is always true: GL2PS (as Debian builds it) writes no raster image into SVG.
+  bool points_as_vectors = false;
+  std::size_t point_budget = 30000;
+  /// EPS only: text as outlines (looks the same everywhere, not searchable). Otherwise
+  /// text is text in the base-14 Helvetica/Times fonts that every PDF/PostScript viewer
+  /// provides (metric-compatible with the Arial/Times of the raster output). Not for PDF:
+  /// VTK 9.1 then writes references to undefined ExtGState objects (an invalid file).
+  bool text_as_paths = false;
+  std::string title = "mot3d";
+};
 
 class Renderer {
  public:
@@ -27,6 +49,13 @@ class Renderer {
     draw(drawing);
     return read_back();
   }
+  /// Renders a page of panels (frames, plots, page text).
+  void draw(const Page& page);
+  /// Writes the last draw() as a vector file, atomically (temporary name, then rename).
+  /// It renders again, with point layers subsampled when they become vectors: call
+  /// read_back() before it when the pixels are wanted too.
+  void export_vector(const std::string& path, VectorFormat format, const VectorOptions& options);
+
   /// Which GL context is in use, e.g. "OSMesa (software, Mesa llvmpipe)".
   std::string context_description() const;
 

@@ -90,9 +90,10 @@ FrameDrawing build_frame(const FrameInput& in, const TrailBook& trails, const Eg
                          double ground_z, const Style& style, int width, int height);
 
 /// Style sizes (line widths, point sizes, fonts) are for 720-pixel-high frames; taller
-/// frames (figures at 2160 p) scale them up by height / 720 so they look the same.
+/// frames (figures at 2160 p) scale them up by height / 720 so they look the same. With
+/// `dpi` set they are points instead: pixels = points * dpi / 72.
 /// Called by build_frame and build_trajectories.
-void scale_to_resolution(FrameDrawing& drawing);
+void scale_to_resolution(FrameDrawing& drawing, std::optional<double> dpi = std::nullopt);
 
 /// Oriented ellipse of a 2x2 covariance at k standard deviations (Mahalanobis distance k),
 /// as `segments` points on the ground plane (closed: last != first).

@@ -120,6 +120,10 @@ struct Style {
   ViewMode view = ViewMode::Both;
   Rgb background{18, 18, 24};
   std::optional<double> ground_z_m;  ///< unset: estimated once per sequence
+  /// Set: every *_px size is in points (1/72 inch) at this many pixels per inch, so a
+  /// figure looks the same at any resolution. Unset: sizes are pixels of a 720-pixel-high
+  /// frame, scaled with the frame height.
+  std::optional<double> dpi;
   PointStyle points;
   TrackStyle tracks;
   PredictionStyle prediction;

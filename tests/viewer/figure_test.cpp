@@ -1,0 +1,123 @@
+// `mot3d figure` and `mot3d plot` end to end: the two example figures of examples/figures/
+// built from data this test makes itself (simulator -> tracker twice -> evaluator), as
+// docs/figures.md describes, then read back with poppler.
+#include "vector_test_util.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+namespace mot3d::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The repository layout the example specs expect, under a temporary root:
+// ROOT/examples/figures/*.yaml and ROOT/output/figures/{data,states,tracks,...}.
+class Figures : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    root_ = new std::string(temp_dir("figures"));
+    const std::string r = *root_, out = r + "/output/figures", log = r + "/steps.log";
+    fs::create_directories(r + "/examples/figures");
+    for (const char* f : {"qualitative.yaml", "results.yaml"})
+      fs::copy_file(std::string(MOT3D_SOURCE_DIR) + "/examples/figures/" + f, r + "/examples/figures/" + f);
+    const std::string data = out + "/data";
+    const std::string steps[] = {
+        "simulate --output " + data + " --sequence 0000 --quiet",
+        "simulate --output " + data + " --sequence 0001 --scenario " + std::string(MOT3D_SOURCE_DIR) +
+            "/examples/scenarios/crosswalk.yaml --no-clouds --quiet",
+        "track --format kitti --detections " + data + "/detection --category all --calib " + data + "/calib --poses " +
+            data + "/poses --output " + out + "/tracks --export-states " + out + "/states --quiet",
+        "track --format kitti --detections " + data + "/detection --category all --calib " + data + "/calib --poses " +
+            data + "/poses --output " + out + "/tracks_greedy --solver greedy --quiet",
+        "eval --format kitti --gt " + data + "/label_02 --results " + out + "/tracks --category Car --iou 0.25 --json " +
+            out + "/ours.json --quiet",
+        "eval --format kitti --gt " + data + "/label_02 --results " + out + "/tracks_greedy --category Car --iou 0.25 "
+            "--json " + out + "/greedy.json --quiet"};
+    for (const auto& s : steps) {
+      if (run_mot3d(s, log) != 0) {
+        *setup_error_ = "mot3d " + s + " failed:\n" + slurp(log);
+        return;
+      }
+    }
+  }
+  static void TearDownTestSuite() {
+    delete root_;
+    root_ = nullptr;
+  }
+  void SetUp() override { ASSERT_TRUE(setup_error_->empty()) << *setup_error_; }
+
+  static std::string* root_;
+  static std::string* setup_error_;
+};
+std::string* Figures::root_ = nullptr;
+std::string* Figures::setup_error_ = new std::string;
+
+TEST_F(Figures, QualitativeExampleBuildsPdfAndPng) {
+  MOT3D_REQUIRE_POPPLER();
+  const std::string r = *root_, stem = r + "/out/qualitative", log = r + "/q.log";
+  ASSERT_EQ(run_mot3d("figure " + r + "/examples/figures/qualitative.yaml --output " + stem, log), 0) << slurp(log);
+  EXPECT_EQ(pdf_pages(stem + ".pdf"), 1);
+  bool clean = false;
+  const std::string text = pdf_text(stem + ".pdf", &clean);
+  EXPECT_TRUE(clean) << "poppler complained about " << stem << ".pdf";
+  for (const char* s : {"(a) t = 3.0 s", "(b) t = 4.5 s", "(c) t = 6.0 s", "(d) chase view", "ground truth", "Car",
+                        "confidence"})
+    EXPECT_NE(text.find(s), std::string::npos) << "missing '" << s << "' in:\n" << text;
+  // 17.8 cm x 5.4 cm at 300 DPI.
+  const std::string png = slurp(stem + ".png");
+  ASSERT_GT(png.size(), 24u);
+  auto be32 = [&](std::size_t at) {
+    return (unsigned(static_cast<unsigned char>(png[at])) << 24) | (unsigned(static_cast<unsigned char>(png[at + 1])) << 16) |
+           (unsigned(static_cast<unsigned char>(png[at + 2])) << 8) | unsigned(static_cast<unsigned char>(png[at + 3]));
+  };
+  EXPECT_EQ(be32(16), 2102u);
+  EXPECT_EQ(be32(20), 638u);
+}
+
+TEST_F(Figures, ResultsExampleHasCurvesBarsAndBothSets) {
+  MOT3D_REQUIRE_POPPLER();
+  const std::string r = *root_, stem = r + "/out/results", log = r + "/r.log";
+  ASSERT_EQ(run_mot3d("figure " + r + "/examples/figures/results.yaml --output " + stem + " --formats pdf,svg", log), 0)
+      << slurp(log);
+  EXPECT_EQ(pdf_pages(stem + ".pdf"), 1);
+  const std::string text = pdf_text(stem + ".pdf");
+  for (const char* s : {"(a) CLEAR MOT", "(b) HOTA over alpha", "(c) HOTA per sequence", "sMOTA", "MOTP", "DetA",
+                        "AssA", "ours", "greedy", "0000", "0001", "recall (fraction)", "HOTA (fraction)"})
+    EXPECT_NE(text.find(s), std::string::npos) << "missing '" << s << "' in:\n" << text;
+  EXPECT_TRUE(!have_program("xmllint") || xml_well_formed(stem + ".svg"));
+  EXPECT_TRUE(fs::exists(stem + ".png"));
+}
+
+TEST_F(Figures, PlotCommandWritesEveryPlot) {
+  MOT3D_REQUIRE_POPPLER();
+  const std::string r = *root_, out = r + "/plots", log = r + "/p.log";
+  ASSERT_EQ(run_mot3d("plot --results ours=" + r + "/output/figures/ours.json --results greedy=" + r +
+                          "/output/figures/greedy.json --output " + out,
+                      log),
+            0)
+      << slurp(log);
+  for (const char* p : {"recall", "alpha", "sequences", "scores"}) {
+    EXPECT_EQ(pdf_pages(out + "/" + p + ".pdf"), 1) << p;
+    EXPECT_TRUE(fs::exists(out + "/" + p + ".png")) << p;
+  }
+  const std::string scores = pdf_text(out + "/scores.pdf");
+  EXPECT_NE(scores.find("true positives"), std::string::npos) << scores;
+  EXPECT_NE(scores.find("boxes (count)"), std::string::npos) << scores;
+}
+
+TEST_F(Figures, BadSpecNamesFileAndLineAndWritesNothing) {
+  const std::string r = *root_, spec = r + "/bad.yaml", log = r + "/bad.log";
+  std::ofstream(spec) << "page: {width: 10cm}\npanels:\n  - {plot: recall, resultz: []}\n";
+  EXPECT_EQ(run_mot3d("figure " + spec + " --output " + r + "/bad_out", log), 1);
+  EXPECT_NE(slurp(log).find(spec + ":3:"), std::string::npos) << slurp(log);
+  EXPECT_FALSE(fs::exists(r + "/bad_out.png"));
+  EXPECT_FALSE(fs::exists(r + "/bad_out.pdf"));
+  std::ofstream(spec) << "panels:\n  - {frame: 999, dataset: x}\n";
+  EXPECT_EQ(run_mot3d("figure " + spec + " --output " + r + "/bad_out", log), 1);
+  EXPECT_NE(slurp(log).find("unknown dataset 'x'"), std::string::npos) << slurp(log);
+}
+
+}  // namespace
+}  // namespace mot3d::test

@@ -1,0 +1,79 @@
+// Plot data built from eval reports (pure C++; drawing is tested in vector_export_test).
+#include "mot3d/viewer/plots.hpp"
+
+#include <gtest/gtest.h>
+
+namespace mot3d::viewer {
+namespace {
+
+io::EvalResults report(const std::string& path, double shift) {
+  io::EvalResults r;
+  r.path = path;
+  io::EvalClass c;
+  c.name = "car";
+  // Cumulative counts over score thresholds 0.1, 0.5, 0.9 (boxes with score >= threshold).
+  c.recall_points = {{0.1, 0.3, 0.3, 0.5 + shift, 0.4, 0.7, 100, 40},
+                     {0.5, 0.6, 0.6, 0.6 + shift, 0.5, 0.72, 80, 10},
+                     {0.9, 0.9, 0.9, 0.4 + shift, 0.3, 0.75, 30, 1}};
+  c.alpha = {0.05, 0.5, 0.95};
+  c.hota_alpha = {0.9, 0.6, 0.1};
+  c.deta_alpha = {0.9, 0.7, 0.2};
+  c.assa_alpha = {0.9, 0.5, 0.05};
+  c.sequences = {{"0000", 0.5, 0.7, 0.6, 0.6 + shift, 0.7, 0.5, 1}, {"0003", 0.4, 0.7, 0.6, 0.3, 0.4, 0.2, 0}};
+  r.classes.push_back(c);
+  return r;
+}
+
+TEST(MetricPlots, CurvesOverRecallHaveThreeMetricsPerSetAndDashesForTheSecond) {
+  const std::vector<ResultSet> sets{{"ours", report("a.json", 0)}, {"base", report("b.json", -0.1)}};
+  const Plot p = make_metric_plot(MetricPlot::ClearVsRecall, sets, {});
+  ASSERT_EQ(p.series.size(), 6u);
+  EXPECT_EQ(p.series[0].name, "sMOTA (ours)");
+  EXPECT_FALSE(p.series[0].dashed);
+  EXPECT_TRUE(p.series[3].dashed);
+  EXPECT_EQ(p.series[0].color, p.series[3].color) << "same metric, same colour";
+  EXPECT_DOUBLE_EQ(p.series[3].y[1], 0.5);
+  EXPECT_EQ(p.x_label, "recall (fraction)");
+}
+
+TEST(MetricPlots, PerSequenceBarsFollowTheFirstSetsSequences) {
+  const std::vector<ResultSet> sets{{"ours", report("a.json", 0)}, {"base", report("b.json", -0.1)}};
+  PlotOptions o;
+  o.metric = "HOTA";
+  const Plot p = make_metric_plot(MetricPlot::PerSequence, sets, o);
+  EXPECT_EQ(p.kind, Plot::Kind::Bars);
+  EXPECT_EQ(p.x_categories, (std::vector<std::string>{"0000", "0003"}));
+  ASSERT_EQ(p.series.size(), 2u);
+  EXPECT_DOUBLE_EQ(p.series[1].y[0], 0.5);
+  EXPECT_NE(p.series[0].color, p.series[1].color);
+  o.metric = "speed";
+  EXPECT_THROW(make_metric_plot(MetricPlot::PerSequence, sets, o), std::invalid_argument);
+}
+
+TEST(MetricPlots, ScoreHistogramIsTheDifferenceOfCumulativeCounts) {
+  const Plot p = make_metric_plot(MetricPlot::ScoreHistogram, {{"ours", report("a.json", 0)}}, {});
+  ASSERT_EQ(p.series.size(), 2u);
+  EXPECT_EQ(p.series[0].y, (std::vector<double>{20, 50, 30})) << "TP in [0.1,0.5), [0.5,0.9), [0.9,inf)";
+  EXPECT_EQ(p.series[1].y, (std::vector<double>{30, 9, 1}));
+  EXPECT_EQ(p.x_categories, (std::vector<std::string>{"0.10", "0.50", "0.90"}));
+}
+
+TEST(MetricPlots, MissingClassNamesTheFile) {
+  PlotOptions o;
+  o.class_name = "cyclist";
+  try {
+    make_metric_plot(MetricPlot::HotaVsAlpha, {{"ours", report("a.json", 0)}}, o);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("a.json: no class 'cyclist'"), std::string::npos) << e.what();
+  }
+}
+
+TEST(MetricPlots, PaletteIsOkabeIto) {
+  EXPECT_EQ(palette_color(0), (Rgb{0, 114, 178}));
+  EXPECT_EQ(palette_color(1), (Rgb{230, 159, 0}));
+  EXPECT_EQ(palette_color(8), palette_color(0));
+}
+
+}  // namespace
+}  // namespace mot3d::viewer

@@ -1,0 +1,246 @@
+// Vector output through VTK's GL2PS exporter, rendered headless (DISPLAY unset): each
+// format is checked with an independent reader (poppler, xmllint), and the PDF page,
+// rasterised by pdftoppm, is compared with the PNG pixels of the same view.
+#include "test_scenes.hpp"
+#include "vector_test_util.hpp"
+
+#include "mot3d/viewer/renderer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <regex>
+#include <sstream>
+#include <unistd.h>
+
+namespace mot3d::viewer {
+namespace {
+
+namespace fs = std::filesystem;
+using test::bare_style;
+using test::make_track;
+
+// Both views, HUD, legend, colour bar, labels, ellipses, points: the full default style.
+FrameInput full_scene(std::size_t points = 3000) {
+  FrameInput in;
+  in.frame = 3;
+  in.time = 0.3;
+  for (int i = 0; i < 6; ++i) {
+    TrackReport t = make_track(10 + i, 6.0 + 4 * i, -6.0 + 2.5 * i, 4.0, 1.8, 0.15 * i + 0.1, i % 2 == 0);
+    t.box.z = -0.25;
+    t.predicted_cov_xy << 0.5, 0.1, 0.1, 0.3;
+    in.tracks.push_back(t);
+  }
+  Detection d;
+  d.box = {10, 3, -0.25, 4, 1.8, 1.5, 0.3};
+  in.detections.push_back(d);
+  auto cloud = std::make_shared<io::PointCloud>();
+  for (std::size_t i = 0; i < points; ++i) {
+    const double a = 0.002 * static_cast<double>(i), r = 4 + static_cast<double>(i % 40);
+    cloud->push_back(static_cast<float>(r * std::cos(a)), static_cast<float>(r * std::sin(a)), -1.0f, 0.5f);
+  }
+  in.points = cloud;
+  return in;
+}
+
+FrameDrawing full_drawing(const FrameInput& in, int w, int h) {
+  Style s;
+  s.ground_z_m = -1.0;
+  TrailBook trails(s.tracks.trail_frames);
+  trails.update(in, s);
+  return build_frame(in, trails, in.ego, -1.0, s, w, h);
+}
+
+Renderer& renderer() {
+  static Renderer r(320, 180);
+  return r;
+}
+
+std::string out_dir(const std::string& name) {
+  const std::string d = test::temp_dir("vector_" + name);
+  fs::create_directories(d);
+  return d;
+}
+
+TEST(VectorExport, PdfParsesWithOnePageAndTheLabels) {
+  MOT3D_REQUIRE_POPPLER();
+  const std::string pdf = out_dir("pdf") + "/frame.pdf";
+  renderer().draw(full_drawing(full_scene(), 640, 360));
+  renderer().export_vector(pdf, VectorFormat::Pdf, {});
+  EXPECT_EQ(test::pdf_pages(pdf), 1);
+  bool clean = false;
+  const std::string text = test::pdf_text(pdf, &clean);
+  EXPECT_TRUE(clean) << "poppler reported errors in " << pdf;
+  for (const char* s : {"10 Car 0.10", "12 Car 0.40", "frame 000003", "bird's-eye view", "chase view", "confidence"})
+    EXPECT_NE(text.find(s), std::string::npos) << "missing '" << s << "' in:\n" << text;
+  EXPECT_EQ(text.find("11 Car"), std::string::npos) << "low-confidence tracks have no label by default";
+  EXPECT_FALSE(fs::exists(pdf + ".tmp." + std::to_string(::getpid()) + ".pdf")) << "temporary left behind";
+}
+
+TEST(VectorExport, SvgIsXmlWithTheLabelsAndVectorGeometry) {
+  const std::string svg = out_dir("svg") + "/frame.svg";
+  renderer().draw(full_drawing(full_scene(), 640, 360));
+  renderer().export_vector(svg, VectorFormat::Svg, {});
+  if (test::have_program("xmllint")) EXPECT_TRUE(test::xml_well_formed(svg)) << svg;
+  const std::string s = test::slurp(svg);
+  ASSERT_NE(s.find("<svg"), std::string::npos);
+  for (const char* label : {">10 Car 0.10<", ">12 Car 0.40<", ">14 Car 0.70<"})
+    EXPECT_NE(s.find(label), std::string::npos) << "missing " << label;
+  // Boxes, ellipses, grid and points are primitives (GL2PS writes wide lines as polygons).
+  std::size_t prims = 0;
+  for (std::size_t at = 0; (at = s.find("<polygon", at)) != std::string::npos; ++at) ++prims;
+  for (std::size_t at = 0; (at = s.find("<line", at)) != std::string::npos; ++at) ++prims;
+  for (std::size_t at = 0; (at = s.find("<circle", at)) != std::string::npos; ++at) ++prims;
+  EXPECT_GT(prims, 1000u) << "geometry missing from the SVG";
+}
+
+TEST(VectorExport, EpsHasItsHeaderAndTheLabels) {
+  const std::string eps = out_dir("eps") + "/frame.eps";
+  renderer().draw(full_drawing(full_scene(), 640, 360));
+  renderer().export_vector(eps, VectorFormat::Eps, {});
+  const std::string s = test::slurp(eps);
+  EXPECT_EQ(s.rfind("%!PS-Adobe-3.0 EPSF-3.0", 0), 0u);
+  EXPECT_NE(s.find("%%BoundingBox: 0 0 640 360"), std::string::npos);
+  EXPECT_NE(s.find("(10 Car 0.10)"), std::string::npos);
+  EXPECT_NE(s.find("%%EOF"), std::string::npos);
+}
+
+TEST(VectorExport, EpsTextAsPathsHasNoTextLeft) {
+  const std::string eps = out_dir("eps_paths") + "/frame.eps";
+  renderer().draw(full_drawing(full_scene(), 640, 360));
+  VectorOptions o;
+  o.text_as_paths = true;
+  renderer().export_vector(eps, VectorFormat::Eps, o);
+  const std::string s = test::slurp(eps);
+  EXPECT_EQ(s.find("(10 Car 0.10)"), std::string::npos) << "label still a string";
+  EXPECT_NE(s.find("Pathified string: 10 Car 0.10"), std::string::npos) << "label not drawn as a path";
+}
+
+// The box edge of the old hand-written SVG test, now through GL2PS: front edge of a car at
+// x = 5 + 2.05 m spans y = +-1 m, i.e. pixels 90..110 at row 29.5 (10 px per metre).
+TEST(VectorExport, SvgBoxEdgeAtTheProjectedPixels) {
+  const Style s = bare_style();
+  FrameInput in;
+  in.tracks.push_back(make_track(1, 5.0, 0.0, 4.1, 2.0, 1.0, true));
+  const std::string svg = out_dir("edge") + "/edge.svg";
+  renderer().draw(build_frame(in, TrailBook(0), {}, 0, s, 200, 200));
+  renderer().export_vector(svg, VectorFormat::Svg, {});
+  const std::string text = test::slurp(svg);
+  // viridis(1.0) = (253, 231, 37): the polygons of the confidence-1 box.
+  const std::regex poly("<polygon fill=\"#fde725\"[^>]*points=\"([^\"]*)\"");
+  double min_x = 1e9, max_x = -1e9, min_y = 1e9, max_y = -1e9;
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), poly); it != std::sregex_iterator(); ++it) {
+    std::stringstream pts((*it)[1].str());
+    double x, y;
+    char comma;
+    while (pts >> x >> comma >> y) {
+      min_x = std::min(min_x, x), max_x = std::max(max_x, x);
+      min_y = std::min(min_y, y), max_y = std::max(max_y, y);
+    }
+  }
+  ASSERT_LT(min_x, 1e8) << "no box polygon in\n" << text.substr(0, 1500);
+  // Line width 3 px: +-1.5 px around the edges. Box: x 2.95..7.05 m -> rows 29.5..70.5.
+  EXPECT_NEAR(min_x, 90 - 1.5, 1.0);
+  EXPECT_NEAR(max_x, 110 + 1.5, 1.0);
+  EXPECT_NEAR(min_y, 29.5 - 1.5, 1.0);
+  EXPECT_NEAR(max_y, 70.5 + 1.5, 1.0);
+  EXPECT_NE(text.find("fill=\"#0a141e\""), std::string::npos) << "background (10, 20, 30)";
+}
+
+// The PDF page (points rasterised, the rest vectors) rasterised by poppler against the PNG
+// pixels of the same draw. Differences come from anti-aliased vector edges and text set in
+// Helvetica instead of VTK's font; measured here: mean 2.6 / 255 per channel, 5.5% of
+// pixels off by more than 48 (320x180 -> 640x360 full-style frame). Thresholds leave room.
+TEST(VectorExport, RasterisedPdfPageMatchesThePng) {
+  MOT3D_REQUIRE_POPPLER();
+  const std::string pdf = out_dir("compare") + "/frame.pdf";
+  renderer().draw(full_drawing(full_scene(), 640, 360));
+  const Image png = renderer().read_back();
+  renderer().export_vector(pdf, VectorFormat::Pdf, {});
+  const Image page = test::pdf_page_pixels(pdf);
+  ASSERT_EQ(page.width, png.width);
+  ASSERT_EQ(page.height, png.height);
+  double sum = 0;
+  std::size_t off = 0;
+  for (std::size_t i = 0; i < png.rgb.size(); i += 3) {
+    int worst = 0;
+    for (int c = 0; c < 3; ++c) {
+      const int d = std::abs(int(png.rgb[i + c]) - int(page.rgb[i + c]));
+      sum += d;
+      worst = std::max(worst, d);
+    }
+    off += worst > 48;
+  }
+  const double mean = sum / static_cast<double>(png.rgb.size());
+  const double frac = static_cast<double>(off) / (png.rgb.size() / 3.0);
+  std::cout << "[ measured ] PDF vs PNG: mean |diff| " << mean << " / 255, " << 100 * frac << "% pixels off by > 48\n";
+  EXPECT_LT(mean, 6.0);
+  EXPECT_LT(frac, 0.10);
+  // And the comparison can fail: a blank page is far off.
+  double blank = 0;
+  for (std::size_t i = 0; i < png.rgb.size(); ++i) blank += std::abs(int(png.rgb[i]) - 18);
+  EXPECT_GT(blank / static_cast<double>(png.rgb.size()), 6.0) << "the scene is too empty for this test";
+}
+
+TEST(VectorExport, VectorPointsRespectTheBudget) {
+  const std::string dir = out_dir("budget");
+  renderer().draw(full_drawing(full_scene(20000), 640, 360));
+  VectorOptions o;
+  o.points_as_vectors = true;
+  o.point_budget = 1000;
+  renderer().export_vector(dir + "/small.svg", VectorFormat::Svg, o);
+  o.point_budget = 20000;
+  renderer().export_vector(dir + "/large.svg", VectorFormat::Svg, o);
+  const auto small = fs::file_size(dir + "/small.svg"), large = fs::file_size(dir + "/large.svg");
+  // Each view shows the points: ~2 x 19000 more points, at least ~60 bytes each.
+  EXPECT_GT(large, small + 2 * 19000 * 30) << small << " vs " << large;
+}
+
+TEST(VectorExport, UnwritablePathGivesAClearErrorAndNoFile) {
+  renderer().draw(full_drawing(full_scene(10), 320, 180));
+  try {
+    renderer().export_vector("/nonexistent_dir_mot3d/x.pdf", VectorFormat::Pdf, {});
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent_dir_mot3d/x.pdf"), std::string::npos) << e.what();
+  }
+}
+
+TEST(VectorExport, PlotPageHasAxisTitlesAndLegend) {
+  MOT3D_REQUIRE_POPPLER();
+  Page page;
+  page.width = 500;
+  page.height = 350;
+  Plot p;
+  p.x_label = "recall (fraction)";
+  p.y_label = "MOTA (fraction)";
+  p.series.push_back({"ours", {0, 0.5, 1}, {0.1, 0.6, 0.4}, palette_color(0), false});
+  p.series.push_back({"baseline", {0, 0.5, 1}, {0.2, 0.3, 0.5}, palette_color(1), true});
+  page.plots.push_back({p, {0, 0, 0.5, 1}});
+  Plot b;
+  b.kind = Plot::Kind::Bars;
+  b.x_label = "sequence";
+  b.y_label = "HOTA (fraction)";
+  b.x_categories = {"0000", "0001"};
+  b.series.push_back({"ours", {0, 1}, {0.5, 0.6}, palette_color(0), false});
+  page.plots.push_back({b, {0.5, 0, 1, 1}});
+  page.text.push_back({"(a)", 0.01, 0.01, {0, 0, 0}, 14, 0, false, true});
+  const std::string pdf = out_dir("plot") + "/plot.pdf";
+  renderer().draw(page);
+  const Image png = renderer().read_back();
+  renderer().export_vector(pdf, VectorFormat::Pdf, {});
+  bool clean = false;
+  const std::string text = test::pdf_text(pdf, &clean);
+  EXPECT_TRUE(clean);
+  for (const char* s : {"recall (fraction)", "MOTA (fraction)", "HOTA (fraction)", "ours", "baseline", "0001", "(a)"})
+    EXPECT_NE(text.find(s), std::string::npos) << "missing '" << s << "' in:\n" << text;
+  // The bar of 0.6 in the right half, in palette blue (0, 114, 178), somewhere in the PNG.
+  std::size_t blue = 0;
+  for (int y = 0; y < png.height; ++y)
+    for (int x = png.width / 2; x < png.width; ++x) blue += png.at(x, y) == Rgb{0, 114, 178};
+  EXPECT_GT(blue, 1000u);
+}
+
+}  // namespace
+}  // namespace mot3d::viewer

@@ -1,0 +1,39 @@
+// A metric plot as plain data (series, axis titles, sizes in points), drawn with VTK Charts
+// (vtkChartXY) by the renderer as one panel of a Page. Built from eval results by plots.cpp.
+#pragma once
+
+#include "mot3d/viewer/image.hpp"
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace mot3d::viewer {
+
+struct PlotSeries {
+  std::string name;           ///< legend entry
+  std::vector<double> x, y;   ///< same length; bars: x = bar centre
+  Rgb color;
+  bool dashed = false;
+};
+
+struct Plot {
+  enum class Kind { Lines, Bars };
+  Kind kind = Kind::Lines;
+  std::string title, x_label, y_label;  ///< labels carry their unit, e.g. "recall (fraction)"
+  std::vector<PlotSeries> series;
+  /// Bars: a text tick per integer x (0, 1, ...), e.g. sequence names. Empty: numeric ticks.
+  std::vector<std::string> x_categories;
+  std::optional<std::pair<double, double>> x_range, y_range;
+  double font_pt = 8;        ///< axis labels and legend; titles 1 pt larger
+  double line_pt = 1.0;      ///< curve width
+  bool serif = false;        ///< Times instead of Helvetica/Arial
+  bool legend = true;
+};
+
+/// Okabe & Ito's colour-blind-safe palette (blue, orange, green, vermillion, sky blue,
+/// purple, yellow, black), cycled by index.
+Rgb palette_color(std::size_t i);
+
+}  // namespace mot3d::viewer
