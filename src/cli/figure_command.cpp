@@ -12,6 +12,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #endif
 
 namespace mot3d::cli {
@@ -24,10 +25,14 @@ struct FigureArgs {
   std::string spec, output, formats = "pdf";
   bool points_vector = false, quiet = false;
   std::size_t point_budget = 30000;
+  std::optional<double> dpi;
 };
 
 void run(const FigureArgs& a) {
-  const io::FigureSpec spec = io::read_figure_spec(a.spec);
+  io::FigureSpec spec = io::read_figure_spec(a.spec);
+  if (a.dpi) spec.dpi = *a.dpi;
+  if (spec.width_in * spec.dpi > 16384 || spec.height_in * spec.dpi > 16384)
+    throw std::invalid_argument("--dpi: the page would exceed 16384 pixels a side");
   std::vector<viewer::VectorFormat> formats;
   for (const auto& f : split_list(a.formats)) formats.push_back(viewer::vector_format_from_string(f));
   std::string stem = a.output;
@@ -58,6 +63,8 @@ void add_figure_command(CLI::App& app) {
   cmd->add_option("--formats", a->formats, "Vector formats besides PNG: pdf,svg,eps")->capture_default_str();
   cmd->add_flag("--points-vector", a->points_vector, "Points as vector dots (default: rasterised into the page)");
   cmd->add_option("--point-budget", a->point_budget, "Most vector points with --points-vector")->capture_default_str();
+  cmd->add_option("--dpi", a->dpi, "Override the spec's page dpi (e.g. 100 for a preview)")
+      ->check(CLI::Range(50.0, 1200.0));
   cmd->add_flag("--quiet", a->quiet, "Print nothing");
   cmd->callback([a] { run(*a); });
 }

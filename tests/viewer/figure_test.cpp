@@ -30,11 +30,11 @@ class Figures : public ::testing::Test {
         "track --format kitti --detections " + data + "/detection --category all --calib " + data + "/calib --poses " +
             data + "/poses --output " + out + "/tracks --export-states " + out + "/states --quiet",
         "track --format kitti --detections " + data + "/detection --category all --calib " + data + "/calib --poses " +
-            data + "/poses --output " + out + "/tracks_greedy --solver greedy --quiet",
+            data + "/poses --output " + out + "/tracks_global --global-only --quiet",
         "eval --format kitti --gt " + data + "/label_02 --results " + out + "/tracks --category Car --iou 0.25 --json " +
             out + "/ours.json --quiet",
-        "eval --format kitti --gt " + data + "/label_02 --results " + out + "/tracks_greedy --category Car --iou 0.25 "
-            "--json " + out + "/greedy.json --quiet"};
+        "eval --format kitti --gt " + data + "/label_02 --results " + out + "/tracks_global --category Car --iou 0.25 "
+            "--json " + out + "/global_only.json --quiet"};
     for (const auto& s : steps) {
       if (run_mot3d(s, log) != 0) {
         *setup_error_ = "mot3d " + s + " failed:\n" + slurp(log);
@@ -84,7 +84,7 @@ TEST_F(Figures, ResultsExampleHasCurvesBarsAndBothSets) {
   EXPECT_EQ(pdf_pages(stem + ".pdf"), 1);
   const std::string text = pdf_text(stem + ".pdf");
   for (const char* s : {"(a) CLEAR MOT", "(b) HOTA over alpha", "(c) HOTA per sequence", "sMOTA", "MOTP", "DetA",
-                        "AssA", "ours", "greedy", "0000", "0001", "recall (fraction)", "HOTA (fraction)"})
+                        "AssA", "ours", "global-only", "0000", "0001", "recall (fraction)", "HOTA (fraction)"})
     EXPECT_NE(text.find(s), std::string::npos) << "missing '" << s << "' in:\n" << text;
   EXPECT_TRUE(!have_program("xmllint") || xml_well_formed(stem + ".svg"));
   EXPECT_TRUE(fs::exists(stem + ".png"));
@@ -93,8 +93,8 @@ TEST_F(Figures, ResultsExampleHasCurvesBarsAndBothSets) {
 TEST_F(Figures, PlotCommandWritesEveryPlot) {
   MOT3D_REQUIRE_POPPLER();
   const std::string r = *root_, out = r + "/plots", log = r + "/p.log";
-  ASSERT_EQ(run_mot3d("plot --results ours=" + r + "/output/figures/ours.json --results greedy=" + r +
-                          "/output/figures/greedy.json --output " + out,
+  ASSERT_EQ(run_mot3d("plot --results ours=" + r + "/output/figures/ours.json --results global-only=" + r +
+                          "/output/figures/global_only.json --output " + out,
                       log),
             0)
       << slurp(log);

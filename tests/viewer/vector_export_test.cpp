@@ -4,11 +4,13 @@
 #include "test_scenes.hpp"
 #include "vector_test_util.hpp"
 
+#include "mot3d/viewer/colormap.hpp"
 #include "mot3d/viewer/renderer.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <regex>
 #include <sstream>
@@ -127,8 +129,11 @@ TEST(VectorExport, SvgBoxEdgeAtTheProjectedPixels) {
   renderer().draw(build_frame(in, TrailBook(0), {}, 0, s, 200, 200));
   renderer().export_vector(svg, VectorFormat::Svg, {});
   const std::string text = test::slurp(svg);
-  // viridis(1.0) = (253, 231, 37): the polygons of the confidence-1 box.
-  const std::regex poly("<polygon fill=\"#fde725\"[^>]*points=\"([^\"]*)\"");
+  // The colormap's viridis(1.0): the polygons of the confidence-1 box.
+  const Rgb c = Colormap::get("viridis").at(1.0);
+  char hex[8];
+  std::snprintf(hex, sizeof hex, "#%02x%02x%02x", c.r, c.g, c.b);
+  const std::regex poly("<polygon fill=\"" + std::string(hex) + "\"[^>]*points=\"([^\"]*)\"");
   double min_x = 1e9, max_x = -1e9, min_y = 1e9, max_y = -1e9;
   for (auto it = std::sregex_iterator(text.begin(), text.end(), poly); it != std::sregex_iterator(); ++it) {
     std::stringstream pts((*it)[1].str());
@@ -140,7 +145,8 @@ TEST(VectorExport, SvgBoxEdgeAtTheProjectedPixels) {
     }
   }
   ASSERT_LT(min_x, 1e8) << "no box polygon in\n" << text.substr(0, 1500);
-  // Line width 3 px: +-1.5 px around the edges. Box: x 2.95..7.05 m -> rows 29.5..70.5.
+  // Line width 3 px: +-1.5 px around the edges. Box: x 2.95..7.05 m -> rows 29.5..70.5
+  // (GL2PS puts pixel centres half a pixel off: within the tolerance).
   EXPECT_NEAR(min_x, 90 - 1.5, 1.0);
   EXPECT_NEAR(max_x, 110 + 1.5, 1.0);
   EXPECT_NEAR(min_y, 29.5 - 1.5, 1.0);

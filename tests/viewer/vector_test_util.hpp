@@ -37,7 +37,7 @@ inline std::string pdf_text(const std::string& pdf, bool* clean = nullptr) {
 
 /// Page 1 rasterised by pdftoppm at 72 DPI (one pixel per point: the window's pixels).
 inline viewer::Image pdf_page_pixels(const std::string& pdf) {
-  const std::string ppm = run_capture("pdftoppm -r 72 -f 1 -l 1 -ppm '" + pdf + "' 2>/dev/null");
+  const std::string ppm = run_capture("pdftoppm -r 72 -f 1 -l 1 '" + pdf + "' 2>/dev/null");
   viewer::Image img;
   int w = 0, h = 0, maxv = 0, used = 0;
   if (std::sscanf(ppm.c_str(), "P6 %d %d %d%n", &w, &h, &maxv, &used) != 3 || maxv != 255) return img;

@@ -25,7 +25,9 @@ bool has(const std::vector<std::string>& v, const char* name) { return std::find
 Style panel_style(const io::FigureSpec& spec, const io::FigureDataset& ds, const io::FigurePanel& p) {
   Style s = ds.style.empty() ? Style{} : load_style(ds.style);
   s.view = p.view == "chase" ? ViewMode::Chase : ViewMode::Bev;
-  s.dpi = spec.dpi;
+  // Sizes in points, scaled as a whole so that track labels come out at the page's font
+  // size: a style made for a 1280x720 frame keeps its proportions in a 5 cm panel.
+  s.dpi = spec.dpi * spec.font_pt / s.tracks.label_font_px;
   const auto& c = p.camera;
   if (c.half_height_m) s.bev.half_height_m = *c.half_height_m;
   if (c.ahead_m) s.bev.ahead_m = *c.ahead_m;
