@@ -181,6 +181,8 @@ Page build_figure_page(const io::FigureSpec& spec) {
       page.plots.push_back({plot, area});
     }
   }
+  // One colour bar is enough: on the last frame panel only.
+  for (std::size_t i = 0; i + 1 < page.frames.size(); ++i) page.frames[i].drawing.color_bar.reset();
   if (legend_h > 0 && legend_style) add_legend(page, *legend_style, 1 - (legend_h - 0.2 * spec.font_pt * k) / H, spec.font_pt * k);
   return page;
 }

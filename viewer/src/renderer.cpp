@@ -446,7 +446,6 @@ struct Renderer::Impl {
     std::vector<Swap> swaps;
     std::vector<vtkActor*> hidden;
     std::vector<std::pair<vtkRenderer*, vtkScalarBarActor*>> bars;
-    std::vector<vtkTextProperty*> backdrops;
     for (auto& f : frames) {
       if (!is_attached(*f)) continue;
       for (auto& r : f->renderers) {
@@ -488,13 +487,6 @@ struct Renderer::Impl {
           l->actor->VisibilityOff();
           hidden.push_back(l->actor);
         }
-      // Translucent backdrops become broken ExtGState references in GL2PS's PDF: opaque.
-      for (auto& pool : f->hud_pool)
-        for (auto& t : pool)
-          if (t->GetVisibility()) {
-            t->GetTextProperty()->SetBackgroundOpacity(1.0);
-            backdrops.push_back(t->GetTextProperty());
-          }
     }
 
     vtkNew<vtkOpenGLGL2PSExporter> ex;
@@ -518,7 +510,6 @@ struct Renderer::Impl {
     for (auto& s : swaps) s.renderer->RemoveViewProp(s.actor);
     for (auto* a : hidden) a->VisibilityOn();
     for (auto& [r, b] : bars) r->AddActor2D(b);
-    for (auto* t : backdrops) t->SetBackgroundOpacity(0.7);
 
     std::error_code ec;
     if (!std::filesystem::exists(written, ec) || std::filesystem::file_size(written, ec) == 0) {
