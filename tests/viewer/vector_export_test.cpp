@@ -161,8 +161,9 @@ TEST(VectorExport, SvgBoxEdgeAtTheProjectedPixels) {
 // lines are not clipped at the view's edge as VTK clips them on screen, text is set in
 // Helvetica instead of VTK's own font, and poppler anti-aliases the vector edges.
 // Geometry and points coincide. Thresholds: 14 / 255 and 13%; drawn pixels found in the
-// other image (within 1 px): measured MEASURED_RECALL, threshold below.
-constexpr double kMaxMeanDiff = 14.0, kMaxFractionOff = 0.13, kMinDrawnFound = 0.0;
+// other image (within 1 px): measured 80.2% (PNG in PDF) and 81.5% (PDF in PNG) of about
+// 24,700 drawn pixels; a blank page would give 0%. Threshold 70%.
+constexpr double kMaxMeanDiff = 14.0, kMaxFractionOff = 0.13, kMinDrawnFound = 0.70;
 
 TEST(VectorExport, RasterisedPdfPageMatchesThePng) {
   MOT3D_REQUIRE_POPPLER();
