@@ -18,6 +18,8 @@ inline constexpr VisualCommand kVisualCommands[] = {
     {"demo", "Simulate a scenario, track it, evaluate and render it"},
     {"detect", "Point clouds -> detections (PCL: ground removal, clustering, oriented boxes, classes)"},
     {"run", "Point clouds -> detect -> odometry -> track -> state export -> render, one command"},
+    {"plot", "Metric plots from `mot3d eval --json` files (PDF + PNG)"},
+    {"figure", "A multi-panel paper figure from a YAML spec (PDF + PNG)"},
 };
 
 /// Whether this command line runs in the plugin: a visual sub-command, or

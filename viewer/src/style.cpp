@@ -70,6 +70,7 @@ void read_style(const YAML::Node& root, const YamlReader& r, Style& s) {
   auto& E = s.ego;
   r.section(root, "", {
     {"view", [&](auto& v, auto& k) { s.view = r.choice(v, k, view_mode_names()); }},
+    {"dpi", [&](auto& v, auto& k) { s.dpi = number_or_auto(r, v, k, 10, 2400); }},
     {"background", [&](auto& v, auto& k) { s.background = color(r, v, k); }},
     {"ground_z_m", [&](auto& v, auto& k) { s.ground_z_m = number_or_auto(r, v, k, -100, 100); }},
     {"points", [&](auto& n, auto& p) { r.section(n, p, {
