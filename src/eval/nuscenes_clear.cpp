@@ -1,6 +1,6 @@
 #include "nuscenes_clear.hpp"
 
-#include "assignment.hpp"
+#include "mot3d/lap.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -134,7 +134,11 @@ PassMetrics accumulate(const ClassScenes& scenes, double threshold, std::vector<
                                  static_cast<std::size_t>(sub_cols[static_cast<std::size_t>(k)]));
               if (!std::isnan(v)) cost[static_cast<std::size_t>(r * nc + k)] = v;
             }
-          col_of_row = mot3d::eval::detail::min_cost_assignment(cost, nr, nc);
+          lap::SparseCost m;  // dense: every cell is an entry (expensive edges cost `big`)
+          m.clear(nr, nc);
+          for (int r = 0; r < nr; ++r)
+            for (int k = 0; k < nc; ++k) m.add(r, k, cost[static_cast<std::size_t>(r * nc + k)]);
+          col_of_row = lap::solve_hungarian(m).row_to_col;
           for (int r = 0; r < nr; ++r) {
             const int k = col_of_row[static_cast<std::size_t>(r)];
             if (k < 0) continue;

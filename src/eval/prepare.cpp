@@ -63,11 +63,11 @@ PreparedSequence prepare_sequence(const SequenceData& data, const EvalOptions& o
   // entry, not 900000); empty slots are accounted for in run_pass.
   std::set<int> used;
   for (const auto& o : data.gt) {
-    const std::string type = lower(o.type);
+    const std::string type = to_lower(o.type);
     if (in_family(type, names) && type != "dontcare" && o.track_id != -1) used.insert(o.frame);
   }
   for (const auto& o : data.results)
-    if (o.frame < slots && o.track_id != -1 && in_family(lower(o.type), names)) used.insert(o.frame);
+    if (o.frame < slots && o.track_id != -1 && in_family(to_lower(o.type), names)) used.insert(o.frame);
   std::unordered_map<int, std::size_t> index_of;
   seq.frames.resize(used.size());
   for (const int f : used) {
@@ -78,7 +78,7 @@ PreparedSequence prepare_sequence(const SequenceData& data, const EvalOptions& o
   std::unordered_map<int, int> trajectory_of;
   for (std::size_t i = 0; i < data.gt.size(); ++i) {
     const auto& o = data.gt[i];
-    const std::string type = to_lower(o.type);
+    const std::string type = to_to_lower(o.type);
     if (!in_family(type, names)) continue;
     if (type == "dontcare") {
       const auto it = index_of.find(o.frame);
@@ -106,7 +106,7 @@ PreparedSequence prepare_sequence(const SequenceData& data, const EvalOptions& o
   std::set<std::pair<int, int>> seen;  // (frame, track id)
   for (std::size_t i = 0; i < data.results.size(); ++i) {
     const auto& o = data.results[i];
-    const std::string type = to_lower(o.type);
+    const std::string type = to_to_lower(o.type);
     if (!in_family(type, names) || type == "dontcare") continue;
     if (o.track_id == -1) continue;
     if (o.track_id < -1)
