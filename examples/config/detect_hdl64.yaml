@@ -2,8 +2,8 @@
 # the hdl64 preset written out. Sensor frame: x forward, y left, z up, origin at the LiDAR.
 detector:
   preset: hdl64
-  crop: {min_range_m: 2.0, max_range_m: 60.0, min_z_m: -3.0, max_z_m: 1.5}
-  voxel_leaf_m: 0.1
+  crop: {min_range_m: 2.0, max_range_m: 50.0, min_z_m: -3.0, max_z_m: 1.0}
+  voxel_leaf_m: 0.1               # below the smallest neighbour distance, or near objects split
   ground:
     method: ransac_bands          # ransac_bands | morphological (measured in docs/detect.md)
     sensor_height_m: 1.73
@@ -25,22 +25,22 @@ detector:
     tolerance_m: 0.45             # euclidean only
     min_tolerance_m: 0.08         # conditional: min(max, min + per_m * range)
     tolerance_per_m: 0.006
-    max_tolerance_m: 0.6
+    max_tolerance_m: 0.35         # also the kd-tree search radius: the main cost
     min_points: 5
     max_points: 25000
   classify:
     min_score: 0.15
     max_footprint_m: 8.0
-    Car: {length_m: [1.2, 6.5], width_m: [0.2, 2.6], height_m: [1.0, 2.3], prior_lwh_m: [4.3, 1.8, 1.55], full_score_points: 150}
+    Car: {length_m: [1.2, 6.5], width_m: [0.0, 2.6], height_m: [1.0, 2.3], prior_lwh_m: [4.3, 1.8, 1.55], full_score_points: 150}
     Pedestrian: {length_m: [0.15, 1.1], width_m: [0.1, 0.9], height_m: [1.0, 2.1], prior_lwh_m: [0.7, 0.6, 1.75], full_score_points: 40}
     Cyclist: {length_m: [1.2, 2.2], width_m: [0.2, 1.0], height_m: [1.3, 2.1], prior_lwh_m: [1.8, 0.6, 1.75], full_score_points: 50}
 odometry:
   method: ndt                     # ndt | gicp
-  voxel_leaf_m: 0.5
+  voxel_leaf_m: 1.0
   min_range_m: 3.0
   max_range_m: 60.0
-  ndt_resolution_m: 1.5
-  ndt_step_m: 0.2
+  ndt_resolution_m: 2.0
+  ndt_step_m: 0.3
   gicp_max_correspondence_m: 1.5
   max_iterations: 30
   epsilon_m: 0.001

@@ -3,8 +3,7 @@
 # grow faster with range and fewer points make a full score.
 detector:
   preset: vlp32
-  crop: {max_range_m: 50.0}
-  voxel_leaf_m: 0.08
+  voxel_leaf_m: 0.1
   ground: {band_edges_m: [0, 6, 12, 20, 30, 45, 60], min_cell_points: 10}
   cluster: {tolerance_m: 0.7, min_tolerance_m: 0.2, tolerance_per_m: 0.03, max_tolerance_m: 1.0, min_points: 4}
   classify:

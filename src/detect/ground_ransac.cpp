@@ -6,6 +6,7 @@
 #include "pcl_cloud.hpp"
 
 #include <pcl/ModelCoefficients.h>
+#include <pcl/console/print.h>
 #include <pcl/sample_consensus/method_types.h>
 #include <pcl/sample_consensus/model_types.h>
 #include <pcl/segmentation/sac_segmentation.h>
@@ -46,6 +47,8 @@ std::vector<std::uint8_t> ground_ransac_bands(const io::PointCloud& cloud, const
     cell[static_cast<std::size_t>(s * bands + b)].push_back(static_cast<int>(i));
   }
 
+  // A cell without a plane is expected (walls, empty sectors): PCL would print an error.
+  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
   const auto pcl_cloud = to_pcl(cloud);
   pcl::SACSegmentation<pcl::PointXYZ> seg;  // deterministic seed (random = false)
   seg.setOptimizeCoefficients(true);

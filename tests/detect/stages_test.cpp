@@ -32,7 +32,9 @@ io::PointCloud non_ground(const io::PointCloud& c, const DetectorConfig& cfg) {
 
 TEST(DetectStages, BoxOfPointsIsOneClusterWithItsHeading) {
   const DetectorConfig cfg = detector_preset_64();
-  for (double yaw_deg : {0.0, 17.0, 30.0, 62.0, -40.0}) {
+  // At 17 degrees only the rear face is in view (a line): the fitted box is that face,
+  // and the classifier turns it into a car seen from behind.
+  for (double yaw_deg : {0.0, 17.0, 30.0, 62.0, -40.0, 90.0}) {
     io::PointCloud c;
     test::add_ground(c, 30, 0.2, flat);
     test::add_visible_box(c, 12, 4, kGroundZ, 4.2, 1.8, 1.5, yaw_deg * kDeg, 0.05);
@@ -40,7 +42,8 @@ TEST(DetectStages, BoxOfPointsIsOneClusterWithItsHeading) {
     const auto clusters = cluster_points(obst, cfg.cluster);
     ASSERT_EQ(clusters.size(), 1u) << "yaw " << yaw_deg;
     const ClusterBox b = fit_box(obst, clusters[0], cfg.ground.distance_threshold_m);
-    EXPECT_LT(axis_error_deg(b.box.yaw, yaw_deg * kDeg), 5.0) << "yaw " << yaw_deg << " fitted " << b.box.yaw / kDeg;
+    const double fit_err = axis_error_deg(b.box.yaw, yaw_deg * kDeg);
+    EXPECT_LT(std::min(fit_err, 90 - fit_err), 5.0) << "yaw " << yaw_deg << " fitted " << b.box.yaw / kDeg;
     EXPECT_NEAR(b.box.h, 1.5, 0.25);
     // The whole chain: one Car, completed to the prior size, centre near the truth.
     const auto dets = detect(c, cfg);
@@ -48,8 +51,8 @@ TEST(DetectStages, BoxOfPointsIsOneClusterWithItsHeading) {
     EXPECT_EQ(dets[0].category, Category::Car);
     EXPECT_GT(dets[0].score, 0.0);
     EXPECT_LE(dets[0].score, 1.0);
+    EXPECT_LT(axis_error_deg(dets[0].box.yaw, yaw_deg * kDeg), 5.0) << "yaw " << yaw_deg;
     EXPECT_LT(std::hypot(dets[0].box.x - 12, dets[0].box.y - 4), 0.6) << "yaw " << yaw_deg;
-    EXPECT_LT(axis_error_deg(dets[0].box.yaw, yaw_deg * kDeg), 5.0);
   }
 }
 

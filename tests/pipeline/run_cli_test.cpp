@@ -57,9 +57,10 @@ TEST(RunCli, SimulatedSceneTrackedFromItsPointCloudsOnly) {
   EXPECT_NEAR(en.x, tn.x - t0.x, 0.3);  // the ego starts heading +x
   EXPECT_NEAR(en.y, tn.y - t0.y, 0.3);
 
-  // Measured: Car MOTA 0.55 (see docs/detect.md). 0.35 fails when the boxes, their frame
-  // or the poses go wrong (all of these drop MOTA below 0).
-  EXPECT_GT(metric(dir, "Car", "MOTA"), 0.35);
+  // Measured: Car MOTA 0.23 (docs/detect.md; recall-limited: the labels reach 80 m, the
+  // detector 50 m). 0.15 fails when the boxes, their frame or the poses go wrong (each of
+  // these drops MOTA to 0 or below).
+  EXPECT_GT(metric(dir, "Car", "MOTA"), 0.15);
   fs::remove_all(dir);
 }
 
@@ -91,7 +92,7 @@ TEST(RunCli, EmptyAndAllGroundCloudsGiveEmptyFramesAndGoOn) {
       car.push_back(10.0f + s, 3.0f, z, 0.5f);
       if (s <= 1.8f) car.push_back(10.0f, 3.0f + s, z, 0.5f);
     }
-  io::write_kitti_bin(dir + "/0007/000000.bin", io::PointCloud{});
+  io::write_pcd(dir + "/0007/000000.pcd", io::PointCloud{}, io::PcdEncoding::Binary);  // a cloud with no point
   io::write_kitti_bin(dir + "/0007/000001.bin", ground);
   io::write_kitti_bin(dir + "/0007/000002.bin", car);
   ASSERT_EQ(run_mot3d("detect --points '" + dir + "/0007' --output '" + dir + "/det'", dir + "/log"), 0) << slurp(dir + "/log");

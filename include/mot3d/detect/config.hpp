@@ -17,9 +17,9 @@ enum class OdometryMethod { Ndt, Gicp };
 
 struct CropConfig {
   double min_range_m = 2.0;   ///< horizontal range; drops returns from the ego vehicle
-  double max_range_m = 60.0;
+  double max_range_m = 50.0;
   double min_z_m = -3.0;      ///< sensor frame (ground is about -height below the LiDAR)
-  double max_z_m = 1.5;
+  double max_z_m = 1.0;       ///< objects end ~0.6 m above a roof-mounted sensor; trees and walls above
 };
 
 struct GroundConfig {
@@ -48,7 +48,7 @@ struct ClusterConfig {
   // conditional: neighbour distance grows with range (beam spacing grows with range)
   double min_tolerance_m = 0.08;
   double tolerance_per_m = 0.006;    ///< added per metre of horizontal range
-  double max_tolerance_m = 0.6;
+  double max_tolerance_m = 0.35;   ///< also the kd-tree search radius: the main cost
   int min_points = 5;
   int max_points = 25000;
 };
@@ -63,7 +63,7 @@ struct ClassShape {
 };
 
 struct ClassifyConfig {
-  ClassShape car{{1.2, 6.5}, {0.2, 2.6}, {1.0, 2.3}, {4.3, 1.8, 1.55}, 150};
+  ClassShape car{{1.2, 6.5}, {0.0, 2.6}, {1.0, 2.3}, {4.3, 1.8, 1.55}, 150};
   ClassShape pedestrian{{0.15, 1.1}, {0.1, 0.9}, {1.0, 2.1}, {0.7, 0.6, 1.75}, 40};
   ClassShape cyclist{{1.2, 2.2}, {0.2, 1.0}, {1.3, 2.1}, {1.8, 0.6, 1.75}, 50};
   double min_score = 0.15;           ///< detections below are dropped
@@ -73,7 +73,7 @@ struct ClassifyConfig {
 struct DetectorConfig {
   std::string preset = "hdl64";
   CropConfig crop;
-  double voxel_leaf_m = 0.1;
+  double voxel_leaf_m = 0.1;         ///< below the smallest neighbour distance, or near objects split
   GroundConfig ground;
   ClusterConfig cluster;
   ClassifyConfig classify;
@@ -81,11 +81,11 @@ struct DetectorConfig {
 
 struct OdometryConfig {
   OdometryMethod method = OdometryMethod::Ndt;
-  double voxel_leaf_m = 0.5;         ///< downsampling of both scans before registration
+  double voxel_leaf_m = 1.0;         ///< downsampling of both scans before registration
   double max_range_m = 60.0;
   double min_range_m = 3.0;
-  double ndt_resolution_m = 1.5;
-  double ndt_step_m = 0.2;
+  double ndt_resolution_m = 2.0;
+  double ndt_step_m = 0.3;
   double gicp_max_correspondence_m = 1.5;
   int max_iterations = 30;
   double epsilon_m = 0.001;          ///< convergence: translation change per iteration
@@ -100,8 +100,7 @@ inline DetectorConfig detector_preset_64() { return DetectorConfig{}; }
 inline DetectorConfig detector_preset_16_32() {
   DetectorConfig c;
   c.preset = "vlp32";
-  c.crop.max_range_m = 50;
-  c.voxel_leaf_m = 0.08;
+  c.voxel_leaf_m = 0.1;
   c.ground.band_edges_m = {0, 6, 12, 20, 30, 45, 60};
   c.ground.min_cell_points = 10;
   c.cluster.min_tolerance_m = 0.2;
