@@ -78,7 +78,7 @@ PreparedSequence prepare_sequence(const SequenceData& data, const EvalOptions& o
   std::unordered_map<int, int> trajectory_of;
   for (std::size_t i = 0; i < data.gt.size(); ++i) {
     const auto& o = data.gt[i];
-    const std::string type = to_to_lower(o.type);
+    const std::string type = to_lower(o.type);
     if (!in_family(type, names)) continue;
     if (type == "dontcare") {
       const auto it = index_of.find(o.frame);
@@ -106,7 +106,7 @@ PreparedSequence prepare_sequence(const SequenceData& data, const EvalOptions& o
   std::set<std::pair<int, int>> seen;  // (frame, track id)
   for (std::size_t i = 0; i < data.results.size(); ++i) {
     const auto& o = data.results[i];
-    const std::string type = to_to_lower(o.type);
+    const std::string type = to_lower(o.type);
     if (!in_family(type, names) || type == "dontcare") continue;
     if (o.track_id == -1) continue;
     if (o.track_id < -1)

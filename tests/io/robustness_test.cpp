@@ -5,7 +5,6 @@
 #include "mot3d/io/errors.hpp"
 #include "mot3d/io/input_file.hpp"
 #include "mot3d/io/kitti.hpp"
-#include "mot3d/io/kitti_sequence.hpp"
 #include "mot3d/io/output_run.hpp"
 #include "mot3d/io/pointcloud.hpp"
 #include "mot3d/io/poses.hpp"
@@ -170,29 +169,6 @@ TEST(JsonLines, FloatsInIntegerFieldsAreRefusedNotCast) {
                "expected an integer");
   expect_error([&] { io::read_trace(j + "float_det.trace.jsonl"); }, j + "float_det.trace.jsonl:2: ",
                "expected an integer");
-}
-
-TEST(TrackSequence, AFarFrameCostsNothingAndPoseGapsAreFoundBeforeTracking) {
-  io::SequenceInput in;
-  in.name = "0000";
-  in.detections = io::read_kitti_detections(kData + "frame_far/det/0000.txt");
-  in.num_frames = in.detections.back().frame + 1;
-  Tracker tracker;
-  int traced = 0;
-  const auto out = io::track_sequence(tracker, in, {}, [&](const FrameTrace&) { ++traced; });
-  EXPECT_EQ(out.frames, 1000000);
-  // Only frames with detections or live tracks are stepped (the track of frames 0-1
-  // coasts a few seconds, then nothing happens until frame 999999).
-  EXPECT_LT(traced, 200);
-  EXPECT_GT(traced, 2);
-
-  io::SequenceInput gap;
-  gap.name = "0001";
-  gap.detections = io::read_kitti_detections(kData + "pose_gap/det/0001.txt");
-  gap.poses_source = kData + "pose_gap/poses/0001.txt";
-  gap.poses = io::read_poses(gap.poses_source);
-  gap.num_frames = 5;
-  expect_error([&] { io::validate_sequence_input(gap); }, gap.poses_source + ":0: ", "no ego pose for frame 2");
 }
 
 TEST(OutputRun, StagesCommitsAndLocks) {

@@ -1,7 +1,7 @@
 // `mot3d run`: the stages chained, each one's files on disk before the next starts.
 #include "mot3d/pipeline/lidar_run.hpp"
 
-#include "mot3d/io/kitti_sequence.hpp"
+#include "mot3d/pipeline/track_sequence.hpp"
 #include "mot3d/io/poses.hpp"
 #include "mot3d/io/state_export.hpp"
 
@@ -82,7 +82,7 @@ RunSummary run_lidar_sequence(const RunRequest& rq) {
 
   // 3-4. Tracking and state export, from the files just written.
   clock.start();
-  io::SequenceInput in;
+  SequenceInput in;
   in.name = sum.sequence;
   in.detections = read_detections(out / "detection", sum.sequence);
   in.num_frames = det.frame_detections.empty() ? 0 : det.frame_detections.rbegin()->first + 1;
@@ -98,7 +98,7 @@ RunSummary run_lidar_sequence(const RunRequest& rq) {
   fs::create_directories(out / "states");
   io::StateExportWriter states((out / "states" / (sum.sequence + ".jsonl")).string());
   int stepped = 0;
-  const auto result = io::track_sequence(tracker, in, [&](const FrameResult& r, const std::vector<Detection>& d) {
+  const auto result = track_sequence(tracker, in, [&](const FrameResult& r, const std::vector<Detection>& d) {
     states.write(sum.sequence, r, d);
     if (rq.progress) rq.progress("track", ++stepped, in.num_frames);
   });

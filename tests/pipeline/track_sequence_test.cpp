@@ -1,0 +1,55 @@
+// Tracking one KITTI sequence (pipeline::track_sequence): work follows the frames that
+// hold data, and pose gaps are found before any frame is stepped.
+#include "mot3d/io/kitti.hpp"
+#include "mot3d/io/poses.hpp"
+#include "mot3d/pipeline/track_sequence.hpp"
+#include "mot3d/trace.hpp"
+#include "mot3d/tracker.hpp"
+
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <string>
+
+using namespace mot3d;
+
+namespace {
+
+const std::string kData = std::string(MOT3D_SOURCE_DIR) + "/tests/data/robustness/";
+
+void expect_error(const std::function<void()>& fn, const std::string& prefix, const std::string& part) {
+  std::string e;
+  try {
+    fn();
+  } catch (const std::exception& x) {
+    e = x.what();
+  }
+  EXPECT_EQ(e.rfind(prefix, 0), 0u) << "message: '" << e << "', expected to start with '" << prefix << "'";
+  EXPECT_NE(e.find(part), std::string::npos) << "message: '" << e << "', expected to contain '" << part << "'";
+}
+
+}  // namespace
+
+TEST(TrackSequence, AFarFrameCostsNothingAndPoseGapsAreFoundBeforeTracking) {
+  pipeline::SequenceInput in;
+  in.name = "0000";
+  in.detections = io::read_kitti_detections(kData + "frame_far/det/0000.txt");
+  in.num_frames = in.detections.back().frame + 1;
+  Tracker tracker;
+  int traced = 0;
+  const auto out = pipeline::track_sequence(tracker, in, {}, [&](const FrameTrace&) { ++traced; });
+  EXPECT_EQ(out.frames, 1000000);
+  // Only frames with detections or live tracks are stepped (the track of frames 0-1
+  // coasts a few seconds, then nothing happens until frame 999999).
+  EXPECT_LT(traced, 200);
+  EXPECT_GT(traced, 2);
+
+  pipeline::SequenceInput gap;
+  gap.name = "0001";
+  gap.detections = io::read_kitti_detections(kData + "pose_gap/det/0001.txt");
+  gap.poses_source = kData + "pose_gap/poses/0001.txt";
+  gap.poses = io::read_poses(gap.poses_source);
+  gap.num_frames = 5;
+  expect_error([&] { pipeline::validate_sequence_input(gap); }, gap.poses_source + ":0: ", "no ego pose for frame 2");
+}
+
