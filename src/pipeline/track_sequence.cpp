@@ -22,7 +22,7 @@ void validate_sequence_input(const SequenceInput& in) {
   if (first != 0 || last < in.num_frames - 1 || static_cast<long>(in.poses.size()) != last + 1L) {
     int missing = 0;
     while (missing < in.num_frames && in.poses.count(missing)) ++missing;
-    throw ParseError(src, 0, "no ego pose for frame " + std::to_string(missing) + " (poses must cover frames 0.." +
+    throw io::ParseError(src, 0, "no ego pose for frame " + std::to_string(missing) + " (poses must cover frames 0.." +
                                  std::to_string(in.num_frames - 1) + ")");
   }
 }
