@@ -2,11 +2,31 @@
 // independently of the code under test: the tests check the files, not our writing of them.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace mot3d::test {
+
+/// Whether a program is on PATH (the vector tests read PDFs with poppler-utils, SVGs with xmllint).
+inline bool have_program(const char* name) {
+  return std::system(("command -v " + std::string(name) + " > /dev/null 2>&1").c_str()) == 0;
+}
+
+/// stdout of a shell command (binary-safe).
+inline std::string run_capture(const std::string& cmd) {
+  std::string out;
+  std::unique_ptr<FILE, int (*)(FILE*)> p(::popen(cmd.c_str(), "r"), ::pclose);
+  if (!p) return out;
+  std::array<char, 65536> buf;
+  std::size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), p.get())) > 0) out.append(buf.data(), n);
+  return out;
+}
 
 /// A media file decoded completely: its first video stream's description and every frame
 /// converted to RGB24 (rows packed, width * 3 bytes).
