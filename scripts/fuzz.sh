@@ -9,13 +9,15 @@ secs="${1:-60}"
 shift || true
 build=build-fuzz
 out="${FUZZ_OUT:-$build/findings}"
-CC=clang-14 CXX=clang++-14 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMOT3D_FUZZ=ON \
-  -DMOT3D_WITH_VIEWER=OFF -DMOT3D_BUILD_TESTS=OFF -DMOT3D_BUILD_BENCH=OFF > "$build.cmake.log"
 targets=("$@")
 if [[ ${#targets[@]} -eq 0 ]]; then
   for d in tests/fuzz/corpus/*/; do targets+=("$(basename "$d")"); done
 fi
-cmake --build "$build" -j"${JOBS:-2}" --target "${targets[@]/#/fuzz_}"
+if [[ -z "${FUZZ_NO_BUILD:-}" ]]; then  # FUZZ_NO_BUILD=1: run what is already built
+  CC=clang-14 CXX=clang++-14 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMOT3D_FUZZ=ON \
+    -DMOT3D_WITH_VIEWER=OFF -DMOT3D_BUILD_TESTS=OFF -DMOT3D_BUILD_BENCH=OFF > "$build.cmake.log"
+  cmake --build "$build" -j"${JOBS:-2}" --target "${targets[@]/#/fuzz_}"
+fi
 bin="$PWD/$build/tests/fuzz"
 printf '%-16s %12s %10s %8s\n' target executions exec/s findings
 for t in "${targets[@]}"; do
@@ -23,7 +25,7 @@ for t in "${targets[@]}"; do
   cp -n tests/fuzz/corpus/"$t"/* "$out/$t/corpus/" 2>/dev/null || true
   log="$out/$t/fuzz.log"
   # -rss_limit_mb / -malloc_limit_mb: an allocation sized by the input is a finding too.
-  (cd "$out/$t" && TMPDIR="$PWD" "$bin/fuzz_$t" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 \
+  (cd "$out/$t" && TMPDIR="${FUZZ_TMP:-/dev/shm}" "$bin/fuzz_$t" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 \
      -malloc_limit_mb=1024 -max_len=65536 -print_final_stats=1 corpus > fuzz.log 2>&1) || true
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
   rate=$(grep -o 'stat::average_exec_per_sec: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)

@@ -123,6 +123,9 @@ TEST(PcdReader, HeadersAreValidatedBeforePclReadsAByte) {
   expect_error([&] { io::read_point_cloud(c + "compressed_lies.pcd"); }, c + "compressed_lies.pcd:0: ",
                "compressed size");
   expect_error([&] { io::read_point_cloud(c + "no_data_line.pcd"); }, c + "no_data_line.pcd:0: ", "DATA line");
+  // Found by fuzz_pcd: VERSION 0 made PCL read the data by older rules and crash.
+  expect_error([&] { io::read_point_cloud(c + "fuzz_version0_crash.pcd"); }, c + "fuzz_version0_crash.pcd:2: ",
+               "VERSION must be 0.7");
   const auto good = io::read_point_cloud(c + "good_ascii.pcd");
   ASSERT_EQ(good.size(), 2u);
   EXPECT_EQ(good.z[1], 6.0f);

@@ -45,7 +45,7 @@ std::uint64_t unsigned_value(const std::string& w, std::uint64_t max, const std:
 
 PcdLayout check_pcd_header(const std::string& bytes, std::uint64_t file_size, const std::string& path) {
   std::vector<std::string> fields, sizes, types, counts;
-  bool have_width = false, have_height = false, have_points = false, have_data = false;
+  bool have_version = false, have_width = false, have_height = false, have_points = false, have_data = false;
   std::uint64_t width = 0, height = 0;
   PcdLayout out;
   std::size_t pos = 0, ln = 0, fields_line = 0;
@@ -68,10 +68,16 @@ PcdLayout check_pcd_header(const std::string& bytes, std::uint64_t file_size, co
       return unsigned_value(rest[0], max, path, ln, key);
     };
     if (key == "VERSION") {
-      if (rest.size() != 1) throw ParseError(path, ln, "VERSION: expected one value");
+      // PCL reads older versions by other rules (a VERSION 0 file crashed it in fuzzing).
+      if (rest.size() != 1 || (rest[0] != "0.7" && rest[0] != ".7"))
+        throw ParseError(path, ln, "VERSION must be 0.7 (the only PCD version read)");
+      have_version = true;
     } else if (key == "FIELDS") {
       fields = rest;
       fields_line = ln;
+      for (const auto& f : fields)
+        if (f.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") != std::string::npos)
+          throw ParseError(path, ln, "FIELDS: name '" + f.substr(0, 40) + "' is not [A-Za-z0-9_]+");
     } else if (key == "SIZE") {
       sizes = rest;
     } else if (key == "TYPE") {
@@ -99,6 +105,7 @@ PcdLayout check_pcd_header(const std::string& bytes, std::uint64_t file_size, co
     }
   }
   out.data_offset = pos;
+  if (!have_version) throw ParseError(path, 0, "PCD header has no VERSION line");
   if (fields.empty()) throw ParseError(path, 0, "PCD header has no FIELDS line");
   if (fields.size() > kMaxFields) throw ParseError(path, fields_line, "more than 1024 FIELDS");
   if (sizes.size() != fields.size() || types.size() != fields.size() ||
