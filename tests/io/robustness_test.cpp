@@ -126,6 +126,9 @@ TEST(PcdReader, HeadersAreValidatedBeforePclReadsAByte) {
   // Found by fuzz_pcd: VERSION 0 made PCL read the data by older rules and crash.
   expect_error([&] { io::read_point_cloud(c + "fuzz_version0_crash.pcd"); }, c + "fuzz_version0_crash.pcd:2: ",
                "VERSION must be 0.7");
+  // Found by fuzz_pcd: a second FIELDS line made PCL throw std::length_error.
+  expect_error([&] { io::read_point_cloud(c + "fuzz_fields_twice.pcd"); }, c + "fuzz_fields_twice.pcd:3: ",
+               "FIELDS given twice");
   const auto good = io::read_point_cloud(c + "good_ascii.pcd");
   ASSERT_EQ(good.size(), 2u);
   EXPECT_EQ(good.z[1], 6.0f);

@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cstring>
 #include <fstream>
+#include <set>
 #include <vector>
 
 namespace mot3d::io::detail {
@@ -48,6 +49,7 @@ PcdLayout check_pcd_header(const std::string& bytes, std::uint64_t file_size, co
   bool have_version = false, have_width = false, have_height = false, have_points = false, have_data = false;
   std::uint64_t width = 0, height = 0;
   PcdLayout out;
+  std::set<std::string> seen;
   std::size_t pos = 0, ln = 0, fields_line = 0;
   while (!have_data) {
     const std::size_t end = bytes.find('\n', pos);
@@ -63,6 +65,8 @@ PcdLayout check_pcd_header(const std::string& bytes, std::uint64_t file_size, co
     if (w.empty() || w[0][0] == '#') continue;
     const std::string& key = w[0];
     const std::vector<std::string> rest(w.begin() + 1, w.end());
+    // PCL appends a repeated FIELDS line to the first one (found by fuzzing): one of each.
+    if (!seen.insert(key).second) throw ParseError(path, ln, key.substr(0, 40) + " given twice");
     auto one = [&](std::uint64_t max) {
       if (rest.size() != 1) throw ParseError(path, ln, key + ": expected one value");
       return unsigned_value(rest[0], max, path, ln, key);

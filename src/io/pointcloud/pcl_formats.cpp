@@ -129,8 +129,13 @@ PointCloud read_pcd(const std::string& path) {
   // Our own check first: PCL trusts the header (a one-byte file or a SIZE that does not
   // match its TYPE crash or over-read inside PCL).
   detail::validate_pcd_header(path, size);
-  if (reader.read(path, blob, origin, orientation, version) < 0)
-    throw ParseError(path, 0, "malformed or truncated PCD data (fewer points or bytes than the header says)");
+  int rc = 0;
+  try {
+    rc = reader.read(path, blob, origin, orientation, version);
+  } catch (const std::exception& e) {  // PCL throws on some malformed files
+    throw ParseError(path, 0, std::string("malformed PCD file: ") + e.what());
+  }
+  if (rc < 0) throw ParseError(path, 0, "malformed or truncated PCD data (fewer points or bytes than the header says)");
   return from_blob(blob, path);
 }
 
@@ -144,8 +149,13 @@ PointCloud read_ply(const std::string& path) {
   Eigen::Vector4f origin;
   Eigen::Quaternionf orientation;
   int version = 0;
-  if (reader.read(path, blob, origin, orientation, version) < 0)
-    throw ParseError(path, 0, "malformed or truncated PLY file");
+  int rc = 0;
+  try {
+    rc = reader.read(path, blob, origin, orientation, version);
+  } catch (const std::exception& e) {
+    throw ParseError(path, 0, std::string("malformed PLY file: ") + e.what());
+  }
+  if (rc < 0) throw ParseError(path, 0, "malformed or truncated PLY file");
   return from_blob(blob, path);
 }
 
