@@ -129,6 +129,9 @@ TEST(PcdReader, HeadersAreValidatedBeforePclReadsAByte) {
   // Found by fuzz_pcd: a second FIELDS line made PCL throw std::length_error.
   expect_error([&] { io::read_point_cloud(c + "fuzz_fields_twice.pcd"); }, c + "fuzz_fields_twice.pcd:3: ",
                "FIELDS given twice");
+  // Found by fuzz_pcd: without a 'z' field PCL requested a garbage-sized allocation.
+  expect_error([&] { io::read_point_cloud(c + "fuzz_no_lowercase_z.pcd"); }, c + "fuzz_no_lowercase_z.pcd:2: ",
+               "FIELDS has no 'z'");
   const auto good = io::read_point_cloud(c + "good_ascii.pcd");
   ASSERT_EQ(good.size(), 2u);
   EXPECT_EQ(good.z[1], 6.0f);

@@ -119,6 +119,11 @@ PcdLayout check_pcd_header(const std::string& bytes, std::uint64_t file_size, co
                                             std::to_string(sizes.size()) + " sizes, " +
                                             std::to_string(types.size()) + " types, " +
                                             std::to_string(counts.size()) + " counts)");
+  // Refused here rather than after PCL read the file: without x it allocated garbage sizes
+  // (found by fuzzing).
+  for (const char* axis : {"x", "y", "z"})
+    if (std::find(fields.begin(), fields.end(), axis) == fields.end())
+      throw ParseError(path, fields_line, std::string("FIELDS has no '") + axis + "' (x, y and z are needed)");
   if (!have_width || !have_height || !have_points)
     throw ParseError(path, 0, "PCD header needs WIDTH, HEIGHT and POINTS");
   for (std::size_t i = 0; i < fields.size(); ++i) {
@@ -142,7 +147,7 @@ PcdLayout check_pcd_header(const std::string& bytes, std::uint64_t file_size, co
   const std::uint64_t avail = file_size > out.data_offset ? file_size - out.data_offset : 0;
   if (out.data == "binary") {
     if (avail < payload)
-      throw ParseError(path, 0, "binary PCD data is " + std::to_string(avail) + " bytes, the header declares " +
+      throw ParseError(path, 0, "truncated: binary PCD data is " + std::to_string(avail) + " bytes, the header declares " +
                                     std::to_string(payload) + " (" + std::to_string(out.points) + " points x " +
                                     std::to_string(out.point_step) + " bytes)");
   } else if (out.data == "binary_compressed") {
@@ -152,15 +157,15 @@ PcdLayout check_pcd_header(const std::string& bytes, std::uint64_t file_size, co
     std::memcpy(&compressed, bytes.data() + out.data_offset, 4);
     std::memcpy(&uncompressed, bytes.data() + out.data_offset + 4, 4);
     if (compressed > avail - 8)
-      throw ParseError(path, 0, "binary_compressed PCD: compressed size " + std::to_string(compressed) +
-                                    " bytes is more than the file holds");
+      throw ParseError(path, 0, "truncated: binary_compressed PCD: compressed size " +
+                                    std::to_string(compressed) + " bytes is more than the file holds");
     if (uncompressed != payload)
       throw ParseError(path, 0, "binary_compressed PCD: uncompressed size " + std::to_string(uncompressed) +
                                     " differs from POINTS x point step = " + std::to_string(payload));
     if (payload > 0 && compressed == 0) throw ParseError(path, 0, "binary_compressed PCD: no compressed data");
   } else if (avail < out.points * out.values_per_point) {
     // Every ascii value takes at least one character.
-    throw ParseError(path, 0, "ascii PCD data is " + std::to_string(avail) + " bytes, too short for " +
+    throw ParseError(path, 0, "truncated: ascii PCD data is " + std::to_string(avail) + " bytes, too short for " +
                                   std::to_string(out.points) + " points");
   }
   return out;
