@@ -39,8 +39,9 @@ SequenceOutput track_sequence(
   std::vector<Detection> dets;
   std::vector<const KittiDetection*> raw;
   for (int frame = 0; frame < in.num_frames; ++frame) {
-    if (tracker.size() == 0 && (next == in.detections.size() || in.detections[next].frame > frame)) {
-      // Nothing alive and nothing seen: jump to the next frame with detections.
+    if (!on_trace && tracker.size() == 0 && (next == in.detections.size() || in.detections[next].frame > frame)) {
+      // Nothing alive and nothing seen: jump to the next frame with detections. A trace
+      // keeps every frame (the debugging tools read it frame by frame), bounded by the cap.
       const int to = next == in.detections.size() ? in.num_frames : std::min(in.detections[next].frame, in.num_frames);
       out.frames += to - frame;
       frame = to;

@@ -86,15 +86,15 @@ TEST(RobustCli, BadInputsFailCleanlyAndLeaveNothing) {
   }
 }
 
-TEST(RobustCli, AFarLegalFrameWithATraceStaysSmall) {
+TEST(RobustCli, AFarLegalFrameWithAStateExportStaysSmall) {
   const std::string dir = mot3d::test::temp_dir("robust_far");
-  ASSERT_EQ(run_mot3d("track --detections " + kData + "frame_far/det --output " + dir + "/out --trace " + dir +
-                          "/trace --quiet",
+  ASSERT_EQ(run_mot3d("track --detections " + kData + "frame_far/det --output " + dir + "/out --export-states " +
+                          dir + "/states --quiet",
                       dir + "/log"),
             0)
       << slurp(dir + "/log");
   EXPECT_NE(slurp(dir + "/log").find("1000000 frames"), std::string::npos) << slurp(dir + "/log");
-  EXPECT_LT(fs::file_size(dir + "/trace/0000.trace.jsonl"), 1u << 20);
+  EXPECT_LT(fs::file_size(dir + "/states/0000.jsonl"), 1u << 20);
   EXPECT_EQ(entries(dir + "/out"), std::vector<std::string>{dir + "/out/0000.txt"});
 }
 

@@ -79,13 +79,20 @@ TEST(FailureReport, BadInputThrowsAndNamesTheFile) {
   q.iou = 0.25;
   // A truncated trace line: ParseError naming file and line.
   const std::string file = r.trace + "/0000.trace.jsonl";
+  // The bad line comes after the header and one line per traced frame.
+  std::size_t lines = 0;
+  {
+    std::ifstream in(file);
+    for (std::string l; std::getline(in, l);) ++lines;
+  }
+  ASSERT_GT(lines, 10u);
   std::ofstream(file, std::ios::app) << "{\"sequence\":\"0000\",\"frame\":";
   try {
     debug::find_failures(q);
     FAIL() << "no error";
   } catch (const mot3d::io::ParseError& e) {
-    EXPECT_EQ(e.line(), 62u);
-    EXPECT_NE(std::string(e.what()).find("0000.trace.jsonl:62"), std::string::npos);
+    EXPECT_EQ(e.line(), lines + 1);
+    EXPECT_NE(std::string(e.what()).find("0000.trace.jsonl:" + std::to_string(lines + 1)), std::string::npos);
   }
 }
 

@@ -187,8 +187,8 @@ TEST(TrackSequence, AFarFrameCostsNothingAndPoseGapsAreFoundBeforeTracking) {
   in.detections = io::read_kitti_detections(kData + "frame_far/det/0000.txt");
   in.num_frames = in.detections.back().frame + 1;
   Tracker tracker;
-  int traced = 0;
-  const auto out = io::track_sequence(tracker, in, {}, [&](const FrameTrace&) { ++traced; });
+  int traced = 0;  // frames stepped
+  const auto out = io::track_sequence(tracker, in, [&](const FrameResult&, const std::vector<Detection>&) { ++traced; });
   EXPECT_EQ(out.frames, 1000000);
   // Only frames with detections or live tracks are stepped (the track of frames 0-1
   // coasts a few seconds, then nothing happens until frame 999999).

@@ -39,7 +39,8 @@ struct SequenceOutput {
 
 /// Steps `tracker` (reset first) through the frames. Stretches of frames with neither
 /// detections nor live tracks are skipped (stepping them changes nothing), so the work
-/// follows the frames that hold data, not the largest frame number. `on_frame` (optional) sees each
+/// follows the frames that hold data, not the largest frame number. With `on_trace`
+/// every frame is stepped, so that the trace has one line per frame. `on_frame` (optional) sees each
 /// frame's result and detections in the tracking frame, e.g. for a state export;
 /// `on_trace` (optional) turns on the association trace and sees it every frame.
 SequenceOutput track_sequence(
