@@ -122,6 +122,15 @@ TEST(PcdReader, HeadersAreValidatedBeforePclReadsAByte) {
   expect_error([&] { io::read_point_cloud(c + "compressed_lies.pcd"); }, c + "compressed_lies.pcd:0: ",
                "compressed size");
   expect_error([&] { io::read_point_cloud(c + "no_data_line.pcd"); }, c + "no_data_line.pcd:0: ", "DATA line");
+  // Found by fuzz_pcd: VERSION 0 made PCL read the data by older rules and crash.
+  expect_error([&] { io::read_point_cloud(c + "fuzz_version0_crash.pcd"); }, c + "fuzz_version0_crash.pcd:2: ",
+               "VERSION must be 0.7");
+  // Found by fuzz_pcd: a second FIELDS line made PCL throw std::length_error.
+  expect_error([&] { io::read_point_cloud(c + "fuzz_fields_twice.pcd"); }, c + "fuzz_fields_twice.pcd:3: ",
+               "FIELDS given twice");
+  // Found by fuzz_pcd: without a 'z' field PCL requested a garbage-sized allocation.
+  expect_error([&] { io::read_point_cloud(c + "fuzz_no_lowercase_z.pcd"); }, c + "fuzz_no_lowercase_z.pcd:2: ",
+               "FIELDS has no 'z'");
   const auto good = io::read_point_cloud(c + "good_ascii.pcd");
   ASSERT_EQ(good.size(), 2u);
   EXPECT_EQ(good.z[1], 6.0f);

@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cstring>
 #include <fstream>
+#include <set>
 #include <vector>
 
 namespace mot3d::io::detail {
@@ -45,9 +46,10 @@ std::uint64_t unsigned_value(const std::string& w, std::uint64_t max, const std:
 
 PcdLayout check_pcd_header(const std::string& bytes, std::uint64_t file_size, const std::string& path) {
   std::vector<std::string> fields, sizes, types, counts;
-  bool have_width = false, have_height = false, have_points = false, have_data = false;
+  bool have_version = false, have_width = false, have_height = false, have_points = false, have_data = false;
   std::uint64_t width = 0, height = 0;
   PcdLayout out;
+  std::set<std::string> seen;
   std::size_t pos = 0, ln = 0, fields_line = 0;
   while (!have_data) {
     const std::size_t end = bytes.find('\n', pos);
@@ -63,15 +65,23 @@ PcdLayout check_pcd_header(const std::string& bytes, std::uint64_t file_size, co
     if (w.empty() || w[0][0] == '#') continue;
     const std::string& key = w[0];
     const std::vector<std::string> rest(w.begin() + 1, w.end());
+    // PCL appends a repeated FIELDS line to the first one (found by fuzzing): one of each.
+    if (!seen.insert(key).second) throw ParseError(path, ln, key.substr(0, 40) + " given twice");
     auto one = [&](std::uint64_t max) {
       if (rest.size() != 1) throw ParseError(path, ln, key + ": expected one value");
       return unsigned_value(rest[0], max, path, ln, key);
     };
     if (key == "VERSION") {
-      if (rest.size() != 1) throw ParseError(path, ln, "VERSION: expected one value");
+      // PCL reads older versions by other rules (a VERSION 0 file crashed it in fuzzing).
+      if (rest.size() != 1 || (rest[0] != "0.7" && rest[0] != ".7"))
+        throw ParseError(path, ln, "VERSION must be 0.7 (the only PCD version read)");
+      have_version = true;
     } else if (key == "FIELDS") {
       fields = rest;
       fields_line = ln;
+      for (const auto& f : fields)
+        if (f.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") != std::string::npos)
+          throw ParseError(path, ln, "FIELDS: name '" + f.substr(0, 40) + "' is not [A-Za-z0-9_]+");
     } else if (key == "SIZE") {
       sizes = rest;
     } else if (key == "TYPE") {
@@ -99,6 +109,7 @@ PcdLayout check_pcd_header(const std::string& bytes, std::uint64_t file_size, co
     }
   }
   out.data_offset = pos;
+  if (!have_version) throw ParseError(path, 0, "PCD header has no VERSION line");
   if (fields.empty()) throw ParseError(path, 0, "PCD header has no FIELDS line");
   if (fields.size() > kMaxFields) throw ParseError(path, fields_line, "more than 1024 FIELDS");
   if (sizes.size() != fields.size() || types.size() != fields.size() ||
@@ -108,6 +119,11 @@ PcdLayout check_pcd_header(const std::string& bytes, std::uint64_t file_size, co
                                             std::to_string(sizes.size()) + " sizes, " +
                                             std::to_string(types.size()) + " types, " +
                                             std::to_string(counts.size()) + " counts)");
+  // Refused here rather than after PCL read the file: without x it allocated garbage sizes
+  // (found by fuzzing).
+  for (const char* axis : {"x", "y", "z"})
+    if (std::find(fields.begin(), fields.end(), axis) == fields.end())
+      throw ParseError(path, fields_line, std::string("FIELDS has no '") + axis + "' (x, y and z are needed)");
   if (!have_width || !have_height || !have_points)
     throw ParseError(path, 0, "PCD header needs WIDTH, HEIGHT and POINTS");
   for (std::size_t i = 0; i < fields.size(); ++i) {
@@ -131,7 +147,7 @@ PcdLayout check_pcd_header(const std::string& bytes, std::uint64_t file_size, co
   const std::uint64_t avail = file_size > out.data_offset ? file_size - out.data_offset : 0;
   if (out.data == "binary") {
     if (avail < payload)
-      throw ParseError(path, 0, "binary PCD data is " + std::to_string(avail) + " bytes, the header declares " +
+      throw ParseError(path, 0, "truncated: binary PCD data is " + std::to_string(avail) + " bytes, the header declares " +
                                     std::to_string(payload) + " (" + std::to_string(out.points) + " points x " +
                                     std::to_string(out.point_step) + " bytes)");
   } else if (out.data == "binary_compressed") {
@@ -141,15 +157,15 @@ PcdLayout check_pcd_header(const std::string& bytes, std::uint64_t file_size, co
     std::memcpy(&compressed, bytes.data() + out.data_offset, 4);
     std::memcpy(&uncompressed, bytes.data() + out.data_offset + 4, 4);
     if (compressed > avail - 8)
-      throw ParseError(path, 0, "binary_compressed PCD: compressed size " + std::to_string(compressed) +
-                                    " bytes is more than the file holds");
+      throw ParseError(path, 0, "truncated: binary_compressed PCD: compressed size " +
+                                    std::to_string(compressed) + " bytes is more than the file holds");
     if (uncompressed != payload)
       throw ParseError(path, 0, "binary_compressed PCD: uncompressed size " + std::to_string(uncompressed) +
                                     " differs from POINTS x point step = " + std::to_string(payload));
     if (payload > 0 && compressed == 0) throw ParseError(path, 0, "binary_compressed PCD: no compressed data");
   } else if (avail < out.points * out.values_per_point) {
     // Every ascii value takes at least one character.
-    throw ParseError(path, 0, "ascii PCD data is " + std::to_string(avail) + " bytes, too short for " +
+    throw ParseError(path, 0, "truncated: ascii PCD data is " + std::to_string(avail) + " bytes, too short for " +
                                   std::to_string(out.points) + " points");
   }
   return out;
