@@ -1,6 +1,7 @@
 // Tracks two cars driving side by side for 2 s (10 Hz) with the installed mot3d
 // library, then writes the reported boxes as KITTI tracking lines on stdout.
-// Exit status 0 only if both cars keep one identity each for the whole run.
+// Newborn tracklets are not reported, so 2 cars x 19 frames = 38 lines. Exit status 0
+// only if both cars keep one identity each for the whole run.
 #include <mot3d/io/kitti.hpp>
 #include <mot3d/tracker.hpp>
 

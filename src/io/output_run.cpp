@@ -80,6 +80,11 @@ void install_interrupt_cleanup() {
 OutputRun::OutputRun(std::string folder) : folder_(std::move(folder)) {
   if (folder_.empty()) folder_ = ".";
   std::error_code ec;
+  // The topmost folder this run creates: removed again (if still empty) when the run fails.
+  for (fs::path p = fs::absolute(folder_, ec); !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
+    created_root_ = p.string();
+    if (p == p.parent_path()) break;
+  }
   fs::create_directories(folder_, ec);
   if (!fs::is_directory(folder_))
     throw std::runtime_error(folder_ + ": cannot create output folder" + (ec ? ": " + ec.message() : ""));
@@ -107,6 +112,12 @@ OutputRun::~OutputRun() {
     std::error_code ec;
     fs::remove_all(staging_, ec);
     unregister_temporary(staging_);
+    // A failed run leaves no output folder behind that it created itself (fs::remove
+    // only removes empty folders, so anything else in them stays).
+    if (!created_root_.empty())
+      for (fs::path p = fs::absolute(folder_, ec); !p.empty(); p = p.parent_path()) {
+        if (!fs::remove(p, ec) || p.string() == created_root_) break;
+      }
   }
   if (lock_fd_ >= 0) ::close(lock_fd_);
 }

@@ -54,7 +54,7 @@ TEST(RobustCli, BadInputsFailCleanlyAndLeaveNothing) {
        d + "pose_gap/poses/0001.txt:0: no ego pose for frame 2"},
       {"unbounded history", "track --detections " + d + "pose_gap/det --config " + d +
                                 "config/history_length.yaml --output OUT --quiet",
-       d + "config/history_length.yaml:2: 'history_length' = 100000000 is outside"},
+       d + "config/history_length.yaml:2: key 'history_length': value 100000000 out of range"},
       {"yaml bad conversion", "track --detections " + d + "pose_gap/det --config " + d +
                                   "config/bad_conversion.yaml --output OUT --quiet",
        d + "config/bad_conversion.yaml:1: "},

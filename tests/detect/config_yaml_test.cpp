@@ -51,13 +51,14 @@ void expect_error(const std::string& yaml, const std::string& what) {
 }
 
 TEST(DetectYaml, BadInputNamesFileAndLine) {
-  expect_error("detector:\n  cluster:\n    tolerence_m: 0.3\n", "bad.yaml:3: unknown key 'detector.cluster.tolerence_m'");
-  expect_error("detector:\n  ground: {method: flat}\n", "bad.yaml:2: ground.method must be ransac_bands or morphological");
-  expect_error("detector:\n  voxel_leaf_m: abc\n", "bad.yaml:2: bad value for 'voxel_leaf_m'");
-  expect_error("detector:\n  preset: hdl128\n", "bad.yaml:2: unknown detector preset 'hdl128' (hdl64 or vlp32)");
+  expect_error("detector:\n  cluster:\n    tolerence_m: 0.3\n", "bad.yaml:3: unknown key 'detector.cluster.tolerence_m' (known: max_points, max_tolerance_m, method, "
+               "min_points, min_tolerance_m, tolerance_m, tolerance_per_m)");
+  expect_error("detector:\n  ground: {method: flat}\n", "bad.yaml:2: key 'detector.ground.method': ground.method must be ransac_bands or morphological");
+  expect_error("detector:\n  voxel_leaf_m: abc\n", "bad.yaml:2: key 'detector.voxel_leaf_m': expected a number, not 'abc'");
+  expect_error("detector:\n  preset: hdl128\n", "bad.yaml:2: key 'detector.preset': unknown detector preset 'hdl128' (hdl64 or vlp32)");
   expect_error("detector:\n  ground: {band_edges_m: [0, 10, 5]}\n", "bad.yaml:0: detector.ground.band_edges_m must increase");
-  expect_error("tracker: {}\n", "bad.yaml:1: unknown key 'tracker'");
-  expect_error("odometry: {method: icp}\n", "bad.yaml:1: odometry.method must be ndt or gicp");
+  expect_error("tracker: {}\n", "bad.yaml:1: unknown key 'tracker' (known: detector, odometry)");
+  expect_error("odometry: {method: icp}\n", "bad.yaml:1: key 'odometry.method': odometry.method must be ndt or gicp");
 }
 
 }  // namespace

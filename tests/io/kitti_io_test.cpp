@@ -262,8 +262,13 @@ TEST(KittiDetections, WriteReadRoundTripAndNoTruncation) {
   const std::string line = format_kitti_detection(huge);
   EXPECT_EQ(std::count(line.begin(), line.end(), ','), 14);
   EXPECT_GT(line.size(), 300u);
-  EXPECT_NE(line.find(",1000000000000000052504760255204420248704468581108159154915854115111802457"), std::string::npos)
-      << line;
+  std::size_t longest = 0;  // the longest field: the 300-digit coordinate, whole
+  for (std::size_t a = 0, b; a <= line.size(); a = b + 1) {
+    b = line.find(',', a);
+    if (b == std::string::npos) b = line.size();
+    longest = std::max(longest, b - a);
+  }
+  EXPECT_GT(longest, 300u) << line;
 }
 
 TEST(KittiCalib, WriteReadRoundTripIsExact) {

@@ -164,9 +164,9 @@ TEST(PlyReader, AVertexCountTheFileCannotHoldIsRefused) {
 TEST(ConfigYaml, SizesAreBoundedAndErrorsCarryTheLine) {
   const std::string c = kData + "config/";
   expect_error([&] { io::load_tracker_config(c + "history_length.yaml"); }, c + "history_length.yaml:2: ",
-               "'history_length' = 100000000 is outside [2, 10000]");
+               "key 'history_length': value 100000000 out of range [2, 10000]");
   expect_error([&] { io::load_tracker_config(c + "size_window.yaml"); }, c + "size_window.yaml:3: ",
-               "'size_window' = 5000000 is outside [1, 1000]");
+               "key 'classes.Car.size_window': value 5000000 out of range [1, 1000]");
   expect_error([&] { io::load_tracker_config(c + "bad_conversion.yaml"); }, c + "bad_conversion.yaml:1: ",
                "history_length");
   expect_error([&] { io::load_tracker_config(c + "max_dt.yaml"); }, c + "max_dt.yaml:", "max_dt");

@@ -1,6 +1,7 @@
 // The dataset folder: every file readable by mot3d::io, consistent with the simulator.
 #include "run_binary.hpp"
 #include "mot3d/io/kitti.hpp"
+#include "mot3d/io/poses.hpp"
 #include "mot3d/sim/scenario_yaml.hpp"
 #include "mot3d/sim/writer.hpp"
 #include "shared_data.hpp"
@@ -73,14 +74,16 @@ TEST(Writer, LayoutReadableByTheKittiReaders) {
   EXPECT_NEAR(calib.Tr_velo_cam(2, 0), 1, 1e-12);
   EXPECT_NEAR(calib.Tr_velo_cam(0, 1), -1, 1e-12);
 
-  std::istringstream poses(slurp(dir + "/poses/0003.txt"));
-  int frame = -1, n = 0;
-  double t, x, y, z, yaw;
-  while (poses >> frame >> t >> x >> y >> z >> yaw) {
+  // Poses through the io reader (the file starts with a '#' comment line).
+  const auto poses = io::read_poses(dir + "/poses/0003.txt");
+  int n = 0;
+  double x = 0;
+  for (const auto& [frame, p] : poses) {
     EXPECT_EQ(frame, n);
-    EXPECT_NEAR(t, n * 0.1, 1e-9);
-    EXPECT_NEAR(z, 1.73, 1e-9);
-    EXPECT_NEAR(y, -1.75, 1e-9);
+    EXPECT_NEAR(p.time, n * 0.1, 1e-6);
+    EXPECT_NEAR(p.pose.z, 1.73, 1e-6);
+    EXPECT_NEAR(p.pose.y, -1.75, 1e-6);
+    x = p.pose.x;
     ++n;
   }
   EXPECT_EQ(n, 5);

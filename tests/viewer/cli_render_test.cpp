@@ -129,7 +129,8 @@ TEST(RenderCli, InterruptLeavesNoVideoAndNoTemporary) {
             video.c_str(), "--no-frames", "--size", "320x180", static_cast<char*>(nullptr));
     ::_exit(127);
   }
-  const std::string temp = video + ".tmp." + std::to_string(pid);
+  // The run writes into its staging folder inside the output folder (io::OutputRun).
+  const std::string temp = out + "/.mot3d-staging." + std::to_string(pid) + "/v.mp4.tmp." + std::to_string(pid);
   bool encoding = false;
   for (int i = 0; i < 6000 && !encoding; ++i) {  // up to 60 s for the renderer to start
     encoding = fs::exists(temp);
@@ -143,7 +144,8 @@ TEST(RenderCli, InterruptLeavesNoVideoAndNoTemporary) {
       << (WIFEXITED(status) ? "exited " + std::to_string(WEXITSTATUS(status)) : "other signal");
   EXPECT_FALSE(fs::exists(video));
   EXPECT_FALSE(fs::exists(temp));
-  for (const auto& e : fs::directory_iterator(out)) ADD_FAILURE() << "left behind: " << e.path();
+  if (fs::exists(out))
+    for (const auto& e : fs::directory_iterator(out)) ADD_FAILURE() << "left behind: " << e.path();
   fs::remove_all(d);
 }
 

@@ -253,7 +253,8 @@ Sequence load_sequence(const SequenceSources& src) {
       throw std::runtime_error(dir + ": more than " + std::to_string(io::limits::kMaxFrame) + " point clouds");
     for (std::size_t i = 0; i < files.size(); ++i) {
       const std::string stem = stem_of(files[i]);
-      if (numbered && (stem.size() > 9 || std::stoll(stem) > io::limits::kMaxFrame))
+      // Leading zeros are allowed (0000000000.pcd); 18 digits always fit a 64-bit integer.
+      if (numbered && (stem.size() > 18 || std::stoll(stem) > io::limits::kMaxFrame))
         throw io::ParseError(files[i], 0, "frame number in the file name is more than the cap of " +
                                               std::to_string(io::limits::kMaxFrame));
       const std::int64_t frame = numbered ? std::stoll(stem) : static_cast<std::int64_t>(i);

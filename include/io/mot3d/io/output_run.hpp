@@ -33,6 +33,7 @@ class OutputRun {
 
  private:
   std::string folder_, staging_;
+  std::string created_root_;  ///< topmost folder created by this run, empty if it existed
   int lock_fd_ = -1;
   bool committed_ = false;
 };
