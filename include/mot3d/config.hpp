@@ -10,7 +10,24 @@
 namespace mot3d {
 
 /// Which motion model a class uses.
-enum class MotionModelKind { CTRV, CV };
+/// SeedCtrv / SeedCv are the filters of the seed paper's own code, run as that code runs them
+/// on KITTI: in camera axes (x right, y down, z forward, heading about y), one fixed step per
+/// frame, diagonal per-step noise (ClassConfig::step). In those axes its CTRV moves along the
+/// heading in the camera x-y plane (lateral and vertical) and forward with a separate
+/// constant velocity; the state is still exposed in the ground frame.
+enum class MotionModelKind { CTRV, CV, SeedCtrv, SeedCv };
+/// Size affinity form: product of the relative differences (paper eq. 11) or their sum (seed code).
+enum class SizeAffinityForm { Product, Sum };
+/// How the box size follows the detections.
+enum class SizeUpdate {
+  WindowMean,  ///< mean of the last size_window detected sizes
+  Recursive,   ///< (detected + n * mean of the last n estimated sizes) / (n + 1), n <= size_window (seed code)
+};
+/// Tracklet-to-tracklet affinity of the re-identification (global block A).
+enum class TrackletAffinity {
+  Filter,        ///< propagate both filters (process noise); S = both covariances
+  MeanVelocity,  ///< seed code: propagate with the tracklet's mean velocity; S = the target's covariance only
+};
 /// Linear assignment solver used by both association stages.
 enum class LapSolverKind { Hungarian, Greedy };
 /// Cost of terminating a low-confidence tracklet in the global association (block B).
@@ -19,7 +36,9 @@ enum class TerminationCost {
   SeedCode,  ///< -log(max(c - conf, 1e-20)), c = ClassConfig::termination_constant
 };
 /// Score written to result files for each reported box.
-enum class ReportScore { Detection, Confidence, Product };
+/// MeanDetection: mean score of the detections associated so far (what the KITTI evaluator
+/// ranks by anyway, since it averages per track).
+enum class ReportScore { Detection, Confidence, Product, MeanDetection };
 
 /// Process noise, continuous-time spectral densities. Discretised per step with dt.
 struct ProcessNoise {
@@ -48,12 +67,28 @@ struct InitialUncertainty {
   double vertical = 1.0;   ///< m/s
 };
 
+/// Noise of the seed-code filters (SeedCtrv / SeedCv): variances per filter step, given in
+/// KITTI camera axes (x right, y down, z forward, yaw about y) as that code sets them.
+struct StepNoise {
+  double step_seconds = 0.1;                         ///< one filter step, seconds
+  std::array<double, 4> initial{0.1, 0.1, 0.1, 1.0}; ///< P0 of x, y, z (m^2) and yaw (rad^2)
+  double initial_rate = 10.0;                        ///< P0 of every rate state ((m or rad)/step)^2
+  std::array<double, 4> process{0.1, 0.1, 0.01, 0.1};      ///< Q of x, y, z (m^2), yaw (rad^2) per step
+  std::array<double, 4> process_rate{0.1, 0.1, 0.01, 0.1}; ///< Q of dx, dy, dz, dyaw per step (SeedCv)
+  double process_speed = 0.2;                        ///< Q of the CTRV speed per step (m/step)^2 (SeedCtrv)
+  std::array<double, 4> measurement{0.1, 0.1, 0.1, 1.0};   ///< R of x, y, z (m^2), yaw (rad^2)
+};
+
 /// Everything that may differ between object classes.
 struct ClassConfig {
   MotionModelKind motion = MotionModelKind::CTRV;
   ProcessNoise process;
   MeasurementNoise measurement;
   InitialUncertainty initial;
+  StepNoise step;                      ///< used by SeedCtrv / SeedCv only
+  SizeAffinityForm size_form = SizeAffinityForm::Product;
+  SizeUpdate size_update = SizeUpdate::WindowMean;
+  TrackletAffinity tracklet_affinity = TrackletAffinity::Filter;
   double beta = 5.35;                  ///< confidence decay with missed/length (eq. 2)
   double tau_c = 0.45;                 ///< high/low confidence split
   double gate_log_affinity = -6.5;     ///< pairs with affinity <= gate are infeasible
@@ -65,8 +100,16 @@ struct ClassConfig {
   ReportScore score = ReportScore::Product;  ///< score written for this class's boxes
 };
 
+/// 2D image box written with each result (KITTI format; read by the evaluator's 25 px and
+/// DontCare rules).
+enum class ImageBoxSource {
+  Detection,   ///< the associated detection's box; coasting: the reported 3D box projected, clipped
+  Projection,  ///< always the reported 3D box projected, unclipped, as the seed code does (P2 * R0_rect)
+};
+
 /// Which tracklets are reported in a FrameResult / written to result files.
 struct OutputPolicy {
+  ImageBoxSource image_box = ImageBoxSource::Detection;
   bool skip_newborn = true;        ///< do not report a tracklet born this frame
   bool only_associated = true;     ///< report only tracklets that got a detection this frame
   bool only_high = false;          ///< report only high-confidence tracklets
@@ -101,7 +144,12 @@ TrackerConfig kitti_preset();
 /// Paper / seed-code values for nuScenes (2 Hz keyframes): beta 1.35, tau_c 0.45,
 /// gate -4.5, size window 5, termination constant 0.05.
 TrackerConfig nuscenes_preset();
-/// Preset by name ("kitti" or "nuscenes"); throws std::invalid_argument otherwise.
+/// The seed paper's own code on KITTI (quan-dao/track_with_confidence): its filters
+/// (SeedCtrv for Car and Cyclist, SeedCv for Pedestrian) with its per-step noise values,
+/// sum size affinity, recursive size update, mean-velocity re-identification, greedy LAP,
+/// gate -6.5, termination constant 0.6, detection score, no sensor-frame random walk.
+TrackerConfig seed_preset();
+/// Preset by name ("kitti", "seed" or "nuscenes"); throws std::invalid_argument otherwise.
 TrackerConfig preset(const std::string& name);
 
 /// Throws std::invalid_argument naming the first field that is out of range.

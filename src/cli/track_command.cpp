@@ -177,11 +177,11 @@ void add_track_command(CLI::App& app) {
   cmd->add_option("--calib", o->calib, "Calibration folder (SSSS.txt): 2D boxes of coasting tracks from P2");
   cmd->add_option("--poses", o->poses, "Ego pose folder (SSSS.txt: frame time x y z yaw)");
   cmd->add_option("--config", o->config, "YAML configuration (see examples/config)");
-  cmd->add_option("--preset", o->preset, "kitti or nuscenes (ignored with --config)")->capture_default_str();
+  cmd->add_option("--preset", o->preset, "kitti, seed or nuscenes (ignored with --config)")->capture_default_str();
   cmd->add_option("--sequences", o->sequences, "Comma-separated sequence names (default: all)");
   cmd->add_option("--solver", o->solver, "hungarian or greedy");
   cmd->add_option("--termination", o->termination, "seed (-log(c - conf)) or paper (-log(1 - conf))");
-  cmd->add_option("--score", o->score, "Reported score: detection, confidence or product");
+  cmd->add_option("--score", o->score, "Reported score: detection, confidence, product or mean_detection");
   cmd->add_flag("--no-reid", o->no_reid, "Ablation: no re-identification (global block A off)");
   cmd->add_flag("--global-only", o->global_only, "Ablation: global association only (no local stage)");
   cmd->add_flag("--cv-only", o->cv_only, "Ablation: constant velocity for every class");

@@ -1,5 +1,7 @@
 #include "affinity.hpp"
 
+#include "motion/seed_models.hpp"
+
 #include <Eigen/Cholesky>
 #include <cmath>
 
@@ -8,11 +10,12 @@ namespace mot3d {
 using motion::MeasMat;
 using motion::MeasVec;
 
-double size_affinity(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  double p = 1.0;
+double size_affinity(const Eigen::Vector3d& a, const Eigen::Vector3d& b, SizeAffinityForm form) {
+  double p = form == SizeAffinityForm::Product ? 1.0 : 0.0;
   for (int i = 0; i < 3; ++i) {
     const double s = a(i) + b(i);
-    p *= s > 0 ? std::abs(a(i) - b(i)) / s : 0.0;
+    const double r = s > 0 ? std::abs(a(i) - b(i)) / s : 0.0;
+    p = form == SizeAffinityForm::Product ? p * r : p + r;
   }
   return -p;
 }
@@ -30,10 +33,11 @@ double position_affinity(const motion::Ekf& predicted, const MeasVec& z, const M
   return half_mahalanobis(motion::innovation(z, predicted.measurement()), predicted.innovation_covariance(R));
 }
 
-AffinityTerms detection_affinity(const Tracklet& t, const Detection& d, const MeasMat& R, bool use_size) {
+AffinityTerms detection_affinity(const Tracklet& t, const Detection& d, const MeasMat& R, bool use_size,
+                                 SizeAffinityForm form) {
   AffinityTerms a;
-  a.position = position_affinity(t.predicted, MeasVec(d.box.x, d.box.y, d.box.z, d.box.yaw), R);
-  if (use_size) a.size = size_affinity(t.size, Eigen::Vector3d(d.box.l, d.box.w, d.box.h));
+  a.position = position_affinity(t.predicted, measurement_of(d.box, t.predicted.kind()), R);
+  if (use_size) a.size = size_affinity(t.size, Eigen::Vector3d(d.box.l, d.box.w, d.box.h), form);
   return a;
 }
 
@@ -62,13 +66,40 @@ bool forward_may_pass_gate(const Tracklet& later, const motion::Ekf& forward, do
 }
 
 AffinityTerms tracklet_affinity_from(const Tracklet& first, const Tracklet& later, const motion::Ekf& forward,
-                                     const motion::Ekf& backward, bool use_size) {
+                                     const motion::Ekf& backward, bool use_size, SizeAffinityForm form) {
   const MeasMat S_fwd = forward.P().topLeftCorner<4, 4>() + later.head.P().topLeftCorner<4, 4>();
   const MeasMat S_bwd = backward.P().topLeftCorner<4, 4>() + first.tail.P().topLeftCorner<4, 4>();
   AffinityTerms t;
   t.position = half_mahalanobis(motion::innovation(later.head.measurement(), forward.measurement()), S_fwd) +
                half_mahalanobis(motion::innovation(first.tail.measurement(), backward.measurement()), S_bwd);
-  if (use_size) t.size = size_affinity(first.size, later.head_size);
+  if (use_size) t.size = size_affinity(first.size, later.head_size, form);
+  return t;
+}
+
+namespace {
+// Pose residual a - b; seed-model headings as the seed code holds them, unwrapped.
+MeasVec pose_residual(const motion::Ekf& a, const motion::Ekf& b) {
+  if (!motion::is_seed(a.kind())) return motion::innovation(a.measurement(), b.measurement());
+  MeasVec y = a.measurement() - b.measurement();
+  y(motion::MYAW) = motion::seed_camera_yaw(a.x()(motion::MYAW)) - motion::seed_camera_yaw(b.x()(motion::MYAW));
+  return y;
+}
+}  // namespace
+
+AffinityTerms mean_velocity_affinity(const Tracklet& first, const Tracklet& later, const ProcessNoise& q,
+                                     bool use_size, SizeAffinityForm form, double gate) {
+  const double gap = later.head_time - first.tail_time;  // seconds, > 0
+  motion::Ekf forward = first.tail;
+  forward.set_rates(first.mean_rates());
+  forward.predict_state(gap, q);
+  AffinityTerms t;
+  t.position = half_mahalanobis(pose_residual(forward, later.head), later.head.P().topLeftCorner<4, 4>());
+  if (t.position <= gate) return t;  // the backward term can only lower it
+  motion::Ekf backward = later.head;
+  backward.set_rates(-later.mean_rates());
+  backward.predict_state(gap, q);
+  t.position += half_mahalanobis(pose_residual(backward, first.tail), first.tail.P().topLeftCorner<4, 4>());
+  if (use_size) t.size = size_affinity(first.size, later.head_size, form);
   return t;
 }
 

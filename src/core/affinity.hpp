@@ -15,15 +15,17 @@ struct AffinityTerms {
   double total() const { return position + size; }
 };
 
-/// -(|dl|/(l+l')) * (|dw|/(w+w')) * (|dh|/(h+h')) for sizes (l, w, h) in metres.
-double size_affinity(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
+/// Product: -(|dl|/(l+l')) * (|dw|/(w+w')) * (|dh|/(h+h')); Sum: -(the same three terms
+/// added), for sizes (l, w, h) in metres.
+double size_affinity(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                     SizeAffinityForm form = SizeAffinityForm::Product);
 
 /// -d^2/2 of measurement z against the predicted estimate, S = H P H' + R.
 double position_affinity(const motion::Ekf& predicted, const motion::MeasVec& z, const motion::MeasMat& R);
 
 /// Tracklet (already predicted to the detection time) vs detection.
 AffinityTerms detection_affinity(const Tracklet& t, const Detection& d, const motion::MeasMat& R,
-                                 bool use_size);
+                                 bool use_size, SizeAffinityForm form = SizeAffinityForm::Product);
 
 /// Whether `a` ends strictly before `b` starts or vice versa (a pair that overlaps in
 /// time cannot be one object).
@@ -40,7 +42,16 @@ AffinityTerms tracklet_affinity(const Tracklet& a, const Tracklet& b, const Proc
 /// The same from propagations already made: `forward` = first's tail at later's head
 /// time, `backward` = later's head at first's tail time (first ends before later starts).
 AffinityTerms tracklet_affinity_from(const Tracklet& first, const Tracklet& later, const motion::Ekf& forward,
-                                     const motion::Ekf& backward, bool use_size);
+                                     const motion::Ekf& backward, bool use_size,
+                                     SizeAffinityForm form = SizeAffinityForm::Product);
+
+/// TrackletAffinity::MeanVelocity (seed code): first's tail propagated over the gap with
+/// first's mean rates, compared with later's head under later's head covariance only; later's
+/// head propagated back with its negated mean rates, compared with first's tail under first's
+/// tail covariance only; seed-model headings compared as the seed code holds them (no wrap).
+/// Stops after the forward term when that alone is at or below `gate`.
+AffinityTerms mean_velocity_affinity(const Tracklet& first, const Tracklet& later, const ProcessNoise& q,
+                                     bool use_size, SizeAffinityForm form, double gate);
 
 /// Exact cheap bound: false when the forward term alone already puts the pair at or
 /// below `gate` (so the whole tracklet affinity is below it too).

@@ -56,6 +56,55 @@ TrackerConfig kitti_preset() {
   return t;
 }
 
+namespace {
+
+// The seed code's per-class variances (its nuScenes-derived tables, which it also uses on
+// KITTI; Cyclist takes the bicycle row), in its axes x, y, z, yaw, per 0.1 s frame step.
+ClassConfig seed_class(MotionModelKind motion, std::array<double, 4> p0_and_r, std::array<double, 4> q) {
+  ClassConfig c;
+  c.motion = motion;
+  c.step.step_seconds = 0.1;
+  c.step.initial = p0_and_r;
+  c.step.measurement = p0_and_r;
+  c.step.initial_rate = 10.0;
+  c.step.process = q;
+  c.step.process_rate = q;        // the rates take the same values as the poses
+  c.step.process_speed = 2 * q[0];
+  c.process.sensor_frame_position = 0.0;
+  c.size_form = SizeAffinityForm::Sum;
+  c.size_update = SizeUpdate::Recursive;
+  c.tracklet_affinity = TrackletAffinity::MeanVelocity;
+  c.beta = 5.35;
+  c.tau_c = 0.45;
+  c.gate_log_affinity = -6.5;
+  c.size_window = 15;
+  c.termination_constant = 0.6;
+  c.birth_confidence_factor = 0.9;
+  // The seed code ends tracklets only through the termination block; this cap is a memory
+  // bound only (a tracklet unseen this long has long fallen below tau_c).
+  c.max_missed_seconds = 600.0;
+  c.score = ReportScore::Detection;
+  return c;
+}
+
+}  // namespace
+
+TrackerConfig seed_preset() {
+  TrackerConfig t;
+  t.of(Category::Car) = seed_class(MotionModelKind::SeedCtrv, {0.08900372, 0.09412005, 0.03265469, 1.00535696},
+                                   {1.58918523e-01, 1.24935318e-01, 5.35573165e-03, 9.22800791e-02});
+  t.of(Category::Pedestrian) = seed_class(MotionModelKind::SeedCv, {0.03855275, 0.0377111, 0.02482115, 2.0751833},
+                                          {3.34814566e-02, 2.47354921e-02, 5.94592529e-03, 4.24962535e-01});
+  t.of(Category::Cyclist) = seed_class(MotionModelKind::SeedCtrv, {0.05390982, 0.05039431, 0.01863044, 1.29464435},
+                                       {1.98881347e-02, 1.36552276e-02, 5.10175742e-03, 1.33430252e-01});
+  t.solver = LapSolverKind::Greedy;
+  t.termination = TerminationCost::SeedCode;
+  t.output = OutputPolicy{};  // not born this frame, associated this frame
+  t.output.image_box = ImageBoxSource::Projection;
+  t.predict_dt = 0.1;
+  return t;
+}
+
 TrackerConfig nuscenes_preset() {
   TrackerConfig t = kitti_preset();
   for (auto& c : t.classes) {
@@ -71,8 +120,9 @@ TrackerConfig nuscenes_preset() {
 
 TrackerConfig preset(const std::string& name) {
   if (name == "kitti") return kitti_preset();
+  if (name == "seed") return seed_preset();
   if (name == "nuscenes") return nuscenes_preset();
-  throw std::invalid_argument("unknown preset '" + name + "' (kitti or nuscenes)");
+  throw std::invalid_argument("unknown preset '" + name + "' (kitti, seed or nuscenes)");
 }
 
 void validate(const TrackerConfig& t) {
@@ -97,6 +147,14 @@ void validate(const TrackerConfig& t) {
     need(c.initial.speed > 0 && c.initial.yaw_rate > 0 && c.initial.vertical > 0,
          p + "initial uncertainty must be > 0");
     need(c.max_missed_seconds > 0, p + "max_missed_seconds must be > 0");
+    const StepNoise& s = c.step;
+    need(std::isfinite(s.step_seconds) && s.step_seconds > 0, p + "step.seconds must be > 0");
+    bool step_ok = s.initial_rate > 0 && s.process_speed >= 0;
+    for (int k = 0; k < 4; ++k) {
+      const std::size_t u = static_cast<std::size_t>(k);
+      step_ok = step_ok && s.initial[u] > 0 && s.measurement[u] > 0 && s.process[u] >= 0 && s.process_rate[u] >= 0;
+    }
+    need(step_ok, p + "step variances must be > 0 (initial, measurement) and >= 0 (process)");
   }
   need(t.history_length >= 2, "history_length must be >= 2");
   need(t.max_dt > 0, "max_dt must be > 0");

@@ -40,15 +40,26 @@ void check_detection(const Detection& d, std::size_t i) {
 }
 
 void apply_extension(Tracklet& t, const Detection& d, int det_index, const AffinityTerms& a,
-                     std::int64_t frame, double time, const motion::MeasMat& R) {
+                     std::int64_t frame, double time, const motion::MeasMat& R, SizeUpdate size_update) {
   t.tail = t.predicted;
-  t.tail.update({d.box.x, d.box.y, d.box.z, d.box.yaw}, R);
+  t.tail.update(measurement_of(d.box, t.tail.kind()), R);
   t.tail_frame = frame;
   t.tail_time = time;
-  t.sizes.push({d.box.l, d.box.w, d.box.h});
+  t.rate_sum += t.tail.rates();
+  ++t.rate_count;
+  const Eigen::Vector3d measured(d.box.l, d.box.w, d.box.h);
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (std::size_t i = 0; i < t.sizes.size(); ++i) mean += t.sizes[i];
-  t.size = mean / static_cast<double>(t.sizes.size());
+  if (size_update == SizeUpdate::Recursive) {  // the window holds estimated sizes
+    for (std::size_t i = 0; i < t.sizes.size(); ++i) mean += t.sizes[i];
+    const double n = static_cast<double>(t.sizes.size());
+    t.size = (measured + mean) / (n + 1.0);  // (measured + n * mean(window)) / (n + 1)
+    t.sizes.push(t.size);
+  } else {
+    t.sizes.push(measured);
+    for (std::size_t i = 0; i < t.sizes.size(); ++i) mean += t.sizes[i];
+    t.size = mean / static_cast<double>(t.sizes.size());
+  }
+  t.sum_score += d.score;
   t.sum_exp_affinity += std::exp(a.total());
   ++t.num_associated;
   t.last_score = d.score;
@@ -70,6 +81,9 @@ void merge_into(Tracklet& into, Tracklet& other) {
   merged.head_size = first.head_size;
   merged.num_associated = first.num_associated + later.num_associated;
   merged.sum_exp_affinity = first.sum_exp_affinity + later.sum_exp_affinity;
+  merged.sum_score = first.sum_score + later.sum_score;
+  merged.rate_sum = first.rate_sum + later.rate_sum;  // later's birth state adds zero rates
+  merged.rate_count = first.rate_count + later.rate_count + 1;
   merged.history = first.history;
   merged.history.append(later.history);
   merged.born_now = false;
@@ -96,7 +110,10 @@ struct Tracker::Impl {
   const ClassConfig& of(Category c) const { return step_cfg[static_cast<std::size_t>(c)]; }
 
   MotionModelKind model_for(Category c) const {
-    return cfg.ablation.force_cv ? MotionModelKind::CV : cfg.of(c).motion;
+    const MotionModelKind k = cfg.of(c).motion;
+    if (!cfg.ablation.force_cv) return k;
+    return k == MotionModelKind::SeedCtrv || k == MotionModelKind::SeedCv ? MotionModelKind::SeedCv
+                                                                          : MotionModelKind::CV;
   }
 
   void process_class(Category c, std::int64_t frame, double time, const std::vector<Detection>& dets,
@@ -186,7 +203,7 @@ void Tracker::Impl::process_class(Category c, std::int64_t frame, double time,
                                   const std::vector<Detection>& dets, const std::vector<int>& det_ids,
                                   FrameTrace* trace) {
   const ClassConfig& cc = of(c);
-  const motion::MeasMat R = motion::measurement_covariance(cc.measurement);
+  const motion::MeasMat R = motion::measurement_covariance(cc, model_for(c));
   std::vector<Tracklet*> high, low;
   for (auto& t : tracks) {
     if (t.category != c) continue;
@@ -215,7 +232,7 @@ void Tracker::Impl::process_class(Category c, std::int64_t frame, double time,
   for (const Pair& p : local_association(high, class_dets, cc, R, cfg, ct ? &ct->local : nullptr)) {
     const int det = det_ids[static_cast<std::size_t>(p.b)];
     apply_extension(*high[static_cast<std::size_t>(p.a)], dets[static_cast<std::size_t>(det)], det, p.terms,
-                    frame, time, R);
+                    frame, time, R, cc.size_update);
     used[static_cast<std::size_t>(p.b)] = 1;
     decide(TraceEvent::LocalMatch, high[static_cast<std::size_t>(p.a)]->id, -1, det, p.terms);
   }
@@ -239,7 +256,7 @@ void Tracker::Impl::process_class(Category c, std::int64_t frame, double time,
   for (const Pair& p : g.extensions) {
     const int det = leftover_ids[static_cast<std::size_t>(p.b)];
     Tracklet& t = *low[static_cast<std::size_t>(p.a)];
-    apply_extension(t, dets[static_cast<std::size_t>(det)], det, p.terms, frame, time, R);
+    apply_extension(t, dets[static_cast<std::size_t>(det)], det, p.terms, frame, time, R, cc.size_update);
     decide(TraceEvent::Extend, t.id, -1, det, p.terms);
   }
   for (const Pair& p : g.merges) {
@@ -310,6 +327,7 @@ FrameResult Tracker::Impl::report(std::int64_t frame, double time, const std::op
       case ReportScore::Detection: o.score = t.last_score; break;
       case ReportScore::Confidence: o.score = t.confidence; break;
       case ReportScore::Product: o.score = t.last_score * t.confidence; break;
+      case ReportScore::MeanDetection: o.score = t.sum_score / std::max(t.num_associated, 1); break;
     }
     const OutputPolicy& op = cfg.output;
     o.reported = !(op.skip_newborn && t.born_now) && (!op.only_associated || t.associated_now) &&

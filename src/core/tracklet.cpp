@@ -1,19 +1,23 @@
 #include "tracklet.hpp"
 
+#include "motion/seed_models.hpp"
+
 #include <algorithm>
 #include <cmath>
 
 namespace mot3d {
 
-namespace {
-motion::MeasVec measurement_of(const Box3D& b) { return {b.x, b.y, b.z, b.yaw}; }
-}  // namespace
+motion::MeasVec measurement_of(const Box3D& b, MotionModelKind kind) {
+  // The seed models filter the bottom-face height, as the seed code does with KITTI's boxes.
+  const double z = motion::is_seed(kind) ? b.z - 0.5 * b.h : b.z;
+  return {b.x, b.y, z, b.yaw};
+}
 
 Tracklet::Tracklet(std::int64_t id_, Category category_, const Detection& det, std::int64_t frame,
                    double time, const ClassConfig& cfg, MotionModelKind kind, int history_length)
     : id(id_),
       category(category_),
-      head(kind, measurement_of(det.box), cfg),
+      head(kind, measurement_of(det.box, kind), cfg),
       tail(head),
       head_frame(frame),
       tail_frame(frame),
@@ -25,6 +29,8 @@ Tracklet::Tracklet(std::int64_t id_, Category category_, const Detection& det, s
       history(static_cast<std::size_t>(history_length)),
       confidence(cfg.birth_confidence_factor * cfg.tau_c),
       last_score(det.score),
+      sum_score(det.score),
+      rate_sum(motion::StateVec::Zero(head.x().size() - 4)),
       predicted(head) {
   sizes.push(size);
   history.push({frame, time, det.box});
@@ -34,12 +40,16 @@ Box3D Tracklet::box_of(const motion::Ekf& e) const {
   Box3D b;
   b.x = e.x()(0);
   b.y = e.x()(1);
-  b.z = e.x()(2);
+  b.z = motion::is_seed(e.kind()) ? e.x()(2) + 0.5 * size.z() : e.x()(2);
   b.yaw = e.x()(3);
   b.l = size.x();
   b.w = size.y();
   b.h = size.z();
   return b;
+}
+
+motion::StateVec Tracklet::mean_rates() const {
+  return rate_count > 0 ? motion::StateVec(rate_sum / rate_count) : motion::StateVec(rate_sum * 0.0);
 }
 
 double tracklet_confidence(double sum_exp_affinity, int L, int W, double beta) {

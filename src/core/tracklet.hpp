@@ -34,6 +34,12 @@ struct Tracklet {
   double sum_exp_affinity = 0;  ///< sum of exp(affinity) over associations after birth
   double confidence = 0;
   double last_score = 0;        ///< score of the last associated detection
+  double sum_score = 0;         ///< sum of the associated detections' scores
+  motion::StateVec rate_sum;    ///< sum of the filter rates after each association (not at birth)
+  int rate_count = 0;           ///< states after the birth one, whose rates are in rate_sum
+
+  /// Mean of the rates over the states after birth (zero before the first association).
+  motion::StateVec mean_rates() const;
 
   // Per-frame scratch, rewritten at every step.
   motion::Ekf predicted;        ///< tail predicted to the current time
@@ -50,6 +56,9 @@ struct Tracklet {
     return static_cast<int>(frame - head_frame + 1 - num_associated);
   }
 };
+
+/// Measurement z = [x, y, z, yaw] of a box for a filter of `kind` (metres, radians).
+motion::MeasVec measurement_of(const Box3D& b, MotionModelKind kind);
 
 /// conf = (sum exp(affinity) / L) * exp(-beta * W / L), in [0, 1] (paper eq. 2).
 double tracklet_confidence(double sum_exp_affinity, int L, int W, double beta);

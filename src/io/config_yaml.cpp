@@ -40,11 +40,28 @@ ReportScore parse_score(const Ctx& ctx, const YAML::Node& n) {
   if (v == "detection") return ReportScore::Detection;
   if (v == "confidence") return ReportScore::Confidence;
   if (v == "product") return ReportScore::Product;
-  ctx.fail(n, "score must be detection, confidence or product");
+  if (v == "mean_detection") return ReportScore::MeanDetection;
+  ctx.fail(n, "score must be detection, confidence, product or mean_detection");
+}
+
+const char* motion_name(MotionModelKind m) {
+  switch (m) {
+    case MotionModelKind::CTRV: return "ctrv";
+    case MotionModelKind::CV: return "cv";
+    case MotionModelKind::SeedCtrv: return "seed_ctrv";
+    case MotionModelKind::SeedCv: return "seed_cv";
+  }
+  return "ctrv";
 }
 
 const char* score_name(ReportScore s) {
-  return s == ReportScore::Detection ? "detection" : s == ReportScore::Confidence ? "confidence" : "product";
+  switch (s) {
+    case ReportScore::Detection: return "detection";
+    case ReportScore::Confidence: return "confidence";
+    case ReportScore::Product: return "product";
+    case ReportScore::MeanDetection: return "mean_detection";
+  }
+  return "product";
 }
 
 void apply_map(const Ctx& ctx, const YAML::Node& node, const std::string& where,
@@ -68,7 +85,47 @@ void apply_class(const Ctx& ctx, const YAML::Node& node, ClassConfig& c, const s
                 const auto s = ctx.as<std::string>(n, "motion");
                 if (s == "ctrv" || s == "CTRV") c.motion = MotionModelKind::CTRV;
                 else if (s == "cv" || s == "CV") c.motion = MotionModelKind::CV;
-                else ctx.fail(n, "motion must be ctrv or cv");
+                else if (s == "seed_ctrv") c.motion = MotionModelKind::SeedCtrv;
+                else if (s == "seed_cv") c.motion = MotionModelKind::SeedCv;
+                else ctx.fail(n, "motion must be ctrv, cv, seed_ctrv or seed_cv");
+              }},
+             {"size_form",
+              [&](const YAML::Node& n) {
+                const auto s = ctx.as<std::string>(n, "size_form");
+                if (s == "product") c.size_form = SizeAffinityForm::Product;
+                else if (s == "sum") c.size_form = SizeAffinityForm::Sum;
+                else ctx.fail(n, "size_form must be product or sum");
+              }},
+             {"size_update",
+              [&](const YAML::Node& n) {
+                const auto s = ctx.as<std::string>(n, "size_update");
+                if (s == "window_mean") c.size_update = SizeUpdate::WindowMean;
+                else if (s == "recursive") c.size_update = SizeUpdate::Recursive;
+                else ctx.fail(n, "size_update must be window_mean or recursive");
+              }},
+             {"tracklet_affinity",
+              [&](const YAML::Node& n) {
+                const auto s = ctx.as<std::string>(n, "tracklet_affinity");
+                if (s == "filter") c.tracklet_affinity = TrackletAffinity::Filter;
+                else if (s == "mean_velocity") c.tracklet_affinity = TrackletAffinity::MeanVelocity;
+                else ctx.fail(n, "tracklet_affinity must be filter or mean_velocity");
+              }},
+             {"step",
+              [&](const YAML::Node& n) {
+                auto four = [&](std::array<double, 4>& field, const std::string& key) {
+                  return Setter([&ctx, &field, key](const YAML::Node& v) {
+                    if (!v.IsSequence() || v.size() != 4) ctx.fail(v, "'" + key + "' must be a list of 4 numbers");
+                    for (std::size_t i = 0; i < 4; ++i) field[i] = ctx.number(v[i], key);
+                  });
+                };
+                apply_map(ctx, n, where + ".step",
+                          {{"seconds", num(c.step.step_seconds, "seconds")},
+                           {"initial", four(c.step.initial, "initial")},
+                           {"initial_rate", num(c.step.initial_rate, "initial_rate")},
+                           {"process", four(c.step.process, "process")},
+                           {"process_rate", four(c.step.process_rate, "process_rate")},
+                           {"process_speed", num(c.step.process_speed, "process_speed")},
+                           {"measurement", four(c.step.measurement, "measurement")}});
               }},
              {"beta", num(c.beta, "beta")},
              {"tau_c", num(c.tau_c, "tau_c")},
@@ -134,6 +191,13 @@ void apply_root(const Ctx& ctx, const YAML::Node& root, TrackerConfig& t) {
         [&](const YAML::Node& n) {
           apply_map(ctx, n, "output",
                     {{"skip_newborn", flag(t.output.skip_newborn, "skip_newborn")},
+                     {"image_box",
+                      [&](const YAML::Node& v) {
+                        const auto s = ctx.as<std::string>(v, "image_box");
+                        if (s == "detection") t.output.image_box = ImageBoxSource::Detection;
+                        else if (s == "projection") t.output.image_box = ImageBoxSource::Projection;
+                        else ctx.fail(v, "image_box must be detection or projection");
+                      }},
                      {"only_associated", flag(t.output.only_associated, "only_associated")},
                      {"only_high", flag(t.output.only_high, "only_high")},
                      {"score", [&](const YAML::Node& s) {  // every class at once
@@ -235,6 +299,8 @@ std::string tracker_config_to_yaml(const TrackerConfig& t) {
   e << YAML::Key << "skip_newborn" << YAML::Value << b(t.output.skip_newborn);
   e << YAML::Key << "only_associated" << YAML::Value << b(t.output.only_associated);
   e << YAML::Key << "only_high" << YAML::Value << b(t.output.only_high);
+  e << YAML::Key << "image_box" << YAML::Value
+    << (t.output.image_box == ImageBoxSource::Projection ? "projection" : "detection");
   e << YAML::EndMap;
   e << YAML::Key << "ablation" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "reidentification" << YAML::Value << b(t.ablation.reidentification);
@@ -245,7 +311,12 @@ std::string tracker_config_to_yaml(const TrackerConfig& t) {
   for (int i = 0; i < kNumCategories; ++i) {
     const ClassConfig& c = t.classes[static_cast<std::size_t>(i)];
     e << YAML::Key << to_string(static_cast<Category>(i)) << YAML::Value << YAML::BeginMap;
-    e << YAML::Key << "motion" << YAML::Value << (c.motion == MotionModelKind::CTRV ? "ctrv" : "cv");
+    e << YAML::Key << "motion" << YAML::Value << motion_name(c.motion);
+    e << YAML::Key << "size_form" << YAML::Value << (c.size_form == SizeAffinityForm::Sum ? "sum" : "product");
+    e << YAML::Key << "size_update" << YAML::Value
+      << (c.size_update == SizeUpdate::Recursive ? "recursive" : "window_mean");
+    e << YAML::Key << "tracklet_affinity" << YAML::Value
+      << (c.tracklet_affinity == TrackletAffinity::MeanVelocity ? "mean_velocity" : "filter");
     e << YAML::Key << "beta" << YAML::Value << c.beta;
     e << YAML::Key << "tau_c" << YAML::Value << c.tau_c;
     e << YAML::Key << "gate_log_affinity" << YAML::Value << c.gate_log_affinity;
@@ -267,6 +338,19 @@ std::string tracker_config_to_yaml(const TrackerConfig& t) {
     e << YAML::Key << "initial" << YAML::Value << YAML::Flow << YAML::BeginMap;
     e << YAML::Key << "speed" << YAML::Value << c.initial.speed << YAML::Key << "yaw_rate" << YAML::Value
       << c.initial.yaw_rate << YAML::Key << "vertical" << YAML::Value << c.initial.vertical << YAML::EndMap;
+    auto four = [&](const char* key, const std::array<double, 4>& v) {
+      e << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq << v[0] << v[1] << v[2] << v[3]
+        << YAML::EndSeq;
+    };
+    e << YAML::Key << "step" << YAML::Value << YAML::BeginMap;
+    e << YAML::Key << "seconds" << YAML::Value << c.step.step_seconds;
+    four("initial", c.step.initial);
+    e << YAML::Key << "initial_rate" << YAML::Value << c.step.initial_rate;
+    four("process", c.step.process);
+    four("process_rate", c.step.process_rate);
+    e << YAML::Key << "process_speed" << YAML::Value << c.step.process_speed;
+    four("measurement", c.step.measurement);
+    e << YAML::EndMap;
     e << YAML::EndMap;
   }
   e << YAML::EndMap << YAML::EndMap;

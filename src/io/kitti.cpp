@@ -196,17 +196,39 @@ KittiCalib read_kitti_calib(const std::string& path) {
   return c;
 }
 
+namespace {
+// Corner i of a camera box (bit 0: +-l/2 along the heading, bit 1: +-w/2, bit 2: top).
+Eigen::Vector4d box_corner(const CameraBox& b, int i) {
+  const double c = std::cos(b.ry), s = std::sin(b.ry);
+  const double u = ((i & 1) ? 0.5 : -0.5) * b.l;
+  const double v = ((i & 2) ? 0.5 : -0.5) * b.w;
+  const double yy = (i & 4) ? -b.h : 0.0;
+  return {b.x + c * u + s * v, b.y + yy, b.z - s * u + c * v, 1.0};
+}
+}  // namespace
+
+std::optional<Box2D> seed_code_image_box(const CameraBox& b, const KittiCalib& calib) {
+  Eigen::Matrix4d R0 = Eigen::Matrix4d::Identity();
+  R0.topLeftCorner<3, 3>() = calib.R_rect;
+  const Eigen::Matrix<double, 3, 4> P = calib.P2 * R0;
+  Box2D r{1e18, 1e18, -1e18, -1e18};
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector3d q = P * box_corner(b, i);
+    if (q.z() == 0.0) return std::nullopt;
+    r.x1 = std::min(r.x1, q.x() / q.z());
+    r.x2 = std::max(r.x2, q.x() / q.z());
+    r.y1 = std::min(r.y1, q.y() / q.z());
+    r.y2 = std::max(r.y2, q.y() / q.z());
+  }
+  return r;
+}
+
 std::optional<Box2D> project_to_image(const CameraBox& b, const KittiCalib& calib, double width,
                                       double height) {
-  const double c = std::cos(b.ry), s = std::sin(b.ry);
   double x1 = 1e18, y1 = 1e18, x2 = -1e18, y2 = -1e18;
   int in_front = 0;
   for (int i = 0; i < 8; ++i) {
-    const double u = ((i & 1) ? 0.5 : -0.5) * b.l;
-    const double v = ((i & 2) ? 0.5 : -0.5) * b.w;
-    const double yy = (i & 4) ? -b.h : 0.0;
-    Eigen::Vector4d p(b.x + c * u + s * v, b.y + yy, b.z - s * u + c * v, 1.0);
-    Eigen::Vector3d q = calib.P2 * p;
+    const Eigen::Vector3d q = calib.P2 * box_corner(b, i);
     if (q.z() <= 0.1) continue;
     ++in_front;
     x1 = std::min(x1, q.x() / q.z());

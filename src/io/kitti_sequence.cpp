@@ -16,6 +16,7 @@ SequenceOutput track_sequence(
   std::size_t next = 0;
   std::vector<Detection> dets;
   std::vector<const KittiDetection*> raw;
+  const ImageBoxSource image_box = tracker.config().output.image_box;
   for (int frame = 0; frame < in.num_frames; ++frame) {
     dets.clear();
     raw.clear();
@@ -44,7 +45,10 @@ SequenceOutput track_sequence(
       o.type = to_string(t.category);
       o.box = ground_to_camera(t.box);
       o.alpha = observation_angle(o.box);
-      if (t.detection_index >= 0 && raw[static_cast<std::size_t>(t.detection_index)]->detection.image_box) {
+      if (image_box == ImageBoxSource::Projection) {
+        if (in.calib)
+          if (auto b = seed_code_image_box(o.box, *in.calib)) o.image_box = *b;
+      } else if (t.detection_index >= 0 && raw[static_cast<std::size_t>(t.detection_index)]->detection.image_box) {
         o.image_box = *raw[static_cast<std::size_t>(t.detection_index)]->detection.image_box;
       } else if (in.calib) {
         if (auto b = project_to_image(o.box, *in.calib)) o.image_box = *b;

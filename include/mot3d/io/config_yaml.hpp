@@ -2,24 +2,28 @@
 // overrides. Unknown keys and bad values are errors naming the file and line.
 //
 // Schema (every key optional; unspecified fields keep the base preset's value):
-//   preset: kitti | nuscenes          # base values (default: kitti)
+//   preset: kitti | seed | nuscenes   # base values (default: kitti)
 //   solver: greedy | hungarian
 //   termination: seed | paper
 //   history_length: 32                # states kept per tracklet
 //   max_dt: 10.0                      # seconds
 //   predict_dt: 0.1                   # seconds, horizon of the reported prediction
-//   output: {skip_newborn, only_associated, only_high: bool,
+//   output: {skip_newborn, only_associated, only_high: bool, image_box: detection|projection,
 //            score: detection|confidence|product (sets every class)}
 //   ablation: {reidentification, local_stage, force_cv, size_affinity: bool}
 //   classes:
 //     all | Car | Pedestrian | Cyclist:   # "all" is applied first, then each class
-//       motion: ctrv | cv
+//       motion: ctrv | cv | seed_ctrv | seed_cv
+//       size_form: product | sum, size_update: window_mean | recursive,
+//       tracklet_affinity: filter | mean_velocity
 //       beta, tau_c, gate_log_affinity, size_window, termination_constant,
 //       birth_confidence_factor, min_report_confidence, max_missed_seconds,
 //       score: detection|confidence|product   # reported score of this class
 //       process: {accel, yaw_accel, vertical_accel, position, yaw, sensor_frame_position}
 //       measurement: {xy, z, yaw}
 //       initial: {speed, yaw_rate, vertical}
+//       step: {seconds, initial: [4], initial_rate, process: [4], process_rate: [4],
+//              process_speed, measurement: [4]}   # seed_* models: variances per step, camera axes
 #pragma once
 
 #include "mot3d/config.hpp"

@@ -60,11 +60,18 @@ GlobalDecisions global_association(const std::vector<Tracklet*>& low, const std:
         if (!time_compatible(a, b)) continue;  // overlapping in time: infinite cost
         const Tracklet& first = a.tail_frame < b.head_frame ? a : b;
         const Tracklet& later = a.tail_frame < b.head_frame ? b : a;
+        if (cfg.tracklet_affinity == TrackletAffinity::MeanVelocity) {
+          const AffinityTerms t =
+              mean_velocity_affinity(first, later, cfg.process, tc.ablation.size_affinity, cfg.size_form,
+                                     cfg.gate_log_affinity);
+          if (t.total() > cfg.gate_log_affinity) add(i, j, t, -t.total(), 'A');
+          continue;
+        }
         const double gap = later.head_time - first.tail_time;
         const motion::Ekf& fwd = forward.get(first, first.tail, gap);
         if (!forward_may_pass_gate(later, fwd, cfg.gate_log_affinity)) continue;
         const motion::Ekf& bwd = backward.get(later, later.head, -gap);
-        const AffinityTerms t = tracklet_affinity_from(first, later, fwd, bwd, tc.ablation.size_affinity);
+        const AffinityTerms t = tracklet_affinity_from(first, later, fwd, bwd, tc.ablation.size_affinity, cfg.size_form);
         if (t.total() > cfg.gate_log_affinity) add(i, j, t, -t.total(), 'A');
       }
   }
@@ -75,7 +82,7 @@ GlobalDecisions global_association(const std::vector<Tracklet*>& low, const std:
   for_each_candidate(low, leftovers, R, cfg.gate_log_affinity, [&](int i, int k) {
     const AffinityTerms t = detection_affinity(*low[static_cast<std::size_t>(i)],
                                                *leftovers[static_cast<std::size_t>(k)], R,
-                                               tc.ablation.size_affinity);
+                                               tc.ablation.size_affinity, cfg.size_form);
     if (t.total() > cfg.gate_log_affinity) add(l + k, h + i, t, -t.total(), 'C');
   });
 

@@ -10,6 +10,8 @@ namespace mot3d::motion {
 
 /// R = diag(xy^2, xy^2, z^2, yaw^2).
 MeasMat measurement_covariance(const MeasurementNoise& r);
+/// R of a class for the model it runs: the seed models take theirs from ClassConfig::step.
+MeasMat measurement_covariance(const ClassConfig& c, MotionModelKind kind);
 
 /// z - z_pred with the yaw component wrapped to (-pi, pi] and, because detectors cannot
 /// tell front from back, folded to [-pi/2, pi/2]: a detection facing backwards is read
@@ -22,14 +24,22 @@ class Ekf {
   Ekf(MotionModelKind kind, const MeasVec& z, const ClassConfig& cfg);
 
   /// In place: x <- f(x, dt), P <- F P F' + Q(|dt|). dt in seconds, may be negative.
+  /// The seed models ignore `q` and take round(|dt| / step_seconds) steps of their own noise
+  /// (backwards: with the rates negated).
   void predict(double dt, const ProcessNoise& q);
+  /// The state part of predict() only; P is left as it is.
+  void predict_state(double dt, const ProcessNoise& q);
   Ekf predicted(double dt, const ProcessNoise& q) const {
     Ekf e = *this;
     e.predict(dt, q);
     return e;
   }
-  /// Joseph-form update with measurement z and covariance R.
+  /// Joseph-form update with measurement z and covariance R. The seed models first turn the
+  /// heading by pi when the detection faces the other way, as the seed code does.
   void update(const MeasVec& z, const MeasMat& R);
+  /// The rate part of the state (everything after x, y, z, yaw), in the model's units.
+  StateVec rates() const { return x_.tail(x_.size() - 4); }
+  void set_rates(const StateVec& r) { x_.tail(x_.size() - 4) = r; }
 
   MeasVec measurement() const { return x_.head<4>(); }
   /// Innovation covariance H P H' + R.
@@ -46,6 +56,7 @@ class Ekf {
 
  private:
   MotionModelKind kind_ = MotionModelKind::CTRV;
+  StepNoise step_;  // seed models only
   StateVec x_;
   StateMat P_;
 };
