@@ -167,10 +167,31 @@ TEST(ConfigYaml, DumpRoundTrips) {
 }
 
 TEST(ConfigYaml, ShippedExamplesLoad) {
-  for (const char* f : {"kitti.yaml", "nuscenes.yaml", "kitti_train_tuned.yaml"})
+  for (const char* f : {"kitti.yaml", "seed.yaml", "nuscenes.yaml", "kitti_train_tuned.yaml"})
     EXPECT_NO_THROW(load_tracker_config(std::string(MOT3D_SOURCE_DIR) + "/examples/config/" + f)) << f;
   EXPECT_EQ(tracker_config_to_yaml(load_tracker_config(std::string(MOT3D_SOURCE_DIR) + "/examples/config/kitti.yaml")),
             tracker_config_to_yaml(kitti_preset()));
+  EXPECT_EQ(tracker_config_to_yaml(load_tracker_config(std::string(MOT3D_SOURCE_DIR) + "/examples/config/seed.yaml")),
+            tracker_config_to_yaml(seed_preset()));
+}
+
+TEST(ConfigYaml, SeedFieldsRoundTripAndBadValues) {
+  TrackerConfig c = seed_preset();
+  c.of(Category::Car).step.process[2] = 0.125;
+  c.of(Category::Pedestrian).size_form = SizeAffinityForm::Product;
+  c.output.image_box = ImageBoxSource::Detection;
+  const TrackerConfig back = apply_tracker_config_yaml(kitti_preset(), tracker_config_to_yaml(c), "dump");
+  EXPECT_EQ(back.of(Category::Car).step.process[2], 0.125);
+  EXPECT_EQ(back.of(Category::Car).motion, MotionModelKind::SeedCtrv);
+  EXPECT_EQ(tracker_config_to_yaml(back), tracker_config_to_yaml(c));
+  EXPECT_NE(expect_parse_error([] {
+              apply_tracker_config_yaml(seed_preset(), "classes:\n  Car:\n    step: {process: [1, 2]}\n", "x.yaml");
+            }).find("x.yaml:3: 'process' must be a list of 4 numbers"),
+            std::string::npos);
+  EXPECT_NE(expect_parse_error([] {
+              apply_tracker_config_yaml(seed_preset(), "classes:\n  Car:\n    step: {measurement: [0, 1, 1, 1]}\n", "x.yaml");
+            }).find("step variances must be > 0"),
+            std::string::npos);
 }
 
 TEST(Poses, ReadWriteAndErrors) {
