@@ -2,7 +2,7 @@
 # The paper's ablation (Dao & Fremont 2021, table 3) on the KITTI train split: runs
 # `mot3d track` with the default settings and with each ablation, evaluates Car,
 # Pedestrian and Cyclist with `mot3d eval`, and prints one markdown table (values in %).
-# Usage: bench/ablation.sh [BUILD_DIR]   (env: IOU=0.25, MOT3D_SHARED=../shared, KEEP=dir)
+# Usage: bench/ablation.sh [BUILD_DIR]   (env: IOU=0.25, MOT3D_SHARED=../shared, KEEP=dir, PRESET=kitti)
 set -euo pipefail
 build=${1:-build}
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -11,6 +11,7 @@ shared=${MOT3D_SHARED:-$root/../shared}
 data="$shared/data/kitti"
 seqmap="$shared/reference/kitti_train/seqmap.train"
 iou=${IOU:-0.25}
+preset=${PRESET:-kitti}
 [ -x "$bin" ] || { echo "ablation: $bin not found (build the mot3d target)" >&2; exit 1; }
 [ -d "$data/detection" ] && [ -f "$seqmap" ] || { echo "skipped: no KITTI data under $shared"; exit 0; }
 work=${KEEP:-$(mktemp -d)}
@@ -20,7 +21,7 @@ sequences=$(awk 'NF {print $1}' "$seqmap" | paste -sd, -)
 
 # label|flags (the default LAP solver is greedy; the paper's first ablation uses Hungarian)
 variants=(
-  "default|"
+  "$preset|"
   "Hungarian LAP|--solver hungarian"
   "no re-identification|--no-reid"
   "global association only|--global-only"
@@ -35,7 +36,7 @@ for i in "${!variants[@]}"; do
   set +e
   # shellcheck disable=SC2086  # flags is a word list on purpose
   "$bin" track --format kitti --detections "$data/detection" --calib "$data/calib" --category all \
-    --sequences "$sequences" --output "$out" --quiet $flags > "$work/track_$i.log" 2>&1
+    --sequences "$sequences" --output "$out" --quiet --preset "$preset" $flags > "$work/track_$i.log" 2>&1
   rc=$?
   set -e
   if [ $rc -eq 2 ]; then echo "ablation: mot3d track is not built yet" >&2; exit 2; fi
