@@ -15,7 +15,8 @@ namespace {
 
 bool spd(const StateMat& P) {
   if ((P - P.transpose()).cwiseAbs().maxCoeff() > 1e-9) return false;
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(Eigen::MatrixXd(P));
+  const Eigen::MatrixXd m = P;
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(m);
   return es.eigenvalues().minCoeff() > 0;
 }
 
