@@ -5,7 +5,7 @@ pkgs=(build-essential cmake ccache pkg-config
       libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
       libcli11-dev nlohmann-json3-dev libyaml-cpp-dev
       libpcl-dev libvtk9-dev libosmesa6-dev libdeflate-dev
-      ffmpeg)
+      ffmpeg jq)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -7,6 +7,15 @@ namespace mot3d {
 
 namespace {
 
+// The paper's / seed code's KITTI values of the confidence and association rules.
+void set_kitti_association(ClassConfig& c) {
+  c.beta = 5.35;
+  c.tau_c = 0.45;
+  c.gate_log_affinity = -6.5;
+  c.size_window = 15;
+  c.termination_constant = 0.6;
+}
+
 ClassConfig vehicle_defaults() {
   ClassConfig c;
   c.motion = MotionModelKind::CTRV;
@@ -45,13 +54,7 @@ TrackerConfig kitti_preset() {
   cyc.initial.speed = 5.0;
   cyc.score = ReportScore::Confidence;
   t.classes[static_cast<int>(Category::Cyclist)] = cyc;
-  for (auto& c : t.classes) {
-    c.beta = 5.35;
-    c.tau_c = 0.45;
-    c.gate_log_affinity = -6.5;
-    c.size_window = 15;
-    c.termination_constant = 0.6;
-  }
+  for (auto& c : t.classes) set_kitti_association(c);
   t.predict_dt = 0.1;
   return t;
 }
@@ -74,11 +77,7 @@ ClassConfig seed_class(MotionModelKind motion, std::array<double, 4> p0_and_r, s
   c.size_form = SizeAffinityForm::Sum;
   c.size_update = SizeUpdate::Recursive;
   c.tracklet_affinity = TrackletAffinity::MeanVelocity;
-  c.beta = 5.35;
-  c.tau_c = 0.45;
-  c.gate_log_affinity = -6.5;
-  c.size_window = 15;
-  c.termination_constant = 0.6;
+  set_kitti_association(c);
   c.birth_confidence_factor = 0.9;
   // The seed code ends tracklets only through the termination block; this cap is a memory
   // bound only (a tracklet unseen this long has long fallen below tau_c).
