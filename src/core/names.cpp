@@ -16,7 +16,10 @@ const NameTable<Category>& category_names() {
 }
 
 const NameTable<MotionModelKind>& motion_model_names() {
-  static const NameTable<MotionModelKind> t{{"ctrv", MotionModelKind::CTRV}, {"cv", MotionModelKind::CV}};
+  static const NameTable<MotionModelKind> t{{"ctrv", MotionModelKind::CTRV},
+                                                  {"cv", MotionModelKind::CV},
+                                                  {"seed_ctrv", MotionModelKind::SeedCtrv},
+                                                  {"seed_cv", MotionModelKind::SeedCv}};
   return t;
 }
 
@@ -32,7 +35,8 @@ const NameTable<TerminationCost>& termination_names() {
 
 const NameTable<ReportScore>& score_names() {
   static const NameTable<ReportScore> t{
-      {"detection", ReportScore::Detection}, {"confidence", ReportScore::Confidence}, {"product", ReportScore::Product}};
+      {"detection", ReportScore::Detection}, {"confidence", ReportScore::Confidence}, {"product", ReportScore::Product},
+      {"mean_detection", ReportScore::MeanDetection}};
   return t;
 }
 

@@ -12,7 +12,10 @@ namespace mot3d {
 int state_index(MotionModelKind model, StateField f) {
   using motion::Ctrv;
   using motion::Cv;
-  const bool ctrv = model == MotionModelKind::CTRV;
+  // The seed models keep the same layouts (seed_models.hpp), except that the seed CTRV's
+  // last entry is its forward rate (per step), not a vertical speed.
+  const bool ctrv = model == MotionModelKind::CTRV || model == MotionModelKind::SeedCtrv;
+  if (model == MotionModelKind::SeedCtrv && f == StateField::Vz) return -1;
   switch (f) {
     case StateField::X: return ctrv ? Ctrv::X : Cv::X;
     case StateField::Y: return ctrv ? Ctrv::Y : Cv::Y;
@@ -27,7 +30,10 @@ int state_index(MotionModelKind model, StateField f) {
   return -1;
 }
 
-int state_size(MotionModelKind model) { return model == MotionModelKind::CTRV ? motion::Ctrv::DIM : motion::Cv::DIM; }
+int state_size(MotionModelKind model) {
+  const bool ctrv = model == MotionModelKind::CTRV || model == MotionModelKind::SeedCtrv;
+  return ctrv ? motion::Ctrv::DIM : motion::Cv::DIM;
+}
 
 namespace {
 
@@ -40,7 +46,8 @@ double value_and_gradient(const TrackReport& r, StateField f, Eigen::RowVectorXd
     if (grad) (*grad)(i) = 1;
     return r.state(i);
   }
-  if (r.motion == MotionModelKind::CV) {  // V = |(vx, vy)|
+  if (f == StateField::Vz) return 0;  // the seed CTRV models no vertical speed
+  if (r.motion == MotionModelKind::CV || r.motion == MotionModelKind::SeedCv) {  // V = |(vx, vy)|
     const int ix = state_index(r.motion, StateField::Vx), iy = state_index(r.motion, StateField::Vy);
     const double vx = r.state(ix), vy = r.state(iy), v = std::hypot(vx, vy);
     if (grad) {  // at rest, along the heading

@@ -12,6 +12,16 @@ namespace mot3d::io {
 
 namespace {
 
+// Names of the seed-code options in the YAML schema.
+const std::vector<std::pair<std::string, SizeAffinityForm>> kSizeForms{{"product", SizeAffinityForm::Product},
+                                                                      {"sum", SizeAffinityForm::Sum}};
+const std::vector<std::pair<std::string, SizeUpdate>> kSizeUpdates{{"window_mean", SizeUpdate::WindowMean},
+                                                                   {"recursive", SizeUpdate::Recursive}};
+const std::vector<std::pair<std::string, TrackletAffinity>> kTrackletAffinities{
+    {"filter", TrackletAffinity::Filter}, {"mean_velocity", TrackletAffinity::MeanVelocity}};
+const std::vector<std::pair<std::string, ImageBoxSource>> kImageBoxes{{"detection", ImageBoxSource::Detection},
+                                                                      {"projection", ImageBoxSource::Projection}};
+
 using Field = YamlReader::Field;
 
 void apply_class(const YamlReader& r, const YAML::Node& node, ClassConfig& c, const std::string& path) {
@@ -27,6 +37,26 @@ void apply_class(const YamlReader& r, const YAML::Node& node, ClassConfig& c, co
              {"min_report_confidence", num(c.min_report_confidence)},
              {"max_missed_seconds", num(c.max_missed_seconds)},
              {"score", [&](const YAML::Node& v, const std::string& k) { c.score = r.choice(v, k, score_names()); }},
+             {"size_form", [&](const YAML::Node& v, const std::string& k) { c.size_form = r.choice(v, k, kSizeForms); }},
+             {"size_update", [&](const YAML::Node& v, const std::string& k) { c.size_update = r.choice(v, k, kSizeUpdates); }},
+             {"tracklet_affinity",
+              [&](const YAML::Node& v, const std::string& k) { c.tracklet_affinity = r.choice(v, k, kTrackletAffinities); }},
+             {"step", [&](const YAML::Node& n, const std::string& p) {
+                auto four = [&r](std::array<double, 4>& field) {
+                  return Field([&r, &field](const YAML::Node& v, const std::string& k) {
+                    const auto x = r.numbers(v, k, 4);
+                    for (std::size_t i = 0; i < 4; ++i) field[i] = x[i];
+                  });
+                };
+                r.section(n, p,
+                          {{"seconds", num(c.step.step_seconds)},
+                           {"initial", four(c.step.initial)},
+                           {"initial_rate", num(c.step.initial_rate)},
+                           {"process", four(c.step.process)},
+                           {"process_rate", four(c.step.process_rate)},
+                           {"process_speed", num(c.step.process_speed)},
+                           {"measurement", four(c.step.measurement)}});
+              }},
              {"process",
               [&](const YAML::Node& n, const std::string& p) {
                 r.section(n, p,
@@ -66,6 +96,7 @@ void apply_root(const YamlReader& r, TrackerConfig& t) {
         [&](const YAML::Node& n, const std::string& p) {
           r.section(n, p,
                     {{"skip_newborn", flag(t.output.skip_newborn)},
+                     {"image_box", [&](const YAML::Node& v, const std::string& k) { t.output.image_box = r.choice(v, k, kImageBoxes); }},
                      {"only_associated", flag(t.output.only_associated)},
                      {"only_high", flag(t.output.only_high)},
                      {"score", [&](const YAML::Node& v, const std::string& k) {  // every class at once
@@ -162,6 +193,8 @@ std::string tracker_config_to_yaml(const TrackerConfig& t) {
   e << YAML::Key << "skip_newborn" << YAML::Value << b(t.output.skip_newborn);
   e << YAML::Key << "only_associated" << YAML::Value << b(t.output.only_associated);
   e << YAML::Key << "only_high" << YAML::Value << b(t.output.only_high);
+  e << YAML::Key << "image_box" << YAML::Value
+    << (t.output.image_box == ImageBoxSource::Projection ? "projection" : "detection");
   e << YAML::EndMap;
   e << YAML::Key << "ablation" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "reidentification" << YAML::Value << b(t.ablation.reidentification);
@@ -173,6 +206,9 @@ std::string tracker_config_to_yaml(const TrackerConfig& t) {
     const ClassConfig& c = t.classes[static_cast<std::size_t>(i)];
     e << YAML::Key << to_string(static_cast<Category>(i)) << YAML::Value << YAML::BeginMap;
     e << YAML::Key << "motion" << YAML::Value << name_in(motion_model_names(), c.motion);
+    e << YAML::Key << "size_form" << YAML::Value << name_in(kSizeForms, c.size_form);
+    e << YAML::Key << "size_update" << YAML::Value << name_in(kSizeUpdates, c.size_update);
+    e << YAML::Key << "tracklet_affinity" << YAML::Value << name_in(kTrackletAffinities, c.tracklet_affinity);
     e << YAML::Key << "beta" << YAML::Value << c.beta;
     e << YAML::Key << "tau_c" << YAML::Value << c.tau_c;
     e << YAML::Key << "gate_log_affinity" << YAML::Value << c.gate_log_affinity;
@@ -194,6 +230,19 @@ std::string tracker_config_to_yaml(const TrackerConfig& t) {
     e << YAML::Key << "initial" << YAML::Value << YAML::Flow << YAML::BeginMap;
     e << YAML::Key << "speed" << YAML::Value << c.initial.speed << YAML::Key << "yaw_rate" << YAML::Value
       << c.initial.yaw_rate << YAML::Key << "vertical" << YAML::Value << c.initial.vertical << YAML::EndMap;
+    auto four = [&](const char* key, const std::array<double, 4>& v) {
+      e << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq << v[0] << v[1] << v[2] << v[3]
+        << YAML::EndSeq;
+    };
+    e << YAML::Key << "step" << YAML::Value << YAML::BeginMap;
+    e << YAML::Key << "seconds" << YAML::Value << c.step.step_seconds;
+    four("initial", c.step.initial);
+    e << YAML::Key << "initial_rate" << YAML::Value << c.step.initial_rate;
+    four("process", c.step.process);
+    four("process_rate", c.step.process_rate);
+    e << YAML::Key << "process_speed" << YAML::Value << c.step.process_speed;
+    four("measurement", c.step.measurement);
+    e << YAML::EndMap;
     e << YAML::EndMap;
   }
   e << YAML::EndMap << YAML::EndMap;

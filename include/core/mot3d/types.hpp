@@ -25,7 +25,12 @@ const char* to_string(Category c);
 Category category_from_string(const std::string& s);
 
 /// Which motion model a class uses (state layouts: StateField, state_index).
-enum class MotionModelKind { CTRV, CV };
+/// SeedCtrv / SeedCv are the filters of the seed paper's own code, run as that code runs them
+/// on KITTI: in camera axes (x right, y down, z forward, heading about y), one fixed step per
+/// frame, diagonal per-step noise (ClassConfig::step). In those axes its CTRV moves along the
+/// heading in the camera x-y plane (lateral and vertical) and forward with a separate
+/// constant velocity; the state is still exposed in the ground frame.
+enum class MotionModelKind { CTRV, CV, SeedCtrv, SeedCv };
 
 /// Named quantities of a filter state. CTRV: x = [x, y, z, yaw, v, yaw_rate, vz];
 /// CV: x = [x, y, z, yaw, vx, vy, vz, yaw_rate] (metres, radians, m/s, rad/s). The
