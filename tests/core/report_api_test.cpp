@@ -114,7 +114,7 @@ TEST(NameTables, RoundTripAndDisplayNames) {
   for (const auto& [name, value] : motion_model_names()) EXPECT_EQ(parse_name(motion_model_names(), name), value);
   EXPECT_EQ(parse_name(solver_names(), "hungarian"), LapSolverKind::Hungarian);
   EXPECT_FALSE(parse_name(solver_names(), "munkres").has_value());
-  EXPECT_EQ(joined_names(score_names()), "detection, confidence, product");
+  EXPECT_EQ(joined_names(score_names()), "detection, confidence, product, mean_detection");
   EXPECT_STREQ(to_string(TraceEvent::LocalMatch), "local_match");
   EXPECT_EQ(display_name(to_string(TraceEvent::LocalMatch)), "local match");
   EXPECT_STREQ(to_string(Category::Cyclist), "Cyclist");

@@ -199,7 +199,7 @@ TEST(ConfigYaml, SeedFieldsRoundTripAndBadValues) {
   EXPECT_EQ(tracker_config_to_yaml(back), tracker_config_to_yaml(c));
   EXPECT_NE(expect_parse_error([] {
               apply_tracker_config_yaml(seed_preset(), "classes:\n  Car:\n    step: {process: [1, 2]}\n", "x.yaml");
-            }).find("x.yaml:3: 'process' must be a list of 4 numbers"),
+            }).find("x.yaml:3: key 'classes.Car.step.process': expected a list of 4 numbers"),
             std::string::npos);
   EXPECT_NE(expect_parse_error([] {
               apply_tracker_config_yaml(seed_preset(), "classes:\n  Car:\n    step: {measurement: [0, 1, 1, 1]}\n", "x.yaml");
