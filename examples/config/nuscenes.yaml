@@ -1,4 +1,5 @@
-# nuScenes preset (paper / seed-code values: beta 1.35, gate -4.5, size window 5, constant 0.05).
+# nuScenes preset (paper / seed-code values: beta 1.35, tau_c 0.45, gate -4.5, size window 5, constant 0.05;
+# detection velocities measured with 0.5 m/s per axis).
 preset: nuscenes
 solver: greedy
 termination: seed
@@ -28,7 +29,7 @@ classes:
     max_missed_seconds: 5
     score: product
     process: {accel: 6, yaw_accel: 1.5, vertical_accel: 0.5, position: 0.10000000000000001, yaw: 0.10000000000000001, sensor_frame_position: 4}
-    measurement: {xy: 0.5, z: 0.5, yaw: 1}
+    measurement: {xy: 0.5, z: 0.5, yaw: 1, velocity: 0.5}
     initial: {speed: 10, yaw_rate: 1, vertical: 1}
   Pedestrian:
     motion: cv
@@ -42,7 +43,7 @@ classes:
     max_missed_seconds: 5
     score: detection
     process: {accel: 2, yaw_accel: 3, vertical_accel: 0.5, position: 0.10000000000000001, yaw: 0.29999999999999999, sensor_frame_position: 2}
-    measurement: {xy: 0.40000000000000002, z: 0.20000000000000001, yaw: 1.5}
+    measurement: {xy: 0.40000000000000002, z: 0.20000000000000001, yaw: 1.5, velocity: 0.5}
     initial: {speed: 2, yaw_rate: 1, vertical: 0.5}
   Cyclist:
     motion: cv
@@ -56,5 +57,5 @@ classes:
     max_missed_seconds: 5
     score: confidence
     process: {accel: 2, yaw_accel: 1.5, vertical_accel: 0.5, position: 0.10000000000000001, yaw: 0.10000000000000001, sensor_frame_position: 3}
-    measurement: {xy: 0.5, z: 0.5, yaw: 1}
+    measurement: {xy: 0.5, z: 0.5, yaw: 1, velocity: 0.5}
     initial: {speed: 5, yaw_rate: 1, vertical: 1}

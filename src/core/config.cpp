@@ -113,6 +113,9 @@ TrackerConfig nuscenes_preset() {
     c.gate_log_affinity = -4.5;
     c.size_window = 5;
     c.termination_constant = 0.05;
+    // nuScenes detectors estimate each box's velocity; 0.5 m/s per axis is the error
+    // measured on the synthetic reference detections (docs/nuscenes.md), one value for all.
+    c.measurement.velocity = 0.5;
   }
   t.predict_dt = 0.5;
   return t;
@@ -148,6 +151,7 @@ void validate(const TrackerConfig& t) {
          p + "birth_confidence_factor must be in (0, 1]");
     need(c.measurement.xy > 0 && c.measurement.z > 0 && c.measurement.yaw > 0,
          p + "measurement noise must be > 0");
+    need(c.measurement.velocity >= 0, p + "measurement.velocity must be >= 0 (0: not used)");
     need(c.process.accel >= 0 && c.process.yaw_accel >= 0 && c.process.vertical_accel >= 0 &&
              c.process.position >= 0 && c.process.yaw >= 0 && c.process.sensor_frame_position >= 0,
          p + "process noise must be >= 0");
@@ -155,7 +159,7 @@ void validate(const TrackerConfig& t) {
          p + "initial uncertainty must be > 0");
     need(c.max_missed_seconds > 0 && c.max_missed_seconds <= kMaxSeconds,
          p + "max_missed_seconds must be in (0, 3600]");
-    const double noise[] = {c.measurement.xy, c.measurement.z, c.measurement.yaw, c.process.accel,
+    const double noise[] = {c.measurement.xy, c.measurement.z, c.measurement.yaw, c.measurement.velocity, c.process.accel,
                             c.process.yaw_accel, c.process.vertical_accel, c.process.position, c.process.yaw,
                             c.process.sensor_frame_position, c.initial.speed, c.initial.yaw_rate,
                             c.initial.vertical, c.beta, c.termination_constant};

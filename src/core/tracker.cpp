@@ -8,6 +8,7 @@
 #include "mot3d/trace.hpp"
 #include "tracklet.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -26,12 +27,16 @@ void check_detection(const Detection& d, std::size_t i) {
     if (!std::isfinite(x)) throw std::invalid_argument("detection " + std::to_string(i) + ": non-finite value");
   if (b.l < 0 || b.w < 0 || b.h < 0)
     throw std::invalid_argument("detection " + std::to_string(i) + ": negative size");
+  if (d.velocity && !d.velocity->allFinite())
+    throw std::invalid_argument("detection " + std::to_string(i) + ": non-finite velocity");
 }
 
 void apply_extension(Tracklet& t, const Detection& d, int det_index, const AffinityTerms& a,
-                     std::int64_t frame, double time, const motion::MeasMat& R, SizeUpdate size_update) {
+                     std::int64_t frame, double time, const motion::MeasMat& R, SizeUpdate size_update,
+                     double velocity_sigma) {
   t.tail = t.predicted;
   t.tail.update(measurement_of(d.box, t.tail.kind()), R);
+  if (d.velocity && velocity_sigma > 0) t.tail.update_velocity(*d.velocity, velocity_sigma);
   t.tail_frame = frame;
   t.tail_time = time;
   t.rate_sum += t.tail.rates();
@@ -143,7 +148,11 @@ FrameResult Tracker::step(std::int64_t frame, double time, const std::vector<Det
   // Detections in the tracking frame: copied (into a reused buffer) only with a pose.
   if (ego_pose) {
     m.world.assign(detections.begin(), detections.end());
-    for (auto& d : m.world) d.box = to_world(d.box, *ego_pose);
+    const Eigen::Rotation2Dd turn(ego_pose->yaw);
+    for (auto& d : m.world) {
+      d.box = to_world(d.box, *ego_pose);
+      if (d.velocity) d.velocity = turn * *d.velocity;  // a ground velocity: rotated, not offset
+    }
   }
   const std::vector<Detection>& world = ego_pose ? m.world : detections;
 
@@ -221,7 +230,7 @@ void Tracker::Impl::process_class(Category c, std::int64_t frame, double time,
   for (const Pair& p : local_association(high, class_dets, cc, R, cfg, ct ? &ct->local : nullptr)) {
     const int det = det_ids[static_cast<std::size_t>(p.b)];
     apply_extension(*high[static_cast<std::size_t>(p.a)], dets[static_cast<std::size_t>(det)], det, p.terms,
-                    frame, time, R, cc.size_update);
+                    frame, time, R, cc.size_update, cc.measurement.velocity);
     used[static_cast<std::size_t>(p.b)] = 1;
     decide(TraceEvent::LocalMatch, high[static_cast<std::size_t>(p.a)]->id, -1, det, p.terms);
   }
@@ -245,7 +254,7 @@ void Tracker::Impl::process_class(Category c, std::int64_t frame, double time,
   for (const Pair& p : g.extensions) {
     const int det = leftover_ids[static_cast<std::size_t>(p.b)];
     Tracklet& t = *low[static_cast<std::size_t>(p.a)];
-    apply_extension(t, dets[static_cast<std::size_t>(det)], det, p.terms, frame, time, R, cc.size_update);
+    apply_extension(t, dets[static_cast<std::size_t>(det)], det, p.terms, frame, time, R, cc.size_update, cc.measurement.velocity);
     decide(TraceEvent::Extend, t.id, -1, det, p.terms);
   }
   for (const Pair& p : g.merges) {

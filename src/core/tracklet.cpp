@@ -32,6 +32,10 @@ Tracklet::Tracklet(std::int64_t id_, Category category_, const Detection& det, s
       sum_score(det.score),
       rate_sum(motion::StateVec::Zero(head.x().size() - 4)),
       predicted(head) {
+  if (det.velocity && cfg.measurement.velocity > 0) {
+    head.update_velocity(*det.velocity, cfg.measurement.velocity);
+    tail = predicted = head;
+  }
   sizes.push(size);
   history.push({frame, time, det.box});
 }

@@ -69,7 +69,8 @@ void apply_class(const YamlReader& r, const YAML::Node& node, ClassConfig& c, co
               }},
              {"measurement",
               [&](const YAML::Node& n, const std::string& p) {
-                r.section(n, p, {{"xy", num(c.measurement.xy)}, {"z", num(c.measurement.z)}, {"yaw", num(c.measurement.yaw)}});
+                r.section(n, p, {{"xy", num(c.measurement.xy)}, {"z", num(c.measurement.z)}, {"yaw", num(c.measurement.yaw)},
+                                 {"velocity", num(c.measurement.velocity)}});
               }},
              {"initial", [&](const YAML::Node& n, const std::string& p) {
                 r.section(n, p,
@@ -226,7 +227,9 @@ std::string tracker_config_to_yaml(const TrackerConfig& t) {
       << YAML::EndMap;
     e << YAML::Key << "measurement" << YAML::Value << YAML::Flow << YAML::BeginMap;
     e << YAML::Key << "xy" << YAML::Value << c.measurement.xy << YAML::Key << "z" << YAML::Value
-      << c.measurement.z << YAML::Key << "yaw" << YAML::Value << c.measurement.yaw << YAML::EndMap;
+      << c.measurement.z << YAML::Key << "yaw" << YAML::Value << c.measurement.yaw;
+    if (c.measurement.velocity > 0) e << YAML::Key << "velocity" << YAML::Value << c.measurement.velocity;
+    e << YAML::EndMap;
     e << YAML::Key << "initial" << YAML::Value << YAML::Flow << YAML::BeginMap;
     e << YAML::Key << "speed" << YAML::Value << c.initial.speed << YAML::Key << "yaw_rate" << YAML::Value
       << c.initial.yaw_rate << YAML::Key << "vertical" << YAML::Value << c.initial.vertical << YAML::EndMap;

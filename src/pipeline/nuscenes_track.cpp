@@ -69,6 +69,8 @@ ns::Submission track_nuscenes(const ns::Database& db, const ns::Submission& dets
           d.box = ns::to_box3d(b.translation, b.size, b.rotation);
           d.category = core;
           d.score = b.score;
+          if (std::isfinite(b.velocity[0]) && std::isfinite(b.velocity[1]))  // the devkit allows NaN
+            d.velocity = Eigen::Vector2d(b.velocity[0], b.velocity[1]);
           frame.push_back(d);
         }
         st.detections_tracked += static_cast<long>(frame.size());

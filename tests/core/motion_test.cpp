@@ -149,3 +149,31 @@ TEST(Ekf, TransformRoundTrip) {
   EXPECT_LT((g.x() - f.x()).cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_LT((g.P() - f.P()).cwiseAbs().maxCoeff(), 1e-9);
 }
+
+TEST(Ekf, VelocityMeasurementIsLearntAtOnceAndKeepsCovarianceSpd) {
+  ClassConfig cfg;  // initial speed sigma 10 m/s: the velocity is unknown before the update
+  const Eigen::Vector2d v(4.0, -3.0);  // m/s
+  for (MotionModelKind kind : {MotionModelKind::CTRV, MotionModelKind::CV}) {
+    // CTRV heading along the velocity: its v can carry it; CV holds vx, vy directly.
+    Ekf f(kind, MeasVec(0, 0, 0, std::atan2(v.y(), v.x())), cfg);
+    const Eigen::Vector2d before = f.velocity_xy();
+    f.update_velocity(v, 0.2);
+    EXPECT_LT((f.velocity_xy() - v).norm(), 0.05) << static_cast<int>(kind);
+    EXPECT_GT((before - v).norm(), 4.9);
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es{Eigen::MatrixXd(f.P())};
+    EXPECT_GT(es.eigenvalues().minCoeff(), 0.0);
+    EXPECT_LT((f.P() - f.P().transpose()).cwiseAbs().maxCoeff(), 1e-12);
+    // The prediction now moves the box: 0.5 s at (4, -3) m/s.
+    f.predict(0.5, cfg.process);
+    EXPECT_NEAR(f.x()(0), 2.0, 0.05);
+    EXPECT_NEAR(f.x()(1), -1.5, 0.05);
+  }
+}
+
+TEST(Ekf, SeedModelsIgnoreVelocityMeasurements) {
+  ClassConfig cfg;
+  Ekf f(MotionModelKind::SeedCv, MeasVec(0, 0, 0, 0.1), cfg);
+  const StateVec x = f.x();
+  f.update_velocity(Eigen::Vector2d(5, 5), 0.1);
+  EXPECT_EQ(f.x(), x);
+}

@@ -253,3 +253,82 @@ TEST(TrackerScenario, SensorFrameNoiseOnlyWithoutEgoPoses) {
   // variance grows by at least q^2 * 0.1 m^2 more without poses.
   EXPECT_GT(b.tracks[0].covariance(0, 0) - a.tracks[0].covariance(0, 0), 0.9 * q * q * 0.1);
 }
+
+TEST(TrackerScenario, DetectionVelocityKeepsTwoPassingCyclistsApartAtTwoHertz) {
+  // Two cyclists (CV model) first seen as they pass each other on paths 1.5 m apart,
+  // 6 m/s in opposite directions, at 2 Hz (3 m per frame). Without velocities a newborn
+  // track has no speed, and in the second frame the other cyclist's detection is the
+  // nearer one (2.1 m against 3 m): the ids swap. With the detector's velocities the
+  // first prediction lands on the right one, so each keeps one id.
+  auto run = [](bool use_velocity) {
+    TrackerConfig cfg = nuscenes_preset();
+    cfg.output.skip_newborn = false;
+    for (auto& c : cfg.classes) c.measurement.velocity = use_velocity ? 0.5 : 0.0;
+    Tracker tracker(cfg);
+    std::mt19937 rng(3);
+    std::map<int, std::set<std::int64_t>> ids;
+    for (int f = 0; f < 8; ++f) {
+      const double t = 0.5 * f;
+      std::vector<Detection> dets;
+      for (int o = 0; o < 2; ++o) {
+        const double dir = o == 0 ? 1.0 : -1.0;
+        std::normal_distribution<double> n(0.0, 0.05);
+        Detection d;
+        d.category = Category::Cyclist;
+        d.score = 0.8;
+        d.box = {dir * (-0.75 + 6 * t) + n(rng), o * 1.5 + n(rng), 0.8, 1.8, 0.6, 1.7, o == 0 ? 0.0 : kPi};
+        d.velocity = Eigen::Vector2d(dir * 6.0, 0.0);
+        dets.push_back(d);
+      }
+      for (const auto& r : tracker.step(f, t, dets, EgoPose{}).tracks)
+        if (r.reported && r.detection_index >= 0) ids[r.detection_index].insert(r.id);
+    }
+    return ids;
+  };
+  const auto with = run(true);
+  ASSERT_EQ(with.size(), 2u);
+  EXPECT_EQ(with.at(0).size(), 1u);
+  EXPECT_EQ(with.at(1).size(), 1u);
+  EXPECT_NE(*with.at(0).begin(), *with.at(1).begin());
+  const auto without = run(false);  // the case the velocity is for: ids break without it
+  EXPECT_GT(without.at(0).size() + without.at(1).size(), 2u);
+}
+
+TEST(TrackerScenario, DetectionVelocityIsRotatedWithTheEgoPose) {
+  // The same moving car given in the world frame and from a turned ego: the reported
+  // world speeds agree, which they cannot unless the velocity is rotated with the box.
+  TrackerConfig cfg = nuscenes_preset();
+  for (auto& c : cfg.classes) c.measurement.velocity = 0.3;
+  Tracker world_tracker(cfg), ego_tracker(cfg);
+  const EgoPose pose{5, -2, 0, 1.2};
+  const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
+  for (int f = 0; f < 4; ++f) {
+    const double t = 0.5 * f;
+    Detection d;
+    d.category = Category::Car;
+    d.score = 0.9;
+    d.box = {10 + 8 * t, 3, 0.8, 4.2, 1.8, 1.6, 0.0};
+    d.velocity = Eigen::Vector2d(8, 0);
+    Detection e = d;
+    const double dx = d.box.x - pose.x, dy = d.box.y - pose.y;
+    e.box.x = c * dx + s * dy;
+    e.box.y = -s * dx + c * dy;
+    e.box.yaw = wrap_angle(-pose.yaw);
+    e.velocity = Eigen::Vector2d(c * 8, -s * 8);
+    const FrameResult a = world_tracker.step(f, t, {d}, EgoPose{});
+    const FrameResult b = ego_tracker.step(f, t, {e}, pose);
+    ASSERT_EQ(a.tracks.size(), 1u);
+    ASSERT_EQ(b.tracks.size(), 1u);
+    EXPECT_NEAR(a.tracks[0].speed, b.tracks[0].speed, 1e-6);
+    EXPECT_NEAR(a.tracks[0].speed, 8.0, 0.3);
+  }
+}
+
+TEST(TrackerInput, RejectsNonFiniteDetectionVelocity) {
+  Tracker tracker(nuscenes_preset());
+  Detection d;
+  d.category = Category::Car;
+  d.box = {1, 2, 0.8, 4, 2, 1.5, 0};
+  d.velocity = Eigen::Vector2d(std::nan(""), 0);
+  EXPECT_THROW(tracker.step(0, 0.0, {d}, EgoPose{}), std::invalid_argument);
+}

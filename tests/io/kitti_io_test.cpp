@@ -186,6 +186,8 @@ TEST(ConfigYaml, ShippedExamplesLoad) {
             tracker_config_to_yaml(kitti_preset()));
   EXPECT_EQ(tracker_config_to_yaml(load_tracker_config(std::string(MOT3D_SOURCE_DIR) + "/examples/config/seed.yaml")),
             tracker_config_to_yaml(seed_preset()));
+  EXPECT_EQ(tracker_config_to_yaml(load_tracker_config(std::string(MOT3D_SOURCE_DIR) + "/examples/config/nuscenes.yaml")),
+            tracker_config_to_yaml(nuscenes_preset()));
 }
 
 TEST(ConfigYaml, SeedFieldsRoundTripAndBadValues) {

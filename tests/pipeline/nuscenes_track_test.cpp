@@ -50,6 +50,8 @@ TEST(NuScenesTrack, OneCarAtConstantVelocityIsOneTrackWithItsVelocity) {
     car.rotation = ns::quaternion_of_yaw(std::atan2(-6.0, 8.0));
     car.name = "car";
     car.score = 0.8;
+    // The detector's velocity, absent (NaN, which the devkit allows) in every third sample.
+    car.velocity = k % 3 == 1 ? std::array<double, 2>{std::nan(""), std::nan("")} : std::array<double, 2>{8.0, -6.0};
     ns::SubmissionBox cone = car;  // not a tracking class: ignored
     cone.name = "traffic_cone";
     dets.add_sample(s.token, k == 3 ? std::vector<ns::SubmissionBox>{} : std::vector<ns::SubmissionBox>{car, cone});
@@ -99,8 +101,26 @@ TEST(NuScenesTrack, SyntheticCasesGiveValidSubmissions) {
         EXPECT_TRUE(std::isfinite(b.velocity[0]) && std::isfinite(b.velocity[1]));
       }
     const auto r = mot3d::eval::nuscenes::evaluate_tracking(db, out, all_scenes(db));
-    EXPECT_GT(r.overall.amota, 0.4) << name;  // a regression guard, not the target (docs/nuscenes.md)
+    EXPECT_GT(r.overall.amota, 0.4) << name;  // a regression guard (the target is the next test)
     EXPECT_GT(r.overall.mota, 0.4) << name;
+  }
+}
+
+TEST(NuScenesTrack, BeatsTheCenterPointBaselineInAmota) {
+  // CenterPoint's tracker (greedy centre distance after back-projection by the detector's
+  // velocity), scored with the devkit on these cases: AMOTA 0.742 (basic), 0.771 (dense).
+  MOT3D_REQUIRE_SHARED("reference/nuscenes_synthetic/dense/detections.json");
+  for (const auto& [name, baseline] : std::map<std::string, double>{{"basic", 0.742}, {"dense", 0.771}}) {
+    const std::string dir = mot3d::test::shared_path("reference/nuscenes_synthetic/" + name);
+    const ns::Database db = ns::load_database(dir, "v1.0-synthetic");
+    const ns::Submission dets = ns::read_submission(dir + "/detections.json", ns::SubmissionKind::Detection);
+    const ns::Submission with = mot3d::pipeline::track_nuscenes(db, dets, all_scenes(db), {});
+    EXPECT_GT(mot3d::eval::nuscenes::evaluate_tracking(db, with, all_scenes(db)).overall.amota, baseline) << name;
+    // The detector's velocity is what carries it: without it the same tracker falls below.
+    mot3d::pipeline::NuScenesTrackOptions blind;
+    for (auto& c : blind.config.classes) c.measurement.velocity = 0;
+    const ns::Submission without = mot3d::pipeline::track_nuscenes(db, dets, all_scenes(db), blind);
+    EXPECT_LT(mot3d::eval::nuscenes::evaluate_tracking(db, without, all_scenes(db)).overall.amota, baseline) << name;
   }
 }
 

@@ -52,6 +52,10 @@ struct MeasurementNoise {
   double xy = 0.3;   ///< metres
   double z = 0.3;    ///< metres
   double yaw = 0.3;  ///< radians
+  /// m/s, of a detection's own velocity estimate (Detection::velocity), per axis; 0: such
+  /// estimates are ignored. Used by the CTRV and CV filters (not the seed models): at birth
+  /// it replaces the unknown initial speed, then it is a second measurement at each update.
+  double velocity = 0.0;
 };
 
 /// Initial standard deviations of the unmeasured states at birth.
@@ -143,7 +147,8 @@ struct TrackerConfig {
 /// Cyclist (CV measured better for cyclists on the KITTI train split).
 TrackerConfig kitti_preset();
 /// Paper / seed-code values for nuScenes (2 Hz keyframes): beta 1.35, tau_c 0.45,
-/// gate -4.5, size window 5, termination constant 0.05.
+/// gate -4.5, size window 5, termination constant 0.05; detection velocities used
+/// (MeasurementNoise::velocity 0.5 m/s).
 TrackerConfig nuscenes_preset();
 /// The seed paper's own code on KITTI (quan-dao/track_with_confidence): its filters
 /// (SeedCtrv for Car and Cyclist, SeedCv for Pedestrian) with its per-step noise values,

@@ -60,6 +60,11 @@ struct Detection {
   Category category = Category::Unknown;
   double score = 0;             ///< detector confidence, any monotone scale
   std::optional<Box2D> image_box;
+  /// The detector's own estimate of the object's ground velocity (m/s, planar), in the
+  /// axes of `box`: with an ego pose the tracker rotates it with the box. It is a velocity
+  /// over the ground, not relative to the ego vehicle. Used when the class's
+  /// MeasurementNoise::velocity is > 0 (nuScenes detectors give one; KITTI files do not).
+  std::optional<Eigen::Vector2d> velocity;
 };
 
 /// Rigid 2D pose of the ego vehicle in a world frame: world <- ego.

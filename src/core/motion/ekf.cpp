@@ -108,6 +108,33 @@ void Ekf::update(const MeasVec& z, const MeasMat& R) {
   P_ = 0.5 * (P_ + P_.transpose()).eval();
 }
 
+void Ekf::update_velocity(const Eigen::Vector2d& v, double sigma) {
+  if (is_seed(kind_)) return;
+  const int n = static_cast<int>(x_.size());
+  Eigen::Matrix<double, 2, Eigen::Dynamic, 0, 2, kMaxStates> H = Eigen::Matrix<double, 2, Eigen::Dynamic, 0, 2, kMaxStates>::Zero(2, n);
+  if (kind_ == MotionModelKind::CTRV) {
+    const double c = std::cos(x_(Ctrv::YAW)), s = std::sin(x_(Ctrv::YAW)), sp = x_(Ctrv::V);
+    H(0, Ctrv::V) = c;
+    H(1, Ctrv::V) = s;
+    H(0, Ctrv::YAW) = -sp * s;
+    H(1, Ctrv::YAW) = sp * c;
+  } else {
+    H(0, Cv::VX) = 1;
+    H(1, Cv::VY) = 1;
+  }
+  const Eigen::Vector2d y = v - velocity_xy();
+  const Eigen::Matrix2d R = Eigen::Matrix2d::Identity() * (sigma * sigma);
+  const Eigen::Matrix<double, Eigen::Dynamic, 2, 0, kMaxStates, 2> PHt = P_ * H.transpose();
+  const Eigen::Matrix2d S = H * PHt + R;
+  const Eigen::LLT<Eigen::Matrix2d> llt(S);
+  const Eigen::Matrix<double, Eigen::Dynamic, 2, 0, kMaxStates, 2> K = llt.solve(PHt.transpose()).transpose();
+  x_ += K * y;
+  x_(MYAW) = wrap_angle(x_(MYAW));
+  const StateMat IKH = StateMat::Identity(n, n) - K * H;
+  P_ = IKH * P_ * IKH.transpose() + K * R * K.transpose();
+  P_ = 0.5 * (P_ + P_.transpose()).eval();
+}
+
 double Ekf::speed() const { return velocity_xy().norm(); }
 
 Eigen::Vector2d Ekf::velocity_xy() const {

@@ -37,6 +37,11 @@ class Ekf {
   /// Joseph-form update with measurement z and covariance R. The seed models first turn the
   /// heading by pi when the detection faces the other way, as the seed code does.
   void update(const MeasVec& z, const MeasMat& R);
+  /// Joseph-form update with a measured planar velocity (m/s, ground frame) of standard
+  /// deviation `sigma` per axis: h(x) = velocity_xy(), linearised for CTRV
+  /// (d/dv = heading, d/dyaw = v x heading normal). A sequential update after update(),
+  /// which is exact for independent noise. The seed models ignore it (their code has none).
+  void update_velocity(const Eigen::Vector2d& v, double sigma);
   /// The rate part of the state (everything after x, y, z, yaw), in the model's units.
   StateVec rates() const { return x_.tail(x_.size() - 4); }
   void set_rates(const StateVec& r) { x_.tail(x_.size() - 4) = r; }
