@@ -1,5 +1,6 @@
 #include "mot3d/config.hpp"
 #include "mot3d/config_limits.hpp"
+#include "mot3d/field_error.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -135,48 +136,58 @@ constexpr double kMaxNoise = 1e6;
 }  // namespace
 
 void validate(const TrackerConfig& t) {
-  auto need = [](bool ok, const std::string& what) {
-    if (!ok) throw std::invalid_argument("invalid configuration: " + what);
+  // Each rule names the YAML key it concerns (FieldError), so a file reader can give its line.
+  auto need = [](bool ok, const std::string& field, const std::string& what) {
+    if (!ok) throw FieldError(field, "invalid configuration: " + what);
   };
   for (int i = 0; i < kNumCategories; ++i) {
     const ClassConfig& c = t.classes[static_cast<std::size_t>(i)];
-    const std::string p = std::string(to_string(static_cast<Category>(i))) + ".";
-    need(std::isfinite(c.beta) && c.beta >= 0, p + "beta must be >= 0");
-    need(c.tau_c > 0 && c.tau_c < 1, p + "tau_c must be in (0, 1)");
-    need(std::isfinite(c.gate_log_affinity) && c.gate_log_affinity < 0, p + "gate_log_affinity must be < 0");
-    need(c.size_window >= 1 && c.size_window <= kMaxSizeWindow,
+    const std::string name = to_string(static_cast<Category>(i));
+    const std::string p = name + ".", k = "classes." + name + ".";
+    auto bounded = [&](double v, const std::string& key, bool positive) {
+      need(std::isfinite(v) && (positive ? v > 0 : v >= 0) && v <= kMaxNoise, k + key,
+           p + key + (positive ? " must be in (0, 1e6]" : " must be in [0, 1e6]"));
+    };
+    bounded(c.beta, "beta", false);
+    need(c.tau_c > 0 && c.tau_c < 1, k + "tau_c", p + "tau_c must be in (0, 1)");
+    need(std::isfinite(c.gate_log_affinity) && c.gate_log_affinity < 0, k + "gate_log_affinity",
+         p + "gate_log_affinity must be < 0");
+    need(c.size_window >= 1 && c.size_window <= kMaxSizeWindow, k + "size_window",
          p + "size_window must be in [1, " + std::to_string(kMaxSizeWindow) + "]");
-    need(c.termination_constant > 0, p + "termination_constant must be > 0");
-    need(c.birth_confidence_factor > 0 && c.birth_confidence_factor <= 1,
+    bounded(c.termination_constant, "termination_constant", true);
+    need(c.birth_confidence_factor > 0 && c.birth_confidence_factor <= 1, k + "birth_confidence_factor",
          p + "birth_confidence_factor must be in (0, 1]");
-    need(c.measurement.xy > 0 && c.measurement.z > 0 && c.measurement.yaw > 0,
-         p + "measurement noise must be > 0");
-    need(c.measurement.velocity >= 0, p + "measurement.velocity must be >= 0 (0: not used)");
-    need(c.process.accel >= 0 && c.process.yaw_accel >= 0 && c.process.vertical_accel >= 0 &&
-             c.process.position >= 0 && c.process.yaw >= 0 && c.process.sensor_frame_position >= 0,
-         p + "process noise must be >= 0");
-    need(c.initial.speed > 0 && c.initial.yaw_rate > 0 && c.initial.vertical > 0,
-         p + "initial uncertainty must be > 0");
-    need(c.max_missed_seconds > 0 && c.max_missed_seconds <= kMaxSeconds,
+    bounded(c.measurement.xy, "measurement.xy", true);
+    bounded(c.measurement.z, "measurement.z", true);
+    bounded(c.measurement.yaw, "measurement.yaw", true);
+    bounded(c.measurement.velocity, "measurement.velocity", false);
+    bounded(c.process.accel, "process.accel", false);
+    bounded(c.process.yaw_accel, "process.yaw_accel", false);
+    bounded(c.process.vertical_accel, "process.vertical_accel", false);
+    bounded(c.process.position, "process.position", false);
+    bounded(c.process.yaw, "process.yaw", false);
+    bounded(c.process.sensor_frame_position, "process.sensor_frame_position", false);
+    bounded(c.initial.speed, "initial.speed", true);
+    bounded(c.initial.yaw_rate, "initial.yaw_rate", true);
+    bounded(c.initial.vertical, "initial.vertical", true);
+    need(c.max_missed_seconds > 0 && c.max_missed_seconds <= kMaxSeconds, k + "max_missed_seconds",
          p + "max_missed_seconds must be in (0, 3600]");
-    const double noise[] = {c.measurement.xy, c.measurement.z, c.measurement.yaw, c.measurement.velocity, c.process.accel,
-                            c.process.yaw_accel, c.process.vertical_accel, c.process.position, c.process.yaw,
-                            c.process.sensor_frame_position, c.initial.speed, c.initial.yaw_rate,
-                            c.initial.vertical, c.beta, c.termination_constant};
-    for (double v : noise) need(std::isfinite(v) && v <= kMaxNoise, p + "noise, beta and termination constants must be <= 1e6");
     const StepNoise& s = c.step;
-    need(std::isfinite(s.step_seconds) && s.step_seconds > 0, p + "step.seconds must be > 0");
-    bool step_ok = s.initial_rate > 0 && s.process_speed >= 0;
-    for (int k = 0; k < 4; ++k) {
-      const std::size_t u = static_cast<std::size_t>(k);
-      step_ok = step_ok && s.initial[u] > 0 && s.measurement[u] > 0 && s.process[u] >= 0 && s.process_rate[u] >= 0;
+    need(std::isfinite(s.step_seconds) && s.step_seconds > 0, k + "step.seconds", p + "step.seconds must be > 0");
+    bounded(s.initial_rate, "step.initial_rate", true);
+    bounded(s.process_speed, "step.process_speed", false);
+    for (int u = 0; u < 4; ++u) {
+      const std::size_t j = static_cast<std::size_t>(u);
+      bounded(s.initial[j], "step.initial", true);
+      bounded(s.measurement[j], "step.measurement", true);
+      bounded(s.process[j], "step.process", false);
+      bounded(s.process_rate[j], "step.process_rate", false);
     }
-    need(step_ok, p + "step variances must be > 0 (initial, measurement) and >= 0 (process)");
   }
-  need(t.history_length >= 2 && t.history_length <= kMaxHistoryLength,
+  need(t.history_length >= 2 && t.history_length <= kMaxHistoryLength, "history_length",
        "history_length must be in [2, " + std::to_string(kMaxHistoryLength) + "]");
-  need(t.max_dt > 0 && t.max_dt <= kMaxSeconds, "max_dt must be in (0, 3600] s");
-  need(t.predict_dt > 0 && t.predict_dt <= kMaxSeconds, "predict_dt must be in (0, 3600] s");
+  need(t.max_dt > 0 && t.max_dt <= kMaxSeconds, "max_dt", "max_dt must be in (0, 3600] s");
+  need(t.predict_dt > 0 && t.predict_dt <= kMaxSeconds, "predict_dt", "predict_dt must be in (0, 3600] s");
 }
 
 }  // namespace mot3d

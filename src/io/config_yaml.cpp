@@ -1,6 +1,7 @@
 #include "mot3d/io/config_yaml.hpp"
 
 #include "mot3d/config_limits.hpp"
+#include "mot3d/field_error.hpp"
 #include "mot3d/io/errors.hpp"
 #include "mot3d/io/yaml_reader.hpp"
 #include "mot3d/names.hpp"
@@ -148,8 +149,15 @@ TrackerConfig apply_tracker_config_yaml(const TrackerConfig& base, const std::st
   apply_root(r, t);
   try {
     validate(t);
-  } catch (const std::invalid_argument& e) {
-    r.fail_file(e.what());
+  } catch (const FieldError& e) {
+    // A class's field may have been set for every class at once under `classes.all`.
+    std::vector<std::string> keys{e.field()};
+    const std::string cls = "classes.";
+    if (e.field().rfind(cls, 0) == 0) {
+      const auto dot = e.field().find('.', cls.size());
+      if (dot != std::string::npos) keys.push_back(cls + "all" + e.field().substr(dot));
+    }
+    r.fail_field(keys, e.what());
   }
   return t;
 }

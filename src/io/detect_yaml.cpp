@@ -1,5 +1,7 @@
 #include "mot3d/io/detect_yaml.hpp"
 
+#include "mot3d/field_error.hpp"
+
 #include "mot3d/io/input_file.hpp"
 #include "mot3d/io/limits.hpp"
 #include "mot3d/io/yaml_reader.hpp"
@@ -162,8 +164,8 @@ DetectFileConfig apply_detect_config_yaml(const DetectFileConfig& base, const st
   try {
     detect::validate(out.detector);
     detect::validate(out.odometry);
-  } catch (const std::invalid_argument& e) {
-    throw ParseError(name, 0, e.what());
+  } catch (const FieldError& e) {
+    r.fail_field({e.field()}, e.what());
   }
   return out;
 }

@@ -1,5 +1,6 @@
 #include "mot3d/io/yaml_reader.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -37,6 +38,30 @@ void YamlReader::fail(const YAML::Node& n, const std::string& key, const std::st
 }
 
 void YamlReader::fail_file(const std::string& message) const { throw ParseError(name_, 0, message); }
+
+void YamlReader::fail_field(const std::vector<std::string>& keys, const std::string& message) const {
+  for (const std::string& dotted : keys) {
+    YAML::Node n;
+    n.reset(root_);  // reset rebinds; Node::operator= would assign into the tree
+    bool found = n.IsDefined();
+    std::size_t start = 0;
+    while (found && start <= dotted.size()) {
+      const std::size_t dot = std::min(dotted.find('.', start), dotted.size());
+      const std::string part = dotted.substr(start, dot - start);
+      start = dot + 1;
+      const bool index = !part.empty() && part.size() <= 9 && part.find_first_not_of("0123456789") == std::string::npos;
+      const YAML::Node& here = n;  // const access never inserts
+      // Copy-constructed: assigning a missing key's (invalid) node would throw.
+      const YAML::Node child = here.IsMap() ? here[part]
+                               : here.IsSequence() && index && std::stoul(part) < here.size() ? here[std::stoul(part)]
+                                                                                              : YAML::Node();
+      found = child.IsDefined() && !child.IsNull();
+      if (found) n.reset(child);
+    }
+    if (found) throw ParseError(name_, line_of(n), "key '" + dotted + "': " + message);
+  }
+  throw ParseError(name_, 0, message);
+}
 
 double YamlReader::number(const YAML::Node& n, const std::string& key, NumberRange range) const {
   if (!n.IsDefined() || !n.IsScalar()) fail(n, key, "expected a number");

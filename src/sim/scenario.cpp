@@ -1,5 +1,7 @@
 #include "mot3d/sim/scenario.hpp"
 
+#include "mot3d/field_error.hpp"
+
 #include "mot3d/angles.hpp"
 
 #include <algorithm>
@@ -98,61 +100,65 @@ int Scenario::num_frames() const {
 
 namespace {
 
-void require(bool ok, const std::string& what) {
-  if (!ok) throw std::invalid_argument(what);
+// Each rule names the YAML key it concerns (FieldError), so the scenario reader can give
+// its line. Actors and static objects are named by their list ("actors", "static"): one
+// item of the file may stand for several (repeat).
+void require(bool ok, const std::string& field, const std::string& what) {
+  if (!ok) throw FieldError(field, what);
 }
 
-void validate_motion(const Motion& m, const std::string& who) {
-  require(std::isfinite(m.start.x) && std::isfinite(m.start.y) && std::isfinite(m.start.yaw),
+void validate_motion(const Motion& m, const std::string& field, const std::string& who) {
+  require(std::isfinite(m.start.x) && std::isfinite(m.start.y) && std::isfinite(m.start.yaw), field,
           who + ": start pose must be finite");
-  require(m.speed >= 0 && std::isfinite(m.speed), who + ": speed must be >= 0");
-  require(m.despawn_time >= m.spawn_time, who + ": despawn time before spawn time");
+  require(m.speed >= 0 && std::isfinite(m.speed), field, who + ": speed must be >= 0");
+  require(m.despawn_time >= m.spawn_time, field, who + ": despawn time before spawn time");
   for (const auto& s : m.segments) {
-    require(s.duration > 0 && std::isfinite(s.duration), who + ": segment duration must be > 0");
-    require(!s.speed || *s.speed >= 0, who + ": segment speed must be >= 0");
+    require(s.duration > 0 && std::isfinite(s.duration), field, who + ": segment duration must be > 0");
+    require(!s.speed || *s.speed >= 0, field, who + ": segment speed must be >= 0");
   }
 }
 
 }  // namespace
 
 void validate(const Scenario& s) {
-  require(s.duration > 0, "duration must be > 0");
-  require(s.frame_rate > 0 && s.frame_rate <= 1000, "frame rate must be in (0, 1000] Hz");
-  require(s.num_frames() <= 100000, "too many frames (duration x frame rate > 100000)");
-  validate_motion(s.ego, "ego");
+  require(s.duration > 0, "duration_s", "duration must be > 0");
+  require(s.frame_rate > 0 && s.frame_rate <= 1000, "frame_rate_hz", "frame rate must be in (0, 1000] Hz");
+  require(s.num_frames() <= 100000, "duration_s", "too many frames (duration x frame rate > 100000)");
+  validate_motion(s.ego, "ego", "ego");
   for (const auto& a : s.actors) {
-    require(a.l > 0 && a.w > 0 && a.h > 0, "actor " + a.name + ": size must be > 0");
-    validate_motion(a.motion, "actor " + a.name);
+    require(a.l > 0 && a.w > 0 && a.h > 0, "actors", "actor " + a.name + ": size must be > 0");
+    validate_motion(a.motion, "actors", "actor " + a.name);
   }
   for (const auto& o : s.statics)
-    require(o.l > 0 && o.w > 0 && o.h > 0, "static " + o.name + ": size must be > 0");
+    require(o.l > 0 && o.w > 0 && o.h > 0, "static", "static " + o.name + ": size must be > 0");
   const auto& L = s.lidar;
-  require(L.beams >= 1 && L.beams <= 512, "lidar beams must be in [1, 512]");
-  require(L.elevation_max >= L.elevation_min, "lidar elevation max < min");
-  require(L.elevation_min > -kPi / 2 && L.elevation_max < kPi / 2, "lidar elevations within +-90 deg");
-  require(L.azimuth_step > 1e-4 && L.azimuth_step <= kPi, "lidar azimuth step out of range");
-  require(L.max_range > L.min_range && L.min_range >= 0, "lidar ranges: need 0 <= min < max");
-  require(L.height > 0, "lidar height must be > 0");
-  require(L.range_noise >= 0, "lidar range noise must be >= 0");
-  require(L.dropout >= 0 && L.dropout <= 1, "lidar dropout must be in [0, 1]");
+  require(L.beams >= 1 && L.beams <= 512, "lidar.beams", "lidar beams must be in [1, 512]");
+  require(L.elevation_max >= L.elevation_min, "lidar.elevation_max_deg", "lidar elevation max < min");
+  require(L.elevation_min > -kPi / 2 && L.elevation_max < kPi / 2, "lidar.elevation_min_deg",
+          "lidar elevations within +-90 deg");
+  require(L.azimuth_step > 1e-4 && L.azimuth_step <= kPi, "lidar.azimuth_step_deg", "lidar azimuth step out of range");
+  require(L.max_range > L.min_range && L.min_range >= 0, "lidar.max_range_m", "lidar ranges: need 0 <= min < max");
+  require(L.height > 0, "lidar.height_m", "lidar height must be > 0");
+  require(L.range_noise >= 0, "lidar.range_noise_m", "lidar range noise must be >= 0");
+  require(L.dropout >= 0 && L.dropout <= 1, "lidar.dropout", "lidar dropout must be in [0, 1]");
   const auto& C = s.camera;
-  require(C.fov > 0 && C.fov < kPi, "camera fov must be in (0, 180) deg");
-  require(C.focal > 0 && C.width > 0 && C.height > 0, "camera focal, width, height must be > 0");
-  require(s.labels.max_range > 0, "labels max range must be > 0");
+  require(C.fov > 0 && C.fov < kPi, "camera.fov_deg", "camera fov must be in (0, 180) deg");
+  require(C.focal > 0 && C.width > 0 && C.height > 0, "camera", "camera focal, width, height must be > 0");
+  require(s.labels.max_range > 0, "labels.max_range_m", "labels max range must be > 0");
   require(s.detector.fp_range_max >= s.detector.fp_range_min && s.detector.fp_range_min >= 0,
-          "detector false positive range: need 0 <= min <= max");
+          "detector.false_positive_range_m", "detector false positive range: need 0 <= min <= max");
   for (const auto& d : s.detector.classes) {
-    require(d.p_max >= 0 && d.p_max <= 1, "detector p_max must be in [0, 1]");
-    require(d.points_half > 0, "detector points_half must be > 0");
-    require(d.min_points >= 0, "detector min_points must be >= 0");
+    require(d.p_max >= 0 && d.p_max <= 1, "detector", "detector p_max must be in [0, 1]");
+    require(d.points_half > 0, "detector", "detector points_half must be > 0");
+    require(d.min_points >= 0, "detector", "detector min_points must be >= 0");
     require(d.position_sigma >= 0 && d.position_sigma_per_m >= 0 && d.size_sigma_rel >= 0 &&
                 d.yaw_sigma >= 0 && d.yaw_sigma_per_m >= 0 && d.score_noise >= 0,
-            "detector noise levels must be >= 0");
-    require(d.flip_probability >= 0 && d.flip_probability <= 1, "detector flip probability in [0, 1]");
-    require(d.false_positives_per_frame >= 0 && d.false_positives_per_frame <= 100,
+            "detector", "detector noise levels must be >= 0");
+    require(d.flip_probability >= 0 && d.flip_probability <= 1, "detector", "detector flip probability in [0, 1]");
+    require(d.false_positives_per_frame >= 0 && d.false_positives_per_frame <= 100, "detector",
             "detector false positives per frame in [0, 100]");
-    require(d.fp_score_min <= d.fp_score_max, "detector false positive score: min > max");
-    require(d.score_error_scale > 0, "detector score error scale must be > 0");
+    require(d.fp_score_min <= d.fp_score_max, "detector", "detector false positive score: min > max");
+    require(d.score_error_scale > 0, "detector", "detector score error scale must be > 0");
   }
 }
 

@@ -3,6 +3,7 @@
 #include "mot3d/sim/scenario_yaml.hpp"
 
 #include "mot3d/angles.hpp"
+#include "mot3d/field_error.hpp"
 #include "mot3d/io/errors.hpp"
 #include "mot3d/io/yaml_reader.hpp"
 
@@ -230,8 +231,8 @@ Scenario from_root(const YamlReader& r) {
   top.finish();
   try {
     validate(s);
-  } catch (const std::invalid_argument& e) {
-    r.fail_file(e.what());
+  } catch (const FieldError& e) {
+    r.fail_field({e.field()}, e.what());
   }
   return s;
 }

@@ -56,7 +56,13 @@ TEST(DetectYaml, BadInputNamesFileAndLine) {
   expect_error("detector:\n  ground: {method: flat}\n", "bad.yaml:2: key 'detector.ground.method': ground.method must be ransac_bands or morphological");
   expect_error("detector:\n  voxel_leaf_m: abc\n", "bad.yaml:2: key 'detector.voxel_leaf_m': expected a number, not 'abc'");
   expect_error("detector:\n  preset: hdl128\n", "bad.yaml:2: key 'detector.preset': unknown detector preset 'hdl128' (hdl64 or vlp32)");
-  expect_error("detector:\n  ground: {band_edges_m: [0, 10, 5]}\n", "bad.yaml:0: detector.ground.band_edges_m must increase");
+  // Rules checked after reading point at the line that set the field, not at line 0.
+  expect_error("detector:\n  ground: {band_edges_m: [0, 10, 5]}\n",
+               "bad.yaml:2: key 'detector.ground.band_edges_m': detector.ground.band_edges_m must increase");
+  expect_error("detector:\n  crop:\n    min_range_m: 1\n    max_range_m: 0.5\n",
+               "bad.yaml:4: key 'detector.crop.max_range_m': detector.crop: need 0 <= min_range_m < max_range_m");
+  expect_error("odometry:\n  voxel_leaf_m: 0.5\n  ndt_step_m: 0\n",
+               "bad.yaml:3: key 'odometry.ndt_step_m': odometry.ndt_step_m must be > 0");
   expect_error("tracker: {}\n", "bad.yaml:1: unknown key 'tracker' (known: detector, odometry)");
   expect_error("odometry: {method: icp}\n", "bad.yaml:1: key 'odometry.method': odometry.method must be ndt or gicp");
 }

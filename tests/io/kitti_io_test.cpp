@@ -205,8 +205,21 @@ TEST(ConfigYaml, SeedFieldsRoundTripAndBadValues) {
             std::string::npos);
   EXPECT_NE(expect_parse_error([] {
               apply_tracker_config_yaml(seed_preset(), "classes:\n  Car:\n    step: {measurement: [0, 1, 1, 1]}\n", "x.yaml");
-            }).find("step variances must be > 0"),
+            }).find("x.yaml:3: key 'classes.Car.step.measurement': invalid configuration: Car.step.measurement must be in (0, 1e6]"),
             std::string::npos);
+}
+
+TEST(ConfigYaml, RulesCheckedAfterReadingNameTheLineOfTheField) {
+  // validate() runs on the whole configuration; its FieldError is mapped back to the line.
+  EXPECT_EQ(expect_parse_error([] { apply_tracker_config_yaml(kitti_preset(), "solver: greedy\nclasses:\n  Car:\n    beta: -3\n", "x.yaml"); }),
+            "x.yaml:4: key 'classes.Car.beta': invalid configuration: Car.beta must be in [0, 1e6]");
+  // Set for every class under `all`: the line of the `all` entry.
+  EXPECT_EQ(expect_parse_error([] { apply_tracker_config_yaml(kitti_preset(), "classes:\n  all:\n    tau_c: 1.5\n", "x.yaml"); }),
+            "x.yaml:3: key 'classes.all.tau_c': invalid configuration: Car.tau_c must be in (0, 1)");
+  EXPECT_EQ(expect_parse_error([] {
+              apply_tracker_config_yaml(kitti_preset(), "classes:\n  Pedestrian:\n    measurement: {xy: 0.3, velocity: -1}\n", "x.yaml");
+            }),
+            "x.yaml:3: key 'classes.Pedestrian.measurement.velocity': invalid configuration: Pedestrian.measurement.velocity must be in [0, 1e6]");
 }
 
 TEST(Poses, ReadWriteAndErrors) {

@@ -119,6 +119,10 @@ TEST(ScenarioErrors, NameFileAndLine) {
   EXPECT_EQ(error_of(frac).rfind("s.yaml:1: key 'lidar.beams': expected an integer", 0), 0u) << error_of(frac);
   const std::string list = "static:\n  - {size_m: [1, 2]}\n";
   EXPECT_EQ(error_of(list).rfind("s.yaml:2: key 'static[0].size_m': expected a list of 3 numbers", 0), 0u) << error_of(list);
+  // Rules checked after reading (sim::validate) point at the line of the field too.
+  const std::string frames = "name: x\nduration_s: 1000\nframe_rate_hz: 1000\n";
+  EXPECT_EQ(error_of(frames).rfind("s.yaml:2: key 'duration_s': too many frames (duration x frame rate > 100000)", 0), 0u)
+      << error_of(frames);
   const std::string range = "lidar: {min_range_m: 50, max_range_m: 10}\n";
   EXPECT_EQ(error_of(range).rfind("s.yaml:1: key 'lidar.max_range_m': must be > min_range_m", 0), 0u) << error_of(range);
 }

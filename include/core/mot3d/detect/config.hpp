@@ -4,9 +4,12 @@
 // x forward, y left, z up, origin at the LiDAR; metres, degrees where the name says so.
 #pragma once
 
+#include "mot3d/field_error.hpp"
+
 #include <array>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace mot3d::detect {
@@ -121,48 +124,58 @@ inline DetectorConfig detector_preset(const std::string& name) {
   throw std::invalid_argument("unknown detector preset '" + name + "' (hdl64 or vlp32)");
 }
 
-/// Throws std::invalid_argument naming the first bad field.
+/// Throws mot3d::FieldError naming the first bad field (its YAML key under `detector`).
 inline void validate(const DetectorConfig& c) {
-  auto need = [](bool ok, const char* what) {
-    if (!ok) throw std::invalid_argument(std::string("detector.") + what);
+  auto need = [](bool ok, const std::string& field, const char* what) {
+    if (!ok) throw FieldError("detector." + field, std::string("detector.") + what);
   };
-  need(c.crop.min_range_m >= 0 && c.crop.max_range_m > c.crop.min_range_m, "crop: need 0 <= min_range_m < max_range_m");
-  need(c.crop.max_z_m > c.crop.min_z_m, "crop: need min_z_m < max_z_m");
-  need(c.voxel_leaf_m >= 0 && c.voxel_leaf_m <= 2, "voxel_leaf_m must be in [0, 2] m");
-  need(c.ground.sectors >= 1 && c.ground.sectors <= 360, "ground.sectors must be in [1, 360]");
-  need(c.ground.band_edges_m.size() >= 2, "ground.band_edges_m needs at least two edges");
+  need(c.crop.min_range_m >= 0 && c.crop.max_range_m > c.crop.min_range_m, "crop.max_range_m",
+       "crop: need 0 <= min_range_m < max_range_m");
+  need(c.crop.max_z_m > c.crop.min_z_m, "crop.max_z_m", "crop: need min_z_m < max_z_m");
+  need(c.voxel_leaf_m >= 0 && c.voxel_leaf_m <= 2, "voxel_leaf_m", "voxel_leaf_m must be in [0, 2] m");
+  need(c.ground.sectors >= 1 && c.ground.sectors <= 360, "ground.sectors", "ground.sectors must be in [1, 360]");
+  need(c.ground.band_edges_m.size() >= 2, "ground.band_edges_m", "ground.band_edges_m needs at least two edges");
   for (std::size_t i = 1; i < c.ground.band_edges_m.size(); ++i)
-    need(c.ground.band_edges_m[i] > c.ground.band_edges_m[i - 1], "ground.band_edges_m must increase");
-  need(c.ground.distance_threshold_m > 0, "ground.distance_threshold_m must be > 0");
-  need(c.ground.max_slope_deg > 0 && c.ground.max_slope_deg < 60, "ground.max_slope_deg must be in (0, 60)");
-  need(c.ground.ransac_iterations >= 1, "ground.ransac_iterations must be >= 1");
-  need(c.ground.min_cell_points >= 3, "ground.min_cell_points must be >= 3");
-  need(c.ground.pmf_cell_m > 0 && c.ground.pmf_max_window_m >= c.ground.pmf_cell_m,
+    need(c.ground.band_edges_m[i] > c.ground.band_edges_m[i - 1], "ground.band_edges_m", "ground.band_edges_m must increase");
+  need(c.ground.distance_threshold_m > 0, "ground.distance_threshold_m", "ground.distance_threshold_m must be > 0");
+  need(c.ground.max_slope_deg > 0 && c.ground.max_slope_deg < 60, "ground.max_slope_deg",
+       "ground.max_slope_deg must be in (0, 60)");
+  need(c.ground.ransac_iterations >= 1, "ground.ransac_iterations", "ground.ransac_iterations must be >= 1");
+  need(c.ground.min_cell_points >= 3, "ground.min_cell_points", "ground.min_cell_points must be >= 3");
+  need(c.ground.pmf_cell_m > 0 && c.ground.pmf_max_window_m >= c.ground.pmf_cell_m, "ground.pmf_cell_m",
        "ground: need 0 < pmf_cell_m <= pmf_max_window_m");
-  need(c.cluster.tolerance_m > 0 && c.cluster.min_tolerance_m > 0 && c.cluster.max_tolerance_m >= c.cluster.min_tolerance_m,
-       "cluster: tolerances must be > 0 and max_tolerance_m >= min_tolerance_m");
-  need(c.cluster.tolerance_per_m >= 0, "cluster.tolerance_per_m must be >= 0");
-  need(c.cluster.min_points >= 1 && c.cluster.max_points >= c.cluster.min_points,
+  need(c.cluster.tolerance_m > 0, "cluster.tolerance_m", "cluster.tolerance_m must be > 0");
+  need(c.cluster.min_tolerance_m > 0 && c.cluster.max_tolerance_m >= c.cluster.min_tolerance_m, "cluster.min_tolerance_m",
+       "cluster: need 0 < min_tolerance_m <= max_tolerance_m");
+  need(c.cluster.tolerance_per_m >= 0, "cluster.tolerance_per_m", "cluster.tolerance_per_m must be >= 0");
+  need(c.cluster.min_points >= 1 && c.cluster.max_points >= c.cluster.min_points, "cluster.min_points",
        "cluster: need 1 <= min_points <= max_points");
-  for (const ClassShape* s : {&c.classify.car, &c.classify.pedestrian, &c.classify.cyclist}) {
-    need(s->length_m[0] >= 0 && s->length_m[1] > s->length_m[0] && s->width_m[1] > s->width_m[0] &&
-             s->height_m[1] > s->height_m[0],
-         "classify: each [min, max] window must have min < max");
-    need(s->prior_lwh_m[0] > 0 && s->prior_lwh_m[1] > 0 && s->prior_lwh_m[2] > 0, "classify: priors must be > 0");
-    need(s->full_score_points > 0, "classify: full_score_points must be > 0");
+  const std::pair<const char*, const ClassShape*> shapes[] = {
+      {"Car", &c.classify.car}, {"Pedestrian", &c.classify.pedestrian}, {"Cyclist", &c.classify.cyclist}};
+  for (const auto& [name, s] : shapes) {
+    const std::string k = std::string("classify.") + name + ".";
+    need(s->length_m[0] >= 0 && s->length_m[1] > s->length_m[0], k + "length_m", "classify: each [min, max] window must have min < max");
+    need(s->width_m[1] > s->width_m[0], k + "width_m", "classify: each [min, max] window must have min < max");
+    need(s->height_m[1] > s->height_m[0], k + "height_m", "classify: each [min, max] window must have min < max");
+    need(s->prior_lwh_m[0] > 0 && s->prior_lwh_m[1] > 0 && s->prior_lwh_m[2] > 0, k + "prior_lwh_m",
+         "classify: priors must be > 0");
+    need(s->full_score_points > 0, k + "full_score_points", "classify: full_score_points must be > 0");
   }
-  need(c.classify.min_score > 0 && c.classify.min_score <= 1, "classify.min_score must be in (0, 1]");
+  need(c.classify.min_score > 0 && c.classify.min_score <= 1, "classify.min_score", "classify.min_score must be in (0, 1]");
 }
 
+/// Throws mot3d::FieldError naming the first bad field (its YAML key under `odometry`).
 inline void validate(const OdometryConfig& c) {
-  auto need = [](bool ok, const char* what) {
-    if (!ok) throw std::invalid_argument(std::string("odometry.") + what);
+  auto need = [](bool ok, const std::string& field, const char* what) {
+    if (!ok) throw FieldError("odometry." + field, std::string("odometry.") + what);
   };
-  need(c.voxel_leaf_m > 0, "voxel_leaf_m must be > 0");
-  need(c.max_range_m > c.min_range_m && c.min_range_m >= 0, "need 0 <= min_range_m < max_range_m");
-  need(c.ndt_resolution_m > 0 && c.ndt_step_m > 0, "ndt_resolution_m and ndt_step_m must be > 0");
-  need(c.gicp_max_correspondence_m > 0, "gicp_max_correspondence_m must be > 0");
-  need(c.max_iterations >= 1 && c.epsilon_m > 0, "need max_iterations >= 1 and epsilon_m > 0");
+  need(c.voxel_leaf_m > 0, "voxel_leaf_m", "voxel_leaf_m must be > 0");
+  need(c.max_range_m > c.min_range_m && c.min_range_m >= 0, "max_range_m", "need 0 <= min_range_m < max_range_m");
+  need(c.ndt_resolution_m > 0, "ndt_resolution_m", "ndt_resolution_m must be > 0");
+  need(c.ndt_step_m > 0, "ndt_step_m", "ndt_step_m must be > 0");
+  need(c.gicp_max_correspondence_m > 0, "gicp_max_correspondence_m", "gicp_max_correspondence_m must be > 0");
+  need(c.max_iterations >= 1, "max_iterations", "need max_iterations >= 1");
+  need(c.epsilon_m > 0, "epsilon_m", "need epsilon_m > 0");
 }
 
 }  // namespace mot3d::detect

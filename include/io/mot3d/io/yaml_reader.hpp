@@ -37,6 +37,10 @@ class YamlReader {
   [[noreturn]] void fail(const YAML::Node& n, const std::string& key, const std::string& message) const;
   /// "name:0: message", for what concerns the whole file.
   [[noreturn]] void fail_file(const std::string& message) const;
+  /// For a rule checked after reading (mot3d::FieldError): "name:line: message" at the line
+  /// of the first of `keys` (dotted paths, list items by index) that the file sets; at line
+  /// 0 when it sets none of them (the value came from a preset or default).
+  [[noreturn]] void fail_field(const std::vector<std::string>& keys, const std::string& message) const;
 
   /// Whole-scalar finite number within `range`.
   double number(const YAML::Node& n, const std::string& key, NumberRange range = {}) const;
