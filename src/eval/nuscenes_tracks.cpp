@@ -153,12 +153,10 @@ Tracks build_tracks(const ns::Database& db, const ns::Submission& sub, const std
   std::vector<char> evaluated(db.samples.size(), 0);
   for (int s : scenes)
     for (int smp : db.scenes[static_cast<std::size_t>(s)].samples) evaluated[static_cast<std::size_t>(smp)] = 1;
-  for (const ns::Token& t : sub.samples) {
-    const int i = db.sample_index(t);
-    if (i < 0) throw std::invalid_argument("submission sample " + t.str() + " is not in the database");
-    if (strict_sample_set && !evaluated[static_cast<std::size_t>(i)])
-      throw std::invalid_argument("submission sample " + t.str() + " is not in the evaluated scenes");
-  }
+  const std::vector<int> known = ns::submission_sample_indices(db, sub);
+  for (std::size_t k = 0; k < known.size(); ++k)
+    if (strict_sample_set && !evaluated[static_cast<std::size_t>(known[k])])
+      throw std::invalid_argument("submission sample " + sub.samples[k].str() + " is not in the evaluated scenes");
 
   // Category -> tracking class, once.
   std::vector<int> category_class(db.categories.size(), -1);

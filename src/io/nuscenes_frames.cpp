@@ -40,4 +40,31 @@ EgoPose ego_pose_of(const LidarKeyframe& kf) {
   return p;
 }
 
+namespace {
+
+Eigen::Isometry3d rigid(const Vec3& t, const Quat& q) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
+  T.translation() = Eigen::Vector3d(t[0], t[1], t[2]);
+  return T;
+}
+
+}  // namespace
+
+Eigen::Isometry3d global_from_ego(const LidarKeyframe& kf) { return rigid(kf.ego_translation, kf.ego_rotation); }
+
+Eigen::Isometry3d ego_from_sensor(const LidarKeyframe& kf) { return rigid(kf.sensor_translation, kf.sensor_rotation); }
+
+Box3D to_ego(const Box3D& b, const LidarKeyframe& kf) {
+  const Eigen::Isometry3d ego_from_global = global_from_ego(kf).inverse();
+  const Eigen::Vector3d c = ego_from_global * Eigen::Vector3d(b.x, b.y, b.z);
+  const Eigen::Vector3d heading = ego_from_global.linear() * Eigen::Vector3d(std::cos(b.yaw), std::sin(b.yaw), 0.0);
+  Box3D e = b;
+  e.x = c.x();
+  e.y = c.y();
+  e.z = c.z();
+  e.yaw = wrap_angle(std::atan2(heading.y(), heading.x()));
+  return e;
+}
+
 }  // namespace mot3d::io::nuscenes

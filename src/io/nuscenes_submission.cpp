@@ -286,4 +286,15 @@ void write_tracking_submission(const std::string& path, const Submission& sub) {
   write_file_atomic(path, tracking_submission_json(sub));
 }
 
+std::vector<int> submission_sample_indices(const Database& db, const Submission& submission) {
+  std::vector<int> out;
+  out.reserve(submission.samples.size());
+  for (const Token& t : submission.samples) {
+    const int i = db.sample_index(t);
+    if (i < 0) throw std::invalid_argument("submission sample " + t.str() + " is not in the database");
+    out.push_back(i);
+  }
+  return out;
+}
+
 }  // namespace mot3d::io::nuscenes

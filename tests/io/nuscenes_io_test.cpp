@@ -3,7 +3,9 @@
 #include "mot3d/io/errors.hpp"
 #include "mot3d/io/nuscenes_db.hpp"
 #include "mot3d/io/nuscenes_frames.hpp"
+#include "mot3d/ego_pose.hpp"
 #include "mot3d/io/nuscenes_submission.hpp"
+#include "nuscenes_tiny_db.hpp"
 #include "nuscenes_tokens.hpp"
 #include "shared_data.hpp"
 
@@ -21,74 +23,7 @@ std::string tok(int kind, int i) { return mot3d::test::token_text(kind, i); }
 
 void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
-// A two-scene database: 3 + 2 samples, LIDAR_TOP keyframes, a CAM_FRONT keyframe and a
-// LIDAR_TOP sweep (whose poses must not be used), rows of sample/sample_data shuffled.
-std::string tiny_db(const std::string& name) {
-  const std::string root = mot3d::test::temp_dir(name), v = root + "/v1.0-tiny";
-  std::filesystem::create_directories(v);
-  write(v + "/category.json", "[{\"token\":\"" + tok(1, 0) + "\",\"name\":\"vehicle.car\",\"description\":\"\"},"
-                              "{\"token\":\"" + tok(1, 1) + "\",\"name\":\"static_object.bicycle_rack\",\"description\":\"\",\"index\":3}]");
-  write(v + "/attribute.json", "[{\"token\":\"" + tok(2, 0) + "\",\"name\":\"vehicle.moving\",\"description\":\"\"}]");
-  write(v + "/visibility.json", "[{\"token\":\"4\",\"level\":\"v80-100\",\"description\":\"\"}]");
-  write(v + "/sensor.json", "[{\"token\":\"" + tok(3, 0) + "\",\"channel\":\"LIDAR_TOP\",\"modality\":\"lidar\"},"
-                            "{\"token\":\"" + tok(3, 1) + "\",\"channel\":\"CAM_FRONT\",\"modality\":\"camera\"}]");
-  write(v + "/calibrated_sensor.json",
-        "[{\"token\":\"" + tok(4, 0) + "\",\"sensor_token\":\"" + tok(3, 0) +
-            "\",\"translation\":[0.9,0,1.8],\"rotation\":[1,0,0,0],\"camera_intrinsic\":[]},"
-            "{\"token\":\"" + tok(4, 1) + "\",\"sensor_token\":\"" + tok(3, 1) +
-            "\",\"translation\":[1.5,0,1.5],\"rotation\":[0.5,-0.5,0.5,-0.5],\"camera_intrinsic\":[[1,0,0],[0,1,0],[0,0,1]]}]");
-  write(v + "/scene.json",
-        "[{\"token\":\"" + tok(5, 0) + "\",\"log_token\":\"" + tok(6, 0) + "\",\"nbr_samples\":3,\"first_sample_token\":\"" +
-            tok(7, 0) + "\",\"last_sample_token\":\"" + tok(7, 2) + "\",\"name\":\"scene-a\",\"description\":\"x\"},"
-            "{\"token\":\"" + tok(5, 1) + "\",\"log_token\":\"" + tok(6, 0) + "\",\"nbr_samples\":2,\"first_sample_token\":\"" +
-            tok(7, 3) + "\",\"last_sample_token\":\"" + tok(7, 4) + "\",\"name\":\"scene-b\",\"description\":\"\"}]");
-  auto sample = [&](int i, int scene, int prev, int next) {
-    return "{\"token\":\"" + tok(7, i) + "\",\"timestamp\":" + std::to_string(1000000 + 500000 * i) + ",\"prev\":\"" +
-           (prev < 0 ? "" : tok(7, prev)) + "\",\"next\":\"" + (next < 0 ? "" : tok(7, next)) + "\",\"scene_token\":\"" +
-           tok(5, scene) + "\"}";
-  };
-  write(v + "/sample.json", "[\n" + sample(2, 0, 1, -1) + ",\n" + sample(0, 0, -1, 1) + ",\n" + sample(4, 1, 3, -1) + ",\n" +
-                                sample(1, 0, 0, 2) + ",\n" + sample(3, 1, -1, 4) + "\n]\n");
-  std::string sd = "[", ep = "[";
-  int d = 0;
-  auto data = [&](int smp, int calib, bool key, double x) {
-    if (d) {
-      sd += ",\n";
-      ep += ",\n";
-    }
-    sd += "{\"token\":\"" + tok(8, d) + "\",\"sample_token\":\"" + tok(7, smp) + "\",\"ego_pose_token\":\"" + tok(9, d) +
-          "\",\"calibrated_sensor_token\":\"" + tok(4, calib) + "\",\"timestamp\":" + std::to_string(1000000 + 500000 * smp) +
-          ",\"fileformat\":\"pcd\",\"is_key_frame\":" + (key ? "true" : "false") +
-          ",\"height\":0,\"width\":0,\"filename\":\"samples/LIDAR_TOP/" + tok(8, d) + ".pcd.bin\",\"prev\":\"\",\"next\":\"\"}";
-    ep += "{\"token\":\"" + tok(9, d) + "\",\"timestamp\":1,\"rotation\":[0.7071067811865476,0,0,0.7071067811865476],"
-          "\"translation\":[" + std::to_string(x) + ",20,0]}";
-    ++d;
-  };
-  for (int smp : {3, 0, 4, 2, 1}) {
-    data(smp, 1, true, 999);       // camera keyframe
-    data(smp, 0, false, 888);      // lidar sweep
-    data(smp, 0, true, 10.0 * smp);  // the LIDAR_TOP keyframe
-  }
-  write(v + "/sample_data.json", sd + "]");
-  write(v + "/ego_pose.json", ep + "]");
-  write(v + "/instance.json", "[{\"token\":\"" + tok(10, 0) + "\",\"category_token\":\"" + tok(1, 0) +
-                                  "\",\"nbr_annotations\":2,\"first_annotation_token\":\"" + tok(11, 0) +
-                                  "\",\"last_annotation_token\":\"" + tok(11, 1) + "\"},"
-                                  "{\"token\":\"" + tok(10, 1) + "\",\"category_token\":\"" + tok(1, 1) +
-                                  "\",\"nbr_annotations\":1,\"first_annotation_token\":\"" + tok(11, 2) +
-                                  "\",\"last_annotation_token\":\"" + tok(11, 2) + "\"}]");
-  auto ann = [&](int i, int smp, int inst, int prev, int next, double x) {
-    return "{\n\"token\": \"" + tok(11, i) + "\",\n\"sample_token\": \"" + tok(7, smp) + "\",\n\"instance_token\": \"" +
-           tok(10, inst) + "\",\n\"visibility_token\": \"4\",\n\"attribute_tokens\": [\"" + tok(2, 0) +
-           "\"],\n\"translation\": [" + std::to_string(x) + ", 21.5, 0.8],\n\"size\": [1.9, 4.5, 1.6],\n"
-           "\"rotation\": [0.9238795325112867, 0.0, 0.0, 0.3826834323650898],\n\"prev\": \"" +
-           (prev < 0 ? "" : tok(11, prev)) + "\",\n\"next\": \"" + (next < 0 ? "" : tok(11, next)) +
-           "\",\n\"num_lidar_pts\": 12,\n\"num_radar_pts\": 1\n}";
-  };
-  write(v + "/sample_annotation.json", "[\n" + ann(1, 1, 0, 0, -1, 13) + ",\n" + ann(2, 1, 1, -1, -1, 5) + ",\n" +
-                                           ann(0, 0, 0, -1, 1, 12) + "\n]\n");
-  return root;
-}
+std::string tiny_db(const std::string& name) { return mot3d::test::write_tiny_nuscenes_db(name); }
 
 std::string read_error(const std::function<void()>& f) {
   try {
@@ -134,6 +69,39 @@ TEST(NuScenesFrames, BoxRoundTripThroughTheGroundPlaneFrame) {
   // -q is the same rotation; a nuScenes quaternion of 45 degrees about +z.
   EXPECT_NEAR(ns::yaw_of({-0.9238795325112867, 0, 0, -0.3826834323650898}), M_PI / 4, 1e-12);
   EXPECT_NEAR(ns::yaw_of({0.9238795325112867, 0, 0, 0.3826834323650898}), M_PI / 4, 1e-12);
+}
+
+// Global -> ego with a keyframe's ego pose: planar poses agree with to_world (the inverse),
+// a pitched ego rotates the heading in 3D; the sensor calibration is a plain rigid transform.
+TEST(NuScenesFrames, GlobalBoxesIntoTheEgoFrameAndSensorIntoEgo) {
+  ns::LidarKeyframe kf;
+  kf.ego_translation = {600.0, 1200.0, 0.5};
+  kf.ego_rotation = ns::quaternion_of_yaw(M_PI / 2);
+  const mot3d::Box3D g = ns::to_box3d({612.0, 1201.5, 0.8}, {1.9, 4.5, 1.6}, ns::quaternion_of_yaw(M_PI / 4));
+  const mot3d::Box3D e = ns::to_ego(g, kf);
+  EXPECT_NEAR(e.x, 1.5, 1e-9);  // 1.5 m ahead, 12 m to the right
+  EXPECT_NEAR(e.y, -12.0, 1e-9);
+  EXPECT_NEAR(e.z, 0.3, 1e-9);
+  EXPECT_NEAR(e.yaw, -M_PI / 4, 1e-12);
+  EXPECT_DOUBLE_EQ(e.l, 4.5);
+  const mot3d::Box3D back = mot3d::to_world(e, ns::ego_pose_of(kf));
+  EXPECT_NEAR(back.x, g.x, 1e-9);
+  EXPECT_NEAR(back.y, g.y, 1e-9);
+  EXPECT_NEAR(back.yaw, g.yaw, 1e-12);
+  // Pitched +0.1 rad about +y (nose down): a box 10 m ahead on the global ground is
+  // 10 cos 0.1 m ahead and 10 sin 0.1 m above the ego's x axis, in ego coordinates.
+  ns::LidarKeyframe pitched;
+  pitched.ego_rotation = {std::cos(0.05), 0.0, std::sin(0.05), 0.0};  // +0.1 rad about +y
+  const mot3d::Box3D p = ns::to_ego(ns::to_box3d({10.0, 0.0, 0.0}, {1, 1, 1}, ns::quaternion_of_yaw(0)), pitched);
+  EXPECT_NEAR(p.x, 10 * std::cos(0.1), 1e-9);
+  EXPECT_NEAR(p.z, 10 * std::sin(0.1), 1e-9);
+  EXPECT_NEAR(p.yaw, 0.0, 1e-12);
+  ns::LidarKeyframe s;
+  s.sensor_translation = {0.9, 0.0, 1.8};
+  s.sensor_rotation = ns::quaternion_of_yaw(M_PI / 2);
+  const Eigen::Vector3d q = ns::ego_from_sensor(s) * Eigen::Vector3d(1, 0, 0);
+  EXPECT_NEAR((q - Eigen::Vector3d(0.9, 1.0, 1.8)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((ns::global_from_ego(kf) * Eigen::Vector3d(1, 0, 0) - Eigen::Vector3d(600, 1201, 0.5)).norm(), 0.0, 1e-9);
 }
 
 TEST(NuScenesDb, LoadsChainsKeyframesAndAnnotationsFromShuffledRows) {

@@ -54,6 +54,11 @@ struct Submission {
 /// scores). Throws ParseError("path:line: message") naming the sample and box.
 Submission read_submission(const std::string& path, SubmissionKind kind, int max_boxes_per_sample = 500);
 
+/// Index into db.samples of every key of `submission`, in key order. Throws
+/// std::invalid_argument "submission sample T is not in the database" for the first key
+/// that is not a sample of `db`.
+std::vector<int> submission_sample_indices(const Database& db, const Submission& submission);
+
 /// Writes a tracking submission atomically. Throws std::invalid_argument (nothing written)
 /// when a tracking_id carries two tracking_names, a name is not a tracking class, a score
 /// is not finite, or a sample has more than 500 boxes.
