@@ -75,6 +75,8 @@ add_library(mot3d_viewer STATIC
   src/sequence.cpp
   src/frame_sink.cpp
   src/render_job.cpp
+  src/nuscenes_sequence.cpp
+  src/nuscenes_render.cpp
   src/events.cpp
   src/cost_heatmap.cpp
   src/debug_sheet.cpp

@@ -1,11 +1,13 @@
 // `mot3d render`: options -> mot3d::viewer::RenderJob -> run_render. Nothing else here.
 #include "commands.hpp"
 
+#include "arguments.hpp"
 #include "progress.hpp"
 
 #include "mot3d/debug/failures.hpp"
 #include "mot3d/viewer/debug_sheet.hpp"
 #include "mot3d/io/output_run.hpp"
+#include "mot3d/viewer/nuscenes_render.hpp"
 #include "mot3d/viewer/render_job.hpp"
 
 #include <filesystem>
@@ -13,6 +15,8 @@
 #include <optional>
 #include <iostream>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 namespace mot3d::cli {
 
@@ -30,6 +34,8 @@ struct RenderOptions {
   bool only_failures = false;
   std::optional<int> sheet, context;
   std::optional<debug::FailureReport> failures;
+  // nuScenes (--results is the tracking submission there).
+  std::string dataroot, version, scenes, states;
 };
 
 std::set<viewer::MarkKind> parse_kinds(const std::string& list) {
@@ -82,8 +88,57 @@ void parse_size(const std::string& s, int& w, int& h) {
   }
 }
 
+// Options that only one format reads, refused with the other.
+void check_format_options(const RenderOptions& o) {
+  const auto& s = o.job.sources;
+  const bool nuscenes = o.format == "nuscenes";
+  if (!nuscenes && o.format != "kitti") throw std::invalid_argument("--format: 'kitti' or 'nuscenes'");
+  using Given = std::vector<std::pair<bool, const char*>>;
+  const Given kitti_only = {
+      {!s.points.empty(), "--points"}, {!s.tracks.empty(), "--tracks"}, {!s.detections.empty(), "--detections"},
+      {!s.ground_truth.empty(), "--gt"}, {!s.sequence.empty(), "--sequence"}, {!s.calib.empty(), "--calib"},
+      {!s.poses.empty(), "--poses"}, {!o.job.trace.empty(), "--trace"}, {o.only_failures, "--only-failures"},
+      {o.sheet.has_value(), "--sheet"}, {o.job.lifecycle_marks, "--lifecycle"}};
+  const Given nuscenes_only = {{!o.dataroot.empty(), "--dataroot"},
+                               {!o.version.empty(), "--version"},
+                               {!o.scenes.empty(), "--scenes"},
+                               {!o.states.empty(), "--states"}};
+  for (const auto& [given, name] : nuscenes ? kitti_only : nuscenes_only)
+    if (given)
+      throw std::invalid_argument(std::string(name) + " is not an option of --format " + o.format +
+                                  (nuscenes ? " (the database gives clouds, boxes and poses)" : " (only of --format nuscenes)"));
+}
+
+// nuScenes: one sub-folder per scene, staged like the KITTI render.
+void run_nuscenes(RenderOptions& o) {
+  viewer::NuScenesRenderJob nj;
+  nj.dataroot = o.dataroot;
+  nj.version = o.version;
+  nj.results = o.results;
+  nj.states = o.states;
+  nj.scenes = split_list(o.scenes);
+  nj.render = o.job;
+  nj.render.camera_smoothing_s = 0.0;  // each sample framed in its own ego frame (2 Hz: no follow filter)
+  io::OutputRuns runs;
+  const std::string final_output = o.job.output_dir, video = o.job.video;
+  nj.render.output_dir = runs.for_folder(final_output)->staging();
+  if (!video.empty()) nj.render.video = runs.stage_file(video);  // per-scene videos are staged beside it
+  std::unique_ptr<Progress> bar;
+  const auto stats = viewer::run_nuscenes_render(nj, [&](int done, int total) {
+    if (!bar) bar = std::make_unique<Progress>("render", total, o.quiet);
+    bar->update(done);
+  });
+  runs.commit_all();
+  if (!o.quiet)
+    std::cerr << "mot3d render: " << stats.scenes << (stats.scenes == 1 ? " scene, " : " scenes, ") << stats.frames << " frames (" << stats.frames_with_points
+              << " with a LIDAR_TOP cloud), median " << static_cast<int>(stats.median_frame_ms + 0.5) << " ms/frame ("
+              << stats.context << "), frames in " << final_output << "/<scene>/frames"
+              << (video.empty() ? "" : ", video " + (stats.scenes > 1 ? viewer::nuscenes_video_path(video, "<scene>", 2) : video))
+              << "\n";
+}
+
 void run(RenderOptions& o) {
-  if (o.format != "kitti") throw std::invalid_argument("--format: only kitti is supported");
+  check_format_options(o);
   parse_size(o.size, o.job.width, o.job.height);
   if (!o.view.empty()) o.job.view = viewer::view_mode_from_string(o.view);
   if (!o.frames.empty()) viewer::parse_frame_range(o.frames, o.job.sources.first_frame, o.job.sources.last_frame);
@@ -100,6 +155,7 @@ void run(RenderOptions& o) {
   if ((o.only_failures || o.sheet) && o.job.trace.empty())
     throw std::invalid_argument(o.only_failures ? "--only-failures needs --trace" : "--sheet needs --trace");
   o.job.context_frames = o.context.value_or(3);
+  if (o.format == "nuscenes") return run_nuscenes(o);
   find_ground_truth_failures(o);
   // Frames, figures and the video are written into staging folders and moved into place
   // only when the whole render succeeded.
@@ -157,11 +213,19 @@ void add_render_command(CLI::App& app) {
                   "Tracker state export SSSS.jsonl (mot3d track --export-states) or KITTI result file, or a folder");
   cmd->add_option("--detections", j.sources.detections, "Detections (AB3DMOT format): file, DIR/SSSS.txt or DIR/*_Class/");
   cmd->add_option("--gt", j.sources.ground_truth, "Ground truth: KITTI label file or label_02 folder");
-  cmd->add_option("--format", o->format, "Input format")->capture_default_str();
+  cmd->add_option("--format", o->format, "Input format: kitti or nuscenes")->capture_default_str();
+  cmd->add_option("--dataroot", o->dataroot, "nuScenes: folder holding VERSION/ (and samples/LIDAR_TOP/ if present)");
+  cmd->add_option("--version", o->version, "nuScenes: database version, e.g. v1.0-mini");
+  cmd->add_option("--scenes", o->scenes, "nuScenes: comma-separated scene names (default: every scene)");
+  cmd->add_option("--states", o->states,
+                  "nuScenes: folder of <scene>.jsonl (mot3d track --format nuscenes --export-states): tracklets "
+                  "with confidence and covariance");
   cmd->add_option("--sequence", j.sources.sequence, "Sequence SSSS (default: the first found)");
   cmd->add_option("--calib", j.sources.calib, "KITTI calib file or folder (moves velodyne points to the camera frame)");
   cmd->add_option("--poses", j.sources.poses, "Ego poses file or folder (frame time_s x y z yaw): world frame view");
-  cmd->add_option("--output", j.output_dir, "Output folder: frames/NNNNNN.png, svg/, trajectories.*")->required();
+  cmd->add_option("--output", j.output_dir,
+                  "Output folder: frames/NNNNNN.png, svg/, trajectories.* (nuScenes: in one sub-folder per scene)")
+      ->required();
   cmd->add_option("--video", j.video, "Also write an H.264 MP4 here (encoded with FFmpeg's libraries)");
   cmd->add_option("--view", o->view, "bev, chase or both (default: the style's, both)");
   cmd->add_option("--size", o->size, "Image size WIDTHxHEIGHT in pixels, up to 16384 per side")->capture_default_str();
@@ -186,7 +250,8 @@ void add_render_command(CLI::App& app) {
   cmd->add_flag("--quiet", o->quiet, "No progress bar or summary");
   cmd->add_option("--trace", j.trace, "Association trace SSSS.trace.jsonl or folder (mot3d track --trace): marks events");
   cmd->add_option("--results", o->results,
-                  "KITTI result folder for ground-truth failures with --trace and --gt (default: --tracks if KITTI)");
+                  "nuScenes: the tracking submission JSON; KITTI: result folder for ground-truth failures with "
+                  "--trace and --gt (default: --tracks if KITTI)");
   cmd->add_option("--category", o->category, "Category for ground-truth failures")->capture_default_str();
   cmd->add_option("--iou", o->iou, "3D IoU threshold for ground-truth failures")->capture_default_str();
   cmd->add_flag("--lifecycle", j.lifecycle_marks, "Also mark terminations and births from the trace");

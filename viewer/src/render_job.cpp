@@ -31,17 +31,19 @@ std::string trace_file(const std::string& path, const std::string& sequence) {
   return f;
 }
 
-}  // namespace
-
-RenderStats run_render(const RenderJob& job, const RenderProgress& progress) {
+// The job's checks and its style with the job's overrides.
+Style job_style(const RenderJob& job) {
   if (job.output_dir.empty()) throw std::invalid_argument("an output folder is required");
   if (job.width < 16 || job.height < 16 || job.width > 16384 || job.height > 16384)
     throw std::invalid_argument("--size must be between 16x16 and 16384x16384 pixels");
   Style style = job.style_file.empty() ? Style{} : load_style(job.style_file);
   if (job.view) style.view = *job.view;
   if (job.dpi) style.dpi = job.dpi;
+  if (job.camera_smoothing_s) style.camera.smoothing_s = *job.camera_smoothing_s;
+  return style;
+}
 
-  Sequence seq = load_sequence(job.sources);
+RenderStats render_loaded(const RenderJob& job, const Style& style, Sequence& seq, const RenderProgress& progress) {
   if (job.context_frames < 0) throw std::invalid_argument("--context must be >= 0 frames");
 
   // Events to mark, and the frames to draw (all from seq.begin, or only around events).
@@ -96,7 +98,7 @@ RenderStats run_render(const RenderJob& job, const RenderProgress& progress) {
   stats.overlapped = overlap;
   TrailBook trails(style.tracks.trail_frames);
   CameraRig rig;
-  std::vector<double> frame_ms;
+  std::vector<double>& frame_ms = stats.frame_ms;
   auto load = [&](std::size_t i) {
     return std::async(overlap ? std::launch::async : std::launch::deferred,
                       [&seq, &style, i] { return load_frame_points(seq, seq.frames[i], style.points); });
@@ -117,6 +119,7 @@ RenderStats run_render(const RenderJob& job, const RenderProgress& progress) {
       if (++k < todo.size() && !seq.point_files.empty()) next = load(todo[k]);
       FrameDrawing drawing = build_frame(in, trails, rig.framing(), ground_z, style, job.width, job.height);
       if (const auto m = marks.find(in.frame); m != marks.end()) draw_event_marks(drawing, in, m->second, ground_z);
+      if (in.points) ++stats.frames_with_points;
       in.points.reset();  // keep memory flat over long sequences
       renderer.draw(drawing);
       if (!frames_dir.empty() || video) sink.push(in.frame, renderer.read_back());
@@ -148,6 +151,19 @@ RenderStats run_render(const RenderJob& job, const RenderProgress& progress) {
     stats.median_frame_ms = frame_ms[frame_ms.size() / 2];
   }
   return stats;
+}
+
+}  // namespace
+
+RenderStats run_render(const RenderJob& job, const RenderProgress& progress) {
+  const Style style = job_style(job);
+  Sequence seq = load_sequence(job.sources);
+  return render_loaded(job, style, seq, progress);
+}
+
+RenderStats render_sequence(const RenderJob& job, Sequence sequence, const RenderProgress& progress) {
+  const Style style = job_style(job);
+  return render_loaded(job, style, sequence, progress);
 }
 
 }  // namespace mot3d::viewer

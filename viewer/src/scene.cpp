@@ -446,7 +446,10 @@ FrameDrawing build_frame(const FrameInput& in, const TrailBook& trails, const Eg
         box.add_segment(top, top + f * (0.5 * t.box.l + std::min(1.0, 0.25 * t.box.l)), colors[i]);
       }
       if (style.tracks.labels == LabelSelection::All || (style.tracks.labels == LabelSelection::High && is_high)) {
-        std::string text = std::to_string(t.id) + " " + to_string(t.category);
+        std::string text;
+        if (in.track_names)
+          if (const auto n = in.track_names->find(t.id); n != in.track_names->end()) text = n->second;
+        if (text.empty()) text = std::to_string(t.id) + " " + to_string(t.category);
         if (in.tracks_have_confidence) text += " " + fixed(t.confidence, 2);
         // Above the roof in perspective; beside the box (towards the image top) in BEV,
         // where "above" would put the text on the box itself.

@@ -69,18 +69,6 @@ std::string stem_of(const std::string& path) {
   return name;
 }
 
-void move_frame(FrameInput& f) {
-  const EgoPose& p = f.ego;
-  const Eigen::Matrix2d R = Eigen::Rotation2Dd(p.yaw).toRotationMatrix();
-  for (auto& t : f.tracks) {
-    t.box = to_world(t.box, p);
-    t.predicted_xy = R * t.predicted_xy + Eigen::Vector2d(p.x, p.y);
-    t.predicted_cov_xy = R * t.predicted_cov_xy * R.transpose();
-  }
-  for (auto& d : f.detections) d.box = to_world(d.box, p);
-  for (auto& g : f.ground_truth) g.box = to_world(g.box, p);
-}
-
 struct Loaded {
   std::map<std::int64_t, FrameInput> frames;
   std::map<std::int64_t, double> times;
@@ -122,6 +110,29 @@ bool all_digits(const std::string& s) {
 }
 
 }  // namespace
+
+void move_to_scene_frame(FrameInput& f) {
+  const EgoPose& p = f.ego;
+  const Eigen::Matrix2d R = Eigen::Rotation2Dd(p.yaw).toRotationMatrix();
+  for (auto& t : f.tracks) {
+    t.box = to_world(t.box, p);
+    t.predicted_xy = R * t.predicted_xy + Eigen::Vector2d(p.x, p.y);
+    t.predicted_cov_xy = R * t.predicted_cov_xy * R.transpose();
+  }
+  for (auto& d : f.detections) d.box = to_world(d.box, p);
+  for (auto& g : f.ground_truth) g.box = to_world(g.box, p);
+}
+
+double frame_rate_of(const std::map<std::int64_t, double>& times, double fallback) {
+  std::vector<double> steps;
+  for (auto it = times.begin(); it != times.end() && std::next(it) != times.end(); ++it) {
+    const auto nx = std::next(it);
+    if (nx->first > it->first && nx->second > it->second) steps.push_back((nx->second - it->second) / (nx->first - it->first));
+  }
+  if (steps.empty()) return fallback;
+  std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
+  return 1.0 / steps[steps.size() / 2];
+}
 
 void parse_frame_range(const std::string& text, std::optional<std::int64_t>& first,
                        std::optional<std::int64_t>& last) {
@@ -274,21 +285,10 @@ Sequence load_sequence(const SequenceSources& src) {
   if (lo > hi) throw std::runtime_error("--frames selects no frame (the data has frames " +
                                         std::to_string(*known.begin()) + " to " + std::to_string(*known.rbegin()) + ")");
 
-  // Frame rate: median step of the timestamps (state export first, then poses).
-  std::vector<double> steps;
+  // Frame rate: from the timestamps (state export first, then poses).
   std::map<std::int64_t, double> pose_times;
   for (const auto& [f, p] : poses) pose_times[f] = p.time;
-  for (const auto* ts : {&L.times, &pose_times}) {
-    if (!steps.empty()) break;
-    for (auto it = ts->begin(); it != ts->end() && std::next(it) != ts->end(); ++it) {
-      const auto nx = std::next(it);
-      if (nx->first > it->first && nx->second > it->second) steps.push_back((nx->second - it->second) / (nx->first - it->first));
-    }
-  }
-  if (!steps.empty()) {
-    std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
-    out.fps = 1.0 / steps[steps.size() / 2];
-  }
+  out.fps = frame_rate_of(L.times, frame_rate_of(pose_times, out.fps));
 
   // Frames before the range are kept (not drawn) so that trails and framing are right.
   out.begin = static_cast<std::size_t>(lo - *known.begin());
@@ -307,7 +307,7 @@ Sequence load_sequence(const SequenceSources& src) {
       const auto p = poses.find(static_cast<int>(f));
       if (p == poses.end()) throw std::runtime_error("no ego pose for frame " + std::to_string(f) + " in " + src.poses);
       in.ego = p->second.pose;
-      move_frame(in);
+      move_to_scene_frame(in);
     }
     out.frames.push_back(std::move(in));
   }
@@ -336,6 +336,9 @@ std::shared_ptr<const io::PointCloud> load_frame_points(const Sequence& seq, con
     const Eigen::Vector3d tv = seq.calib->R_rect * seq.calib->Tr_velo_cam.col(3);
     R = (cam_to_ground * Rv).cast<float>();
     t = (cam_to_ground * tv).cast<float>();
+  } else if (const auto s = seq.ego_from_sensor.find(frame.frame); s != seq.ego_from_sensor.end()) {
+    R = s->second.linear().cast<float>();
+    t = s->second.translation().cast<float>();
   }
   const EgoPose& p = frame.ego;
   if (p.x != 0 || p.y != 0 || p.z != 0 || p.yaw != 0) {

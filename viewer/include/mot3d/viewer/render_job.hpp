@@ -13,6 +13,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <vector>
 
 namespace mot3d::viewer {
 
@@ -23,6 +24,9 @@ struct RenderJob {
   std::string style_file;        ///< YAML, empty = defaults
   std::optional<ViewMode> view;  ///< overrides the style
   std::optional<double> dpi;     ///< overrides the style's dpi (sizes in points)
+  /// Overrides the style's camera.smoothing_s (seconds; 0: every frame framed exactly at
+  /// its ego pose, as the nuScenes render does for its 2 Hz samples).
+  std::optional<double> camera_smoothing_s;
   int width = 1280, height = 720;
   bool write_frames = true;
   /// Also OUTPUT/<fmt>/NNNNNN.<fmt> for each: every view as vector graphics (GL2PS).
@@ -48,8 +52,10 @@ struct RenderJob {
 
 struct RenderStats {
   int frames = 0;
+  int frames_with_points = 0;    ///< drawn frames that had a point cloud
   double fps = 0;
   double median_frame_ms = 0;    ///< wall time per frame, load to encode
+  std::vector<double> frame_ms;  ///< that time for every drawn frame (any order)
   double median_encode_ms = 0;   ///< PNG and/or video write per frame
   bool overlapped = false;       ///< whether loading / encoding ran on other threads
   std::string context;           ///< GL context used
@@ -59,5 +65,8 @@ struct RenderStats {
 using RenderProgress = std::function<void(int done, int total)>;
 
 RenderStats run_render(const RenderJob& job, const RenderProgress& progress = {});
+
+/// The same for a sequence loaded elsewhere (job.sources is not read; e.g. a nuScenes scene).
+RenderStats render_sequence(const RenderJob& job, Sequence sequence, const RenderProgress& progress = {});
 
 }  // namespace mot3d::viewer

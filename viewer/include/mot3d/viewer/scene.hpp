@@ -36,6 +36,9 @@ struct FrameInput {
   std::vector<Detection> detections;
   std::vector<GtObject> ground_truth;
   EgoPose ego;                             ///< scene <- ego; identity when there are no poses
+  /// Track ID -> label text shown instead of "ID category" (nuScenes: "tracking_id class");
+  /// null or an ID not in it: "ID category".
+  std::shared_ptr<const std::map<std::int64_t, std::string>> track_names;
   /// What the whole sequence has (not just this frame), so that the legend does not flicker.
   bool sequence_has_tracks = true, sequence_has_detections = true, sequence_has_ground_truth = true;
 };

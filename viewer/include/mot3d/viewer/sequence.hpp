@@ -7,6 +7,8 @@
 #include "mot3d/io/pointcloud.hpp"
 #include "mot3d/viewer/scene.hpp"
 
+#include <Eigen/Geometry>
+
 #include <map>
 #include <optional>
 #include <string>
@@ -32,6 +34,9 @@ struct Sequence {
                                                   ///< trails and the camera), from --frames
   std::map<std::int64_t, std::string> point_files;  ///< frame -> cloud file
   std::optional<io::KittiCalib> calib;
+  /// frame -> ego <- sensor (nuScenes calibrated_sensor, metres): clouds are moved from the
+  /// sensor into the ego frame by it (without calib).
+  std::map<std::int64_t, Eigen::Isometry3d> ego_from_sensor;
   bool has_tracks = false, has_detections = false, has_ground_truth = false;
   double fps = 10;                                ///< from timestamps when there are any
 };
@@ -40,10 +45,19 @@ struct Sequence {
 /// missing sequence) with a message naming the path.
 Sequence load_sequence(const SequenceSources& sources);
 
+/// Moves a frame's boxes, predictions and prediction covariances from its ego frame into
+/// the scene frame by `frame.ego` (scene <- ego, planar).
+void move_to_scene_frame(FrameInput& frame);
+
 /// Reads a cloud for a frame, crops / downsamples it as styled, moves it into the
-/// ground-plane frame (with calib: velodyne -> camera -> ground) and by the ego pose.
+/// ground-plane frame (with calib: velodyne -> camera -> ground; with ego_from_sensor:
+/// sensor -> ego) and by the ego pose.
 std::shared_ptr<const io::PointCloud> load_frame_points(const Sequence& seq, const FrameInput& frame,
                                                         const PointStyle& style);
+
+/// Frames per second from frame -> time (seconds): 1 / the median time step per frame
+/// number; `fallback` without two increasing frames.
+double frame_rate_of(const std::map<std::int64_t, double>& times, double fallback);
 
 /// Parses "A:B", "A:", ":B", "A" (inclusive frame numbers).
 void parse_frame_range(const std::string& text, std::optional<std::int64_t>& first,
