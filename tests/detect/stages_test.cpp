@@ -5,7 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <random>
+#include <set>
 
 namespace mot3d::detect {
 namespace {
@@ -91,6 +95,51 @@ TEST(DetectStages, TwoPeopleSixtyCentimetresApartAreTwoClusters) {
   ClusterConfig euclid = cfg.cluster;
   euclid.method = ClusterMethod::Euclidean;
   EXPECT_EQ(cluster_points(non_ground(two_people(8.0), cfg), euclid).size(), 1u);
+}
+
+TEST(DetectStages, ConditionalClustersAreTheConnectedComponentsOfTheRangeRule) {
+  // Oracle: all pairs, neighbours when closer than min(max, min + per_m * r), r the smaller
+  // horizontal range of the two; clusters = connected components of that graph within the
+  // size limits. The kd-tree clustering (each point searching only its own radius) must
+  // find exactly these.
+  ClusterConfig cfg = detector_preset_64().cluster;
+  cfg.min_points = 3;
+  cfg.max_points = 400;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  io::PointCloud c;
+  for (int blob = 0; blob < 40; ++blob) {  // blobs of varying density from 2 m to 45 m
+    const double r = 2 + 43 * (0.5 + 0.5 * u(rng)), a = 3.14159 * u(rng), spread = 0.2 + 0.6 * (0.5 + 0.5 * u(rng));
+    const int n = 5 + static_cast<int>(40 * (0.5 + 0.5 * u(rng)));
+    for (int i = 0; i < n; ++i)
+      c.push_back(r * std::cos(a) + spread * u(rng), r * std::sin(a) + spread * u(rng), 0.5 * u(rng), 0.5);
+  }
+  const std::size_t n = c.size();
+  std::vector<std::size_t> parent(n);
+  for (std::size_t i = 0; i < n; ++i) parent[i] = i;
+  auto root = [&](std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const double r = std::min(std::hypot(c.x[i], c.y[i]), std::hypot(c.x[j], c.y[j]));
+      const double t = std::min(cfg.max_tolerance_m, cfg.min_tolerance_m + cfg.tolerance_per_m * r);
+      const double d2 = std::pow(c.x[i] - c.x[j], 2) + std::pow(c.y[i] - c.y[j], 2) + std::pow(c.z[i] - c.z[j], 2);
+      if (d2 <= t * t * (1 - 1e-6)) parent[root(i)] = root(j);  // margin: float vs double at the boundary
+    }
+  std::map<std::size_t, std::vector<int>> components;
+  for (std::size_t i = 0; i < n; ++i) components[root(i)].push_back(static_cast<int>(i));
+  std::set<std::vector<int>> expected, got;
+  for (auto& [r, members] : components)
+    if (static_cast<int>(members.size()) >= cfg.min_points && static_cast<int>(members.size()) <= cfg.max_points)
+      expected.insert(members);
+  for (auto cl : cluster_points(c, cfg)) {
+    std::sort(cl.begin(), cl.end());
+    got.insert(cl);
+  }
+  ASSERT_GT(expected.size(), 10u);  // the cloud has many clusters of several sizes
+  EXPECT_EQ(got, expected);
 }
 
 TEST(DetectStages, SlopedAndKerbedGroundIsRemoved) {
