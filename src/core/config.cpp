@@ -188,6 +188,8 @@ void validate(const TrackerConfig& t) {
        "history_length must be in [2, " + std::to_string(kMaxHistoryLength) + "]");
   need(t.max_dt > 0 && t.max_dt <= kMaxSeconds, "max_dt", "max_dt must be in (0, 3600] s");
   need(t.predict_dt > 0 && t.predict_dt <= kMaxSeconds, "predict_dt", "predict_dt must be in (0, 3600] s");
+  need(t.detection_nms_iou >= 0 && t.detection_nms_iou < 1, "detection_nms_iou",
+       "detection_nms_iou must be in [0, 1) (0: off)");
 }
 
 }  // namespace mot3d

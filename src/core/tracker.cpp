@@ -5,6 +5,7 @@
 #include "association/association.hpp"
 #include "mot3d/angles.hpp"
 #include "mot3d/ego_pose.hpp"
+#include "mot3d/footprint.hpp"
 #include "mot3d/trace.hpp"
 #include "tracklet.hpp"
 
@@ -29,6 +30,25 @@ void check_detection(const Detection& d, std::size_t i) {
     throw std::invalid_argument("detection " + std::to_string(i) + ": negative size");
   if (d.velocity && !d.velocity->allFinite())
     throw std::invalid_argument("detection " + std::to_string(i) + ": non-finite velocity");
+}
+
+// Greedy non-maximum suppression on bird's-eye footprints: keeps, best score first, each
+// detection that overlaps no kept one by more than `iou`. `ids` stays in frame order.
+void suppress_duplicates(const std::vector<Detection>& dets, double iou, std::vector<int>& ids) {
+  std::vector<int> order = ids;
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return dets[static_cast<std::size_t>(a)].score > dets[static_cast<std::size_t>(b)].score;
+  });
+  std::vector<int> kept;
+  for (int i : order) {
+    const Box3D& b = dets[static_cast<std::size_t>(i)].box;
+    const bool duplicate = std::any_of(kept.begin(), kept.end(), [&](int k) {
+      return bev_iou(dets[static_cast<std::size_t>(k)].box, b) > iou;
+    });
+    if (!duplicate) kept.push_back(i);
+  }
+  std::sort(kept.begin(), kept.end());
+  ids = std::move(kept);
 }
 
 void apply_extension(Tracklet& t, const Detection& d, int det_index, const AffinityTerms& a,
@@ -178,6 +198,7 @@ FrameResult Tracker::step(std::int64_t frame, double time, const std::vector<Det
     ids.clear();
     for (std::size_t i = 0; i < world.size(); ++i)
       if (world[i].category == c) ids.push_back(static_cast<int>(i));
+    if (m.cfg.detection_nms_iou > 0) suppress_duplicates(world, m.cfg.detection_nms_iou, ids);
     m.process_class(c, frame, time, world, ids, trace);
   }
   // Memory bound: drop tracklets unseen for too long whatever the association said.

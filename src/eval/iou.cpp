@@ -1,5 +1,7 @@
 #include "mot3d/eval/iou.hpp"
 
+#include "mot3d/footprint.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -26,62 +28,10 @@ PreparedBox prepare_box(const io::CameraBox& b) {
   return p;
 }
 
-namespace {
-
-// Sutherland-Hodgman clipping of a convex polygon against one half-plane (left of
-// a->b). Points on the line are kept and an intersection is only computed between
-// strictly opposite sides, so collinear (identical) edges never divide by zero.
-// A convex quad clipped by 4 half-planes has at most 8 vertices.
-constexpr int kMaxVerts = 12;
-
-int clip_half_plane(const double* xs, const double* zs, int n, double ax, double az, double bx,
-                    double bz, double* ox, double* oz) {
-  const double ex = bx - ax, ez = bz - az;
-  int m = 0;
-  for (int i = 0; i < n; ++i) {
-    const int j = (i + 1) % n;
-    const double di = ex * (zs[i] - az) - ez * (xs[i] - ax);
-    const double dj = ex * (zs[j] - az) - ez * (xs[j] - ax);
-    if (di >= 0) {
-      ox[m] = xs[i];
-      oz[m] = zs[i];
-      ++m;
-    }
-    if ((di > 0 && dj < 0) || (di < 0 && dj > 0)) {
-      const double t = di / (di - dj);
-      ox[m] = xs[i] + t * (xs[j] - xs[i]);
-      oz[m] = zs[i] + t * (zs[j] - zs[i]);
-      ++m;
-    }
-    if (m >= kMaxVerts) break;  // cannot happen for convex input; guards the buffer
-  }
-  return m;
-}
-
-}  // namespace
-
 double footprint_intersection(const PreparedBox& a, const PreparedBox& b) {
   // A zero-area clip polygon has no inside; without this a point-sized b would keep all of a.
   if (!(a.area > 0) || !(b.area > 0)) return 0.0;
-  double xs[kMaxVerts], zs[kMaxVerts], tx[kMaxVerts], tz[kMaxVerts];
-  int n = 4;
-  for (int i = 0; i < 4; ++i) {
-    xs[i] = a.px[i];
-    zs[i] = a.pz[i];
-  }
-  for (int k = 0; k < 4 && n > 0; ++k) {
-    const int k2 = (k + 1) % 4;
-    n = clip_half_plane(xs, zs, n, b.px[k], b.pz[k], b.px[k2], b.pz[k2], tx, tz);
-    std::copy(tx, tx + n, xs);
-    std::copy(tz, tz + n, zs);
-  }
-  if (n < 3) return 0.0;
-  double twice = 0;
-  for (int i = 0; i < n; ++i) {
-    const int j = (i + 1) % n;
-    twice += xs[i] * zs[j] - xs[j] * zs[i];
-  }
-  return std::max(0.0, 0.5 * twice);
+  return convex_quad_intersection(a.px, a.pz, b.px, b.pz);  // (x, z) counter-clockwise
 }
 
 double vertical_overlap(const PreparedBox& a, const PreparedBox& b) {

@@ -93,6 +93,7 @@ void apply_root(const YamlReader& r, TrackerConfig& t) {
        {"history_length", [&](const YAML::Node& v, const std::string& k) { t.history_length = r.integer(v, k, 2, kMaxHistoryLength); }},
        {"max_dt", [&](const YAML::Node& v, const std::string& k) { t.max_dt = r.number(v, k); }},
        {"predict_dt", [&](const YAML::Node& v, const std::string& k) { t.predict_dt = r.number(v, k); }},
+       {"detection_nms_iou", [&](const YAML::Node& v, const std::string& k) { t.detection_nms_iou = r.number(v, k); }},
        {"report_prediction", flag(t.report_prediction)},
        {"output",
         [&](const YAML::Node& n, const std::string& p) {
@@ -197,6 +198,7 @@ std::string tracker_config_to_yaml(const TrackerConfig& t) {
   e << YAML::Key << "history_length" << YAML::Value << t.history_length;
   e << YAML::Key << "max_dt" << YAML::Value << t.max_dt;
   e << YAML::Key << "predict_dt" << YAML::Value << t.predict_dt;
+  if (t.detection_nms_iou > 0) e << YAML::Key << "detection_nms_iou" << YAML::Value << t.detection_nms_iou;
   e << YAML::Key << "report_prediction" << YAML::Value << b(t.report_prediction);
   e << YAML::Key << "output" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "skip_newborn" << YAML::Value << b(t.output.skip_newborn);

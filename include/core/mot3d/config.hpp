@@ -131,6 +131,10 @@ struct TrackerConfig {
   double max_dt = 10.0;           ///< seconds; larger gaps reset prediction (treated as this)
   bool report_prediction = true;  ///< fill TrackReport::predicted_* (one step ahead)
   double predict_dt = 0.1;        ///< seconds, horizon of that prediction
+  /// Duplicate suppression before association: of two detections of one class whose
+  /// bird's-eye footprints overlap with IoU above this, the lower-scored one is dropped
+  /// (greedy, by score). 0 = off (every preset).
+  double detection_nms_iou = 0.0;
 
   /// Category::Unknown has no configuration (it is never tracked): std::invalid_argument.
   const ClassConfig& of(Category c) const { return classes[index_of(c)]; }
