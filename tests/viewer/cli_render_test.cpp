@@ -2,6 +2,7 @@
 // bad input (file:line, exit 1, nothing written), a GL context that cannot be created, and
 // the 22 real LiDAR frames of ../shared.
 #include "media_util.hpp"
+#include "run_binary.hpp"
 #include "tiny_dataset.hpp"
 
 #include <gtest/gtest.h>
@@ -20,26 +21,10 @@ namespace fs = std::filesystem;
 namespace mot3d::test {
 namespace {
 
-struct Result {
-  int rc;
-  std::string log;
-};
+using Result = RunResult;
 
 Result render(const std::string& args, const std::string& env = "") {
-  const std::string log = temp_dir("cli_render_log") + "/log";
-  const std::string cmd = "env -u DISPLAY " + env + " '" MOT3D_BINARY "' render --quiet " + args + " > '" + log + "' 2>&1";
-  const int status = std::system(cmd.c_str());
-  std::ifstream in(log);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ss.str()};
-}
-
-int count_files(const std::string& dir, const std::string& ext) {
-  if (!fs::exists(dir)) return 0;
-  int n = 0;
-  for (const auto& e : fs::directory_iterator(dir)) n += e.path().extension() == ext;
-  return n;
+  return run_mot3d_headless("render --quiet " + args, temp_dir("cli_render_log") + "/log", env);
 }
 
 TEST(RenderCli, TinyDatasetToFramesVideoAndFigures) {

@@ -32,27 +32,11 @@ namespace ns = mot3d::io::nuscenes;
 namespace mot3d::test {
 namespace {
 
-struct Result {
-  int rc;
-  std::string log;
-};
+using Result = RunResult;
 
 // `mot3d render --format nuscenes ARGS` with DISPLAY unset, summary line kept.
 Result render_nuscenes(const std::string& args) {
-  const std::string log = temp_dir("ns_render_log") + "/log";
-  const std::string cmd = "env -u DISPLAY '" MOT3D_BINARY "' render --format nuscenes " + args + " > '" + log + "' 2>&1";
-  const int status = std::system(cmd.c_str());
-  std::ifstream in(log);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ss.str()};
-}
-
-int count_files(const std::string& dir, const std::string& ext) {
-  if (!fs::exists(dir)) return 0;
-  int n = 0;
-  for (const auto& e : fs::directory_iterator(dir)) n += e.path().extension() == ext;
-  return n;
+  return run_mot3d_headless("render --format nuscenes " + args, temp_dir("ns_render_log") + "/log");
 }
 
 // A .pcd.bin cloud: float32 x y z intensity ring per point.
