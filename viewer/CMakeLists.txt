@@ -8,7 +8,7 @@
 #                    link time: from a static archive they would silently be left out.
 #   mot3d_viewer     STATIC: scene building (pure C++), VTK drawing (renderer.cpp, chart.cpp:
 #                    the only VTK translation units), PNG/MP4 and vector (GL2PS) output,
-#                    metric plots, sequence loading, render job.
+#                    metric plots, sequence loading, render job; qpdf finishes the PDFs.
 # Vector output: IOExportGL2PS + RenderingGL2PSOpenGL2 (the GL2PS capture of every actor);
 # plots: ChartsCore on RenderingContext2D/ContextOpenGL2. All in Debian's libvtk9.
 find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel RenderingCore RenderingOpenGL2
@@ -22,6 +22,8 @@ find_package(Threads REQUIRED)
 # decode the videos back with them.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MOT3D_FFMPEG REQUIRED IMPORTED_TARGET GLOBAL libavcodec libavformat libswscale libavutil)
+# qpdf finishes every PDF (src/pdf_finish.cpp): page size, compression, embedded fonts.
+pkg_check_modules(MOT3D_QPDF REQUIRED IMPORTED_TARGET libqpdf)
 
 string(TOUPPER "${MOT3D_GL}" _gl)
 if(_gl STREQUAL "OSMESA")
@@ -84,6 +86,8 @@ add_library(mot3d_viewer STATIC
   src/figure.cpp
   src/chart.cpp
   src/vector_overlay.cpp
+  src/pdf_fonts.cpp
+  src/pdf_finish.cpp
   src/renderer.cpp)
 add_library(mot3d::viewer ALIAS mot3d_viewer)
 target_include_directories(mot3d_viewer PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -97,8 +101,10 @@ target_link_libraries(mot3d_viewer PUBLIC mot3d_debug mot3d_pointcloud mot3d_io 
                       VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::RenderingAnnotation
                       VTK::RenderingContext2D VTK::RenderingContextOpenGL2 VTK::ChartsCore
                       VTK::IOExportGL2PS VTK::RenderingGL2PSOpenGL2
-                      yaml-cpp ${MOT3D_LIBDEFLATE} PkgConfig::MOT3D_FFMPEG Threads::Threads $<BUILD_INTERFACE:mot3d_warnings>)
+                      yaml-cpp ${MOT3D_LIBDEFLATE} PkgConfig::MOT3D_FFMPEG PkgConfig::MOT3D_QPDF Threads::Threads $<BUILD_INTERFACE:mot3d_warnings>)
 target_include_directories(mot3d_viewer PRIVATE ${MOT3D_LIBDEFLATE_INCLUDE})
+# qpdf 11: its std::shared_ptr API, without the PointerHolder transition warning.
+target_compile_definitions(mot3d_viewer PRIVATE POINTERHOLDER_TRANSITION=4)
 # Keep the interposed glX* functions in the executable's dynamic symbol table even when
 # the linker would not see libGLEW's references (it is an indirect dependency).
 target_link_options(mot3d_viewer INTERFACE

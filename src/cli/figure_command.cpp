@@ -46,6 +46,8 @@ void run(const FigureArgs& a) {
   vo.points_as_vectors = a.points_vector;
   vo.point_budget = a.point_budget;
   vo.title = std::filesystem::path(a.spec).stem().string();
+  vo.pdf.page_width_points = spec.width_in * 72;  // the PDF page at the spec's size, not its pixels
+  vo.pdf.page_height_points = spec.height_in * 72;
   viewer::write_page(renderer, page, stem, formats, vo);
   if (!a.quiet)
     std::cerr << "mot3d figure: " << stem << ".png (" << page.width << "x" << page.height << " px)"

@@ -54,9 +54,12 @@ void run(const PlotArgs& a) {
     throw std::invalid_argument("--width-cm/--height-cm/--dpi: the plot must be 64 to 16384 pixels a side");
   std::filesystem::create_directories(a.output);
   viewer::Renderer renderer(size.width_px(), size.height_px());
+  viewer::VectorOptions vo;
+  vo.pdf.page_width_points = size.width_in * 72;  // the PDF page at --width-cm x --height-cm
+  vo.pdf.page_height_points = size.height_in * 72;
   for (const auto& [k, plot] : plots) {
     const std::string stem = a.output + "/" + viewer::to_string(k);
-    viewer::write_page(renderer, viewer::plot_page(plot, size), stem, formats);
+    viewer::write_page(renderer, viewer::plot_page(plot, size), stem, formats, vo);
     if (!a.quiet) std::cerr << "mot3d plot: " << stem << ".png" << (formats.empty() ? "" : " and vector files") << "\n";
   }
 }

@@ -74,6 +74,17 @@ TEST_F(Figures, QualitativeExampleBuildsPdfAndPng) {
   };
   EXPECT_EQ(be32(16), 2102u);
   EXPECT_EQ(be32(20), 638u);
+  // The PDF page is the spec's 17.8 cm x 5.4 cm, not 2102 x 638 pt.
+  const auto [w, h] = pdf_page_size_points(stem + ".pdf");
+  EXPECT_NEAR(w, 17.8 / 2.54 * 72, 0.5);
+  EXPECT_NEAR(h, 5.4 / 2.54 * 72, 0.5);
+  if (have_program("pdffonts")) {
+    const PdfFonts fonts = pdf_fonts(stem + ".pdf");
+    EXPECT_GT(fonts.fonts, 0) << fonts.listing;
+    EXPECT_EQ(fonts.not_embedded, 0) << fonts.listing;
+  }
+  // Measured 527,048 bytes; GL2PS alone wrote 4,770,650 (its raw 2102 x 638 background).
+  EXPECT_LT(fs::file_size(stem + ".pdf"), 600000u);
 }
 
 TEST_F(Figures, ResultsExampleHasCurvesBarsAndBothSets) {
@@ -88,6 +99,35 @@ TEST_F(Figures, ResultsExampleHasCurvesBarsAndBothSets) {
     EXPECT_NE(text.find(s), std::string::npos) << "missing '" << s << "' in:\n" << text;
   EXPECT_TRUE(!have_program("xmllint") || xml_well_formed(stem + ".svg"));
   EXPECT_TRUE(fs::exists(stem + ".png"));
+  const auto [w, h] = pdf_page_size_points(stem + ".pdf");
+  EXPECT_NEAR(w, 17.8 / 2.54 * 72, 0.5);
+  EXPECT_NEAR(h, 5.5 / 2.54 * 72, 0.5);
+  if (have_program("pdffonts")) {
+    EXPECT_EQ(pdf_fonts(stem + ".pdf").not_embedded, 0) << pdf_fonts(stem + ".pdf").listing;
+  }
+  // Measured 136,971 bytes (fonts: 122 KB of it); GL2PS alone wrote 4,134,699.
+  EXPECT_LT(fs::file_size(stem + ".pdf"), 160000u);
+}
+
+TEST_F(Figures, RenderPdfWithADpiHasThePrintedPageSize) {
+  MOT3D_REQUIRE_POPPLER();
+  const std::string r = *root_, data = r + "/output/figures/data", out = r + "/render_dpi", log = r + "/rd.log";
+  ASSERT_EQ(run_mot3d("render --points " + data + "/velodyne --gt " + data + "/label_02 --calib " + data +
+                          "/calib --poses " + data + "/poses --sequence 0000 --frames 5 --size 1280x720 --dpi 300 --pdf "
+                          "--output " + out + " --quiet",
+                      log),
+            0)
+      << slurp(log);
+  const std::string pdf = out + "/pdf/000005.pdf";
+  const auto [w, h] = pdf_page_size_points(pdf);
+  EXPECT_NEAR(w, 1280 * 72 / 300.0, 0.5);  // 307.2 x 172.8 pt
+  EXPECT_NEAR(h, 720 * 72 / 300.0, 0.5);
+  bool clean = false;
+  EXPECT_NE(pdf_text(pdf, &clean).find("frame 000005"), std::string::npos);
+  EXPECT_TRUE(clean) << "poppler complained about " << pdf;
+  if (have_program("pdffonts")) {
+    EXPECT_EQ(pdf_fonts(pdf).not_embedded, 0) << pdf_fonts(pdf).listing;
+  }
 }
 
 TEST_F(Figures, PlotCommandWritesEveryPlot) {
@@ -102,6 +142,9 @@ TEST_F(Figures, PlotCommandWritesEveryPlot) {
     EXPECT_EQ(pdf_pages(out + "/" + p + ".pdf"), 1) << p;
     EXPECT_TRUE(fs::exists(out + "/" + p + ".png")) << p;
   }
+  const auto [w, h] = pdf_page_size_points(out + "/scores.pdf");  // --width-cm 8.5 --height-cm 6 by default
+  EXPECT_NEAR(w, 8.5 / 2.54 * 72, 0.5);
+  EXPECT_NEAR(h, 6.0 / 2.54 * 72, 0.5);
   const std::string scores = pdf_text(out + "/scores.pdf");
   EXPECT_NE(scores.find("true positives"), std::string::npos) << scores;
   EXPECT_NE(scores.find("boxes (count)"), std::string::npos) << scores;

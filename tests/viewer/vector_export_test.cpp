@@ -78,6 +78,7 @@ TEST(VectorExport, PdfParsesWithOnePageAndTheLabels) {
     EXPECT_NE(text.find(s), std::string::npos) << "missing '" << s << "' in:\n" << text;
   EXPECT_EQ(text.find("11 Car"), std::string::npos) << "low-confidence tracks have no label by default";
   EXPECT_FALSE(fs::exists(pdf + ".tmp." + std::to_string(::getpid()) + ".pdf")) << "temporary left behind";
+  EXPECT_FALSE(fs::exists(pdf + ".tmp." + std::to_string(::getpid()))) << "finished temporary left behind";
 }
 
 TEST(VectorExport, SvgIsXmlWithTheLabelsAndVectorGeometry) {
@@ -170,8 +171,12 @@ TEST(VectorExport, RasterisedPdfPageMatchesThePng) {
   const std::string pdf = out_dir("compare") + "/frame.pdf";
   renderer().draw(full_drawing(full_scene(), 640, 360));
   const Image png = renderer().read_back();
-  renderer().export_vector(pdf, VectorFormat::Pdf, {});
-  const Image page = test::pdf_page_pixels(pdf);
+  // The page at 150 DPI, rasterised at 150 DPI: the scaled page holds the same drawing.
+  VectorOptions o;
+  o.pdf.page_width_points = pixels_to_points(640, 150);
+  o.pdf.page_height_points = pixels_to_points(360, 150);
+  renderer().export_vector(pdf, VectorFormat::Pdf, o);
+  const Image page = test::pdf_page_pixels(pdf, 150);
   ASSERT_EQ(page.width, png.width);
   ASSERT_EQ(page.height, png.height);
   double sum = 0;
@@ -219,6 +224,50 @@ TEST(VectorExport, RasterisedPdfPageMatchesThePng) {
   EXPECT_GT(png_drawn, 5000u) << "the scene is too empty for this test";
   EXPECT_GT(recall, kMinDrawnFound);
   EXPECT_GT(precision, kMinDrawnFound);
+}
+
+// GL2PS's page is 640 x 360 pt with a raw 691 KB background and unembedded fonts; the
+// finished one has the printed size, compressed streams and the URW fonts embedded.
+TEST(VectorExport, PdfHasThePrintedSizeEmbeddedFontsAndCompressedStreams) {
+  MOT3D_REQUIRE_POPPLER();
+  if (!test::have_program("pdffonts")) GTEST_SKIP() << "pdffonts not on PATH (poppler-utils)";
+  const std::string pdf = out_dir("finish") + "/frame.pdf";
+  renderer().draw(full_drawing(full_scene(), 640, 360));
+  VectorOptions o;
+  o.pdf.page_width_points = pixels_to_points(640, 300);  // 153.6 x 86.4 pt
+  o.pdf.page_height_points = pixels_to_points(360, 300);
+  renderer().export_vector(pdf, VectorFormat::Pdf, o);
+  const auto [w, h] = test::pdf_page_size_points(pdf);
+  EXPECT_NEAR(w, 153.6, 0.5);
+  EXPECT_NEAR(h, 86.4, 0.5);
+  const test::PdfFonts fonts = test::pdf_fonts(pdf);
+  EXPECT_GT(fonts.fonts, 0) << fonts.listing;
+  EXPECT_EQ(fonts.not_embedded, 0) << fonts.listing;
+  EXPECT_NE(fonts.listing.find("NimbusSans-Regular"), std::string::npos) << fonts.listing;
+  bool clean = false;
+  const std::string text = test::pdf_text(pdf, &clean);
+  EXPECT_TRUE(clean) << "poppler reported errors in " << pdf;
+  EXPECT_NE(text.find("10 Car 0.10"), std::string::npos) << text;
+  // Measured 222,870 bytes (two embedded fonts: 122 KB of it); GL2PS alone wrote 907,008.
+  const auto size = fs::file_size(pdf);
+  std::cout << "[ measured ] finished 640x360 PDF: " << size << " bytes\n";
+  EXPECT_LT(size, 260000u) << pdf;
+}
+
+TEST(VectorExport, MissingFontFileIsAnErrorNamingItAndWritesNothing) {
+  const std::string pdf = out_dir("nofont") + "/frame.pdf";
+  renderer().draw(full_drawing(full_scene(10), 320, 180));
+  VectorOptions o;
+  o.pdf.otf_dir = "/nonexistent_fonts_mot3d";
+  try {
+    renderer().export_vector(pdf, VectorFormat::Pdf, o);
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent_fonts_mot3d/NimbusSans-Regular.otf"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(pdf), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(pdf));
+  EXPECT_TRUE(fs::is_empty(fs::path(pdf).parent_path())) << "temporaries left behind";
 }
 
 TEST(VectorExport, VectorPointsRespectTheBudget) {

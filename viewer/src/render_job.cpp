@@ -46,6 +46,13 @@ Style job_style(const RenderJob& job) {
 RenderStats render_loaded(const RenderJob& job, const Style& style, Sequence& seq, const RenderProgress& progress) {
   if (job.context_frames < 0) throw std::invalid_argument("--context must be >= 0 frames");
 
+  // With a DPI the PDF page gets its printed size: W x H pixels are W x 72 / dpi points.
+  VectorOptions vector = job.vector;
+  if (style.dpi && vector.pdf.page_width_points <= 0) {
+    vector.pdf.page_width_points = pixels_to_points(job.width, *style.dpi);
+    vector.pdf.page_height_points = pixels_to_points(job.height, *style.dpi);
+  }
+
   // Events to mark, and the frames to draw (all from seq.begin, or only around events).
   EventMarks marks;
   // Selecting termination / birth frames shows those marks too.
@@ -125,7 +132,7 @@ RenderStats render_loaded(const RenderJob& job, const Style& style, Sequence& se
       if (!frames_dir.empty() || video) sink.push(in.frame, renderer.read_back());
       for (VectorFormat f : job.vector_formats)  // after the read-back: exporting renders again
         renderer.export_vector(job.output_dir + "/" + (extension(f) + 1) + "/" + frame_file_name(in.frame, extension(f)),
-                               f, job.vector);
+                               f, vector);
       frame_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
       ++stats.frames;
       if (progress) progress(stats.frames, static_cast<int>(total));
@@ -144,7 +151,7 @@ RenderStats render_loaded(const RenderJob& job, const Style& style, Sequence& se
     const FrameDrawing fig = build_trajectories(range, ground_z, style, job.width, job.height);
     write_png(job.output_dir + "/trajectories.png", renderer.render(fig), style.encode.png_compression);
     for (VectorFormat f : job.vector_formats)
-      renderer.export_vector(job.output_dir + "/trajectories" + extension(f), f, job.vector);
+      renderer.export_vector(job.output_dir + "/trajectories" + extension(f), f, vector);
   }
   if (!frame_ms.empty()) {
     std::nth_element(frame_ms.begin(), frame_ms.begin() + frame_ms.size() / 2, frame_ms.end());

@@ -4,6 +4,8 @@
 // frame; only their data changes. Plots are built by chart.cpp.
 #include "mot3d/viewer/renderer.hpp"
 
+#include "mot3d/viewer/temporary_file.hpp"
+
 #include "chart.hpp"
 #include "gl_context.hpp"
 #include "vector_overlay.hpp"
@@ -503,7 +505,7 @@ struct Renderer::Impl {
     ex->SetSilent(true);
     // GL2PS appends the extension to the prefix: write next to the target, then rename.
     const std::string prefix = path + ".tmp." + std::to_string(::getpid());
-    const std::string written = prefix + extension(format);
+    TemporaryFile written(path, prefix + extension(format));
     ex->SetFilePrefix(prefix.c_str());
     ex->Write();
 
@@ -512,15 +514,19 @@ struct Renderer::Impl {
     for (auto& [r, b] : bars) r->AddActor2D(b);
 
     std::error_code ec;
-    if (!std::filesystem::exists(written, ec) || std::filesystem::file_size(written, ec) == 0) {
-      std::filesystem::remove(written, ec);
+    if (!std::filesystem::exists(written.path(), ec) || std::filesystem::file_size(written.path(), ec) == 0)
       throw std::runtime_error("cannot write " + path + ": the " + lower_ext(format) + " export produced nothing");
+    if (format != VectorFormat::Pdf) {
+      written.commit();
+      return;
     }
-    std::filesystem::rename(written, path, ec);
-    if (ec) {
-      std::filesystem::remove(written, ec);
-      throw std::runtime_error("cannot write " + path + ": " + ec.message());
+    TemporaryFile finished(path);
+    try {
+      finish_pdf(written.path(), finished.path(), o.pdf);
+    } catch (const std::exception& e) {
+      throw std::runtime_error("cannot write " + path + ": " + e.what());
     }
+    finished.commit();
   }
 
   bool is_attached(const FrameSlot& f) const {

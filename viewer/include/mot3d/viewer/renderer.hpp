@@ -5,6 +5,7 @@
 #include "mot3d/viewer/draw_list.hpp"
 #include "mot3d/viewer/image.hpp"
 #include "mot3d/viewer/page.hpp"
+#include "mot3d/viewer/pdf_finish.hpp"
 
 #include <memory>
 #include <string>
@@ -25,11 +26,13 @@ struct VectorOptions {
   bool points_as_vectors = false;
   std::size_t point_budget = 30000;
   /// EPS only: text as outlines (looks the same everywhere, not searchable). Otherwise
-  /// text is text in the base-14 Helvetica/Times fonts that every PDF/PostScript viewer
-  /// provides (metric-compatible with the Arial/Times of the raster output). Not for PDF:
+  /// text is text in the base-14 Helvetica/Times fonts (metric-compatible with the
+  /// Arial/Times of the raster output), embedded in PDF as URW's Nimbus Sans/Roman. Not for PDF:
   /// VTK 9.1 then writes references to undefined ExtGState objects (an invalid file).
   bool text_as_paths = false;
   std::string title = "mot3d";
+  /// PDF only: the page's physical size and the fonts embedded (pdf_finish.hpp).
+  PdfFinish pdf;
 };
 
 class Renderer {
