@@ -27,8 +27,9 @@ option(MOT3D_FUZZ "libFuzzer targets for every parser (clang only; see scripts/f
 if(MOT3D_SANITIZE OR MOT3D_FUZZ)
   set(MOT3D_SANITIZER_FLAGS -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
                             -fno-omit-frame-pointer)
+  set(MOT3D_SANITIZER_LINK_FLAGS -fsanitize=address,undefined,float-cast-overflow)
   add_compile_options(${MOT3D_SANITIZER_FLAGS})
-  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
+  add_link_options(${MOT3D_SANITIZER_LINK_FLAGS})
 endif()
 if(MOT3D_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

@@ -11,6 +11,11 @@ function(mot3d_add_library layer)
     PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include/${layer}> $<INSTALL_INTERFACE:include>
     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${target} PUBLIC ${ARG_PUBLIC} PRIVATE ${ARG_PRIVATE} $<BUILD_INTERFACE:mot3d_warnings>)
+  # A sanitized static archive references the sanitizer runtimes: whoever links the
+  # installed library must link them too (in the tree, add_link_options does it).
+  if(MOT3D_SANITIZER_LINK_FLAGS)
+    target_link_options(${target} INTERFACE $<INSTALL_INTERFACE:${MOT3D_SANITIZER_LINK_FLAGS}>)
+  endif()
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${layer})
   set_property(GLOBAL APPEND PROPERTY MOT3D_INSTALL_TARGETS ${target})
   set_property(GLOBAL APPEND PROPERTY MOT3D_INSTALL_INCLUDE_DIRS ${PROJECT_SOURCE_DIR}/include/${layer})
