@@ -30,6 +30,14 @@ if(MOT3D_SANITIZE OR MOT3D_FUZZ)
   set(MOT3D_SANITIZER_LINK_FLAGS -fsanitize=address,undefined,float-cast-overflow)
   add_compile_options(${MOT3D_SANITIZER_FLAGS})
   add_link_options(${MOT3D_SANITIZER_LINK_FLAGS})
+  # Eigen stops trusting glibc's malloc alignment when __SANITIZE_ADDRESS__ is defined and
+  # then frees its aligned blocks through handmade_aligned_free (offset byte before the
+  # block). Debian's libpcl is not instrumented and allocates the same objects
+  # (PointCloud<...>::points, aligned_allocator) with plain malloc: a cloud filled by libpcl
+  # and destroyed in our code is a heap-buffer-overflow and a free of a wrong pointer
+  # (tests Odometry.*, RunCli.*). Keep Eigen's non-sanitized choice so both sides agree;
+  # ASan's malloc, which libpcl uses too, returns 16-byte aligned blocks on x86-64.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 if(MOT3D_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
