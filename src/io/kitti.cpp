@@ -230,7 +230,10 @@ std::optional<Box2D> seed_code_image_box(const CameraBox& b, const KittiCalib& c
     r.y1 = std::min(r.y1, q.y() / q.z());
     r.y2 = std::max(r.y2, q.y() / q.z());
   }
-  return r;
+  // A corner close to the camera plane projects arbitrarily far; the format (and its reader)
+  // bound pixels to +-kMaxPixel, beyond which the evaluator's height and overlap rules cannot tell.
+  const auto bound = [](double v) { return std::clamp(v, -lim::kMaxPixel, lim::kMaxPixel); };
+  return Box2D{bound(r.x1), bound(r.y1), bound(r.x2), bound(r.y2)};
 }
 
 std::optional<Box2D> project_to_image(const CameraBox& b, const KittiCalib& calib, double width,

@@ -3,6 +3,7 @@
 #include "mot3d/io/config_yaml.hpp"
 #include "mot3d/io/errors.hpp"
 #include "mot3d/io/kitti.hpp"
+#include "mot3d/io/limits.hpp"
 #include "mot3d/io/poses.hpp"
 #include "mot3d/io/state_export.hpp"
 #include "shared_data.hpp"
@@ -10,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -118,6 +120,30 @@ TEST(KittiDetections, RealFilesParse) {
   ASSERT_TRUE(proj.has_value());
   EXPECT_NEAR(proj->x1, d[0].detection.image_box->x1, 40);
   EXPECT_NEAR(proj->y2, d[0].detection.image_box->y2, 40);
+}
+
+TEST(KittiImageBox, SeedProjectionNearTheCameraPlaneStaysReadable) {
+  // A coasting box whose corners straddle the camera plane (z = 0.001 m .. 4 m) projects to
+  // millions of pixels; what is written must be what the reader accepts.
+  KittiCalib c;
+  c.P2 << 721.5377, 0, 609.5593, 44.85728, 0, 721.5377, 172.854, 0.2163791, 0, 0, 1, 0.002745884;
+  CameraBox b;
+  b.h = 1.5; b.w = 1.6; b.l = 4.0; b.x = 3.0; b.y = 1.6; b.z = 2.0 - 0.002745884 + 0.001; b.ry = 1.5707963;
+  const auto ib = seed_code_image_box(b, c);
+  ASSERT_TRUE(ib.has_value());
+  EXPECT_LE(std::abs(ib->x2), limits::kMaxPixel);
+  EXPECT_DOUBLE_EQ(ib->x2, limits::kMaxPixel);  // clamped, not dropped: the box is still seen as huge
+  KittiObject o;
+  o.frame = 3; o.track_id = 1; o.type = "Car"; o.box = b; o.image_box = *ib; o.score = 0.5;
+  const auto back = parse_kitti_tracking(format_kitti_object(o) + "\n", "r.txt");
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_DOUBLE_EQ(back[0].image_box.x2, limits::kMaxPixel);
+  // An ordinary box in front of the camera is not changed by the bound.
+  b.z = 20.0;
+  const auto far = seed_code_image_box(b, c);
+  ASSERT_TRUE(far.has_value());
+  EXPECT_GT(far->x1, 0.0);
+  EXPECT_LT(far->x2, 1242.0);
 }
 
 TEST(AtomicWrite, NoPartialFileOnFailure) {

@@ -88,8 +88,9 @@ void write_kitti_calib(const std::string& path, const KittiCalib& calib);
 std::optional<Box2D> project_to_image(const CameraBox& box, const KittiCalib& calib,
                                       double width = 1242, double height = 375);
 /// The 2D box the seed code writes: bounds of the 8 corners projected with P2 * R0_rect
-/// (it rectifies the already rectified box once more), unclipped, whatever their depth;
-/// nullopt only when a corner lies in the camera plane.
+/// (it rectifies the already rectified box once more), not clipped to the image, whatever their
+/// depth, but bounded to +-limits::kMaxPixel (what the reader accepts); nullopt only when a
+/// corner lies in the camera plane.
 std::optional<Box2D> seed_code_image_box(const CameraBox& box, const KittiCalib& calib);
 /// Observation angle alpha = ry - atan2(x, z)... wrapped, as KITTI defines it.
 double observation_angle(const CameraBox& box);
