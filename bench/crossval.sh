@@ -5,7 +5,10 @@
 #   CANDIDATE = LABEL=ARGS  ARGS are `mot3d track` options, e.g. 'seed=--preset seed',
 #                           'gate7=--preset seed --set classes.all.gate_log_affinity=-7'
 #             | LABEL=@DIR  an existing result folder (SSSS.txt), e.g. another tracker's output
-# Env: IOU=0.25, CLASSES="Car Pedestrian Cyclist", MOT3D_SHARED=../shared, KEEP=dir, JOBS=2
+# Env: IOU=0.25, CLASSES="Car Pedestrian Cyclist", MOT3D_SHARED=../shared, KEEP=dir, JOBS=2,
+#      DATA=dir: another dataset in the KITTI layout (label_02/, detection/, calib/, optional
+#      poses/, used with --poses), every sequence of its label_02/ one fold; e.g. the simulator
+#      scenes of bench/sim_dataset.sh
 #
 # Every candidate is run once over all train sequences (a tracker is online and sequences are
 # independent, so nothing crosses sequences), then every sequence is one fold:
@@ -26,18 +29,30 @@ shift $((OPTIND - 1))
 root=$(cd "$(dirname "$0")/.." && pwd)
 bin="$root/$build/mot3d"
 shared=${MOT3D_SHARED:-$root/../shared}
-data="$shared/data/kitti"
+data=${DATA:-$shared/data/kitti}
 seqmap="$shared/reference/kitti_train/seqmap.train"
+name="the KITTI train split"
 iou=${IOU:-0.25}
 classes=${CLASSES:-Car Pedestrian Cyclist}
 jobs=${JOBS:-2}
 [ -x "$bin" ] || { echo "crossval: $bin not found (build the mot3d target)" >&2; exit 1; }
-[ -d "$data/detection" ] && [ -f "$seqmap" ] || { echo "skipped: no KITTI data under $shared"; exit 0; }
+if [ -n "${DATA:-}" ]; then
+  [ -d "$data/label_02" ] && [ -d "$data/detection" ] || { echo "crossval: $data has no label_02/ and detection/" >&2; exit 1; }
+  name=$data
+else
+  [ -d "$data/detection" ] && [ -f "$seqmap" ] || { echo "skipped: no KITTI data under $shared"; exit 0; }
+fi
+poses=()
+[ -d "$data/poses" ] && poses=(--poses "$data/poses")
 command -v jq > /dev/null || { echo "crossval: jq is needed (apt-get install jq)" >&2; exit 1; }
 work=${KEEP:-$(mktemp -d)}
 mkdir -p "$work"
 [ -n "${KEEP:-}" ] || trap 'rm -rf "$work"' EXIT
-mapfile -t seqs < <(awk 'NF {print $1}' "$seqmap")
+if [ -n "${DATA:-}" ]; then
+  mapfile -t seqs < <(find "$data/label_02" -name '[0-9][0-9][0-9][0-9].txt' -printf '%f\n' | sed 's/\.txt$//' | sort)
+else
+  mapfile -t seqs < <(awk 'NF {print $1}' "$seqmap")
+fi
 all=$(IFS=,; echo "${seqs[*]}")
 cats=$(echo "$classes" | tr ' ' ',')
 
@@ -53,7 +68,7 @@ for cand in "$@"; do
   else
     # shellcheck disable=SC2086  # args is a word list on purpose
     "$bin" track --format kitti --detections "$data/detection" --calib "$data/calib" --category all \
-      --sequences "$all" --output "$work/res_$i" --quiet $args > "$work/track_$i.log" 2>&1 ||
+      "${poses[@]}" --sequences "$all" --output "$work/res_$i" --quiet $args > "$work/track_$i.log" 2>&1 ||
       { echo "crossval: '$label' failed:" >&2; cat "$work/track_$i.log" >&2; exit 1; }
   fi
   i=$((i + 1))
@@ -107,7 +122,7 @@ if [ "$n" -gt 1 ]; then
   done
 fi
 
-awk -F'\t' -v n="$n" -v labels="$(IFS='|'; echo "${labels[*]}")" -v want="$cats" -v shared="${SHARED:-0}" '
+NAME="$name" awk -F'\t' -v n="$n" -v labels="$(IFS='|'; echo "${labels[*]}")" -v want="$cats" -v shared="${SHARED:-0}" '
 BEGIN { split(labels, L, "|"); m = split(tolower(want), W, ","); for (c = 1; c <= m; ++c) order[c] = W[c] }
 $2 == "pooled" { ps[$1 SUBSEP $4] = $5; pm[$1 SUBSEP $4] = $6; next }
 { key = $1 SUBSEP $2 SUBSEP $3 SUBSEP $4; s[key] = $5; mo[key] = $6; id[key] = $7; h[key] = $8; gt[key] = $9
@@ -118,7 +133,7 @@ function stat(arr, list, cnt,   j, v, sum, lo, hi) {
   return sprintf("%.2f", sum / cnt) SUBSEP sprintf("%.2f", lo) SUBSEP sprintf("%.2f", hi - lo) SUBSEP hi
 }
 END {
-  printf "Leave-one-sequence-out on the KITTI train split, 3D IoU %s; per class over its folds: mean, worst fold, spread (max - min).\n", ENVIRON["IOU"] == "" ? "0.25" : ENVIRON["IOU"]
+  printf "Leave-one-sequence-out on %s, 3D IoU %s; per class over its folds: mean, worst fold, spread (max - min).\n", ENVIRON["NAME"], ENVIRON["IOU"] == "" ? "0.25" : ENVIRON["IOU"]
   printf "Values in %% (IDS: counts, worst = highest). wins: folds where sAMOTA beats the first candidate.\n"
   printf "pooled: the held-out results of all sequences evaluated together (one split).\n\n"
   printf "| class | folds | config | sAMOTA mean | worst | spread | MOTA mean | worst | spread | IDS mean | worst | spread | HOTA mean | worst | spread | wins | pooled sAMOTA | pooled MOTA |\n"

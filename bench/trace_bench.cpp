@@ -64,7 +64,7 @@ void BM_Sequence(benchmark::State& state, Mode mode) {
   const std::string path = std::filesystem::temp_directory_path() / ("mot3d_trace_bench_" + std::to_string(::getpid()) + ".jsonl");
   std::size_t bytes = 0;
   for (auto _ : state) {
-    Tracker tracker(kitti_preset());
+    Tracker tracker(ground_preset());
     FrameTrace trace;
     std::optional<io::TraceWriter> writer;
     if (mode == Mode::Write) writer.emplace(path);

@@ -42,7 +42,7 @@ void BM_TrackerStep(benchmark::State& state, LapSolverKind solver) {
   const int n = static_cast<int>(state.range(0));
   const int warmup = 10, frames = 200;
   const auto scene = make_scene(n, warmup + frames);
-  TrackerConfig cfg = kitti_preset();
+  TrackerConfig cfg = ground_preset();
   cfg.solver = solver;
   Tracker tracker(cfg);
   std::int64_t f = 0;

@@ -24,7 +24,7 @@ namespace {
 
 struct TrackOptions {
   std::string format = "kitti";
-  std::string detections, output, calib, poses, config, preset = "kitti", category = "all";
+  std::string detections, output, calib, poses, config, preset, category = "all";
   std::string sequences, solver, termination, score, export_states, trace;
   std::vector<std::string> overrides;
   bool no_reid = false, global_only = false, cv_only = false, no_size = false, quiet = false;
@@ -119,8 +119,10 @@ int run_track(const TrackOptions& o) {
     if (!bar) bar.emplace("mot3d track", total, o.quiet);
     bar->update(done, name);
   });
-  std::printf("mot3d track: %zu sequences, %ld frames, %ld tracks, %.2f s, %.0f frames/s -> %s\n", s.sequences,
-              s.frames, s.tracks, s.seconds, s.seconds > 0 ? s.frames / s.seconds : 0.0, o.output.c_str());
+  const std::string used = o.config.empty() ? "preset " + o.preset : o.config;
+  std::printf("mot3d track: %zu sequences, %ld frames, %ld tracks, %.2f s, %.0f frames/s, %s -> %s\n", s.sequences,
+              s.frames, s.tracks, s.seconds, s.seconds > 0 ? s.frames / s.seconds : 0.0, used.c_str(),
+              o.output.c_str());
   return 0;
 }
 
@@ -147,8 +149,8 @@ void add_track_command(CLI::App& app) {
   cmd->add_option("--poses", o->poses, "Ego pose folder (SSSS.txt: frame time x y z yaw)");
   cmd->add_option("--config", o->config, "YAML configuration (see examples/config)");
   auto* preset_opt =
-      cmd->add_option("--preset", o->preset, "kitti, seed or nuscenes (ignored with --config; nuscenes for --format nuscenes)")
-          ->capture_default_str();
+      cmd->add_option("--preset", o->preset, "kitti, ground, seed or nuscenes (ignored with --config); default: "
+                      "kitti, ground with --poses, nuscenes for --format nuscenes");
   cmd->add_option("--sequences", o->sequences, "Comma-separated sequence names (default: all)");
   cmd->add_option("--solver", o->solver, "hungarian or greedy");
   cmd->add_option("--termination", o->termination, "seed (-log(c - conf)) or paper (-log(1 - conf))");
@@ -165,8 +167,10 @@ void add_track_command(CLI::App& app) {
   cmd->add_option("--jobs", o->jobs, "Sequences tracked in parallel (default: cores)");
   cmd->add_flag("--quiet", o->quiet, "No progress bar");
   cmd->callback([o, preset_opt] {
-    if (o->format == "nuscenes") run_track_nuscenes(*o, preset_opt->count() > 0);
-    else run_track(*o);
+    if (o->format == "nuscenes") return void(run_track_nuscenes(*o, preset_opt->count() > 0));
+    TrackOptions co = *o;
+    if (preset_opt->count() == 0) co.preset = default_preset_name(/*with_ego_poses=*/!o->poses.empty());
+    run_track(co);
   });
 }
 

@@ -44,7 +44,7 @@ ClassConfig pedestrian_defaults() {
 
 }  // namespace
 
-TrackerConfig kitti_preset() {
+TrackerConfig ground_preset() {
   TrackerConfig t;
   t.classes[static_cast<int>(Category::Car)] = vehicle_defaults();
   t.classes[static_cast<int>(Category::Pedestrian)] = pedestrian_defaults();
@@ -106,8 +106,18 @@ TrackerConfig seed_preset() {
   return t;
 }
 
+TrackerConfig kitti_preset() {
+  // The seed code's rules, with the one change that won the leave-one-sequence-out
+  // cross-validation without losing a fold (bench/RESULTS.md): the detector's own 2D boxes,
+  // which the evaluator's 25 px and DontCare rules read, instead of the seed code's doubly
+  // rectified projection.
+  TrackerConfig t = seed_preset();
+  t.output.image_box = ImageBoxSource::Detection;
+  return t;
+}
+
 TrackerConfig nuscenes_preset() {
-  TrackerConfig t = kitti_preset();
+  TrackerConfig t = ground_preset();
   for (auto& c : t.classes) {
     c.beta = 1.35;
     c.tau_c = 0.45;
@@ -124,10 +134,13 @@ TrackerConfig nuscenes_preset() {
 
 TrackerConfig preset(const std::string& name) {
   if (name == "kitti") return kitti_preset();
+  if (name == "ground") return ground_preset();
   if (name == "seed") return seed_preset();
   if (name == "nuscenes") return nuscenes_preset();
-  throw std::invalid_argument("unknown preset '" + name + "' (kitti, seed or nuscenes)");
+  throw std::invalid_argument("unknown preset '" + name + "' (kitti, ground, seed or nuscenes)");
 }
+
+std::string default_preset_name(bool with_ego_poses) { return with_ego_poses ? "ground" : "kitti"; }
 
 namespace {
 // Upper bounds keep memory and time per frame bounded whatever a configuration says.

@@ -106,7 +106,7 @@ DemoReport run_demo(const DemoOptions& opt, std::ostream& out, const DemoRendere
       job.calib = P.data + "/calib";
       job.poses = P.data + "/poses";
       job.export_states = P.states;
-      job.config = preset("kitti");
+      job.config = preset(default_preset_name(/*with_ego_poses=*/true));
       track_kitti_dataset(job);
     });
   }

@@ -36,6 +36,25 @@ TEST(TrackCli, TracksAStraightCarAndWritesKittiResults) {
   EXPECT_NEAR(res.back().box.x, 2.0, 0.05);
   EXPECT_TRUE(fs::exists(dir + "/states/0000.jsonl"));
   EXPECT_NE(slurp(dir + "/log").find("1 sequences, 20 frames, 1 tracks"), std::string::npos);
+  EXPECT_NE(slurp(dir + "/log").find("preset kitti ->"), std::string::npos) << slurp(dir + "/log");
+
+  // With ego poses and no --preset the ground-frame preset runs; a named preset always wins.
+  fs::create_directories(dir + "/poses");
+  std::ofstream p(dir + "/poses/0000.txt");
+  for (int i = 0; i < 20; ++i) p << i << " " << 0.1 * i << " 0 0 0 0\n";
+  p.close();
+  ASSERT_EQ(run_mot3d("track --detections " + dir + "/det --category Car --poses " + dir + "/poses --output " + dir +
+                          "/out_ground --quiet",
+                      dir + "/log_ground"),
+            0)
+      << slurp(dir + "/log_ground");
+  EXPECT_NE(slurp(dir + "/log_ground").find("preset ground ->"), std::string::npos) << slurp(dir + "/log_ground");
+  ASSERT_EQ(run_mot3d("track --detections " + dir + "/det --category Car --poses " + dir + "/poses --preset seed --output " +
+                          dir + "/out_seed --quiet",
+                      dir + "/log_seed"),
+            0);
+  EXPECT_NE(slurp(dir + "/log_seed").find("preset seed ->"), std::string::npos) << slurp(dir + "/log_seed");
+  EXPECT_EQ(mot3d::io::read_kitti_tracking(dir + "/out_ground/0000.txt").size(), res.size());
 }
 
 TEST(TrackCli, MalformedInputFailsWithFileLineAndWritesNothing) {

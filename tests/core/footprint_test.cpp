@@ -36,7 +36,7 @@ TEST(Footprint, IouOfKnownOverlaps) {
 TEST(Footprint, DuplicateDetectionsAreSuppressedBeforeAssociation) {
   // Each frame: one car detected twice (0.3 m apart, IoU ~0.8) and a second car apart.
   auto run = [](double nms) {
-    TrackerConfig cfg = kitti_preset();
+    TrackerConfig cfg = ground_preset();
     cfg.output.skip_newborn = false;
     cfg.detection_nms_iou = nms;
     Tracker tracker(cfg);
@@ -66,7 +66,7 @@ TEST(Footprint, DuplicateDetectionsAreSuppressedBeforeAssociation) {
   const auto [without_ids, without_used] = run(0.0);
   EXPECT_EQ(without_ids, 3u);  // without suppression the duplicate becomes a track of its own
   // Out of range is a configuration error.
-  TrackerConfig bad = kitti_preset();
+  TrackerConfig bad = ground_preset();
   bad.detection_nms_iou = 1.0;
   EXPECT_THROW(validate(bad), std::invalid_argument);
 }

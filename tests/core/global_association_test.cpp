@@ -33,7 +33,7 @@ Tracklet driven(std::int64_t id, double x0, int f0, int f1, const ClassConfig& c
 }  // namespace
 
 TEST(GlobalAssociation, LowFragmentMergesIntoTheHighTrackletItContinues) {
-  TrackerConfig tc = kitti_preset();
+  TrackerConfig tc = ground_preset();
   const ClassConfig& cfg = tc.of(Category::Car);
   const motion::MeasMat R = motion::measurement_covariance(cfg.measurement);
   Tracklet old_high = driven(1, 0.0, 0, 30, cfg);    // coasting since frame 30
@@ -56,7 +56,7 @@ TEST(GlobalAssociation, LowFragmentMergesIntoTheHighTrackletItContinues) {
 }
 
 TEST(GlobalAssociation, LeftOverDetectionExtendsALowTrackletInsteadOfTerminatingIt) {
-  TrackerConfig tc = kitti_preset();
+  TrackerConfig tc = ground_preset();
   const ClassConfig& cfg = tc.of(Category::Car);
   const motion::MeasMat R = motion::measurement_covariance(cfg.measurement);
   Tracklet t = driven(3, 0.0, 0, 10, cfg);
@@ -76,7 +76,7 @@ TEST(GlobalAssociation, LeftOverDetectionExtendsALowTrackletInsteadOfTerminating
 }
 
 TEST(GlobalAssociation, NoReidentificationAblationNeverMerges) {
-  TrackerConfig tc = kitti_preset();
+  TrackerConfig tc = ground_preset();
   tc.ablation.reidentification = false;
   const ClassConfig& cfg = tc.of(Category::Car);
   const motion::MeasMat R = motion::measurement_covariance(cfg.measurement);

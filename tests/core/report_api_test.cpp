@@ -77,7 +77,7 @@ TEST(TrackReportAccessors, CovarianceBlocksMatchTheLayout) {
 }
 
 TEST(TrackReportAccessors, TrackerFillsTheMotionModel) {
-  TrackerConfig cfg = kitti_preset();
+  TrackerConfig cfg = ground_preset();
   cfg.output.skip_newborn = false;
   Tracker tracker(cfg);
   Detection car, walker;
@@ -103,7 +103,7 @@ TEST(TrackReportAccessors, TrackerFillsTheMotionModel) {
 }
 
 TEST(TrackerConfigOf, UnknownCategoryIsRejected) {
-  TrackerConfig cfg = kitti_preset();
+  TrackerConfig cfg = ground_preset();
   EXPECT_THROW(cfg.of(Category::Unknown), std::invalid_argument);
   const TrackerConfig& c = cfg;
   EXPECT_THROW(c.of(Category::Unknown), std::invalid_argument);

@@ -58,7 +58,7 @@ TEST(TrackerScenario, TwoCrossingCarsKeepTheirIds) {
     truth.push_back({{0.0, -20 + 10 * t, kPi / 2}, {-24 + 10 * t, 0.0, 0.0}});
   }
   std::mt19937 rng(1);
-  Tracker tracker(kitti_preset());
+  Tracker tracker(ground_preset());
   const auto ids = ids_per_object(truth, tracker, [](int, int) { return true; }, rng);
   ASSERT_EQ(ids.size(), 2u);
   EXPECT_EQ(ids.at(0).size(), 1u);
@@ -70,7 +70,7 @@ TEST(TrackerScenario, OccludedCarKeepsItsIdThroughFiveMissedFrames) {
   std::vector<std::vector<Truth>> truth;
   for (int f = 0; f < 80; ++f) truth.push_back({{5 + 8 * f * kDt, 3.0, 0.0}});
   std::mt19937 rng(2);
-  Tracker tracker(kitti_preset());
+  Tracker tracker(ground_preset());
   const auto ids = ids_per_object(truth, tracker, [](int f, int) { return f < 40 || f >= 45; }, rng);
   ASSERT_EQ(ids.count(0), 1u);
   EXPECT_EQ(ids.at(0).size(), 1u) << "the ID changed across the occlusion";
@@ -83,7 +83,7 @@ TEST(TrackerScenario, TrackThatDroppedToLowConfidenceIsExtendedByTheGlobalStage)
   std::vector<std::vector<Truth>> truth;
   for (int f = 0; f < 50; ++f) truth.push_back({{5 + 8 * f * kDt, 3.0, 0.0}});
   std::mt19937 rng(3);
-  Tracker tracker(kitti_preset());
+  Tracker tracker(ground_preset());
   FrameTrace trace;
   std::set<std::int64_t> ids;
   bool extended_globally = false, was_low = false;
@@ -105,7 +105,7 @@ TEST(TrackerScenario, TrackThatDroppedToLowConfidenceIsExtendedByTheGlobalStage)
 TEST(TrackerScenario, CtrvPredictsATurningCarBetterThanCv) {
   // v = 10 m/s, yaw rate 0.5 rad/s.
   auto run = [](bool force_cv) {
-    TrackerConfig cfg = kitti_preset();
+    TrackerConfig cfg = ground_preset();
     cfg.ablation.force_cv = force_cv;
     Tracker tracker(cfg);
     std::mt19937 rng(4);
@@ -133,7 +133,7 @@ TEST(TrackerScenario, CtrvPredictsATurningCarBetterThanCv) {
 TEST(TrackerScenario, EgoMotionGivesTheSameWorldTrack) {
   // One car seen (a) in the world frame (identity pose) and (b) from a moving, turning
   // ego with poses: the reported boxes, mapped to the world, agree.
-  Tracker world_tracker(kitti_preset()), ego_tracker(kitti_preset());
+  Tracker world_tracker(ground_preset()), ego_tracker(ground_preset());
   std::mt19937 rng(5);
   for (int f = 0; f < 40; ++f) {
     const double t = f * kDt;
@@ -159,7 +159,7 @@ TEST(TrackerScenario, EgoMotionGivesTheSameWorldTrack) {
 }
 
 TEST(TrackerScenario, LargeAndVariableTimeStepsStayFinite) {
-  Tracker tracker(kitti_preset());
+  Tracker tracker(ground_preset());
   std::mt19937 rng(6);
   double t = 0;
   for (int f = 0; f < 50; ++f) {
@@ -175,7 +175,7 @@ TEST(TrackerScenario, LargeAndVariableTimeStepsStayFinite) {
 }
 
 TEST(TrackerInput, RejectsBadFramesAndBoxes) {
-  Tracker tracker(kitti_preset());
+  Tracker tracker(ground_preset());
   std::mt19937 rng(7);
   tracker.step(0, 0.0, {car_at({0, 0, 0}, rng)});
   EXPECT_THROW(tracker.step(0, 0.0, {}), std::invalid_argument);    // not increasing
@@ -194,7 +194,7 @@ TEST(TrackerInput, RejectsBadFramesAndBoxes) {
 }
 
 TEST(TrackerOutput, NewbornTracksAreNotReportedByDefault) {
-  Tracker tracker(kitti_preset());
+  Tracker tracker(ground_preset());
   std::mt19937 rng(8);
   FrameResult r = tracker.step(0, 0.0, {car_at({0, 0, 0}, rng)});
   ASSERT_EQ(r.tracks.size(), 1u);
@@ -207,7 +207,7 @@ TEST(TrackerOutput, NewbornTracksAreNotReportedByDefault) {
 }
 
 TEST(TrackerOutput, ClassesNeverAssociateAcrossCategories) {
-  Tracker tracker(kitti_preset());
+  Tracker tracker(ground_preset());
   std::mt19937 rng(9);
   for (int f = 0; f < 10; ++f) {
     Detection d = car_at({0.5 * f, 0, 0}, rng);
@@ -228,7 +228,7 @@ TEST(TrackerOutput, ResetMakesSequencesIndependentOfOrder) {
       for (const auto& r : t.step(f, f * kDt, {car_at({x0 + f, 0, 0}, rng)}).tracks) ids.push_back(r.id);
     return ids;
   };
-  Tracker a(kitti_preset()), b(kitti_preset());
+  Tracker a(ground_preset()), b(ground_preset());
   run(a, 50);  // a has already tracked another sequence
   a.reset();
   EXPECT_EQ(run(a, 0), run(b, 0));
@@ -236,7 +236,7 @@ TEST(TrackerOutput, ResetMakesSequencesIndependentOfOrder) {
 
 TEST(TrackerScenario, SensorFrameNoiseOnlyWithoutEgoPoses) {
   // The sensor-frame random walk widens the prediction only when no pose is given.
-  TrackerConfig cfg = kitti_preset();
+  TrackerConfig cfg = ground_preset();
   Tracker with_pose(cfg), without(cfg);
   std::mt19937 rng(12);
   for (int f = 0; f < 5; ++f) {

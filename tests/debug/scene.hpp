@@ -34,7 +34,7 @@ struct Scene {
   /// Every box scored with the detector's score (all equal here), so that the
   /// evaluator's best-MOTA score threshold never removes a whole track from a scene.
   static TrackerConfig scene_config() {
-    TrackerConfig c = kitti_preset();
+    TrackerConfig c = ground_preset();
     for (auto& cc : c.classes) cc.score = ReportScore::Detection;
     return c;
   }

@@ -1,7 +1,9 @@
 // The `seed` preset against the seed paper's own code (quan-dao/track_with_confidence) on the
 // KITTI train split: per class, sAMOTA and MOTA within 0.5 points of its `twc` rows in
 // ../shared/reference/kitti_train/metrics.json, and its output boxes reproduced (same frame,
-// 3D IoU >= 0.9, one to one) with the same identities. Skipped without ../shared.
+// 3D IoU >= 0.9, one to one) with the same identities. And the default `kitti` preset against
+// `seed` sequence by sequence (leave-one-sequence-out: nothing is fitted, every sequence is a
+// fold). Skipped without ../shared.
 #include "shared_data.hpp"
 
 #include "mot3d/config.hpp"
@@ -33,8 +35,9 @@ struct ClassRun {
   std::map<std::string, std::vector<io::KittiObject>> reference;  // the official code's output
 };
 
-// Tracks one class with the seed preset over the train sequences, and loads its reference.
-ClassRun run_class(Category c) {
+// Tracks one class over the train sequences (seed preset unless told), and loads the official
+// code's output for it.
+ClassRun run_class(Category c, const TrackerConfig& config = seed_preset()) {
   const std::string name = to_string(c);
   eval::KittiEvalRequest req;
   req.gt_dir = test::shared_path("data/kitti/label_02");
@@ -43,7 +46,7 @@ ClassRun run_class(Category c) {
   req.categories = {c};
   ClassRun run;
   run.data = eval::load_kitti_sequences(req, nullptr);
-  Tracker tracker(seed_preset());
+  Tracker tracker(config);
   for (auto& s : run.data) {
     run.reference[s.name] = s.results;
     pipeline::SequenceInput in;
@@ -132,6 +135,50 @@ TEST_P(SeedPreset, AgreesWithTheOfficialCode) {
 }
 
 INSTANTIATE_TEST_SUITE_P(KittiTrain, SeedPreset,
+                         ::testing::Values(Category::Car, Category::Pedestrian, Category::Cyclist),
+                         [](const auto& info) { return std::string(to_string(info.param)); });
+
+// Held-out sAMOTA of each sequence that has counted GT of the class (bench/crossval.sh's folds).
+std::map<std::string, double> fold_samota(const ClassRun& run, Category c) {
+  std::map<std::string, double> out;
+  eval::EvalOptions o;
+  o.category = c;
+  o.iou_threshold = 0.25;
+  o.compute_hota = false;
+  for (const auto& s : run.data) {
+    const eval::ClassResult r = eval::evaluate_class({s}, o);
+    if (r.best.gt_counted > 0) out[s.name] = r.samota;
+  }
+  return out;
+}
+
+class DefaultPreset : public ::testing::TestWithParam<Category> {};
+
+// The rule a setting must pass to enter the default (docs/tracker.md): a higher mean over the
+// folds, and more folds won than lost (folds where both are equal decide nothing). Both presets
+// are tracked here, so the test follows the code.
+TEST_P(DefaultPreset, BeatsSeedAcrossHeldOutSequences) {
+  MOT3D_REQUIRE_SHARED(std::string(kRef) + "/tracks/twc_Car");
+  MOT3D_REQUIRE_SHARED("data/kitti/detection");
+  const Category c = GetParam();
+  const auto ours = fold_samota(run_class(c, kitti_preset()), c);
+  const auto seed = fold_samota(run_class(c, seed_preset()), c);
+  ASSERT_EQ(ours.size(), seed.size());
+  ASSERT_GE(ours.size(), 5u);
+  double sum_ours = 0, sum_seed = 0;
+  int wins = 0, losses = 0;
+  for (const auto& [name, v] : ours) {
+    const double b = seed.at(name);
+    sum_ours += v;
+    sum_seed += b;
+    if (v > b + 1e-9) ++wins;
+    if (v < b - 1e-9) ++losses;
+  }
+  EXPECT_GT(sum_ours, sum_seed) << "mean sAMOTA " << sum_ours / ours.size() << " vs seed " << sum_seed / seed.size();
+  EXPECT_GT(wins, losses) << wins << " folds won, " << losses << " lost of " << ours.size();
+}
+
+INSTANTIATE_TEST_SUITE_P(KittiTrain, DefaultPreset,
                          ::testing::Values(Category::Car, Category::Pedestrian, Category::Cyclist),
                          [](const auto& info) { return std::string(to_string(info.param)); });
 

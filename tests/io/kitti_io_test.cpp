@@ -206,10 +206,12 @@ TEST(ConfigYaml, DumpRoundTrips) {
 }
 
 TEST(ConfigYaml, ShippedExamplesLoad) {
-  for (const char* f : {"kitti.yaml", "seed.yaml", "nuscenes.yaml", "kitti_train_tuned.yaml"})
+  for (const char* f : {"kitti.yaml", "ground.yaml", "seed.yaml", "nuscenes.yaml", "kitti_train_tuned.yaml"})
     EXPECT_NO_THROW(load_tracker_config(std::string(MOT3D_SOURCE_DIR) + "/examples/config/" + f)) << f;
   EXPECT_EQ(tracker_config_to_yaml(load_tracker_config(std::string(MOT3D_SOURCE_DIR) + "/examples/config/kitti.yaml")),
             tracker_config_to_yaml(kitti_preset()));
+  EXPECT_EQ(tracker_config_to_yaml(load_tracker_config(std::string(MOT3D_SOURCE_DIR) + "/examples/config/ground.yaml")),
+            tracker_config_to_yaml(ground_preset()));
   EXPECT_EQ(tracker_config_to_yaml(load_tracker_config(std::string(MOT3D_SOURCE_DIR) + "/examples/config/seed.yaml")),
             tracker_config_to_yaml(seed_preset()));
   EXPECT_EQ(tracker_config_to_yaml(load_tracker_config(std::string(MOT3D_SOURCE_DIR) + "/examples/config/nuscenes.yaml")),

@@ -11,7 +11,7 @@
 using namespace mot3d;
 
 TEST(TraceIo, RoundTripOfARealTrackerTrace) {
-  Tracker tracker(kitti_preset());
+  Tracker tracker(ground_preset());
   const std::string dir = mot3d::test::temp_dir("trace");
   io::TraceWriter w(dir + "/0000.trace.jsonl");
   std::vector<FrameTrace> written;

@@ -146,10 +146,15 @@ struct TrackerConfig {
   }
 };
 
-/// Paper / seed-code values for KITTI (10 Hz): beta 5.35, tau_c 0.45, gate -6.5,
-/// size window 15, termination constant 0.6; CTRV for Car, CV for Pedestrian and
-/// Cyclist (CV measured better for cyclists on the KITTI train split).
+/// The default for KITTI-style sequences without ego poses (10 Hz): the seed code's rules
+/// (seed_preset()) with the detector's own 2D boxes in the results, the one change that won
+/// the leave-one-sequence-out cross-validation (bench/RESULTS.md).
 TrackerConfig kitti_preset();
+/// Ground-frame CTRV (Car) / CV (Pedestrian, Cyclist) filters with the paper's association
+/// values (beta 5.35, tau_c 0.45, gate -6.5, size window 15, termination constant 0.6) and
+/// noise measured on the KITTI train split; the default when ego poses are given (better
+/// than kitti_preset() on the simulator scenes, worse on KITTI without poses).
+TrackerConfig ground_preset();
 /// Paper / seed-code values for nuScenes (2 Hz keyframes): beta 1.35, tau_c 0.45,
 /// gate -4.5, size window 5, termination constant 0.05; detection velocities used
 /// (MeasurementNoise::velocity 0.5 m/s).
@@ -159,8 +164,11 @@ TrackerConfig nuscenes_preset();
 /// sum size affinity, recursive size update, mean-velocity re-identification, greedy LAP,
 /// gate -6.5, termination constant 0.6, detection score, no sensor-frame random walk.
 TrackerConfig seed_preset();
-/// Preset by name ("kitti", "seed" or "nuscenes"); throws std::invalid_argument otherwise.
+/// Preset by name ("kitti", "ground", "seed" or "nuscenes"); throws std::invalid_argument otherwise.
 TrackerConfig preset(const std::string& name);
+/// The preset used when none is named: "ground" when the sequences come with ego poses (the
+/// filters then run in a world frame), else "kitti".
+std::string default_preset_name(bool with_ego_poses);
 
 /// Throws std::invalid_argument naming the first field that is out of range.
 void validate(const TrackerConfig& config);

@@ -68,7 +68,7 @@ struct RunRequest {
   std::string sequence;                   ///< empty: sequence_name_for(points)
   detect::DetectorConfig detector;
   detect::OdometryConfig odometry;
-  TrackerConfig tracker = kitti_preset();
+  TrackerConfig tracker = ground_preset();
   double frame_rate = 10;
   /// Rendering, provided by the caller (the renderer sits above this library); empty: none.
   std::function<void(const RenderInputs&)> render;
