@@ -27,7 +27,7 @@ classes:
     birth_confidence_factor: 0.90000000000000002
     min_report_confidence: 0
     max_missed_seconds: 5
-    score: product
+    score: detection
     process: {accel: 6, yaw_accel: 1.5, vertical_accel: 0.5, position: 0.10000000000000001, yaw: 0.10000000000000001, sensor_frame_position: 4}
     measurement: {xy: 0.5, z: 0.5, yaw: 1, velocity: 0.5}
     initial: {speed: 10, yaw_rate: 1, vertical: 1}
@@ -55,7 +55,7 @@ classes:
     birth_confidence_factor: 0.90000000000000002
     min_report_confidence: 0
     max_missed_seconds: 5
-    score: confidence
+    score: detection
     process: {accel: 2, yaw_accel: 1.5, vertical_accel: 0.5, position: 0.10000000000000001, yaw: 0.10000000000000001, sensor_frame_position: 3}
     measurement: {xy: 0.5, z: 0.5, yaw: 1, velocity: 0.5}
     initial: {speed: 5, yaw_rate: 1, vertical: 1}

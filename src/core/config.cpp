@@ -28,6 +28,10 @@ ClassConfig vehicle_defaults() {
   c.process.sensor_frame_position = 4.0;
   c.measurement = {/*xy*/ 0.5, /*z*/ 0.5, /*yaw*/ 1.0};
   c.initial = {/*speed*/ 10.0, /*yaw_rate*/ 1.0, /*vertical*/ 1.0};
+  // One score source for every class (the detection's, as the seed code): the per-class choice
+  // it replaces was fitted to a handful of trajectories and lost the cross-validated mean on the
+  // simulator scenes and on KITTI (bench/RESULTS.md).
+  c.score = ReportScore::Detection;
   return c;
 }
 
@@ -54,7 +58,6 @@ TrackerConfig ground_preset() {
   cyc.process.accel = 2.0;
   cyc.process.sensor_frame_position = 3.0;
   cyc.initial.speed = 5.0;
-  cyc.score = ReportScore::Confidence;
   t.classes[static_cast<int>(Category::Cyclist)] = cyc;
   for (auto& c : t.classes) set_kitti_association(c);
   t.predict_dt = 0.1;
