@@ -89,7 +89,7 @@ TEST(CompareCli, OurCarTracksAgainstTheOfficialCode) {
   MOT3D_REQUIRE_SHARED("reference/kitti_train/tracks/twc_Car");
   const std::string dir = mot3d::test::temp_dir("compare_twc");
   ASSERT_EQ(run_mot3d("track --detections " + mot3d::test::shared_path("data/kitti/detection") + " --calib " +
-                          mot3d::test::shared_path("data/kitti/calib") + " --category Car --output " + dir +
+                          mot3d::test::shared_path("data/kitti/calib") + " --category Car --preset ground --output " + dir +
                           "/ours --quiet",
                       dir + "/track.log"),
             0)
@@ -115,7 +115,8 @@ TEST(CompareCli, OurCarTracksAgainstTheOfficialCode) {
   EXPECT_EQ(matched, t["matched"].get<long>());
   EXPECT_EQ(j["sequences"].size(), 10u);
   // Same objects (IoU >= 0.5): measured 96.0 % of the official boxes and 92.7 % of ours
-  // with the default preset, mean IoU 0.858 (docs/compare.md); floors a few points below.
+  // with the ground preset, mean IoU 0.858 (docs/compare.md); floors a few points below.
+  // (The default kitti preset reproduces every official box: the SeedPreset test.)
   EXPECT_GE(t["matched_fraction_b"].get<double>(), 0.90);
   EXPECT_GE(t["matched_fraction_a"].get<double>(), 0.85);
   EXPECT_GE(t["mean_iou"].get<double>(), 0.8);
