@@ -111,7 +111,8 @@ TrackerConfig seed_preset() {
 
 TrackerConfig kitti_preset() {
   // The seed code's rules, with the one change that won the leave-one-sequence-out
-  // cross-validation without losing a fold (bench/RESULTS.md): the detector's own 2D boxes,
+  // cross-validation (higher mean in every class, more folds won than lost; bench/RESULTS.md):
+  // the detector's own 2D boxes,
   // which the evaluator's 25 px and DontCare rules read, instead of the seed code's doubly
   // rectified projection.
   TrackerConfig t = seed_preset();
