@@ -22,6 +22,7 @@ classes:
     beta: 1.3500000000000001
     tau_c: 0.45000000000000001
     gate_log_affinity: -4.5
+    giou_weight: 0
     size_window: 5
     termination_constant: 0.050000000000000003
     birth_confidence_factor: 0.90000000000000002
@@ -36,6 +37,7 @@ classes:
     beta: 1.3500000000000001
     tau_c: 0.45000000000000001
     gate_log_affinity: -4.5
+    giou_weight: 0
     size_window: 5
     termination_constant: 0.050000000000000003
     birth_confidence_factor: 0.90000000000000002
@@ -50,6 +52,7 @@ classes:
     beta: 1.3500000000000001
     tau_c: 0.45000000000000001
     gate_log_affinity: -4.5
+    giou_weight: 0
     size_window: 5
     termination_constant: 0.050000000000000003
     birth_confidence_factor: 0.90000000000000002

@@ -27,6 +27,7 @@ classes:
     beta: 5.3499999999999996
     tau_c: 0.45000000000000001
     gate_log_affinity: -6.5
+    giou_weight: 0
     size_window: 15
     termination_constant: 0.59999999999999998
     birth_confidence_factor: 0.90000000000000002
@@ -52,6 +53,7 @@ classes:
     beta: 5.3499999999999996
     tau_c: 0.45000000000000001
     gate_log_affinity: -6.5
+    giou_weight: 0
     size_window: 15
     termination_constant: 0.59999999999999998
     birth_confidence_factor: 0.90000000000000002
@@ -77,6 +79,7 @@ classes:
     beta: 5.3499999999999996
     tau_c: 0.45000000000000001
     gate_log_affinity: -6.5
+    giou_weight: 0
     size_window: 15
     termination_constant: 0.59999999999999998
     birth_confidence_factor: 0.90000000000000002

@@ -1,6 +1,7 @@
 #include "affinity.hpp"
 
 #include "motion/seed_models.hpp"
+#include "mot3d/footprint.hpp"
 
 #include <Eigen/Cholesky>
 #include <cmath>
@@ -34,10 +35,11 @@ double position_affinity(const motion::Ekf& predicted, const MeasVec& z, const M
 }
 
 AffinityTerms detection_affinity(const Tracklet& t, const Detection& d, const MeasMat& R, bool use_size,
-                                 SizeAffinityForm form) {
+                                 SizeAffinityForm form, double giou_weight) {
   AffinityTerms a;
   a.position = position_affinity(t.predicted, measurement_of(d.box, t.predicted.kind()), R);
   if (use_size) a.size = size_affinity(t.size, Eigen::Vector3d(d.box.l, d.box.w, d.box.h), form);
+  if (giou_weight > 0) a.overlap = giou_weight * (giou_3d(t.box_of(t.predicted), d.box) - 1.0);
   return a;
 }
 

@@ -1,6 +1,7 @@
 // Affinity Lambda between a tracklet and a detection or another tracklet
 // (paper eq. 7-11): position term (log-likelihood-like, -d^2/2 with the Mahalanobis
-// distance under S = H P H' + R) plus size term. Both terms are <= 0.
+// distance under S = H P H' + R) plus size term, plus an optional overlap term
+// w * (GIoU - 1) between the predicted box and the detection. Every term is <= 0.
 #pragma once
 
 #include "mot3d/types.hpp"
@@ -12,7 +13,8 @@ namespace mot3d {
 struct AffinityTerms {
   double position = 0;
   double size = 0;
-  double total() const { return position + size; }
+  double overlap = 0;  ///< ClassConfig::giou_weight * (3D GIoU - 1), 0 when the weight is 0
+  double total() const { return position + size + overlap; }
 };
 
 /// Product: -(|dl|/(l+l')) * (|dw|/(w+w')) * (|dh|/(h+h')); Sum: -(the same three terms
@@ -23,9 +25,11 @@ double size_affinity(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
 /// -d^2/2 of measurement z against the predicted estimate, S = H P H' + R.
 double position_affinity(const motion::Ekf& predicted, const motion::MeasVec& z, const motion::MeasMat& R);
 
-/// Tracklet (already predicted to the detection time) vs detection.
+/// Tracklet (already predicted to the detection time) vs detection; `giou_weight` > 0 adds
+/// the overlap term between the predicted box (current size) and the detection's box.
 AffinityTerms detection_affinity(const Tracklet& t, const Detection& d, const motion::MeasMat& R,
-                                 bool use_size, SizeAffinityForm form = SizeAffinityForm::Product);
+                                 bool use_size, SizeAffinityForm form = SizeAffinityForm::Product,
+                                 double giou_weight = 0);
 
 /// Whether `a` ends strictly before `b` starts or vice versa (a pair that overlaps in
 /// time cannot be one object).

@@ -169,6 +169,7 @@ void validate(const TrackerConfig& t) {
     need(c.tau_c > 0 && c.tau_c < 1, k + "tau_c", p + "tau_c must be in (0, 1)");
     need(std::isfinite(c.gate_log_affinity) && c.gate_log_affinity < 0, k + "gate_log_affinity",
          p + "gate_log_affinity must be < 0");
+    need(c.giou_weight >= 0 && c.giou_weight <= 10, k + "giou_weight", p + "giou_weight must be in [0, 10]");
     need(c.size_window >= 1 && c.size_window <= kMaxSizeWindow, k + "size_window",
          p + "size_window must be in [1, " + std::to_string(kMaxSizeWindow) + "]");
     bounded(c.termination_constant, "termination_constant", true);

@@ -85,4 +85,60 @@ double bev_iou(const Box3D& a, const Box3D& b) {
   return uni > 0 ? std::clamp(inter / uni, 0.0, 1.0) : 0.0;
 }
 
+namespace {
+double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+}  // namespace
+
+std::vector<Eigen::Vector2d> convex_hull(std::vector<Eigen::Vector2d> p) {
+  const auto less = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  };
+  std::sort(p.begin(), p.end(), less);
+  p.erase(std::unique(p.begin(), p.end()), p.end());
+  if (p.size() < 3) return p;
+  std::vector<Eigen::Vector2d> h(2 * p.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {  // lower chain
+    while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
+    h[k++] = p[i];
+  }
+  for (std::size_t i = p.size() - 1, t = k + 1; i > 0; --i) {  // upper chain
+    while (k >= t && cross(h[k - 2], h[k - 1], p[i - 1]) <= 0) --k;
+    h[k++] = p[i - 1];
+  }
+  h.resize(k - 1);
+  return h;
+}
+
+double giou_3d(const Box3D& a, const Box3D& b) {
+  const double vol_a = a.l * a.w * a.h, vol_b = b.l * b.w * b.h;
+  if (!(vol_a > 0) || !(vol_b > 0)) return -1.0;
+  std::array<double, 4> ax, ay, bx, by;
+  footprint_corners(a, ax, ay);
+  footprint_corners(b, bx, by);
+  const double a_bottom = a.z - 0.5 * a.h, a_top = a.z + 0.5 * a.h;
+  const double b_bottom = b.z - 0.5 * b.h, b_top = b.z + 0.5 * b.h;
+  const double overlap_h = std::max(0.0, std::min(a_top, b_top) - std::max(a_bottom, b_bottom));
+  const double inter = overlap_h > 0 ? convex_quad_intersection(ax, ay, bx, by) * overlap_h : 0.0;
+  const double uni = vol_a + vol_b - inter;
+  std::vector<Eigen::Vector2d> corners;
+  corners.reserve(8);
+  for (std::size_t i = 0; i < 4; ++i) {
+    corners.emplace_back(ax[i], ay[i]);
+    corners.emplace_back(bx[i], by[i]);
+  }
+  const std::vector<Eigen::Vector2d> hull = convex_hull(std::move(corners));
+  double twice_area = 0;
+  for (std::size_t i = 0; i < hull.size(); ++i) {
+    const std::size_t j = (i + 1) % hull.size();
+    twice_area += hull[i].x() * hull[j].y() - hull[j].x() * hull[i].y();
+  }
+  const double enclosing = 0.5 * twice_area * (std::max(a_top, b_top) - std::min(a_bottom, b_bottom));
+  if (!(enclosing > 0) || !(uni > 0)) return -1.0;
+  // The hull contains both footprints, so enclosing >= union up to rounding.
+  return std::clamp(inter / uni - std::max(0.0, enclosing - uni) / enclosing, -1.0, 1.0);
+}
+
 }  // namespace mot3d

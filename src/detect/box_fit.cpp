@@ -3,6 +3,7 @@
 // the rectangle's edges (L-shape fitting).
 #include "mot3d/angles.hpp"
 #include "mot3d/detect/detector.hpp"
+#include "mot3d/footprint.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,34 +11,7 @@
 
 namespace mot3d::detect {
 
-namespace {
-
-struct P2 {
-  double x, y;
-};
-
-double cross(const P2& o, const P2& a, const P2& b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
-
-// Andrew's monotone chain, counter-clockwise, no repeated end point.
-std::vector<P2> convex_hull(std::vector<P2> p) {
-  std::sort(p.begin(), p.end(), [](const P2& a, const P2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
-  p.erase(std::unique(p.begin(), p.end(), [](const P2& a, const P2& b) { return a.x == b.x && a.y == b.y; }), p.end());
-  if (p.size() < 3) return p;
-  std::vector<P2> h(2 * p.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
-    h[k++] = p[i];
-  }
-  for (std::size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
-    while (k >= t && cross(h[k - 2], h[k - 1], p[i - 1]) <= 0) --k;
-    h[k++] = p[i - 1];
-  }
-  h.resize(k - 1);
-  return h;
-}
-
-}  // namespace
+using P2 = Eigen::Vector2d;
 
 ClusterBox fit_box(const io::PointCloud& cloud, const std::vector<int>& indices, double ground_margin_m) {
   ClusterBox out;
@@ -47,7 +21,7 @@ ClusterBox fit_box(const io::PointCloud& cloud, const std::vector<int>& indices,
   pts.reserve(indices.size());
   double zmin = std::numeric_limits<double>::max(), zmax = -zmin;
   for (int i : indices) {
-    pts.push_back({cloud.x[static_cast<std::size_t>(i)], cloud.y[static_cast<std::size_t>(i)]});
+    pts.emplace_back(cloud.x[static_cast<std::size_t>(i)], cloud.y[static_cast<std::size_t>(i)]);
     zmin = std::min<double>(zmin, cloud.z[static_cast<std::size_t>(i)]);
     zmax = std::max<double>(zmax, cloud.z[static_cast<std::size_t>(i)]);
   }
@@ -59,7 +33,7 @@ ClusterBox fit_box(const io::PointCloud& cloud, const std::vector<int>& indices,
   for (std::size_t e = 0; hull.size() >= 2 && e < hull.size(); ++e) {
     const P2& a = hull[e];
     const P2& b = hull[(e + 1) % hull.size()];
-    angles.push_back(std::atan2(b.y - a.y, b.x - a.x));
+    angles.push_back(std::atan2(b.y() - a.y(), b.x() - a.x()));
   }
   for (int d = 0; d < 90; ++d) angles.push_back(d * kPi / 180);
   // Closeness (L-shape fit): points of a box seen from one side lie on one or two of its
@@ -71,12 +45,12 @@ ClusterBox fit_box(const io::PointCloud& cloud, const std::vector<int>& indices,
     const double c = std::cos(angle), s = std::sin(angle);
     double u0 = std::numeric_limits<double>::max(), u1 = -u0, v0 = u0, v1 = -u0;
     for (const P2& p : hull.size() >= 3 ? hull : pts) {
-      const double u = c * p.x + s * p.y, v = -s * p.x + c * p.y;
+      const double u = c * p.x() + s * p.y(), v = -s * p.x() + c * p.y();
       u0 = std::min(u0, u), u1 = std::max(u1, u), v0 = std::min(v0, v), v1 = std::max(v1, v);
     }
     double cost = 0;
     for (const P2& p : pts) {
-      const double u = c * p.x + s * p.y, v = -s * p.x + c * p.y;
+      const double u = c * p.x() + s * p.y(), v = -s * p.x() + c * p.y();
       cost += std::min({u - u0, u1 - u, v - v0, v1 - v, 0.5});
     }
     const double area = (u1 - u0) * (v1 - v0);

@@ -32,6 +32,7 @@ void apply_class(const YamlReader& r, const YAML::Node& node, ClassConfig& c, co
              {"beta", num(c.beta)},
              {"tau_c", num(c.tau_c)},
              {"gate_log_affinity", num(c.gate_log_affinity)},
+             {"giou_weight", num(c.giou_weight)},
              {"size_window", [&](const YAML::Node& v, const std::string& k) { c.size_window = r.integer(v, k, 1, kMaxSizeWindow); }},
              {"termination_constant", num(c.termination_constant)},
              {"birth_confidence_factor", num(c.birth_confidence_factor)},
@@ -223,6 +224,7 @@ std::string tracker_config_to_yaml(const TrackerConfig& t) {
     e << YAML::Key << "beta" << YAML::Value << c.beta;
     e << YAML::Key << "tau_c" << YAML::Value << c.tau_c;
     e << YAML::Key << "gate_log_affinity" << YAML::Value << c.gate_log_affinity;
+    e << YAML::Key << "giou_weight" << YAML::Value << c.giou_weight;
     e << YAML::Key << "size_window" << YAML::Value << c.size_window;
     e << YAML::Key << "termination_constant" << YAML::Value << c.termination_constant;
     e << YAML::Key << "birth_confidence_factor" << YAML::Value << c.birth_confidence_factor;

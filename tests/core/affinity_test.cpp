@@ -83,3 +83,17 @@ TEST(Tracklets, TimeCompatibilityAndTrackletAffinity) {
   // Symmetric in argument order.
   EXPECT_DOUBLE_EQ(tracklet_affinity(b, a, cfg.process, true).total(), near.total());
 }
+
+TEST(Affinity, GiouTermIsWeightedAndOffByDefault) {
+  ClassConfig cfg;
+  const Tracklet t(1, Category::Car, det(0, 0), 0, 0.0, cfg, MotionModelKind::CV, 8);
+  const motion::MeasMat R = motion::measurement_covariance(cfg.measurement);
+  const Detection same = det(0, 0), shifted = det(2, 0);
+  EXPECT_EQ(detection_affinity(t, shifted, R, true).overlap, 0.0);  // weight 0: the paper's affinity
+  EXPECT_NEAR(detection_affinity(t, same, R, true, SizeAffinityForm::Product, 2.0).overlap, 0.0, 1e-12);
+  // 4 x 2 x 1.5 boxes 2 m apart along their length: IoU 1/3, hull = union -> GIoU 1/3.
+  const AffinityTerms a = detection_affinity(t, shifted, R, true, SizeAffinityForm::Product, 2.0);
+  EXPECT_NEAR(a.overlap, 2.0 * (1.0 / 3.0 - 1.0), 1e-9);
+  EXPECT_NEAR(a.total(), a.position + a.size + a.overlap, 1e-15);
+  EXPECT_DOUBLE_EQ(a.position, detection_affinity(t, shifted, R, true).position);
+}

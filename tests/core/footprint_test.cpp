@@ -70,3 +70,39 @@ TEST(Footprint, DuplicateDetectionsAreSuppressedBeforeAssociation) {
   bad.detection_nms_iou = 1.0;
   EXPECT_THROW(validate(bad), std::invalid_argument);
 }
+
+TEST(Footprint, ConvexHullDropsInnerAndCollinearPoints) {
+  std::vector<Eigen::Vector2d> pts{{0, 0}, {2, 0}, {1, 0}, {2, 2}, {0, 2}, {1, 1}, {0, 0}, {1, 2}};
+  const auto hull = convex_hull(pts);
+  ASSERT_EQ(hull.size(), 4u);  // the square's corners only
+  double twice_area = 0;
+  for (std::size_t i = 0; i < hull.size(); ++i) {
+    const auto& p = hull[i];
+    const auto& q = hull[(i + 1) % hull.size()];
+    twice_area += p.x() * q.y() - q.x() * p.y();
+  }
+  EXPECT_NEAR(twice_area, 8.0, 1e-12);  // counter-clockwise: positive area 4
+  EXPECT_EQ(convex_hull({{1, 1}, {1, 1}}).size(), 1u);
+}
+
+TEST(Footprint, GiouOfKnownConfigurations) {
+  const Box3D a{0, 0, 1, 2, 2, 2, 0};
+  EXPECT_NEAR(giou_3d(a, a), 1.0, 1e-12);
+  // Shifted by 1 m along x: intersection 1x2x2 = 4, union 12, enclosing 3x2x2 = 12 -> 1/3.
+  EXPECT_NEAR(giou_3d(a, Box3D{1, 0, 1, 2, 2, 2, 0}), 4.0 / 12.0, 1e-12);
+  // Apart by 2 m of gap along x: IoU 0, union 16, enclosing 6x2x2 = 24 -> -(24-16)/24.
+  EXPECT_NEAR(giou_3d(a, Box3D{4, 0, 1, 2, 2, 2, 0}), -8.0 / 24.0, 1e-12);
+  // Stacked with a 1 m vertical gap: enclosing 2x2x5 = 20, union 16 -> -0.2.
+  EXPECT_NEAR(giou_3d(a, Box3D{0, 0, 4, 2, 2, 2, 0}), -0.2, 1e-12);
+  // A diagonal neighbour: the hull (a hexagon), not the axis-aligned rectangle, encloses them.
+  // Squares [-1,1]^2 and [2,4]^2: hull = the 5x5 square less two 3x3/2 corners = 16 m^2,
+  // enclosing 32 m^3, union 16 m^3 -> -0.5 (the rectangle would give -(50-16)/50).
+  EXPECT_NEAR(giou_3d(a, Box3D{3, 3, 1, 2, 2, 2, 0}), -0.5, 1e-12);
+  // Far apart tends to -1; no volume gives -1; symmetric.
+  EXPECT_LT(giou_3d(a, Box3D{1000, 0, 1, 2, 2, 2, 0}), -0.99);
+  EXPECT_EQ(giou_3d(a, Box3D{0, 0, 1, 2, 0, 2, 0}), -1.0);
+  const Box3D b{0.7, -0.4, 1.3, 4, 1.8, 1.5, 0.6};
+  EXPECT_NEAR(giou_3d(a, b), giou_3d(b, a), 1e-12);
+  EXPECT_GT(giou_3d(a, b), 0.0);  // overlapping
+  EXPECT_LT(giou_3d(a, b), 1.0);
+}

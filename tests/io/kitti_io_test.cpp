@@ -200,6 +200,7 @@ TEST(ConfigYaml, LoadsOverridesAndRejectsUnknownKeys) {
 TEST(ConfigYaml, DumpRoundTrips) {
   TrackerConfig c = nuscenes_preset();
   c.of(Category::Cyclist).process.yaw = 0.77;
+  c.of(Category::Cyclist).giou_weight = 0.3;
   c.ablation.force_cv = true;
   const TrackerConfig back = apply_tracker_config_yaml(kitti_preset(), tracker_config_to_yaml(c), "dump");
   EXPECT_EQ(tracker_config_to_yaml(back), tracker_config_to_yaml(c));
@@ -248,6 +249,11 @@ TEST(ConfigYaml, RulesCheckedAfterReadingNameTheLineOfTheField) {
               apply_tracker_config_yaml(kitti_preset(), "classes:\n  Pedestrian:\n    measurement: {xy: 0.3, velocity: -1}\n", "x.yaml");
             }),
             "x.yaml:3: key 'classes.Pedestrian.measurement.velocity': invalid configuration: Pedestrian.measurement.velocity must be in [0, 1e6]");
+  EXPECT_EQ(expect_parse_error([] { apply_tracker_config_yaml(kitti_preset(), "classes:\n  Car:\n    giou_weight: 11\n", "x.yaml"); }),
+            "x.yaml:3: key 'classes.Car.giou_weight': invalid configuration: Car.giou_weight must be in [0, 10]");
+  const TrackerConfig g = apply_tracker_config_yaml(kitti_preset(), "classes:\n  Cyclist:\n    giou_weight: 0.5\n", "x.yaml");
+  EXPECT_DOUBLE_EQ(g.of(Category::Cyclist).giou_weight, 0.5);
+  EXPECT_DOUBLE_EQ(g.of(Category::Car).giou_weight, 0.0);
 }
 
 TEST(Poses, ReadWriteAndErrors) {

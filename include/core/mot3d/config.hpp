@@ -90,6 +90,9 @@ struct ClassConfig {
   double beta = 5.35;                  ///< confidence decay with missed/length (eq. 2)
   double tau_c = 0.45;                 ///< high when confidence > tau_c (strictly), else low
   double gate_log_affinity = -6.5;     ///< pairs with affinity <= gate are infeasible
+  /// Weight w of the overlap term w * (3D GIoU - 1) added to tracklet-detection affinities,
+  /// in [0, 10]; 0 (every preset) leaves the paper's affinity as it is.
+  double giou_weight = 0.0;
   int size_window = 15;                ///< size = mean of the last N associated sizes
   double termination_constant = 0.6;   ///< c of TerminationCost::SeedCode
   double birth_confidence_factor = 0.9;///< a newborn tracklet starts at this * tau_c (low)

@@ -1,11 +1,13 @@
 // Bird's-eye footprints of upright boxes: rotated rectangles on the ground plane.
-// One copy of the convex clipping, used by the tracker (duplicate suppression) and by the
-// evaluator's 3D IoU.
+// One copy of the convex clipping and of the planar convex hull, used by the tracker
+// (duplicate suppression, GIoU affinity), the evaluator's 3D IoU and the detector's box fit.
 #pragma once
 
 #include "mot3d/types.hpp"
 
+#include <Eigen/Core>
 #include <array>
+#include <vector>
 
 namespace mot3d {
 
@@ -22,5 +24,15 @@ double convex_quad_intersection(const std::array<double, 4>& ax, const std::arra
 /// Intersection over union of the footprints of two boxes, in [0, 1]; 0 when either has
 /// no area.
 double bev_iou(const Box3D& a, const Box3D& b);
+
+/// Convex hull of planar points (metres), counter-clockwise, without collinear or repeated
+/// points (Andrew's monotone chain). Fewer than 3 distinct points come back as they are.
+std::vector<Eigen::Vector2d> convex_hull(std::vector<Eigen::Vector2d> points);
+
+/// Generalised IoU of two upright boxes in 3D (Rezatofighi et al. 2019): IoU - (C - U) / C,
+/// where U is the union volume and C the volume of the enclosing shape: the convex hull of
+/// both footprints times the vertical extent of both boxes. In [-1, 1]: 1 for identical
+/// boxes, tending to -1 as they move apart. Boxes without volume give -1.
+double giou_3d(const Box3D& a, const Box3D& b);
 
 }  // namespace mot3d

@@ -33,7 +33,8 @@ struct TraceEntry {
   int row = 0, col = 0;
   double position = 0;  ///< position (Mahalanobis) term of the affinity, <= 0
   double size = 0;      ///< size term, <= 0
-  double cost = 0;      ///< what the LAP saw
+  double cost = 0;      ///< what the LAP saw: -(position + size + overlap), where the overlap
+                        ///< term (ClassConfig::giou_weight) is 0 in every preset
   TraceBlock block = TraceBlock::Local;
 };
 

@@ -82,7 +82,7 @@ GlobalDecisions global_association(const std::vector<Tracklet*>& low, const std:
   for_each_candidate(low, leftovers, R, cfg.gate_log_affinity, [&](int i, int k) {
     const AffinityTerms t = detection_affinity(*low[static_cast<std::size_t>(i)],
                                                *leftovers[static_cast<std::size_t>(k)], R,
-                                               tc.ablation.size_affinity, cfg.size_form);
+                                               tc.ablation.size_affinity, cfg.size_form, cfg.giou_weight);
     if (t.total() > cfg.gate_log_affinity) add(l + k, h + i, t, -t.total(), TraceBlock::Extend);
   });
 

@@ -15,7 +15,7 @@ std::vector<Pair> local_association(const std::vector<Tracklet*>& high,
     ++considered;
     const AffinityTerms a = detection_affinity(*high[static_cast<std::size_t>(t)],
                                                *detections[static_cast<std::size_t>(d)], R,
-                                               tc.ablation.size_affinity, cfg.size_form);
+                                               tc.ablation.size_affinity, cfg.size_form, cfg.giou_weight);
     if (a.total() <= cfg.gate_log_affinity) return;
     cost.add(t, d, -a.total());
     terms.push_back(a);
