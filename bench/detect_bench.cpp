@@ -70,19 +70,26 @@ void run_detect(benchmark::State& st, const io::PointCloud& c, const detect::Det
   st.counters["ground_ms"] = t.ground_ms;
   st.counters["cluster_ms"] = t.cluster_ms;
   st.counters["boxes_ms"] = t.boxes_ms;
+  st.counters["kept"] = static_cast<double>(t.kept_points);
+  st.counters["obstacles"] = static_cast<double>(t.obstacle_points);
+  st.counters["clusters"] = static_cast<double>(t.clusters);
 }
 
 void BM_Detect_Udacity(benchmark::State& st) {
   if (udacity_frames().empty()) return st.SkipWithError("udacity_data_1 not found under ../shared");
   detect::DetectorConfig cfg = detect::detector_preset_64();
   if (st.range(0) == 1) cfg.cluster.method = detect::ClusterMethod::Euclidean;
-  st.SetLabel(st.range(0) == 1 ? "euclidean clustering" : "conditional clustering (default)");
+  if (st.range(0) == 2) cfg.cluster.threads = 1;
+  st.SetLabel(st.range(0) == 1   ? "euclidean clustering"
+              : st.range(0) == 2 ? "conditional clustering, 1 thread"
+                                 : "conditional clustering (default, every core)");
   run_detect(st, udacity_frames()[0], cfg);
 }
-BENCHMARK(BM_Detect_Udacity)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+// Wall time is the figure (the clustering's searches run on every core): UseRealTime.
+BENCHMARK(BM_Detect_Udacity)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_Detect_SimStreet(benchmark::State& st) { run_detect(st, street_frame(), detect::detector_preset_64()); }
-BENCHMARK(BM_Detect_SimStreet)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Detect_SimStreet)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // --- Ground filters on a sloped, kerbed synthetic road ------------------------------
 

@@ -28,6 +28,7 @@ detector:
     max_tolerance_m: 0.35         # also the kd-tree search radius: the main cost
     min_points: 5
     max_points: 25000
+    threads: 0                    # conditional: neighbour-search workers; 0 = every hardware thread
   classify:
     min_score: 0.15
     max_footprint_m: 8.0

@@ -13,3 +13,7 @@ target_link_libraries(mot3d_detect PRIVATE
   $<TARGET_FILE:pcl_registration> $<TARGET_FILE:pcl_segmentation> $<TARGET_FILE:pcl_features>
   $<TARGET_FILE:pcl_sample_consensus> $<TARGET_FILE:pcl_filters> $<TARGET_FILE:pcl_search>
   $<TARGET_FILE:pcl_kdtree> $<TARGET_FILE:pcl_octree> $<TARGET_FILE:pcl_common>)
+# FLANN (PCL's kd-tree, used directly by the clustering: src/detect/cluster.cpp) is header-only
+# here, but its index classes carry serialisation code that needs LZ4.
+find_library(MOT3D_LZ4_LIBRARY lz4 REQUIRED)
+target_link_libraries(mot3d_detect PRIVATE ${MOT3D_LZ4_LIBRARY})

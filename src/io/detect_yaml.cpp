@@ -107,7 +107,8 @@ void apply_detector(const Fields& F, const YAML::Node& root, detect::DetectorCon
                                   {"tolerance_per_m", F.num(c.tolerance_per_m)},
                                   {"max_tolerance_m", F.num(c.max_tolerance_m)},
                                   {"min_points", F.integer(c.min_points)},
-                                  {"max_points", F.integer(c.max_points)}});
+                                  {"max_points", F.integer(c.max_points)},
+                                  {"threads", F.integer(c.threads)}});
         }},
        {"classify", [&](const YAML::Node& n, const std::string&) {
           r.section(n, "detector.classify",

@@ -52,7 +52,9 @@ void expect_error(const std::string& yaml, const std::string& what) {
 
 TEST(DetectYaml, BadInputNamesFileAndLine) {
   expect_error("detector:\n  cluster:\n    tolerence_m: 0.3\n", "bad.yaml:3: unknown key 'detector.cluster.tolerence_m' (known: max_points, max_tolerance_m, method, "
-               "min_points, min_tolerance_m, tolerance_m, tolerance_per_m)");
+               "min_points, min_tolerance_m, threads, tolerance_m, tolerance_per_m)");
+  expect_error("detector:\n  cluster: {threads: 1000}\n",
+               "bad.yaml:2: key 'detector.cluster.threads': detector.cluster.threads must be in [0, 256]");
   expect_error("detector:\n  ground: {method: flat}\n", "bad.yaml:2: key 'detector.ground.method': ground.method must be ransac_bands or morphological");
   expect_error("detector:\n  voxel_leaf_m: abc\n", "bad.yaml:2: key 'detector.voxel_leaf_m': expected a number, not 'abc'");
   expect_error("detector:\n  preset: hdl128\n", "bad.yaml:2: key 'detector.preset': unknown detector preset 'hdl128' (hdl64 or vlp32)");

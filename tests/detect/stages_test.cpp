@@ -142,6 +142,25 @@ TEST(DetectStages, ConditionalClustersAreTheConnectedComponentsOfTheRangeRule) {
   EXPECT_EQ(got, expected);
 }
 
+TEST(DetectStages, ClustersDoNotDependOnTheNumberOfThreads) {
+  // Large enough (> 2048 points per worker) for the neighbour searches to be split.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  io::PointCloud c;
+  for (int blob = 0; blob < 400; ++blob) {
+    const double r = 3 + 40 * (0.5 + 0.5 * u(rng)), a = 3.14159 * u(rng);
+    for (int i = 0; i < 60; ++i) c.push_back(r * std::cos(a) + 0.5 * u(rng), r * std::sin(a) + 0.5 * u(rng), u(rng), 0.5);
+  }
+  ClusterConfig cfg = detector_preset_64().cluster;
+  cfg.threads = 1;
+  const auto one = cluster_points(c, cfg);
+  ASSERT_GT(one.size(), 100u);
+  for (int threads : {2, 3, 7}) {
+    cfg.threads = threads;
+    EXPECT_EQ(cluster_points(c, cfg), one) << threads << " threads";  // same clusters, same order
+  }
+}
+
 TEST(DetectStages, SlopedAndKerbedGroundIsRemoved) {
   // Road rising at 8 % from x = 10 m, a 15 cm kerb to a sidewalk at y < -5 m, and a car.
   auto height = [](double x, double y) { return kGroundZ + 0.08 * std::max(0.0, x - 10) + (y < -5 ? 0.15 : 0.0); };

@@ -54,6 +54,7 @@ struct ClusterConfig {
   double max_tolerance_m = 0.35;   ///< also the kd-tree search radius: the main cost
   int min_points = 5;
   int max_points = 25000;
+  int threads = 0;                   ///< conditional: workers for the neighbour searches; 0: every hardware thread
 };
 
 /// Size window of a class and the prior used to complete partly seen objects.
@@ -150,6 +151,7 @@ inline void validate(const DetectorConfig& c) {
   need(c.cluster.tolerance_per_m >= 0, "cluster.tolerance_per_m", "cluster.tolerance_per_m must be >= 0");
   need(c.cluster.min_points >= 1 && c.cluster.max_points >= c.cluster.min_points, "cluster.min_points",
        "cluster: need 1 <= min_points <= max_points");
+  need(c.cluster.threads >= 0 && c.cluster.threads <= 256, "cluster.threads", "cluster.threads must be in [0, 256]");
   const std::pair<const char*, const ClassShape*> shapes[] = {
       {"Car", &c.classify.car}, {"Pedestrian", &c.classify.pedestrian}, {"Cyclist", &c.classify.cyclist}};
   for (const auto& [name, s] : shapes) {
