@@ -80,13 +80,15 @@ void BM_Detect_Udacity(benchmark::State& st) {
   detect::DetectorConfig cfg = detect::detector_preset_64();
   if (st.range(0) == 1) cfg.cluster.method = detect::ClusterMethod::Euclidean;
   if (st.range(0) == 2) cfg.cluster.threads = 1;
+  if (st.range(0) == 3) cfg.cluster.merge_gap_m = 0;
   st.SetLabel(st.range(0) == 1   ? "euclidean clustering"
               : st.range(0) == 2 ? "conditional clustering, 1 thread"
+              : st.range(0) == 3 ? "conditional clustering, merge off"
                                  : "conditional clustering (default, every core)");
   run_detect(st, udacity_frames()[0], cfg);
 }
 // Wall time is the figure (the clustering's searches run on every core): UseRealTime.
-BENCHMARK(BM_Detect_Udacity)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Detect_Udacity)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_Detect_SimStreet(benchmark::State& st) { run_detect(st, street_frame(), detect::detector_preset_64()); }
 BENCHMARK(BM_Detect_SimStreet)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -143,11 +145,13 @@ BENCHMARK(BM_Ground)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 void BM_RecallPrecision(benchmark::State& st) {
   const char* names[] = {"", "crosswalk.yaml", "street_drive.yaml"};
   const std::string name = names[st.range(0)];
-  st.SetLabel(name.empty() ? "intersection" : name);
+  const bool merge = st.range(1) == 1;  // second argument: the cluster merge on (default) or off
+  st.SetLabel((name.empty() ? std::string("intersection") : name) + (merge ? "" : ", cluster merge off"));
   const sim::Scenario s = scenario(name);
   const sim::Simulator sim(s, s.seed);
   std::array<double, kNumCategories> tp{}, gt{}, det{};
-  const detect::DetectorConfig cfg = detect::detector_preset_64();
+  detect::DetectorConfig cfg = detect::detector_preset_64();
+  if (!merge) cfg.cluster.merge_gap_m = 0;
   for (auto _ : st) {
     tp = {}, gt = {}, det = {};
     for (int f = 0; f < sim.num_frames(); f += 2) {
@@ -178,7 +182,7 @@ void BM_RecallPrecision(benchmark::State& st) {
     st.counters[std::string(cls[k]) + "_precision"] = det[static_cast<std::size_t>(k)] > 0 ? tp[static_cast<std::size_t>(k)] / det[static_cast<std::size_t>(k)] : 0;
   }
 }
-BENCHMARK(BM_RecallPrecision)->DenseRange(0, 2)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_RecallPrecision)->ArgsProduct({{0, 1, 2}, {1, 0}})->Iterations(1)->Unit(benchmark::kSecond);
 
 // --- Odometry: time per frame, and drift on the 120 m drive ---------------------------
 

@@ -28,6 +28,8 @@ detector:
     max_tolerance_m: 0.35         # also the kd-tree search radius: the main cost
     min_points: 5
     max_points: 25000
+    merge_gap_m: 0.05             # conditional: merge long clusters this much farther apart than tol
+    merge_min_extent_m: 1.2       # ... when both are at least this long in x or y
     threads: 0                    # conditional: neighbour-search workers; 0 = every hardware thread
   classify:
     min_score: 0.15

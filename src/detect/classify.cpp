@@ -41,6 +41,14 @@ void grow(Box3D& b, double& side, double target, double ax, double ay) {
 
 }  // namespace
 
+bool surely_unknown(double extent_x_m, double extent_y_m, double height_m, const ClassifyConfig& cfg) {
+  const double min_length = std::max(extent_x_m, extent_y_m) / std::sqrt(2.0) - 1e-6;  // slack: float rounding
+  if (min_length > cfg.max_footprint_m) return true;
+  for (const ClassShape* c : {&cfg.car, &cfg.pedestrian, &cfg.cyclist})
+    if (min_length <= c->length_m[1] && inside(height_m, c->height_m)) return false;
+  return true;
+}
+
 Detection classify_cluster(const ClusterBox& seen, const ClassifyConfig& cfg) {
   Detection d;
   d.box = seen.box;

@@ -27,6 +27,13 @@ namespace {
 // same tol; a nearer one a smaller tol, checked on the distance. Near points, most of a
 // frame, search a far smaller ball (bench/RESULTS.md, Detection and odometry).
 //
+// Voxel centroids on a face seen at an angle to the voxel grid, and at the corner of two
+// faces, can lie farther apart than tol(r) (a 4.2 m car at -40 degrees and 11 m splits at
+// its corner: 0.150 m against 0.148 m), while two people 0.15 m apart must stay two. So
+// pairs closer than tol + merge_gap_m are kept as weak links, and two clusters joined by
+// one are merged only when both are at least merge_min_extent_m long in x or y: no
+// pedestrian-sized cluster is ever merged by them.
+//
 // The searches, nearly all of the time, only read the tree, so they run first, split over
 // `threads` workers, each filling the neighbour lists of its own block of points; the growing
 // then walks those lists in seed order, so the clusters and their order do not depend on the
@@ -36,6 +43,7 @@ namespace {
 struct NeighbourLists {
   std::vector<int> begin;  ///< neighbours of point i: items[begin[i], begin[i + 1])
   std::vector<int> items;
+  std::vector<std::pair<int, int>> weak;  ///< (a, b), a < b: within tol + merge gap only
 };
 
 using Tree = flann::KDTreeSingleIndex<flann::L2_Simple<float>>;
@@ -43,25 +51,30 @@ using Tree = flann::KDTreeSingleIndex<flann::L2_Simple<float>>;
 // Keeps the points of one query ball that pass the pair rule, straight into the lists.
 class RuleResultSet : public flann::ResultSet<float> {
  public:
-  RuleResultSet(const std::vector<float>& range, const std::function<float(float)>& tol, std::vector<int>& out)
-      : range_(range), tol_(tol), out_(out) {}
+  RuleResultSet(const std::vector<float>& range, const std::function<float(float)>& tol, float gap,
+                NeighbourLists& out)
+      : range_(range), tol_(tol), gap_(gap), out_(out) {}
   void start(int query) {
     query_ = query;
     range_q_ = range_[static_cast<std::size_t>(query)];
-    radius_sq_ = tol_(range_q_) * tol_(range_q_);
+    const float r = tol_(range_q_) + gap_;
+    radius_sq_ = r * r;
   }
   bool full() const override { return true; }
   float worstDist() const override { return radius_sq_; }
   void addPoint(float sq_dist, std::size_t index) override {
-    if (!(sq_dist < radius_sq_) || static_cast<int>(index) == query_) return;
+    const int b = static_cast<int>(index);
+    if (!(sq_dist < radius_sq_) || b == query_) return;
     const float t = tol_(std::min(range_q_, range_[index]));
-    if (sq_dist <= t * t) out_.push_back(static_cast<int>(index));
+    if (sq_dist <= t * t) out_.items.push_back(b);
+    else if (gap_ > 0 && query_ < b && sq_dist <= (t + gap_) * (t + gap_)) out_.weak.emplace_back(query_, b);
   }
 
  private:
   const std::vector<float>& range_;
   const std::function<float(float)>& tol_;
-  std::vector<int>& out_;
+  float gap_;
+  NeighbourLists& out_;
   int query_ = -1;
   float range_q_ = 0, radius_sq_ = 0;
 };
@@ -79,7 +92,7 @@ NeighbourLists neighbour_lists(const Tree& tree, const std::vector<float>& xyz, 
     const int hi = static_cast<int>(static_cast<long long>(n) * (w + 1) / parts);
     NeighbourLists& out = part[static_cast<std::size_t>(w)];
     out.begin.reserve(static_cast<std::size_t>(hi - lo));
-    RuleResultSet result(range, tol, out.items);
+    RuleResultSet result(range, tol, static_cast<float>(cfg.merge_gap_m), out);
     const flann::SearchParams exact(-1, 0.0f, false);  // unlimited checks, no approximation
     for (int a = lo; a < hi; ++a) {
       out.begin.push_back(static_cast<int>(out.items.size()));
@@ -97,6 +110,7 @@ NeighbourLists neighbour_lists(const Tree& tree, const std::vector<float>& xyz, 
     const int offset = static_cast<int>(all.items.size());
     for (int b : p.begin) all.begin.push_back(offset + b);
     all.items.insert(all.items.end(), p.items.begin(), p.items.end());
+    all.weak.insert(all.weak.end(), p.weak.begin(), p.weak.end());
   }
   all.begin.push_back(static_cast<int>(all.items.size()));
   return all;
@@ -113,24 +127,63 @@ std::vector<std::vector<int>> conditional_clusters(const io::PointCloud& cloud, 
   tree.buildIndex();
   const int hw = static_cast<int>(std::thread::hardware_concurrency());
   const NeighbourLists nb = neighbour_lists(tree, xyz, range, cfg, cfg.threads > 0 ? cfg.threads : std::max(1, hw));
-  std::vector<std::vector<int>> out;
-  std::vector<char> taken(static_cast<std::size_t>(n), 0);
-  std::vector<int> cluster;
+  // Components of the pair rule, in seed order.
+  std::vector<std::vector<int>> parts;
+  std::vector<int> part_of(static_cast<std::size_t>(n), -1);
   for (int seed = 0; seed < n; ++seed) {
-    if (taken[static_cast<std::size_t>(seed)]) continue;
-    cluster.assign(1, seed);
-    taken[static_cast<std::size_t>(seed)] = 1;
+    if (part_of[static_cast<std::size_t>(seed)] >= 0) continue;
+    const int id = static_cast<int>(parts.size());
+    std::vector<int> cluster{seed};
+    part_of[static_cast<std::size_t>(seed)] = id;
     for (std::size_t q = 0; q < cluster.size(); ++q) {
       const auto a = static_cast<std::size_t>(cluster[q]);
       for (int j = nb.begin[a]; j < nb.begin[a + 1]; ++j) {
         const int b = nb.items[static_cast<std::size_t>(j)];
-        if (taken[static_cast<std::size_t>(b)]) continue;
-        taken[static_cast<std::size_t>(b)] = 1;
+        if (part_of[static_cast<std::size_t>(b)] >= 0) continue;
+        part_of[static_cast<std::size_t>(b)] = id;
         cluster.push_back(b);
       }
     }
+    parts.push_back(std::move(cluster));
+  }
+  // Weak links between two long components join them (breadth-first over components).
+  std::vector<std::vector<int>> links(parts.size());
+  if (!nb.weak.empty()) {
+    std::vector<char> long_part(parts.size(), 0);
+    for (std::size_t p = 0; p < parts.size(); ++p) {
+      float x0 = cloud.x[static_cast<std::size_t>(parts[p][0])], x1 = x0;
+      float y0 = cloud.y[static_cast<std::size_t>(parts[p][0])], y1 = y0;
+      for (int i : parts[p]) {
+        const auto u = static_cast<std::size_t>(i);
+        x0 = std::min(x0, cloud.x[u]), x1 = std::max(x1, cloud.x[u]);
+        y0 = std::min(y0, cloud.y[u]), y1 = std::max(y1, cloud.y[u]);
+      }
+      long_part[p] = std::max(x1 - x0, y1 - y0) >= cfg.merge_min_extent_m;
+    }
+    for (const auto& [a, b] : nb.weak) {
+      const int pa = part_of[static_cast<std::size_t>(a)], pb = part_of[static_cast<std::size_t>(b)];
+      if (pa != pb && long_part[static_cast<std::size_t>(pa)] && long_part[static_cast<std::size_t>(pb)]) {
+        links[static_cast<std::size_t>(pa)].push_back(pb);
+        links[static_cast<std::size_t>(pb)].push_back(pa);
+      }
+    }
+  }
+  std::vector<std::vector<int>> out;
+  std::vector<char> done(parts.size(), 0);
+  for (std::size_t p = 0; p < parts.size(); ++p) {
+    if (done[p]) continue;
+    done[p] = 1;
+    std::vector<int> group{static_cast<int>(p)};
+    for (std::size_t q = 0; q < group.size(); ++q)
+      for (int o : links[static_cast<std::size_t>(group[q])])
+        if (!done[static_cast<std::size_t>(o)]) done[static_cast<std::size_t>(o)] = 1, group.push_back(o);
+    std::vector<int> cluster = std::move(parts[p]);
+    for (std::size_t g = 1; g < group.size(); ++g) {
+      const auto& more = parts[static_cast<std::size_t>(group[g])];
+      cluster.insert(cluster.end(), more.begin(), more.end());
+    }
     const int size = static_cast<int>(cluster.size());
-    if (size >= cfg.min_points && size <= cfg.max_points) out.push_back(cluster);
+    if (size >= cfg.min_points && size <= cfg.max_points) out.push_back(std::move(cluster));
   }
   return out;
 }

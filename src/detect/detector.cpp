@@ -47,6 +47,17 @@ std::vector<Detection> detect(const io::PointCloud& cloud, const DetectorConfig&
   t0 = std::chrono::steady_clock::now();
   std::vector<Detection> out;
   for (const auto& c : clusters) {
+    // Walls, hedges and building fronts, most of a street's points: no box fit needed.
+    float x0 = obstacles.x[static_cast<std::size_t>(c[0])], x1 = x0, y0 = obstacles.y[static_cast<std::size_t>(c[0])];
+    float y1 = y0, z0 = obstacles.z[static_cast<std::size_t>(c[0])], z1 = z0;
+    for (int i : c) {
+      const auto u = static_cast<std::size_t>(i);
+      x0 = std::min(x0, obstacles.x[u]), x1 = std::max(x1, obstacles.x[u]);
+      y0 = std::min(y0, obstacles.y[u]), y1 = std::max(y1, obstacles.y[u]);
+      z0 = std::min(z0, obstacles.z[u]), z1 = std::max(z1, obstacles.z[u]);
+    }
+    const double height = static_cast<double>(z1) - (static_cast<double>(z0) - cfg.ground.distance_threshold_m);  // as fit_box
+    if (surely_unknown(x1 - x0, y1 - y0, height, cfg.classify)) continue;
     const Detection d = classify_cluster(fit_box(obstacles, c, cfg.ground.distance_threshold_m), cfg.classify);
     if (d.category != Category::Unknown) out.push_back(d);
   }

@@ -108,6 +108,8 @@ void apply_detector(const Fields& F, const YAML::Node& root, detect::DetectorCon
                                   {"max_tolerance_m", F.num(c.max_tolerance_m)},
                                   {"min_points", F.integer(c.min_points)},
                                   {"max_points", F.integer(c.max_points)},
+                                  {"merge_gap_m", F.num(c.merge_gap_m)},
+                                  {"merge_min_extent_m", F.num(c.merge_min_extent_m)},
                                   {"threads", F.integer(c.threads)}});
         }},
        {"classify", [&](const YAML::Node& n, const std::string&) {

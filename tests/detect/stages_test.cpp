@@ -38,13 +38,32 @@ void expect_one_car_with_heading(const std::vector<double>& headings_deg);
 
 TEST(DetectStages, BoxOfPointsIsOneClusterWithItsHeading) {
   // At 17 degrees only the rear face is in view (a line): the fitted box is that face,
-  // and the classifier turns it into a car seen from behind.
-  expect_one_car_with_heading({0.0, 17.0, 30.0, 62.0, 90.0});
+  // and the classifier turns it into a car seen from behind. At -40 degrees the two faces'
+  // voxel centroids lie 0.150 m apart at the corner, beyond the pair rule (0.148 m): the
+  // merge of long clusters joins them.
+  expect_one_car_with_heading({0.0, 17.0, 30.0, 62.0, 90.0, -40.0, -25.0, -62.0, 135.0});
 }
 
-// Known failure, kept visible: at -40 degrees the conditional clustering splits the car's
-// two visible faces into two clusters (docs/detect.md, limitations).
-TEST(DetectStages, DISABLED_BoxSeenAtMinus40DegreesIsOneCluster) { expect_one_car_with_heading({-40.0}); }
+TEST(DetectStages, LongClustersAcrossASmallGapMergeShortOnesDoNot) {
+  // Two upright strips at 10 m (tol 0.14 m) with a 0.17 m gap between their ends (within
+  // tol + merge_gap_m = 0.19 m).
+  auto strips = [](double length) {
+    io::PointCloud c;
+    for (double s = 0; s <= length + 1e-9; s += 0.05)
+      for (double z = -1.5; z <= 0; z += 0.05) {
+        c.push_back(10, static_cast<float>(-0.085 - s), static_cast<float>(z), 0.5);
+        c.push_back(10, static_cast<float>(0.085 + s), static_cast<float>(z), 0.5);
+      }
+    return c;
+  };
+  ClusterConfig cfg = detector_preset_64().cluster;
+  EXPECT_EQ(cluster_points(strips(2.0), cfg).size(), 1u);  // two faces of one object
+  EXPECT_EQ(cluster_points(strips(0.4), cfg).size(), 2u);  // two people
+  cfg.merge_gap_m = 0;
+  EXPECT_EQ(cluster_points(strips(2.0), cfg).size(), 2u);  // the pair rule alone
+  cfg.merge_gap_m = 0.02;
+  EXPECT_EQ(cluster_points(strips(2.0), cfg).size(), 2u);  // gap 0.17 > tol 0.14 + 0.02
+}
 
 void expect_one_car_with_heading(const std::vector<double>& headings_deg) {
   const DetectorConfig cfg = detector_preset_64();
@@ -105,6 +124,7 @@ TEST(DetectStages, ConditionalClustersAreTheConnectedComponentsOfTheRangeRule) {
   ClusterConfig cfg = detector_preset_64().cluster;
   cfg.min_points = 3;
   cfg.max_points = 400;
+  cfg.merge_gap_m = 0;  // the pair rule alone (the merge: LongClustersAcrossASmallGap...)
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   io::PointCloud c;
@@ -159,6 +179,37 @@ TEST(DetectStages, ClustersDoNotDependOnTheNumberOfThreads) {
     cfg.threads = threads;
     EXPECT_EQ(cluster_points(c, cfg), one) << threads << " threads";  // same clusters, same order
   }
+}
+
+TEST(DetectStages, TheUnknownShortcutNeverDropsAnObject) {
+  // Random clusters of every size and shape: whenever the shortcut says Unknown, the full
+  // box fit and classification say so too; and it does fire on long and tall ones.
+  const DetectorConfig cfg = detector_preset_64();
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int fired = 0;
+  for (int k = 0; k < 3000; ++k) {
+    io::PointCloud c;
+    const double l = 0.2 + 12 * u(rng), w = 0.1 + 3 * u(rng), h = 0.3 + 3 * u(rng), yaw = 3.14159 * u(rng);
+    const double cx = 5 + 30 * u(rng), cy = -10 + 20 * u(rng);
+    std::vector<int> idx;
+    for (int i = 0; i < 40; ++i) {
+      const double a = (u(rng) - 0.5) * l, b = (u(rng) - 0.5) * w;
+      c.push_back(static_cast<float>(cx + a * std::cos(yaw) - b * std::sin(yaw)),
+                  static_cast<float>(cy + a * std::sin(yaw) + b * std::cos(yaw)), static_cast<float>(-1.6 + h * u(rng)), 0.5f);
+      idx.push_back(i);
+    }
+    float x0 = c.x[0], x1 = x0, y0 = c.y[0], y1 = y0, z0 = c.z[0], z1 = z0;
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      x0 = std::min(x0, c.x[i]), x1 = std::max(x1, c.x[i]), y0 = std::min(y0, c.y[i]), y1 = std::max(y1, c.y[i]);
+      z0 = std::min(z0, c.z[i]), z1 = std::max(z1, c.z[i]);
+    }
+    const double margin = cfg.ground.distance_threshold_m;
+    if (!surely_unknown(x1 - x0, y1 - y0, static_cast<double>(z1) - (static_cast<double>(z0) - margin), cfg.classify)) continue;
+    ++fired;
+    EXPECT_EQ(classify_cluster(fit_box(c, idx, margin), cfg.classify).category, Category::Unknown) << k;
+  }
+  EXPECT_GT(fired, 1000);
 }
 
 TEST(DetectStages, SlopedAndKerbedGroundIsRemoved) {

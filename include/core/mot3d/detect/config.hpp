@@ -54,6 +54,10 @@ struct ClusterConfig {
   double max_tolerance_m = 0.35;   ///< also the kd-tree search radius: the main cost
   int min_points = 5;
   int max_points = 25000;
+  /// conditional: clusters closer than tol + merge_gap_m are merged when both are at least
+  /// merge_min_extent_m long in x or y (faces split by voxel quantisation); 0 turns it off
+  double merge_gap_m = 0.05;
+  double merge_min_extent_m = 1.2;   ///< longer than a pedestrian (classify: at most 1.1 m); cyclists side on are not
   int threads = 0;                   ///< conditional: workers for the neighbour searches; 0: every hardware thread
 };
 
@@ -151,6 +155,9 @@ inline void validate(const DetectorConfig& c) {
   need(c.cluster.tolerance_per_m >= 0, "cluster.tolerance_per_m", "cluster.tolerance_per_m must be >= 0");
   need(c.cluster.min_points >= 1 && c.cluster.max_points >= c.cluster.min_points, "cluster.min_points",
        "cluster: need 1 <= min_points <= max_points");
+  need(c.cluster.merge_gap_m >= 0 && c.cluster.merge_gap_m <= 1, "cluster.merge_gap_m", "cluster.merge_gap_m must be in [0, 1] m");
+  need(c.cluster.merge_min_extent_m >= 0 && c.cluster.merge_min_extent_m <= 100, "cluster.merge_min_extent_m",
+       "cluster.merge_min_extent_m must be in [0, 100] m");
   need(c.cluster.threads >= 0 && c.cluster.threads <= 256, "cluster.threads", "cluster.threads must be in [0, 256]");
   const std::pair<const char*, const ClassShape*> shapes[] = {
       {"Car", &c.classify.car}, {"Pedestrian", &c.classify.pedestrian}, {"Cyclist", &c.classify.cyclist}};

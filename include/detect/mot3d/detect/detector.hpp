@@ -37,6 +37,12 @@ ClusterBox fit_box(const io::PointCloud& cloud, const std::vector<int>& indices,
 /// Returns a detection with Category::Unknown when nothing fits (to be dropped).
 Detection classify_cluster(const ClusterBox& seen, const ClassifyConfig& cfg);
 
+/// Exact shortcut before fit_box: true when the cluster's axis-aligned extents (metres)
+/// already rule out every class, so that classify_cluster(fit_box(...)) would give Unknown.
+/// Any enclosing rectangle has a diagonal >= max(extent_x, extent_y), hence a length
+/// >= that / sqrt(2); the height is the one fit_box will find.
+bool surely_unknown(double extent_x_m, double extent_y_m, double height_m, const ClassifyConfig& cfg);
+
 struct DetectTimings {
   double preprocess_ms = 0, ground_ms = 0, cluster_ms = 0, boxes_ms = 0;
   std::size_t input_points = 0, kept_points = 0, obstacle_points = 0, clusters = 0;
