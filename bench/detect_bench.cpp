@@ -186,16 +186,20 @@ BENCHMARK(BM_RecallPrecision)->ArgsProduct({{0, 1, 2}, {1, 0}})->Iterations(1)->
 
 // --- Odometry: time per frame, and drift on the 120 m drive ---------------------------
 
+// 0: NDT (default, 3 m cells), 1: GICP, 2: NDT with 2 m cells (the setting before).
 detect::OdometryConfig odo_config(int method) {
   detect::OdometryConfig c;
-  c.method = method == 0 ? detect::OdometryMethod::Ndt : detect::OdometryMethod::Gicp;
+  c.method = method == 1 ? detect::OdometryMethod::Gicp : detect::OdometryMethod::Ndt;
+  if (method == 2) c.ndt_resolution_m = 2.0;
   return c;
 }
+
+const char* odo_label(int method) { return method == 0 ? "ndt" : method == 1 ? "gicp" : "ndt, 2 m cells"; }
 
 void BM_Odometry_Udacity(benchmark::State& st) {
   const auto& frames = udacity_frames();
   if (frames.size() < 2) return st.SkipWithError("udacity_data_1 not found under ../shared");
-  st.SetLabel(st.range(0) == 0 ? "ndt" : "gicp");
+  st.SetLabel(odo_label(static_cast<int>(st.range(0))));
   const auto cfg = odo_config(static_cast<int>(st.range(0)));
   std::size_t k = 0;
   Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
@@ -205,10 +209,10 @@ void BM_Odometry_Udacity(benchmark::State& st) {
     ++k;
   }
 }
-BENCHMARK(BM_Odometry_Udacity)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Odometry_Udacity)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 
 void BM_OdometryDrift_SimStreet(benchmark::State& st) {
-  st.SetLabel(st.range(0) == 0 ? "ndt" : "gicp");
+  st.SetLabel(odo_label(static_cast<int>(st.range(0))));
   const auto s = scenario("street_drive.yaml");
   const sim::Simulator sim(s, s.seed);
   std::vector<io::PointCloud> clouds;
@@ -234,7 +238,7 @@ void BM_OdometryDrift_SimStreet(benchmark::State& st) {
   st.counters["drift_deg_per_100m"] = d.heading_per_100m_deg;
   st.counters["ms_per_frame"] = 1000 * seconds / static_cast<double>(clouds.size());
 }
-BENCHMARK(BM_OdometryDrift_SimStreet)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_OdometryDrift_SimStreet)->DenseRange(0, 2)->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace
 

@@ -42,7 +42,7 @@ odometry:
   voxel_leaf_m: 1.0
   min_range_m: 3.0
   max_range_m: 60.0
-  ndt_resolution_m: 2.0
+  ndt_resolution_m: 3.0
   ndt_step_m: 0.3
   gicp_max_correspondence_m: 1.5
   max_iterations: 30

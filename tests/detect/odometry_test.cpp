@@ -82,9 +82,9 @@ TEST(Odometry, RecoversAKnownRigidMotion) {
     bool converged = false;
     const Eigen::Isometry3d got = LidarOdometry::register_scans(a, b, Eigen::Isometry3d::Identity(), cfg, &converged);
     EXPECT_TRUE(converged);
-    // GICP recovers it within 2 cm; NDT at its real-time setting (1 m voxels, 2 m cells)
-    // does not: measured 6.9 cm, so its bound is 10 cm (docs/detect.md).
-    expect_recovered(got, truth, m == OdometryMethod::Ndt ? "ndt" : "gicp", m == OdometryMethod::Ndt ? 10.0 : 2.0);
+    // Measured: NDT (1 m voxels, 3 m cells) 0.36 cm, GICP 0.9 cm; with 2 m cells NDT stopped
+    // 6.9 cm off (bench/RESULTS.md).
+    expect_recovered(got, truth, m == OdometryMethod::Ndt ? "ndt" : "gicp", 2.0);
   }
 }
 
@@ -97,8 +97,9 @@ TEST(Odometry, ChainsScansIntoPoses) {
     truth = truth * motion(1.0, 0.0, 1.0);
     const Eigen::Isometry3d got = odo.add_scan(street.sample(truth, 10 + k));
     EXPECT_TRUE(odo.last_converged());
-    // NDT (the default) loses about 3 cm per scan here (measured 6 cm after 1, 16 cm after 5).
-    EXPECT_LT((got.translation() - truth.translation()).norm(), 0.035 * k + 0.03) << "scan " << k;
+    // NDT (the default) loses about 2.5 mm per scan here (measured 3.5 mm after 1, 12 mm after 5;
+    // with 2 m cells 6 cm and 16 cm).
+    EXPECT_LT((got.translation() - truth.translation()).norm(), 0.004 * k + 0.01) << "scan " << k;
   }
   const EgoPose p = to_ego_pose(truth);
   EXPECT_NEAR(p.yaw, 5.0 * kPi / 180, 1e-9);

@@ -60,7 +60,7 @@ TEST(RunCli, SimulatedSceneTrackedFromItsPointCloudsOnly) {
 }
 
 // Known failure, kept visible: on the intersection the ego brakes from 4 m/s to a stop among
-// moving cars and NDT scan-to-scan odometry drifts 5-6 m (GICP 0.57 m); docs/detect.md.
+// moving cars and NDT scan-to-scan odometry ends 1.5 m off in x and y (GICP 0.57 m); docs/detect.md.
 TEST(RunCli, DISABLED_OdometryFollowsABrakingEgoWithin30cm) {
   const std::string dir = test::temp_dir("run_sim_poses");
   ASSERT_EQ(run_mot3d("simulate --output '" + dir + "/data' --quiet", dir + "/sim.log"), 0) << slurp(dir + "/sim.log");

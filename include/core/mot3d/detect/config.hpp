@@ -92,7 +92,7 @@ struct OdometryConfig {
   double voxel_leaf_m = 1.0;         ///< downsampling of both scans before registration
   double max_range_m = 60.0;
   double min_range_m = 3.0;
-  double ndt_resolution_m = 2.0;
+  double ndt_resolution_m = 3.0;
   double ndt_step_m = 0.3;
   double gicp_max_correspondence_m = 1.5;
   int max_iterations = 30;
