@@ -4,7 +4,7 @@ set -euo pipefail
 pkgs=(build-essential cmake ccache pkg-config
       libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
       libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libsimdjson-dev
-      libpcl-dev libvtk9-dev libosmesa6-dev libdeflate-dev
+      libpcl-dev libflann-dev liblz4-dev libvtk9-dev libosmesa6-dev libdeflate-dev
       libavcodec-dev libavformat-dev libswscale-dev libavutil-dev poppler-utils libxml2-utils jq
       libqpdf-dev fonts-urw-base35)
 missing=()
