@@ -3,6 +3,9 @@
 # a given time on a copy of its seed corpus under tests/fuzz/corpus/<target>/, then prints
 # executions and findings per target. Crash inputs land in $out/<target>/crash-*.
 # Usage: scripts/fuzz.sh [seconds per target, default 60] [target ...]
+# Env: FUZZ_NO_BUILD=1 (run what is built), FUZZ_OUT (findings, default build-fuzz/findings),
+#      FUZZ_TMP (inputs written as files, default /dev/shm), FUZZ_MAX_LEN (bytes, default 65536;
+#      smaller inputs run faster, every seed corpus file is under 16384)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 secs="${1:-60}"
@@ -26,7 +29,7 @@ for t in "${targets[@]}"; do
   log="$out/$t/fuzz.log"
   # -rss_limit_mb / -malloc_limit_mb: an allocation sized by the input is a finding too.
   (cd "$out/$t" && TMPDIR="${FUZZ_TMP:-/dev/shm}" "$bin/fuzz_$t" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 \
-     -malloc_limit_mb=1024 -max_len=65536 -print_final_stats=1 corpus > fuzz.log 2>&1) || true
+     -malloc_limit_mb=1024 -max_len="${FUZZ_MAX_LEN:-65536}" -print_final_stats=1 corpus > fuzz.log 2>&1) || true
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
   rate=$(grep -o 'stat::average_exec_per_sec: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
   findings=$(find "$out/$t" -maxdepth 1 \( -name 'crash-*' -o -name 'leak-*' -o -name 'timeout-*' -o -name 'oom-*' \) | wc -l)
