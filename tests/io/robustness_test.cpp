@@ -161,6 +161,13 @@ TEST(PlyReader, AVertexCountTheFileCannotHoldIsRefused) {
   EXPECT_EQ(e.rfind(c + "lying_vertex_count.ply:", 0), 0u) << e;
 }
 
+TEST(PlyReader, AListInTheVertexElementIsRefusedBeforePcl) {
+  // Found by fuzz_ply: PCL's reader aborted on an assertion for this file.
+  const std::string c = kData + "clouds/";
+  expect_error([&] { io::read_point_cloud(c + "fuzz_vertex_list_assert.ply"); }, c + "fuzz_vertex_list_assert.ply:4: ",
+               "in element vertex: point clouds need scalar vertex properties");
+}
+
 TEST(ConfigYaml, SizesAreBoundedAndErrorsCarryTheLine) {
   const std::string c = kData + "config/";
   expect_error([&] { io::load_tracker_config(c + "history_length.yaml"); }, c + "history_length.yaml:2: ",

@@ -31,6 +31,7 @@ void check_ply_header(const std::string& bytes, std::uint64_t file_size, const s
   bool ascii = false, have_format = false, have_element = false;
   // Smallest size of one record of each element: bytes (binary) or values (ascii).
   std::vector<std::pair<std::uint64_t, std::uint64_t>> elements;  // count, min record
+  std::string element;  // name of the element the properties belong to
   while (true) {
     const std::size_t end = bytes.find('\n', pos);
     if (end == std::string::npos)
@@ -64,11 +65,16 @@ void check_ply_header(const std::string& bytes, std::uint64_t file_size, const s
         throw ParseError(path, ln, "element " + w[1].substr(0, 40) + ": count " + w[2] + " is more than " +
                                        std::to_string(limits::kMaxCloudPoints));
       elements.emplace_back(n, 0);
+      element = w[1];
       have_element = true;
     } else if (w[0] == "property") {
       if (!have_element) throw ParseError(path, ln, "property before any element");
       const bool list = w.size() == 5 && w[1] == "list";
       if (!list && w.size() != 3) throw ParseError(path, ln, "expected 'property TYPE NAME' or 'property list N T NAME'");
+      // PCL stores one fixed-size record per point: a list in the vertex element, whose length
+      // may vary per vertex, trips an assertion inside PCL (found by fuzzing).
+      if (list && element == "vertex")
+        throw ParseError(path, ln, "list property '" + w[4].substr(0, 40) + "' in element vertex: point clouds need scalar vertex properties");
       const std::string& t = list ? w[2] : w[1];
       if (type_size(t) == 0 || (list && type_size(w[3]) == 0))
         throw ParseError(path, ln, "unknown property type '" + (type_size(t) == 0 ? t : w[3]).substr(0, 40) + "'");
