@@ -137,6 +137,20 @@ TEST(PcdReader, HeadersAreValidatedBeforePclReadsAByte) {
   EXPECT_EQ(good.intensity[0], 0.5f);
 }
 
+TEST(PcdReader, DataThatReadsLikeHeaderLinesIsRefusedBeforePcl) {
+  // Found by fuzz_pcd: binary data starting "# ..." then "FIELDS0.7" after the DATA line;
+  // PCL parsed those as header lines and crashed (SEGV).
+  const std::string c = kData + "clouds/";
+  expect_error([&] { io::read_point_cloud(c + "fuzz_header_after_data.pcd"); }, c + "fuzz_header_after_data.pcd:11: ",
+               "starts like a header line ('FIELDS')");
+  // A binary payload that merely starts with '#' or a blank line still reads.
+  const std::string dir = test::temp_dir("pcd_hash_data");
+  io::PointCloud cloud;
+  cloud.push_back(35.0f / 256 + 1e-7f, 0, 0, 0);  // whatever its bytes, the writer's own file must read
+  io::write_pcd(dir + "/c.pcd", cloud, io::PcdEncoding::Binary);
+  EXPECT_EQ(io::read_point_cloud(dir + "/c.pcd").size(), 1u);
+}
+
 TEST(PcdReader, ItsOwnBinaryOutputStillReads) {
   const std::string dir = test::temp_dir("pcd_roundtrip");
   io::PointCloud cloud;

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <fstream>
 #include <set>
+#include <string_view>
 #include <vector>
 
 namespace mot3d::io::detail {
@@ -40,6 +41,37 @@ std::uint64_t unsigned_value(const std::string& w, std::uint64_t max, const std:
     throw ParseError(path, ln, key + ": '" + w.substr(0, 40) + "' is not a non-negative integer");
   if (v > max) throw ParseError(path, ln, key + ": " + w + " is more than " + std::to_string(max));
   return v;
+}
+
+// PCL's reader does not stop at the DATA line: it goes on skipping empty and '#' lines and
+// applies the next line as a header line when it starts with a header keyword (even DATA,
+// which moves the data offset). Binary data that reads like that made PCL crash (found by
+// fuzzing), so it is refused here and PCL only ever sees the header checked above.
+void refuse_header_like_data(const std::string& bytes, std::size_t pos, std::uint64_t file_size,
+                             const std::string& path, std::size_t data_line) {
+  static const char* const kKeywords[] = {"VERSION", "FIELDS", "COLUMNS", "SIZE", "TYPE", "COUNT",
+                                          "WIDTH",   "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
+  std::size_t ln = data_line;
+  while (pos < bytes.size()) {
+    ++ln;
+    const std::size_t end = std::min(bytes.find('\n', pos), bytes.size());
+    if (end == pos) {  // empty line: PCL skips it
+      pos = end + 1;
+      continue;
+    }
+    const std::string_view line(bytes.data() + pos, end - pos);
+    if (line[0] == '#') {
+      if (end == bytes.size() && end < file_size)
+        throw ParseError(path, ln, "data after the DATA line starts with comment lines longer than the header limit");
+      pos = end + 1;
+      continue;
+    }
+    for (const char* k : kKeywords)
+      if (line.substr(0, std::strlen(k)) == k)
+        throw ParseError(path, ln, std::string("data after the DATA line starts like a header line ('") + k +
+                                       "'), which PCL would read as one");
+    return;  // PCL stops here: the data begins where the header said
+  }
 }
 
 }  // namespace
@@ -109,6 +141,7 @@ PcdLayout check_pcd_header(const std::string& bytes, std::uint64_t file_size, co
     }
   }
   out.data_offset = pos;
+  const std::size_t data_line = ln;
   if (!have_version) throw ParseError(path, 0, "PCD header has no VERSION line");
   if (fields.empty()) throw ParseError(path, 0, "PCD header has no FIELDS line");
   if (fields.size() > kMaxFields) throw ParseError(path, fields_line, "more than 1024 FIELDS");
@@ -168,6 +201,7 @@ PcdLayout check_pcd_header(const std::string& bytes, std::uint64_t file_size, co
     throw ParseError(path, 0, "truncated: ascii PCD data is " + std::to_string(avail) + " bytes, too short for " +
                                   std::to_string(out.points) + " points");
   }
+  refuse_header_like_data(bytes, out.data_offset, file_size, path, data_line);
   return out;
 }
 
