@@ -151,6 +151,18 @@ TEST(PcdReader, DataThatReadsLikeHeaderLinesIsRefusedBeforePcl) {
   EXPECT_EQ(io::read_point_cloud(dir + "/c.pcd").size(), 1u);
 }
 
+TEST(PcdReader, HeaderLinesPclWouldEndTheHeaderAtAreRefused) {
+  // Found by fuzz_pcd: a blank-led "          TYPE F F F F" line ended PCL's header early
+  // (it splits at blanks and stops at an empty first piece); PCL then crashed (SEGV).
+  const std::string c = kData + "clouds/";
+  expect_error([&] { io::read_point_cloud(c + "fuzz_blank_led_header_line.pcd"); }, c + "fuzz_blank_led_header_line.pcd:",
+               "starts with a blank");
+  const std::string dir = test::temp_dir("pcd_crlf");
+  std::ofstream(dir + "/crlf.pcd") << "VERSION 0.7\r\nFIELDS x y z\r\nSIZE 4 4 4\r\nTYPE F F F\r\nWIDTH 1\r\n"
+                                      "HEIGHT 1\r\nPOINTS 1\r\nDATA ascii\r\n1 2 3\r\n";
+  expect_error([&] { io::read_point_cloud(dir + "/crlf.pcd"); }, dir + "/crlf.pcd:1: ", "carriage return");
+}
+
 TEST(PcdReader, ItsOwnBinaryOutputStillReads) {
   const std::string dir = test::temp_dir("pcd_roundtrip");
   io::PointCloud cloud;

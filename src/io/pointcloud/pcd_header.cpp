@@ -91,10 +91,18 @@ PcdLayout check_pcd_header(const std::string& bytes, std::uint64_t file_size, co
     ++ln;
     std::string line = bytes.substr(pos, end - pos);
     pos = end + 1;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;  // PCL skips empty lines
     if (line.find('\0') != std::string::npos) throw ParseError(path, ln, "not a PCD file: NUL byte in the header");
+    // PCL splits header lines at ' ', '\t' and '\r' and ends its header at a line whose first
+    // piece is empty, so a line starting with a blank (or only blanks) would end it early and
+    // leave PCL with half a header (found by fuzzing: a crash); a CRLF line gives it an extra
+    // empty value. Both are refused so that PCL reads exactly the header checked here.
+    if (line[0] == ' ' || line[0] == '\t' || line[0] == '\r')
+      throw ParseError(path, ln, "PCD header line starts with a blank (PCL would end the header there)");
+    if (line.find('\r') != std::string::npos)
+      throw ParseError(path, ln, "carriage return in the PCD header (CRLF line ends are not read by PCL as written)");
     const auto w = words(line);
-    if (w.empty() || w[0][0] == '#') continue;
+    if (w[0][0] == '#') continue;
     const std::string& key = w[0];
     const std::vector<std::string> rest(w.begin() + 1, w.end());
     // PCL appends a repeated FIELDS line to the first one (found by fuzzing): one of each.
