@@ -151,16 +151,22 @@ TEST(PcdReader, DataThatReadsLikeHeaderLinesIsRefusedBeforePcl) {
   EXPECT_EQ(io::read_point_cloud(dir + "/c.pcd").size(), 1u);
 }
 
-TEST(PcdReader, HeaderLinesPclWouldEndTheHeaderAtAreRefused) {
-  // Found by fuzz_pcd: a blank-led "          TYPE F F F F" line ended PCL's header early
-  // (it splits at blanks and stops at an empty first piece); PCL then crashed (SEGV).
+TEST(PcdReader, HeaderLinesAreReadAsPclReadsThem) {
+  // PCL trims every header line and ends its header at a line left empty. Found by fuzz_pcd:
+  // a line of one blank before VERSION ended PCL's header there, and PCL crashed (SEGV).
   const std::string c = kData + "clouds/";
-  expect_error([&] { io::read_point_cloud(c + "fuzz_blank_led_header_line.pcd"); }, c + "fuzz_blank_led_header_line.pcd:",
-               "starts with a blank");
+  expect_error([&] { io::read_point_cloud(c + "fuzz_blank_led_header_line.pcd"); }, c + "fuzz_blank_led_header_line.pcd:7: ",
+               "line of only blanks");
+  // Also found: a form feed before FIELDS in the data after DATA; trimmed, PCL applied it.
+  expect_error([&] { io::read_point_cloud(c + "fuzz_formfeed_header_after_data.pcd"); },
+               c + "fuzz_formfeed_header_after_data.pcd:12: ", "starts like a header line ('FIELDS')");
+  // What PCL trims away is accepted: CRLF line ends, indented lines.
   const std::string dir = test::temp_dir("pcd_crlf");
-  std::ofstream(dir + "/crlf.pcd") << "VERSION 0.7\r\nFIELDS x y z\r\nSIZE 4 4 4\r\nTYPE F F F\r\nWIDTH 1\r\n"
+  std::ofstream(dir + "/crlf.pcd") << "VERSION 0.7\r\nFIELDS x y z\r\n  SIZE 4 4 4\r\nTYPE F F F\r\nWIDTH 1\r\n"
                                       "HEIGHT 1\r\nPOINTS 1\r\nDATA ascii\r\n1 2 3\r\n";
-  expect_error([&] { io::read_point_cloud(dir + "/crlf.pcd"); }, dir + "/crlf.pcd:1: ", "carriage return");
+  const io::PointCloud crlf = io::read_point_cloud(dir + "/crlf.pcd");
+  ASSERT_EQ(crlf.size(), 1u);
+  EXPECT_EQ(crlf.z[0], 3.0f);
 }
 
 TEST(PcdReader, ItsOwnBinaryOutputStillReads) {

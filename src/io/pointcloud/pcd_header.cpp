@@ -8,7 +8,6 @@
 #include <cstring>
 #include <fstream>
 #include <set>
-#include <string_view>
 #include <vector>
 
 namespace mot3d::io::detail {
@@ -20,13 +19,23 @@ constexpr std::size_t kMaxHeaderBytes = 64 * 1024;
 constexpr std::size_t kMaxFields = 1024;
 constexpr std::uint64_t kMaxCount = 1 << 16;
 
+// PCL's header reader trims every line (boost::trim: the C locale's isspace) and then splits
+// it at ' ', '\t' and '\r'; the checks here read lines the same way.
+std::string pcl_trimmed(const std::string& line) {
+  const auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\v' || c == '\f' || c == '\r'; };
+  std::size_t b = 0, e = line.size();
+  while (b < e && blank(line[b])) ++b;
+  while (e > b && blank(line[e - 1])) --e;
+  return line.substr(b, e - b);
+}
+
 std::vector<std::string> words(const std::string& line) {
   std::vector<std::string> out;
   std::size_t i = 0;
   while (i < line.size()) {
-    while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
+    while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
     std::size_t j = i;
-    while (j < line.size() && line[j] != ' ' && line[j] != '\t') ++j;
+    while (j < line.size() && line[j] != ' ' && line[j] != '\t' && line[j] != '\r') ++j;
     if (j > i) out.push_back(line.substr(i, j - i));
     i = j;
   }
@@ -59,7 +68,8 @@ void refuse_header_like_data(const std::string& bytes, std::size_t pos, std::uin
       pos = end + 1;
       continue;
     }
-    const std::string_view line(bytes.data() + pos, end - pos);
+    const std::string line = pcl_trimmed(bytes.substr(pos, end - pos));
+    if (line.empty()) return;  // PCL stops at a line left empty by its trim
     if (line[0] == '#') {
       if (end == bytes.size() && end < file_size)
         throw ParseError(path, ln, "data after the DATA line starts with comment lines longer than the header limit");
@@ -67,7 +77,7 @@ void refuse_header_like_data(const std::string& bytes, std::size_t pos, std::uin
       continue;
     }
     for (const char* k : kKeywords)
-      if (line.substr(0, std::strlen(k)) == k)
+      if (line.compare(0, std::strlen(k), k) == 0)
         throw ParseError(path, ln, std::string("data after the DATA line starts like a header line ('") + k +
                                        "'), which PCL would read as one");
     return;  // PCL stops here: the data begins where the header said
@@ -93,14 +103,10 @@ PcdLayout check_pcd_header(const std::string& bytes, std::uint64_t file_size, co
     pos = end + 1;
     if (line.empty()) continue;  // PCL skips empty lines
     if (line.find('\0') != std::string::npos) throw ParseError(path, ln, "not a PCD file: NUL byte in the header");
-    // PCL splits header lines at ' ', '\t' and '\r' and ends its header at a line whose first
-    // piece is empty, so a line starting with a blank (or only blanks) would end it early and
-    // leave PCL with half a header (found by fuzzing: a crash); a CRLF line gives it an extra
-    // empty value. Both are refused so that PCL reads exactly the header checked here.
-    if (line[0] == ' ' || line[0] == '\t' || line[0] == '\r')
-      throw ParseError(path, ln, "PCD header line starts with a blank (PCL would end the header there)");
-    if (line.find('\r') != std::string::npos)
-      throw ParseError(path, ln, "carriage return in the PCD header (CRLF line ends are not read by PCL as written)");
+    // PCL trims each header line and ends its header at one left empty, so a line of blanks
+    // would leave it with half a header (found by fuzzing: a crash).
+    line = pcl_trimmed(line);
+    if (line.empty()) throw ParseError(path, ln, "PCD header line of only blanks (PCL would end the header there)");
     const auto w = words(line);
     if (w[0][0] == '#') continue;
     const std::string& key = w[0];
