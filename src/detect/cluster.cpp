@@ -12,7 +12,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <thread>
 
 namespace mot3d::detect {
@@ -48,10 +47,16 @@ struct NeighbourLists {
 
 using Tree = flann::KDTreeSingleIndex<flann::L2_Simple<float>>;
 
+// tol(r) = min(max_tolerance_m, min_tolerance_m + tolerance_per_m * r), metres.
+struct RangeTolerance {
+  float t0, per_m, tmax;
+  float operator()(float r) const { return std::min(tmax, t0 + per_m * r); }
+};
+
 // Keeps the points of one query ball that pass the pair rule, straight into the lists.
 class RuleResultSet : public flann::ResultSet<float> {
  public:
-  RuleResultSet(const std::vector<float>& range, const std::function<float(float)>& tol, float gap,
+  RuleResultSet(const std::vector<float>& range, const RangeTolerance& tol, float gap,
                 NeighbourLists& out)
       : range_(range), tol_(tol), gap_(gap), out_(out) {}
   void start(int query) {
@@ -72,7 +77,7 @@ class RuleResultSet : public flann::ResultSet<float> {
 
  private:
   const std::vector<float>& range_;
-  const std::function<float(float)>& tol_;
+  const RangeTolerance tol_;
   float gap_;
   NeighbourLists& out_;
   int query_ = -1;
@@ -81,9 +86,8 @@ class RuleResultSet : public flann::ResultSet<float> {
 
 NeighbourLists neighbour_lists(const Tree& tree, const std::vector<float>& xyz, const std::vector<float>& range,
                                const ClusterConfig& cfg, int threads) {
-  const float t0 = static_cast<float>(cfg.min_tolerance_m), k = static_cast<float>(cfg.tolerance_per_m),
-              tmax = static_cast<float>(cfg.max_tolerance_m);
-  const std::function<float(float)> tol = [=](float r) { return std::min(tmax, t0 + k * r); };
+  const RangeTolerance tol{static_cast<float>(cfg.min_tolerance_m), static_cast<float>(cfg.tolerance_per_m),
+                           static_cast<float>(cfg.max_tolerance_m)};
   const int n = static_cast<int>(range.size());
   const int parts = std::max(1, std::min(threads, n / 2048 + 1));  // small clouds: no thread
   std::vector<NeighbourLists> part(static_cast<std::size_t>(parts));
@@ -127,34 +131,41 @@ std::vector<std::vector<int>> conditional_clusters(const io::PointCloud& cloud, 
   tree.buildIndex();
   const int hw = static_cast<int>(std::thread::hardware_concurrency());
   const NeighbourLists nb = neighbour_lists(tree, xyz, range, cfg, cfg.threads > 0 ? cfg.threads : std::max(1, hw));
-  // Components of the pair rule, in seed order.
-  std::vector<std::vector<int>> parts;
-  std::vector<int> part_of(static_cast<std::size_t>(n), -1);
+  // Components of the pair rule, in seed order, laid out flat: the points of component p are
+  // order[part_begin[p], part_begin[p + 1]) (one allocation per frame, not one per component).
+  std::vector<int> order, part_begin, part_of(static_cast<std::size_t>(n), -1);
+  order.reserve(static_cast<std::size_t>(n));
   for (int seed = 0; seed < n; ++seed) {
     if (part_of[static_cast<std::size_t>(seed)] >= 0) continue;
-    const int id = static_cast<int>(parts.size());
-    std::vector<int> cluster{seed};
+    const int id = static_cast<int>(part_begin.size());
+    part_begin.push_back(static_cast<int>(order.size()));
+    order.push_back(seed);
     part_of[static_cast<std::size_t>(seed)] = id;
-    for (std::size_t q = 0; q < cluster.size(); ++q) {
-      const auto a = static_cast<std::size_t>(cluster[q]);
+    for (std::size_t q = static_cast<std::size_t>(part_begin.back()); q < order.size(); ++q) {
+      const auto a = static_cast<std::size_t>(order[q]);
       for (int j = nb.begin[a]; j < nb.begin[a + 1]; ++j) {
         const int b = nb.items[static_cast<std::size_t>(j)];
         if (part_of[static_cast<std::size_t>(b)] >= 0) continue;
         part_of[static_cast<std::size_t>(b)] = id;
-        cluster.push_back(b);
+        order.push_back(b);
       }
     }
-    parts.push_back(std::move(cluster));
   }
+  const std::size_t parts = part_begin.size();
+  part_begin.push_back(static_cast<int>(order.size()));
+  auto members = [&](std::size_t p) {
+    return std::make_pair(order.begin() + part_begin[p], order.begin() + part_begin[p + 1]);
+  };
   // Weak links between two long components join them (breadth-first over components).
-  std::vector<std::vector<int>> links(parts.size());
+  std::vector<std::vector<int>> links(parts);
   if (!nb.weak.empty()) {
-    std::vector<char> long_part(parts.size(), 0);
-    for (std::size_t p = 0; p < parts.size(); ++p) {
-      float x0 = cloud.x[static_cast<std::size_t>(parts[p][0])], x1 = x0;
-      float y0 = cloud.y[static_cast<std::size_t>(parts[p][0])], y1 = y0;
-      for (int i : parts[p]) {
-        const auto u = static_cast<std::size_t>(i);
+    std::vector<char> long_part(parts, 0);
+    for (std::size_t p = 0; p < parts; ++p) {
+      const auto [first, last] = members(p);
+      float x0 = cloud.x[static_cast<std::size_t>(*first)], x1 = x0;
+      float y0 = cloud.y[static_cast<std::size_t>(*first)], y1 = y0;
+      for (auto it = first; it != last; ++it) {
+        const auto u = static_cast<std::size_t>(*it);
         x0 = std::min(x0, cloud.x[u]), x1 = std::max(x1, cloud.x[u]);
         y0 = std::min(y0, cloud.y[u]), y1 = std::max(y1, cloud.y[u]);
       }
@@ -169,21 +180,28 @@ std::vector<std::vector<int>> conditional_clusters(const io::PointCloud& cloud, 
     }
   }
   std::vector<std::vector<int>> out;
-  std::vector<char> done(parts.size(), 0);
-  for (std::size_t p = 0; p < parts.size(); ++p) {
+  std::vector<char> done(parts, 0);
+  std::vector<int> group;
+  for (std::size_t p = 0; p < parts; ++p) {
     if (done[p]) continue;
     done[p] = 1;
-    std::vector<int> group{static_cast<int>(p)};
+    group.assign(1, static_cast<int>(p));
+    std::size_t size = static_cast<std::size_t>(part_begin[p + 1] - part_begin[p]);
     for (std::size_t q = 0; q < group.size(); ++q)
       for (int o : links[static_cast<std::size_t>(group[q])])
-        if (!done[static_cast<std::size_t>(o)]) done[static_cast<std::size_t>(o)] = 1, group.push_back(o);
-    std::vector<int> cluster = std::move(parts[p]);
-    for (std::size_t g = 1; g < group.size(); ++g) {
-      const auto& more = parts[static_cast<std::size_t>(group[g])];
-      cluster.insert(cluster.end(), more.begin(), more.end());
+        if (!done[static_cast<std::size_t>(o)]) {
+          done[static_cast<std::size_t>(o)] = 1;
+          group.push_back(o);
+          size += static_cast<std::size_t>(part_begin[static_cast<std::size_t>(o) + 1] - part_begin[static_cast<std::size_t>(o)]);
+        }
+    if (size < static_cast<std::size_t>(cfg.min_points) || size > static_cast<std::size_t>(cfg.max_points)) continue;
+    std::vector<int> cluster;
+    cluster.reserve(size);
+    for (int g : group) {
+      const auto [first, last] = members(static_cast<std::size_t>(g));
+      cluster.insert(cluster.end(), first, last);
     }
-    const int size = static_cast<int>(cluster.size());
-    if (size >= cfg.min_points && size <= cfg.max_points) out.push_back(std::move(cluster));
+    out.push_back(std::move(cluster));
   }
   return out;
 }
