@@ -8,7 +8,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
+#include <random>
 #include <fstream>
 #include <limits>
 
@@ -202,6 +206,41 @@ TEST(PointCloudFilters, VoxelCentroidsInFirstSeenOrder) {
   EXPECT_FLOAT_EQ(v.x[1], 5.2f);
   EXPECT_FLOAT_EQ(v.x[2], -0.5f);
   EXPECT_EQ(voxel_downsample(c, 0.0f).size(), 4u) << "leaf 0 keeps every point";
+}
+
+// Against a plain reference (std::map on the floored indices), on a random cloud with
+// points on both sides of every axis and on voxel boundaries, run at several sizes in a row
+// because the hash table is reused between calls.
+TEST(PointCloudFilters, VoxelMatchesAReferenceAcrossCallsOfDifferentSizes) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(-30.0f, 30.0f);
+  for (const std::size_t n : {20000u, 37u, 5000u, 1u}) {
+    PointCloud c;
+    for (std::size_t i = 0; i < n; ++i) {
+      const float q = (i % 5 == 0) ? 0.5f * std::round(u(rng)) : u(rng);  // every fifth on a boundary
+      c.push_back(q, u(rng) * 0.2f, u(rng) * 0.05f, static_cast<float>(i % 7));
+    }
+    std::map<std::array<long, 3>, std::pair<std::size_t, std::array<double, 5>>> ref;  // first index, sums
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::array<long, 3> k{static_cast<long>(std::floor(c.x[i] / 0.5f)), static_cast<long>(std::floor(c.y[i] / 0.5f)),
+                                  static_cast<long>(std::floor(c.z[i] / 0.5f))};
+      auto [it, fresh] = ref.emplace(k, std::make_pair(i, std::array<double, 5>{}));
+      auto& s = it->second.second;
+      s[0] += c.x[i], s[1] += c.y[i], s[2] += c.z[i], s[3] += c.intensity[i], s[4] += 1;
+    }
+    std::vector<std::pair<std::size_t, std::array<double, 5>>> expected;
+    for (const auto& [k, v] : ref) expected.push_back(v);
+    std::sort(expected.begin(), expected.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    const PointCloud v = voxel_downsample(c, 0.5f);
+    ASSERT_EQ(v.size(), expected.size()) << n << " points";
+    for (std::size_t j = 0; j < v.size(); ++j) {
+      const auto& s = expected[j].second;
+      EXPECT_NEAR(v.x[j], s[0] / s[4], 1e-5) << j;
+      EXPECT_NEAR(v.y[j], s[1] / s[4], 1e-5) << j;
+      EXPECT_NEAR(v.z[j], s[2] / s[4], 1e-5) << j;
+      EXPECT_NEAR(v.intensity[j], s[3] / s[4], 1e-5) << j;
+    }
+  }
 }
 
 TEST(PointCloudFilters, CropByRangeAndHeight) {

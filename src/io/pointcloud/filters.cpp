@@ -3,23 +3,37 @@
 // index overflow on large extents, and a deterministic output order.
 #include "mot3d/io/pointcloud.hpp"
 
-#include <cmath>
+#include <algorithm>
 #include <cstdint>
-#include <unordered_map>
+#include <vector>
 
 namespace mot3d::io {
 
 namespace {
 
+// floor() for a voxel index: std::floor is a libm call without SSE4.1, which cost more than
+// the table itself. Clamped first: a float past 2^63 would make the cast undefined (the
+// readers do not bound coordinates, and such a point lands in some far voxel either way).
+std::int64_t floor_index(float v) {
+  const auto i = static_cast<std::int64_t>(std::clamp(v, -4e18f, 4e18f));
+  return i - (v < static_cast<float>(i) ? 1 : 0);
+}
+
 // 21 bits per axis: voxels up to 2^20 apart on each side of 0 get distinct keys
 // (10 km at a 1 cm leaf), which covers any LiDAR frame.
 std::uint64_t voxel_key(float x, float y, float z, float inv_leaf) {
   constexpr std::uint64_t mask = (1u << 21) - 1;
-  const auto ix = static_cast<std::int64_t>(std::floor(x * inv_leaf));
-  const auto iy = static_cast<std::int64_t>(std::floor(y * inv_leaf));
-  const auto iz = static_cast<std::int64_t>(std::floor(z * inv_leaf));
+  const std::int64_t ix = floor_index(x * inv_leaf), iy = floor_index(y * inv_leaf), iz = floor_index(z * inv_leaf);
   return ((static_cast<std::uint64_t>(ix) & mask) << 42) | ((static_cast<std::uint64_t>(iy) & mask) << 21) |
          (static_cast<std::uint64_t>(iz) & mask);
+}
+
+// splitmix64's finaliser: neighbouring voxels' keys differ in few bits, this spreads them
+// over the table so that linear probing stays short.
+std::uint64_t mix(std::uint64_t k) {
+  k = (k ^ (k >> 30)) * 0xBF58476D1CE4E5B9ull;
+  k = (k ^ (k >> 27)) * 0x94D049BB133111EBull;
+  return k ^ (k >> 31);
 }
 
 }  // namespace
@@ -27,17 +41,32 @@ std::uint64_t voxel_key(float x, float y, float z, float inv_leaf) {
 PointCloud voxel_downsample(const PointCloud& cloud, float leaf_m) {
   if (!(leaf_m > 0.0f) || cloud.empty()) return cloud;
   const float inv = 1.0f / leaf_m;
-  std::unordered_map<std::uint64_t, std::uint32_t> slot;
-  slot.reserve(cloud.size());
+  // Open addressing with linear probing in one flat table of at least twice the points:
+  // std::unordered_map allocated a node per voxel. The table is kept per thread between
+  // calls (a frame after a frame needs the same size): a fresh multi-megabyte table
+  // costs a page fault per 4 KiB on first touch, more than the whole downsampling.
+  // Keys use 63 bits, so all ones marks an empty slot.
+  struct Slot {
+    std::uint64_t key;
+    std::uint32_t voxel;
+  };
+  constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
+  int bits = 4;
+  while ((std::size_t{1} << bits) < 2 * cloud.size()) ++bits;
+  const std::size_t mask = (std::size_t{1} << bits) - 1;
+  thread_local std::vector<Slot> table;
+  table.assign(mask + 1, Slot{kEmpty, 0});
   std::vector<double> sx, sy, sz, si;
   std::vector<std::uint32_t> count;
   for (std::size_t i = 0; i < cloud.size(); ++i) {
-    const auto [it, inserted] =
-        slot.emplace(voxel_key(cloud.x[i], cloud.y[i], cloud.z[i], inv), static_cast<std::uint32_t>(count.size()));
-    if (inserted) {
+    const std::uint64_t key = voxel_key(cloud.x[i], cloud.y[i], cloud.z[i], inv);
+    std::size_t h = static_cast<std::size_t>(mix(key) & mask);
+    while (table[h].key != kEmpty && table[h].key != key) h = (h + 1) & mask;
+    if (table[h].key == kEmpty) {
+      table[h] = Slot{key, static_cast<std::uint32_t>(count.size())};
       sx.push_back(0), sy.push_back(0), sz.push_back(0), si.push_back(0), count.push_back(0);
     }
-    const std::uint32_t s = it->second;
+    const std::uint32_t s = table[h].voxel;
     sx[s] += cloud.x[i];
     sy[s] += cloud.y[i];
     sz[s] += cloud.z[i];
