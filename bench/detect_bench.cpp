@@ -1,7 +1,7 @@
 // Point-cloud detector and LiDAR odometry: time per frame on a real 120k-point HDL-64 frame
 // (../shared/data/lidar_pcd/udacity_data_1) and on simulator frames, the ground filters and
 // clusterings against each other, detection recall/precision per class within 40 m on the
-// simulator scenes, and the odometry drift on the simulated 120 m drive. Every comparison
+// simulator scenes, and the odometry drift on the simulated scenes. Every comparison
 // runs in the same process, so ratios are meaningful; quote medians (--benchmark_repetitions).
 #include "mot3d/detect/detector.hpp"
 #include "mot3d/detect/odometry.hpp"
@@ -186,15 +186,16 @@ BENCHMARK(BM_RecallPrecision)->ArgsProduct({{0, 1, 2}, {1, 0}})->Iterations(1)->
 
 // --- Odometry: time per frame, and drift on the 120 m drive ---------------------------
 
-// 0: NDT (default, 3 m cells), 1: GICP, 2: NDT with 2 m cells (the setting before).
+// 0: NDT (default: 3 m cells, keyframes), 1: GICP (keyframes), 2: NDT scan to scan (the
+// setting before keyframes).
 detect::OdometryConfig odo_config(int method) {
   detect::OdometryConfig c;
   c.method = method == 1 ? detect::OdometryMethod::Gicp : detect::OdometryMethod::Ndt;
-  if (method == 2) c.ndt_resolution_m = 2.0;
+  if (method == 2) c.keyframe_distance_m = c.keyframe_angle_deg = 0;
   return c;
 }
 
-const char* odo_label(int method) { return method == 0 ? "ndt" : method == 1 ? "gicp" : "ndt, 2 m cells"; }
+const char* odo_label(int method) { return method == 0 ? "ndt" : method == 1 ? "gicp" : "ndt, scan to scan"; }
 
 void BM_Odometry_Udacity(benchmark::State& st) {
   const auto& frames = udacity_frames();
@@ -209,11 +210,15 @@ void BM_Odometry_Udacity(benchmark::State& st) {
     ++k;
   }
 }
-BENCHMARK(BM_Odometry_Udacity)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Odometry_Udacity)->DenseRange(0, 1)->Unit(benchmark::kMillisecond);
 
-void BM_OdometryDrift_SimStreet(benchmark::State& st) {
-  st.SetLabel(odo_label(static_cast<int>(st.range(0))));
-  const auto s = scenario("street_drive.yaml");
+// Drift on a simulated scene: 0 street_drive (119 m), 1 intersection (brakes to a stop, 8 m),
+// 2 occlusion (stands); end_error_m is the last pose's distance from the truth.
+void BM_OdometryDrift_Sim(benchmark::State& st) {
+  const char* scenes[] = {"street_drive.yaml", "intersection.yaml", "occlusion.yaml"};
+  const int method = static_cast<int>(st.range(1));
+  st.SetLabel(std::string(scenes[st.range(0)]) + ", " + odo_label(method));
+  const auto s = scenario(scenes[st.range(0)]);
   const sim::Simulator sim(s, s.seed);
   std::vector<io::PointCloud> clouds;
   std::vector<EgoPose> truth;
@@ -222,23 +227,33 @@ void BM_OdometryDrift_SimStreet(benchmark::State& st) {
     clouds.push_back(to_cloud(fr.scan));
     truth.push_back(fr.ego);
   }
-  eval::OdometryDrift d;
+  std::vector<EgoPose> est;
   double seconds = 0;
   for (auto _ : st) {
     const auto t0 = std::chrono::steady_clock::now();
-    detect::LidarOdometry odo(odo_config(static_cast<int>(st.range(0))));
-    std::vector<EgoPose> est;
+    detect::LidarOdometry odo(odo_config(method));
+    est.clear();
     for (const auto& c : clouds) est.push_back(detect::to_ego_pose(odo.add_scan(c)));
     seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    d = eval::odometry_drift(truth, est);
   }
+  // The estimate starts at the origin, the truth at the scene's start pose: compare in the
+  // first pose's frame.
+  const EgoPose& a = truth.front();
+  const double c = std::cos(a.yaw), sn = std::sin(a.yaw);
+  const double tx = c * (truth.back().x - a.x) + sn * (truth.back().y - a.y);
+  const double ty = -sn * (truth.back().x - a.x) + c * (truth.back().y - a.y);
+  st.counters["end_error_m"] = std::hypot(est.back().x - tx, est.back().y - ty);
   st.counters["frames"] = static_cast<double>(clouds.size());
-  st.counters["metres"] = d.distance_m;
-  st.counters["drift_m_per_100m"] = d.translation_per_100m;
-  st.counters["drift_deg_per_100m"] = d.heading_per_100m_deg;
   st.counters["ms_per_frame"] = 1000 * seconds / static_cast<double>(clouds.size());
+  if (st.range(0) == 0) {
+    const eval::OdometryDrift d = eval::odometry_drift(truth, est);
+    st.counters["metres"] = d.distance_m;
+    st.counters["drift_m_per_100m"] = d.translation_per_100m;
+    st.counters["drift_deg_per_100m"] = d.heading_per_100m_deg;
+    st.counters["max_error_m"] = d.max_translation_error_m;
+  }
 }
-BENCHMARK(BM_OdometryDrift_SimStreet)->DenseRange(0, 2)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_OdometryDrift_Sim)->ArgsProduct({{0, 1, 2}, {0, 1, 2}})->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace
 

@@ -38,7 +38,7 @@ detector:
     Pedestrian: {length_m: [0.15, 1.1], width_m: [0.1, 0.9], height_m: [1.0, 2.1], prior_lwh_m: [0.7, 0.6, 1.75], full_score_points: 40}
     Cyclist: {length_m: [1.2, 2.2], width_m: [0.2, 1.0], height_m: [1.3, 2.1], prior_lwh_m: [1.8, 0.6, 1.75], full_score_points: 50}
 odometry:
-  method: ndt                     # ndt | gicp
+  method: gicp                    # gicp | ndt (measured in bench/RESULTS.md)
   voxel_leaf_m: 1.0
   min_range_m: 3.0
   max_range_m: 60.0
@@ -48,3 +48,5 @@ odometry:
   max_iterations: 30
   epsilon_m: 0.001
   constant_velocity_guess: true
+  keyframe_distance_m: 4.0        # register against a keyframe until the sensor moved this far
+  keyframe_angle_deg: 10.0        # ... or turned this much (0 and 0: scan to scan)

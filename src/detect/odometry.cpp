@@ -1,5 +1,6 @@
-// Scan-to-scan registration. Both scans are cropped and voxelised (io's filters) before
-// PCL sees them; the previous scan stays prepared as the next target.
+// Scan-to-keyframe registration. Every scan is cropped and voxelised (io's filters) before
+// PCL sees it; the keyframe stays prepared, and set as the registration's target, until the
+// next one replaces it.
 #include "mot3d/detect/odometry.hpp"
 
 #include "mot3d/angles.hpp"
@@ -23,43 +24,67 @@ pcl::PointCloud<pcl::PointXYZ>::Ptr prepare(const io::PointCloud& scan, const Od
 
 constexpr std::size_t kMinPoints = 50;  // fewer: registration is not attempted
 
-Eigen::Isometry3d align(const pcl::PointCloud<pcl::PointXYZ>::Ptr& target, const pcl::PointCloud<pcl::PointXYZ>::Ptr& source,
-                        const Eigen::Isometry3d& guess, const OdometryConfig& cfg, bool* converged) {
-  if (converged) *converged = false;
-  if (target->size() < kMinPoints || source->size() < kMinPoints) return guess;
-  pcl::PointCloud<pcl::PointXYZ> aligned;
-  const Eigen::Matrix4f g = guess.matrix().cast<float>();
-  Eigen::Matrix4f result;
-  bool ok = false;
-  if (cfg.method == OdometryMethod::Ndt) {
-    pcl::NormalDistributionsTransform<pcl::PointXYZ, pcl::PointXYZ> ndt;
-    ndt.setResolution(static_cast<float>(cfg.ndt_resolution_m));
-    ndt.setStepSize(cfg.ndt_step_m);
-    ndt.setTransformationEpsilon(cfg.epsilon_m);
-    ndt.setMaximumIterations(cfg.max_iterations);
-    ndt.setInputTarget(target);
-    ndt.setInputSource(source);
-    ndt.align(aligned, g);
-    ok = ndt.hasConverged();
-    result = ndt.getFinalTransformation();
-  } else {
-    pcl::GeneralizedIterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ> gicp;
-    gicp.setMaxCorrespondenceDistance(cfg.gicp_max_correspondence_m);
-    gicp.setTransformationEpsilon(cfg.epsilon_m * cfg.epsilon_m);
-    gicp.setMaximumIterations(cfg.max_iterations);
-    gicp.setInputTarget(target);
-    gicp.setInputSource(source);
-    gicp.align(aligned, g);
-    ok = gicp.hasConverged();
-    result = gicp.getFinalTransformation();
+// One PCL registration whose target stays set between alignments: NDT builds its cell grid
+// (GICP its target covariances) once per keyframe, not once per scan.
+class Registration {
+ public:
+  explicit Registration(const OdometryConfig& cfg) : cfg_(cfg) {
+    if (cfg.method == OdometryMethod::Ndt) {
+      ndt_.setResolution(static_cast<float>(cfg.ndt_resolution_m));
+      ndt_.setStepSize(cfg.ndt_step_m);
+      ndt_.setTransformationEpsilon(cfg.epsilon_m);
+      ndt_.setMaximumIterations(cfg.max_iterations);
+    } else {
+      gicp_.setMaxCorrespondenceDistance(cfg.gicp_max_correspondence_m);
+      gicp_.setTransformationEpsilon(cfg.epsilon_m * cfg.epsilon_m);
+      gicp_.setMaximumIterations(cfg.max_iterations);
+    }
   }
-  if (!ok || !result.allFinite()) return guess;
-  if (converged) *converged = true;
-  Eigen::Isometry3d out(result.cast<double>());
-  // Re-orthonormalise the float rotation so chained poses stay rigid.
-  out.linear() = Eigen::Quaterniond(out.rotation()).normalized().toRotationMatrix();
-  return out;
-}
+
+  void set_target(const pcl::PointCloud<pcl::PointXYZ>::Ptr& target) {
+    target_points_ = target->size();
+    if (target_points_ < kMinPoints) return;
+    if (cfg_.method == OdometryMethod::Ndt) ndt_.setInputTarget(target);
+    else gicp_.setInputTarget(target);
+  }
+
+  bool has_target() const { return target_points_ >= kMinPoints; }
+
+  /// target <- source from `guess`; the guess itself when the scans are too small or the
+  /// registration does not converge.
+  Eigen::Isometry3d align(const pcl::PointCloud<pcl::PointXYZ>::Ptr& source, const Eigen::Isometry3d& guess,
+                          bool* converged) {
+    if (converged) *converged = false;
+    if (!has_target() || source->size() < kMinPoints) return guess;
+    pcl::PointCloud<pcl::PointXYZ> aligned;
+    const Eigen::Matrix4f g = guess.matrix().cast<float>();
+    Eigen::Matrix4f result;
+    bool ok = false;
+    if (cfg_.method == OdometryMethod::Ndt) {
+      ndt_.setInputSource(source);
+      ndt_.align(aligned, g);
+      ok = ndt_.hasConverged();
+      result = ndt_.getFinalTransformation();
+    } else {
+      gicp_.setInputSource(source);
+      gicp_.align(aligned, g);
+      ok = gicp_.hasConverged();
+      result = gicp_.getFinalTransformation();
+    }
+    if (!ok || !result.allFinite()) return guess;
+    if (converged) *converged = true;
+    Eigen::Isometry3d out(result.cast<double>());
+    // Re-orthonormalise the float rotation so chained poses stay rigid.
+    out.linear() = Eigen::Quaterniond(out.rotation()).normalized().toRotationMatrix();
+    return out;
+  }
+
+ private:
+  OdometryConfig cfg_;
+  std::size_t target_points_ = 0;
+  pcl::NormalDistributionsTransform<pcl::PointXYZ, pcl::PointXYZ> ndt_;
+  pcl::GeneralizedIterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ> gicp_;
+};
 
 }  // namespace
 
@@ -74,30 +99,47 @@ EgoPose to_ego_pose(const Eigen::Isometry3d& T) {
 }
 
 struct LidarOdometry::Impl {
-  pcl::PointCloud<pcl::PointXYZ>::Ptr previous;
+  explicit Impl(const OdometryConfig& cfg) : registration(cfg) {}
+  Registration registration;  ///< its target: the keyframe
+  Eigen::Isometry3d world_from_keyframe = Eigen::Isometry3d::Identity();
 };
 
-LidarOdometry::LidarOdometry(const OdometryConfig& cfg) : cfg_(cfg), impl_(std::make_unique<Impl>()) { validate(cfg_); }
+LidarOdometry::LidarOdometry(const OdometryConfig& cfg) : cfg_(cfg), impl_(std::make_unique<Impl>(cfg)) { validate(cfg_); }
 LidarOdometry::~LidarOdometry() = default;
 
 Eigen::Isometry3d LidarOdometry::add_scan(const io::PointCloud& scan) {
   auto current = prepare(scan, cfg_);
   if (scans_++ == 0) {
-    impl_->previous = current;
+    impl_->registration.set_target(current);
     converged_ = false;
     return pose_;
   }
-  const Eigen::Isometry3d guess = cfg_.constant_velocity_guess ? motion_ : Eigen::Isometry3d::Identity();
-  motion_ = align(impl_->previous, current, guess, cfg_, &converged_);
-  pose_ = pose_ * motion_;
-  if (current->size() >= kMinPoints) impl_->previous = current;
+  const Eigen::Isometry3d predicted = pose_ * (cfg_.constant_velocity_guess ? motion_ : Eigen::Isometry3d::Identity());
+  const Eigen::Isometry3d guess = impl_->world_from_keyframe.inverse() * predicted;  // keyframe <- current
+  const Eigen::Isometry3d keyframe_from_current = impl_->registration.align(current, guess, &converged_);
+  const Eigen::Isometry3d pose = impl_->world_from_keyframe * keyframe_from_current;
+  motion_ = pose_.inverse() * pose;
+  pose_ = pose;
+  // A new keyframe once the sensor has moved or turned enough; until then every scan is
+  // registered against the same one, so a standing ego accumulates no drift.
+  const double moved_m = keyframe_from_current.translation().norm();
+  const double turned_rad = Eigen::AngleAxisd(keyframe_from_current.rotation()).angle();
+  // A keyframe too small to register against is replaced by the first usable scan.
+  if (current->size() >= kMinPoints && (!impl_->registration.has_target() || moved_m >= cfg_.keyframe_distance_m ||
+                                        turned_rad >= cfg_.keyframe_angle_deg * kPi / 180.0)) {
+    impl_->registration.set_target(current);
+    impl_->world_from_keyframe = pose_;
+  }
   return pose_;
 }
 
 Eigen::Isometry3d LidarOdometry::register_scans(const io::PointCloud& target, const io::PointCloud& source,
                                                 const Eigen::Isometry3d& guess, const OdometryConfig& cfg,
                                                 bool* converged) {
-  return align(prepare(target, cfg), prepare(source, cfg), guess, cfg, converged);
+  validate(cfg);
+  Registration r(cfg);
+  r.set_target(prepare(target, cfg));
+  return r.align(prepare(source, cfg), guess, converged);
 }
 
 }  // namespace mot3d::detect

@@ -140,7 +140,9 @@ void apply_odometry(const Fields& F, const YAML::Node& n, detect::OdometryConfig
                           {"gicp_max_correspondence_m", F.num(o.gicp_max_correspondence_m)},
                           {"max_iterations", F.integer(o.max_iterations)},
                           {"epsilon_m", F.num(o.epsilon_m)},
-                          {"constant_velocity_guess", F.flag(o.constant_velocity_guess)}});
+                          {"constant_velocity_guess", F.flag(o.constant_velocity_guess)},
+                          {"keyframe_distance_m", F.num(o.keyframe_distance_m)},
+                          {"keyframe_angle_deg", F.num(o.keyframe_angle_deg)}});
 }
 
 }  // namespace

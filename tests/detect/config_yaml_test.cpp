@@ -32,16 +32,22 @@ void expect_same(const detect::DetectorConfig& a, const detect::DetectorConfig& 
 TEST(DetectYaml, ExampleFilesAreThePresets) {
   expect_same(load_detect_config(example("detect_hdl64.yaml")).detector, detect::detector_preset_64());
   expect_same(load_detect_config(example("detect_vlp32.yaml")).detector, detect::detector_preset_16_32());
-  EXPECT_EQ(load_detect_config(example("detect_hdl64.yaml")).odometry.method, detect::OdometryMethod::Ndt);
+  const detect::OdometryConfig o = load_detect_config(example("detect_hdl64.yaml")).odometry, d;
+  EXPECT_EQ(o.method, detect::OdometryMethod::Gicp);
+  EXPECT_EQ(o.ndt_resolution_m, d.ndt_resolution_m);
+  EXPECT_EQ(o.keyframe_distance_m, d.keyframe_distance_m);
+  EXPECT_EQ(o.keyframe_angle_deg, d.keyframe_angle_deg);
 }
 
 TEST(DetectYaml, OverridesOnTopOfAPreset) {
   const auto c = apply_detect_config_yaml({}, "detector:\n  preset: vlp32\n  cluster: {method: euclidean}\n"
-                                              "odometry: {method: gicp, voxel_leaf_m: 0.4}\n", "t.yaml");
+                                              "odometry: {method: ndt, voxel_leaf_m: 0.4, keyframe_distance_m: 0}\n", "t.yaml");
   EXPECT_EQ(c.detector.cluster.method, detect::ClusterMethod::Euclidean);
   EXPECT_EQ(c.detector.cluster.min_tolerance_m, 0.2);  // from the preset
-  EXPECT_EQ(c.odometry.method, detect::OdometryMethod::Gicp);
+  EXPECT_EQ(c.odometry.method, detect::OdometryMethod::Ndt);
   EXPECT_EQ(c.odometry.voxel_leaf_m, 0.4);
+  EXPECT_EQ(c.odometry.keyframe_distance_m, 0.0);
+  EXPECT_EQ(c.odometry.keyframe_angle_deg, 10.0);  // from the defaults
 }
 
 void expect_error(const std::string& yaml, const std::string& what) {
@@ -68,6 +74,8 @@ TEST(DetectYaml, BadInputNamesFileAndLine) {
                "bad.yaml:4: key 'detector.crop.max_range_m': detector.crop: need 0 <= min_range_m < max_range_m");
   expect_error("odometry:\n  voxel_leaf_m: 0.5\n  ndt_step_m: 0\n",
                "bad.yaml:3: key 'odometry.ndt_step_m': odometry.ndt_step_m must be > 0");
+  expect_error("odometry: {keyframe_angle_deg: 200}\n",
+               "bad.yaml:1: key 'odometry.keyframe_angle_deg': odometry.keyframe_angle_deg must be in [0, 180] degrees");
   expect_error("tracker: {}\n", "bad.yaml:1: unknown key 'tracker' (known: detector, odometry)");
   expect_error("odometry: {method: icp}\n", "bad.yaml:1: key 'odometry.method': odometry.method must be ndt or gicp");
 }

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 namespace mot3d::detect {
 namespace {
 
@@ -32,10 +34,28 @@ TEST(OdometryDrift, StreetDriveStaysUnderTheBound) {
             << " m/100 m, heading drift " << d.heading_per_100m_deg << " deg/100 m, max error "
             << d.max_translation_error_m << " m\n";
   EXPECT_GT(d.distance_m, 100.0);
-  // Measured (see docs/detect.md); the bounds leave twice that, and fail on a frame or
-  // sign error (which drifts by metres) or on a registration that stops converging.
-  EXPECT_LT(d.translation_per_100m, 1.0);
-  EXPECT_LT(d.heading_per_100m_deg, 0.5);
+  // Measured (bench/RESULTS.md): GICP with keyframes (the default) 0.013 m and 0.058 deg per
+  // 100 m; NDT with keyframes 0.14 m, 0.066 deg; scan to scan GICP 1.75 m, 0.55 deg. The bounds
+  // fail on scan-to-scan GICP, a frame or sign error, or a registration that stops converging.
+  EXPECT_LT(d.translation_per_100m, 0.25);
+  EXPECT_LT(d.heading_per_100m_deg, 0.2);
+}
+
+// The occlusion scene: the ego stands while a truck and cars pass close by. Measured, largest
+// error: GICP with keyframes (the default) 1.4 mm; NDT with keyframes 0.43 m (while the truck
+// fills much of the view); scan to scan GICP 2.3 m, NDT 43 m.
+TEST(OdometryDrift, StandingEgoAmongPassingTrafficStaysPut) {
+  const sim::Scenario s = sim::load_scenario(std::string(MOT3D_SOURCE_DIR) + "/examples/scenarios/occlusion.yaml");
+  const sim::Simulator sim(s, s.seed);
+  LidarOdometry odo{OdometryConfig{}};
+  double worst_m = 0;
+  for (int f = 0; f < sim.num_frames(); ++f) {
+    const sim::SimFrame fr = sim.frame(f, true);
+    ASSERT_NEAR(fr.ego.x, sim.frame(0, false).ego.x, 1e-9) << "the scene's ego should stand";
+    worst_m = std::max(worst_m, odo.add_scan(to_cloud(fr.scan)).translation().head<2>().norm());
+  }
+  std::cout << "[ occlusion, standing ego ] largest position error " << worst_m << " m\n";
+  EXPECT_LT(worst_m, 0.1);
 }
 
 TEST(OdometryDrift, MetricOnAKnownOffset) {

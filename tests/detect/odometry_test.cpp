@@ -97,12 +97,51 @@ TEST(Odometry, ChainsScansIntoPoses) {
     truth = truth * motion(1.0, 0.0, 1.0);
     const Eigen::Isometry3d got = odo.add_scan(street.sample(truth, 10 + k));
     EXPECT_TRUE(odo.last_converged());
-    // NDT (the default) loses about 2.5 mm per scan here (measured 3.5 mm after 1, 12 mm after 5;
-    // with 2 m cells 6 cm and 16 cm).
+    // Scan to scan, NDT lost about 2.5 mm per scan here (3.5 mm after 1, 12 mm after 5; with
+    // 2 m cells 6 cm and 16 cm); the bound holds for both methods, keyframes or not.
     EXPECT_LT((got.translation() - truth.translation()).norm(), 0.004 * k + 0.01) << "scan " << k;
   }
   const EgoPose p = to_ego_pose(truth);
   EXPECT_NEAR(p.yaw, 5.0 * kPi / 180, 1e-9);
+}
+
+// A standing sensor while a car drives past: scan to scan, every registration adds its small
+// error and the moving car pulls each one the same way; against a keyframe the error stays
+// that of one registration. Measured with keyframes: GICP (the default) 0.07 cm, NDT 0.12 cm;
+// scan to scan: GICP 1.5 cm, NDT 3.4 cm.
+TEST(Odometry, AStandingSensorAccumulatesNoDrift) {
+  const Street street;
+  LidarOdometry odo{OdometryConfig{}};
+  Eigen::Isometry3d got = Eigen::Isometry3d::Identity();
+  for (int k = 0; k < 25; ++k) {
+    io::PointCloud c = street.sample(Eigen::Isometry3d::Identity(), 100 + static_cast<std::uint32_t>(k));
+    const float x0 = -20.0f + 1.0f * static_cast<float>(k);  // a 4.4 m car at 10 m/s, 3 m to the left
+    for (float s = 0; s <= 4.4f; s += 0.05f)
+      for (float z = -1.6f; z <= -0.3f; z += 0.05f) {
+        c.push_back(x0 + s, 2.2f, z, 0.5f);
+        c.push_back(x0 + s, 4.0f, z, 0.5f);
+        if (s <= 1.8f) c.push_back(x0, 2.2f + s, z, 0.5f);
+      }
+    got = odo.add_scan(c);
+  }
+  const double t_cm = got.translation().norm() * 100;
+  std::cout << "[ standing sensor, 25 scans ] translation error " << t_cm << " cm\n";
+  EXPECT_LT(t_cm, 0.5);
+  EXPECT_LT(Eigen::AngleAxisd(got.rotation()).angle() * 180 / kPi, 0.2);
+}
+
+// 1 m per scan for 12 scans: the keyframe (4 m by default) is replaced on the way.
+TEST(Odometry, KeyframesFollowAMovingSensor) {
+  const Street street;
+  LidarOdometry odo{OdometryConfig{}};
+  Eigen::Isometry3d truth = Eigen::Isometry3d::Identity();
+  odo.add_scan(street.sample(truth, 50));
+  for (int k = 1; k <= 12; ++k) {
+    truth = truth * motion(1.0, 0.0, 0.5);
+    const Eigen::Isometry3d got = odo.add_scan(street.sample(truth, 50 + static_cast<std::uint32_t>(k)));
+    EXPECT_TRUE(odo.last_converged()) << "scan " << k;
+    EXPECT_LT((got.translation() - truth.translation()).norm(), 0.03) << "scan " << k;
+  }
 }
 
 TEST(Odometry, TooFewPointsKeepsThePrediction) {
@@ -114,6 +153,15 @@ TEST(Odometry, TooFewPointsKeepsThePrediction) {
   EXPECT_FALSE(odo.last_converged());
   EXPECT_TRUE(p.isApprox(Eigen::Isometry3d::Identity()));
   EXPECT_TRUE(odo.add_scan(io::PointCloud{}).isApprox(Eigen::Isometry3d::Identity()));
+
+  // The first usable scan becomes the keyframe: registration starts there.
+  const Street street;
+  odo.add_scan(street.sample(Eigen::Isometry3d::Identity(), 60));
+  EXPECT_FALSE(odo.last_converged());
+  const Eigen::Isometry3d step = motion(0.5, 0.0, 0.0);
+  const Eigen::Isometry3d got = odo.add_scan(street.sample(step, 61));
+  EXPECT_TRUE(odo.last_converged());
+  EXPECT_LT((got.translation() - step.translation()).norm(), 0.02);
 }
 
 }  // namespace

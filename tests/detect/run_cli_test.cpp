@@ -59,9 +59,10 @@ TEST(RunCli, SimulatedSceneTrackedFromItsPointCloudsOnly) {
   fs::remove_all(dir);
 }
 
-// Known failure, kept visible: on the intersection the ego brakes from 4 m/s to a stop among
-// moving cars and NDT scan-to-scan odometry ends 1.5 m off in x and y (GICP 0.57 m); docs/detect.md.
-TEST(RunCli, DISABLED_OdometryFollowsABrakingEgoWithin30cm) {
+// On the intersection the ego brakes from 4 m/s to a stop among moving cars. Measured end
+// error: GICP with keyframes (the default) 0.7 cm, NDT with keyframes 3.6 cm; scan to scan
+// NDT 2.1 m, GICP 0.57 m.
+TEST(RunCli, OdometryFollowsABrakingEgoWithin30cm) {
   const std::string dir = test::temp_dir("run_sim_poses");
   ASSERT_EQ(run_mot3d("simulate --output '" + dir + "/data' --quiet", dir + "/sim.log"), 0) << slurp(dir + "/sim.log");
   ASSERT_EQ(run_mot3d("run --points '" + dir + "/data/velodyne/0000' --calib '" + dir + "/data/calib' --output '" + dir +

@@ -88,7 +88,7 @@ struct DetectorConfig {
 };
 
 struct OdometryConfig {
-  OdometryMethod method = OdometryMethod::Ndt;
+  OdometryMethod method = OdometryMethod::Gicp;  ///< GICP with keyframes: less drift and faster (bench/RESULTS.md)
   double voxel_leaf_m = 1.0;         ///< downsampling of both scans before registration
   double max_range_m = 60.0;
   double min_range_m = 3.0;
@@ -98,6 +98,12 @@ struct OdometryConfig {
   int max_iterations = 30;
   double epsilon_m = 0.001;          ///< convergence: translation change per iteration
   bool constant_velocity_guess = true;  ///< initial guess: the previous frame's motion
+  /// Scans are registered against a keyframe, replaced once the sensor is this far (metres) or
+  /// this much turned (degrees) from it: a standing or slow ego then adds no error per scan
+  /// (scan to scan, a stopped ego drifted 1.5 m to 43 m on the simulator). 0 and 0: every
+  /// scan against the previous one.
+  double keyframe_distance_m = 4.0;
+  double keyframe_angle_deg = 10.0;
 };
 
 /// Dense 64-beam sensors (HDL-64, KITTI): fine voxels, tight clustering.
@@ -185,6 +191,10 @@ inline void validate(const OdometryConfig& c) {
   need(c.gicp_max_correspondence_m > 0, "gicp_max_correspondence_m", "gicp_max_correspondence_m must be > 0");
   need(c.max_iterations >= 1, "max_iterations", "need max_iterations >= 1");
   need(c.epsilon_m > 0, "epsilon_m", "need epsilon_m > 0");
+  need(c.keyframe_distance_m >= 0 && c.keyframe_distance_m <= 50, "keyframe_distance_m",
+       "keyframe_distance_m must be in [0, 50] m");
+  need(c.keyframe_angle_deg >= 0 && c.keyframe_angle_deg <= 180, "keyframe_angle_deg",
+       "keyframe_angle_deg must be in [0, 180] degrees");
 }
 
 }  // namespace mot3d::detect

@@ -1,7 +1,8 @@
-// LiDAR odometry by scan-to-scan registration with PCL (NDT or GICP): each new scan is
-// registered against the previous one, starting from the previous motion (constant
-// velocity), and the motions are chained into world <- sensor poses. The world frame is
-// the sensor frame of the first scan.
+// LiDAR odometry by scan-to-keyframe registration with PCL (GICP or NDT): each new scan is
+// registered against the current keyframe, starting from the previous motion (constant
+// velocity), and chained into world <- sensor poses; the scan becomes the keyframe once the
+// sensor has moved or turned far enough from it (OdometryConfig::keyframe_*), so a standing
+// or slow ego adds no error per scan. The world frame is the sensor frame of the first scan.
 #pragma once
 
 #include "mot3d/detect/config.hpp"

@@ -18,7 +18,8 @@
 //       Car | Pedestrian | Cyclist: {length_m: [min, max], width_m: [min, max],
 //                                    height_m: [min, max], prior_lwh_m: [l, w, h], full_score_points}
 //   odometry: {method: ndt | gicp, voxel_leaf_m, min_range_m, max_range_m, ndt_resolution_m,
-//              ndt_step_m, gicp_max_correspondence_m, max_iterations, epsilon_m, constant_velocity_guess}
+//              ndt_step_m, gicp_max_correspondence_m, max_iterations, epsilon_m, constant_velocity_guess,
+//              keyframe_distance_m, keyframe_angle_deg}
 #pragma once
 
 #include "mot3d/detect/config.hpp"
