@@ -48,7 +48,7 @@ TEST(RunCli, SimulatedSceneTrackedFromItsPointCloudsOnly) {
     EXPECT_TRUE(fs::exists(dir + "/out/" + f)) << f;
   EXPECT_NE(log.find("detect+odometry"), std::string::npos);
 
-  // One estimated pose per frame (its accuracy: DISABLED_ test below).
+  // One estimated pose per frame (its accuracy: the braking-ego test below).
   const auto truth = io::read_poses(dir + "/data/poses/0000.txt"), est = io::read_poses(dir + "/out/poses/0000.txt");
   ASSERT_EQ(truth.size(), est.size());
 
