@@ -16,23 +16,25 @@ int state_index(MotionModelKind model, StateField f) {
   // last entry is its forward rate (per step), not a vertical speed.
   const bool ctrv = model == MotionModelKind::CTRV || model == MotionModelKind::SeedCtrv;
   if (model == MotionModelKind::SeedCtrv && f == StateField::Vz) return -1;
+  // The two layouts are different enums: choose between them as plain indices.
+  const auto pick = [ctrv](int ctrv_index, int cv_index) { return ctrv ? ctrv_index : cv_index; };
   switch (f) {
-    case StateField::X: return ctrv ? Ctrv::X : Cv::X;
-    case StateField::Y: return ctrv ? Ctrv::Y : Cv::Y;
-    case StateField::Z: return ctrv ? Ctrv::Z : Cv::Z;
-    case StateField::Yaw: return ctrv ? Ctrv::YAW : Cv::YAW;
+    case StateField::X: return pick(Ctrv::X, Cv::X);
+    case StateField::Y: return pick(Ctrv::Y, Cv::Y);
+    case StateField::Z: return pick(Ctrv::Z, Cv::Z);
+    case StateField::Yaw: return pick(Ctrv::YAW, Cv::YAW);
     case StateField::V: return ctrv ? Ctrv::V : -1;
-    case StateField::YawRate: return ctrv ? Ctrv::YAW_RATE : Cv::YAW_RATE;
+    case StateField::YawRate: return pick(Ctrv::YAW_RATE, Cv::YAW_RATE);
     case StateField::Vx: return ctrv ? -1 : Cv::VX;
     case StateField::Vy: return ctrv ? -1 : Cv::VY;
-    case StateField::Vz: return ctrv ? Ctrv::VZ : Cv::VZ;
+    case StateField::Vz: return pick(Ctrv::VZ, Cv::VZ);
   }
   return -1;
 }
 
 int state_size(MotionModelKind model) {
   const bool ctrv = model == MotionModelKind::CTRV || model == MotionModelKind::SeedCtrv;
-  return ctrv ? motion::Ctrv::DIM : motion::Cv::DIM;
+  return ctrv ? static_cast<int>(motion::Ctrv::DIM) : static_cast<int>(motion::Cv::DIM);
 }
 
 namespace {
