@@ -23,6 +23,9 @@ classes:
     tau_c: 0.45000000000000001
     gate_log_affinity: -4.5
     giou_weight: 0
+    position_affinity: mahalanobis
+    position_giou_scale: 1
+    position_giou_min: -0.5
     size_window: 5
     termination_constant: 0.050000000000000003
     birth_confidence_factor: 0.90000000000000002
@@ -38,6 +41,9 @@ classes:
     tau_c: 0.45000000000000001
     gate_log_affinity: -4.5
     giou_weight: 0
+    position_affinity: mahalanobis
+    position_giou_scale: 1
+    position_giou_min: -0.5
     size_window: 5
     termination_constant: 0.050000000000000003
     birth_confidence_factor: 0.90000000000000002
@@ -53,6 +59,9 @@ classes:
     tau_c: 0.45000000000000001
     gate_log_affinity: -4.5
     giou_weight: 0
+    position_affinity: mahalanobis
+    position_giou_scale: 1
+    position_giou_min: -0.5
     size_window: 5
     termination_constant: 0.050000000000000003
     birth_confidence_factor: 0.90000000000000002

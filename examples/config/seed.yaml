@@ -28,6 +28,9 @@ classes:
     tau_c: 0.45000000000000001
     gate_log_affinity: -6.5
     giou_weight: 0
+    position_affinity: mahalanobis
+    position_giou_scale: 1
+    position_giou_min: -0.5
     size_window: 15
     termination_constant: 0.59999999999999998
     birth_confidence_factor: 0.90000000000000002
@@ -54,6 +57,9 @@ classes:
     tau_c: 0.45000000000000001
     gate_log_affinity: -6.5
     giou_weight: 0
+    position_affinity: mahalanobis
+    position_giou_scale: 1
+    position_giou_min: -0.5
     size_window: 15
     termination_constant: 0.59999999999999998
     birth_confidence_factor: 0.90000000000000002
@@ -80,6 +86,9 @@ classes:
     tau_c: 0.45000000000000001
     gate_log_affinity: -6.5
     giou_weight: 0
+    position_affinity: mahalanobis
+    position_giou_scale: 1
+    position_giou_min: -0.5
     size_window: 15
     termination_constant: 0.59999999999999998
     birth_confidence_factor: 0.90000000000000002

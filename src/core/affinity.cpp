@@ -4,7 +4,9 @@
 #include "mot3d/footprint.hpp"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace mot3d {
 
@@ -35,12 +37,54 @@ double position_affinity(const motion::Ekf& predicted, const MeasVec& z, const M
 }
 
 AffinityTerms detection_affinity(const Tracklet& t, const Detection& d, const MeasMat& R, bool use_size,
-                                 SizeAffinityForm form, double giou_weight) {
+                                 const ClassConfig& cfg) {
   AffinityTerms a;
-  a.position = position_affinity(t.predicted, measurement_of(d.box, t.predicted.kind()), R);
-  if (use_size) a.size = size_affinity(t.size, Eigen::Vector3d(d.box.l, d.box.w, d.box.h), form);
-  if (giou_weight > 0) a.overlap = giou_weight * (giou_3d(t.box_of(t.predicted), d.box) - 1.0);
+  const bool giou_position = cfg.position_affinity == PositionAffinity::Giou;
+  const double giou = giou_position || cfg.giou_weight > 0 ? giou_3d(t.box_of(t.predicted), d.box) : 1.0;
+  if (!giou_position) a.position = position_affinity(t.predicted, measurement_of(d.box, t.predicted.kind()), R);
+  else if (giou > cfg.position_giou_min) a.position = cfg.position_giou_scale * (giou - 1.0);
+  else a.position = -std::numeric_limits<double>::infinity();  // gated: below any gate
+  if (use_size) a.size = size_affinity(t.size, Eigen::Vector3d(d.box.l, d.box.w, d.box.h), cfg.size_form);
+  if (cfg.giou_weight > 0) a.overlap = cfg.giou_weight * (giou - 1.0);
   return a;
+}
+
+BoxExtent largest_extent(const std::vector<const Detection*>& detections) {
+  BoxExtent e;
+  for (const Detection* d : detections) {
+    e.half_diagonal = std::max(e.half_diagonal, 0.5 * std::hypot(d->box.l, d->box.w));
+    e.volume = std::max(e.volume, d->box.l * d->box.w * d->box.h);
+  }
+  return e;
+}
+
+namespace {
+double lambda_max_xy(const MeasMat& S) {
+  const double a = S(0, 0), b = S(0, 1), c = S(1, 1);
+  return 0.5 * (a + c) + std::sqrt(0.25 * (a - c) * (a - c) + b * b);
+}
+
+// Pairs whose centres are D metres apart, D beyond both footprints' half-diagonals, do not
+// overlap: GIoU = U / C - 1 with the union U <= V_a + V_max and the enclosing volume
+// C >= rho * D * h (the hull holds the triangle from the inscribed disc of a's footprint,
+// radius rho = min(l, w) / 2, to the other centre; the joint height is >= h).
+double giou_candidate_radius(const Box3D& a, double min_giou, const BoxExtent& largest) {
+  const double volume = a.l * a.w * a.h;
+  if (!(volume > 0)) return 0.0;  // giou_3d is -1 against every box: nothing passes
+  const double apart = 0.5 * std::hypot(a.l, a.w) + largest.half_diagonal;
+  if (min_giou >= 0) return apart;  // disjoint boxes have GIoU < 0
+  return std::max(apart, (volume + largest.volume) / ((1.0 + min_giou) * 0.5 * std::min(a.l, a.w) * a.h));
+}
+}  // namespace
+
+double candidate_radius(const Tracklet& t, const MeasMat& R, const ClassConfig& cfg, const BoxExtent& largest) {
+  const double gate = cfg.gate_log_affinity;
+  if (cfg.position_affinity == PositionAffinity::Mahalanobis)  // -d^2/2 <= -|dxy|^2 / (2 lambda_max)
+    return std::sqrt(2.0 * std::abs(gate) * lambda_max_xy(t.predicted.innovation_covariance(R)));
+  // Passing needs GIoU > position_giou_min and s (GIoU - 1) > gate.
+  const double min_giou = std::max(cfg.position_giou_min, 1.0 + gate / cfg.position_giou_scale);
+  if (min_giou <= -1.0) return std::numeric_limits<double>::infinity();
+  return giou_candidate_radius(t.box_of(t.predicted), min_giou, largest);
 }
 
 bool time_compatible(const Tracklet& a, const Tracklet& b) {
@@ -53,13 +97,6 @@ AffinityTerms tracklet_affinity(const Tracklet& a, const Tracklet& b, const Proc
   const double gap = later.head_time - first.tail_time;  // seconds, > 0
   return tracklet_affinity_from(first, later, first.tail.predicted(gap, q), later.head.predicted(-gap, q), use_size);
 }
-
-namespace {
-double lambda_max_xy(const MeasMat& S) {
-  const double a = S(0, 0), b = S(0, 1), c = S(1, 1);
-  return 0.5 * (a + c) + std::sqrt(0.25 * (a - c) * (a - c) + b * b);
-}
-}  // namespace
 
 bool forward_may_pass_gate(const Tracklet& later, const motion::Ekf& forward, double gate) {
   const MeasMat S = forward.P().topLeftCorner<4, 4>() + later.head.P().topLeftCorner<4, 4>();

@@ -1,6 +1,7 @@
 // Affinity Lambda between a tracklet and a detection or another tracklet
 // (paper eq. 7-11): position term (log-likelihood-like, -d^2/2 with the Mahalanobis
-// distance under S = H P H' + R) plus size term, plus an optional overlap term
+// distance under S = H P H' + R; for tracklet-detection pairs optionally s * (GIoU - 1)
+// instead, ClassConfig::position_affinity) plus size term, plus an optional overlap term
 // w * (GIoU - 1) between the predicted box and the detection. Every term is <= 0.
 #pragma once
 
@@ -8,10 +9,13 @@
 #include "motion/ekf.hpp"
 #include "tracklet.hpp"
 
+#include <vector>
+
 namespace mot3d {
 
 struct AffinityTerms {
-  double position = 0;
+  double position = 0;  ///< -d^2/2 (Mahalanobis), or s * (GIoU - 1) with PositionAffinity::Giou
+                        ///< (-infinity there when GIoU <= ClassConfig::position_giou_min)
   double size = 0;
   double overlap = 0;  ///< ClassConfig::giou_weight * (3D GIoU - 1), 0 when the weight is 0
   double total() const { return position + size + overlap; }
@@ -25,11 +29,25 @@ double size_affinity(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
 /// -d^2/2 of measurement z against the predicted estimate, S = H P H' + R.
 double position_affinity(const motion::Ekf& predicted, const motion::MeasVec& z, const motion::MeasMat& R);
 
-/// Tracklet (already predicted to the detection time) vs detection; `giou_weight` > 0 adds
-/// the overlap term between the predicted box (current size) and the detection's box.
+/// Tracklet (already predicted to the detection time) vs detection, with cfg's position term
+/// (Mahalanobis, or position_giou_scale * (GIoU - 1) with pairs at GIoU <= position_giou_min
+/// made infeasible), size form and giou_weight (> 0 adds the overlap term). GIoU: of the
+/// predicted box (current size) and the detection's box.
 AffinityTerms detection_affinity(const Tracklet& t, const Detection& d, const motion::MeasMat& R,
-                                 bool use_size, SizeAffinityForm form = SizeAffinityForm::Product,
-                                 double giou_weight = 0);
+                                 bool use_size, const ClassConfig& cfg);
+
+/// Largest footprint half-diagonal (metres) and volume (cubic metres) of a set of boxes.
+struct BoxExtent {
+  double half_diagonal = 0;
+  double volume = 0;
+};
+BoxExtent largest_extent(const std::vector<const Detection*>& detections);
+
+/// Planar radius (metres) around the tracklet's predicted centre beyond which no detection of
+/// at most `largest` extent can pass cfg.gate_log_affinity (an exact bound for either
+/// position term; the other terms are <= 0). Infinity when nothing can be excluded.
+double candidate_radius(const Tracklet& t, const motion::MeasMat& R, const ClassConfig& cfg,
+                        const BoxExtent& largest);
 
 /// Whether `a` ends strictly before `b` starts or vice versa (a pair that overlaps in
 /// time cannot be one object).

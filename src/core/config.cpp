@@ -170,6 +170,10 @@ void validate(const TrackerConfig& t) {
     need(std::isfinite(c.gate_log_affinity) && c.gate_log_affinity < 0, k + "gate_log_affinity",
          p + "gate_log_affinity must be < 0");
     need(c.giou_weight >= 0 && c.giou_weight <= 10, k + "giou_weight", p + "giou_weight must be in [0, 10]");
+    need(c.position_giou_scale > 0 && c.position_giou_scale <= 100, k + "position_giou_scale",
+         p + "position_giou_scale must be in (0, 100]");
+    need(c.position_giou_min >= -1 && c.position_giou_min < 1, k + "position_giou_min",
+         p + "position_giou_min must be in [-1, 1)");
     need(c.size_window >= 1 && c.size_window <= kMaxSizeWindow, k + "size_window",
          p + "size_window must be in [1, " + std::to_string(kMaxSizeWindow) + "]");
     bounded(c.termination_constant, "termination_constant", true);

@@ -20,6 +20,8 @@ const std::vector<std::pair<std::string, SizeUpdate>> kSizeUpdates{{"window_mean
                                                                    {"recursive", SizeUpdate::Recursive}};
 const std::vector<std::pair<std::string, TrackletAffinity>> kTrackletAffinities{
     {"filter", TrackletAffinity::Filter}, {"mean_velocity", TrackletAffinity::MeanVelocity}};
+const std::vector<std::pair<std::string, PositionAffinity>> kPositionAffinities{
+    {"mahalanobis", PositionAffinity::Mahalanobis}, {"giou", PositionAffinity::Giou}};
 const std::vector<std::pair<std::string, ImageBoxSource>> kImageBoxes{{"detection", ImageBoxSource::Detection},
                                                                       {"projection", ImageBoxSource::Projection}};
 
@@ -33,6 +35,10 @@ void apply_class(const YamlReader& r, const YAML::Node& node, ClassConfig& c, co
              {"tau_c", num(c.tau_c)},
              {"gate_log_affinity", num(c.gate_log_affinity)},
              {"giou_weight", num(c.giou_weight)},
+             {"position_affinity",
+              [&](const YAML::Node& v, const std::string& k) { c.position_affinity = r.choice(v, k, kPositionAffinities); }},
+             {"position_giou_scale", num(c.position_giou_scale)},
+             {"position_giou_min", num(c.position_giou_min)},
              {"size_window", [&](const YAML::Node& v, const std::string& k) { c.size_window = r.integer(v, k, 1, kMaxSizeWindow); }},
              {"termination_constant", num(c.termination_constant)},
              {"birth_confidence_factor", num(c.birth_confidence_factor)},
@@ -225,6 +231,9 @@ std::string tracker_config_to_yaml(const TrackerConfig& t) {
     e << YAML::Key << "tau_c" << YAML::Value << c.tau_c;
     e << YAML::Key << "gate_log_affinity" << YAML::Value << c.gate_log_affinity;
     e << YAML::Key << "giou_weight" << YAML::Value << c.giou_weight;
+    e << YAML::Key << "position_affinity" << YAML::Value << name_in(kPositionAffinities, c.position_affinity);
+    e << YAML::Key << "position_giou_scale" << YAML::Value << c.position_giou_scale;
+    e << YAML::Key << "position_giou_min" << YAML::Value << c.position_giou_min;
     e << YAML::Key << "size_window" << YAML::Value << c.size_window;
     e << YAML::Key << "termination_constant" << YAML::Value << c.termination_constant;
     e << YAML::Key << "birth_confidence_factor" << YAML::Value << c.birth_confidence_factor;

@@ -1,11 +1,14 @@
 // Affinity and confidence formulas against hand-computed values.
 #include "affinity.hpp"
 #include "association/association.hpp"
+#include "mot3d/field_error.hpp"
 #include "tracklet.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 using namespace mot3d;
 
@@ -89,11 +92,115 @@ TEST(Affinity, GiouTermIsWeightedAndOffByDefault) {
   const Tracklet t(1, Category::Car, det(0, 0), 0, 0.0, cfg, MotionModelKind::CV, 8);
   const motion::MeasMat R = motion::measurement_covariance(cfg.measurement);
   const Detection same = det(0, 0), shifted = det(2, 0);
-  EXPECT_EQ(detection_affinity(t, shifted, R, true).overlap, 0.0);  // weight 0: the paper's affinity
-  EXPECT_NEAR(detection_affinity(t, same, R, true, SizeAffinityForm::Product, 2.0).overlap, 0.0, 1e-12);
+  EXPECT_EQ(detection_affinity(t, shifted, R, true, cfg).overlap, 0.0);  // weight 0: the paper's affinity
+  ClassConfig weighted = cfg;
+  weighted.giou_weight = 2.0;
+  EXPECT_NEAR(detection_affinity(t, same, R, true, weighted).overlap, 0.0, 1e-12);
   // 4 x 2 x 1.5 boxes 2 m apart along their length: IoU 1/3, hull = union -> GIoU 1/3.
-  const AffinityTerms a = detection_affinity(t, shifted, R, true, SizeAffinityForm::Product, 2.0);
+  const AffinityTerms a = detection_affinity(t, shifted, R, true, weighted);
   EXPECT_NEAR(a.overlap, 2.0 * (1.0 / 3.0 - 1.0), 1e-9);
   EXPECT_NEAR(a.total(), a.position + a.size + a.overlap, 1e-15);
-  EXPECT_DOUBLE_EQ(a.position, detection_affinity(t, shifted, R, true).position);
+  EXPECT_DOUBLE_EQ(a.position, detection_affinity(t, shifted, R, true, cfg).position);
+}
+
+namespace {
+ClassConfig giou_position(double scale, double min_giou) {
+  ClassConfig cfg;
+  cfg.position_affinity = PositionAffinity::Giou;
+  cfg.position_giou_scale = scale;
+  cfg.position_giou_min = min_giou;
+  return cfg;
+}
+}  // namespace
+
+TEST(Affinity, GiouPositionTermReplacesMahalanobis) {
+  const ClassConfig cfg = giou_position(1.0, -0.5);
+  const Tracklet t(1, Category::Car, det(0, 0), 0, 0.0, cfg, MotionModelKind::CV, 8);
+  const motion::MeasMat R = motion::measurement_covariance(cfg.measurement);
+  // Same box: GIoU 1, position 0. 2 m along the length: GIoU 1/3 -> s * (1/3 - 1).
+  EXPECT_NEAR(detection_affinity(t, det(0, 0), R, true, cfg).position, 0.0, 1e-12);
+  const AffinityTerms shifted = detection_affinity(t, det(2, 0), R, true, cfg);
+  EXPECT_NEAR(shifted.position, 1.0 / 3.0 - 1.0, 1e-9);
+  EXPECT_EQ(shifted.overlap, 0.0);  // giou_weight 0: no extra term
+  EXPECT_NEAR(detection_affinity(t, det(2, 0), R, true, giou_position(2.5, -0.5)).position, 2.5 * shifted.position, 1e-9);
+  // Not the Mahalanobis value of the same pair.
+  EXPECT_GT(std::abs(shifted.position - detection_affinity(t, det(2, 0), R, true, ClassConfig{}).position), 0.1);
+  // Overlapping boxes (GIoU 1/7) score above barely disjoint ones (0.5 m gap: -1/17), those
+  // above farther ones (2 m gap: -0.2); 12 m apart (-0.6) is below position_giou_min.
+  const double overlapping = detection_affinity(t, det(3, 0), R, true, cfg).total();
+  const double near_miss = detection_affinity(t, det(4.5, 0), R, true, cfg).total();
+  const double disjoint = detection_affinity(t, det(6, 0), R, true, cfg).total();
+  EXPECT_NEAR(overlapping, 1.0 / 7.0 - 1.0, 1e-9);
+  EXPECT_NEAR(near_miss, -1.0 / 17.0 - 1.0, 1e-9);
+  EXPECT_NEAR(disjoint, -0.2 - 1.0, 1e-9);
+  EXPECT_GT(disjoint, cfg.gate_log_affinity);
+  EXPECT_LE(detection_affinity(t, det(16, 0), R, true, cfg).total(), cfg.gate_log_affinity);
+  // position_giou_min 0: only overlapping boxes pass.
+  const ClassConfig overlap_only = giou_position(1.0, 0.0);
+  EXPECT_GT(detection_affinity(t, det(3, 0), R, true, overlap_only).total(), overlap_only.gate_log_affinity);
+  EXPECT_LE(detection_affinity(t, det(4.5, 0), R, true, overlap_only).total(), overlap_only.gate_log_affinity);
+  // The affinity gate still applies to the sum: s 6.5, gate -6.5 -> GIoU > 0 needed too.
+  const ClassConfig steep = giou_position(6.5, -1.0);
+  EXPECT_GT(detection_affinity(t, det(3, 0), R, true, steep).total(), steep.gate_log_affinity);
+  EXPECT_LE(detection_affinity(t, det(4.5, 0), R, true, steep).total(), steep.gate_log_affinity);
+}
+
+TEST(Affinity, GiouPreGateNeverRejectsAFeasiblePair) {
+  // (scale, position_giou_min): the GIoU gate at -0.5, 0 and 0.5, then the affinity gate
+  // binding instead (6.5: GIoU > 0; 4: GIoU > -0.625).
+  for (const auto& [scale, min_giou] : std::vector<std::pair<double, double>>{{1, -0.5}, {1, 0}, {1, 0.5}, {6.5, -1}, {4, -1}}) {
+    const ClassConfig cfg = giou_position(scale, min_giou);
+    Tracklet t(1, Category::Car, det(0, 0, 0.4, 4.2, 1.8, 1.6), 0, 0.0, cfg, MotionModelKind::CV, 8);
+    const motion::MeasMat R = motion::measurement_covariance(cfg.measurement);
+    std::vector<Detection> dets;
+    for (double dx = -60; dx <= 60; dx += 0.75)  // metres
+      for (double dy = -60; dy <= 60; dy += 0.75) dets.push_back(det(dx, dy, 0.5, 4.4, 1.9, 1.7));
+    dets.push_back(det(0, 0, 0, 0.6, 0.5, 1.7));  // smaller detections widen nothing
+    std::vector<const Detection*> ptrs;
+    for (const Detection& d : dets) ptrs.push_back(&d);
+    const double radius = candidate_radius(t, R, cfg, largest_extent(ptrs));
+    EXPECT_TRUE(std::isfinite(radius));
+    int feasible = 0, inside = 0;
+    for (const Detection& d : dets) {
+      const bool in = std::hypot(d.box.x, d.box.y) <= radius;
+      inside += in;
+      if (detection_affinity(t, d, R, true, cfg).total() > cfg.gate_log_affinity) {
+        ++feasible;
+        EXPECT_TRUE(in) << scale << " " << min_giou << ": " << d.box.x << " " << d.box.y;
+      }
+    }
+    EXPECT_GT(feasible, 0) << scale << " " << min_giou;
+    EXPECT_LT(inside, static_cast<int>(dets.size())) << scale << " " << min_giou;  // far pairs are excluded
+  }
+  // Neither gate can reject (GIoU > -1, s (GIoU - 1) > -6 > gate): nothing is excluded.
+  const ClassConfig loose = giou_position(3.0, -1.0);
+  const Tracklet t(1, Category::Car, det(0, 0), 0, 0.0, loose, MotionModelKind::CV, 8);
+  EXPECT_TRUE(std::isinf(candidate_radius(t, motion::measurement_covariance(loose.measurement), loose, BoxExtent{})));
+}
+
+TEST(Affinity, GiouPositionConfigurationIsBounded) {
+  auto field_of = [](const TrackerConfig& c) {
+    try {
+      validate(c);
+    } catch (const FieldError& e) {
+      return e.field();
+    }
+    return std::string("valid");
+  };
+  TrackerConfig c = kitti_preset();
+  EXPECT_EQ(c.of(Category::Car).position_affinity, PositionAffinity::Mahalanobis);  // every preset
+  c.of(Category::Car).position_affinity = PositionAffinity::Giou;
+  EXPECT_EQ(field_of(c), "valid");
+  for (const double bad : {0.0, -1.0, 101.0, std::nan("")}) {
+    c.of(Category::Car).position_giou_scale = bad;
+    EXPECT_EQ(field_of(c), "classes.Car.position_giou_scale") << bad;
+  }
+  c.of(Category::Car).position_giou_scale = 100;
+  EXPECT_EQ(field_of(c), "valid");
+  for (const double bad : {1.0, -1.01, std::nan("")}) {
+    c.of(Category::Car).position_giou_min = bad;
+    EXPECT_EQ(field_of(c), "classes.Car.position_giou_min") << bad;
+  }
+  c.of(Category::Car).position_giou_min = -1;
+  EXPECT_EQ(field_of(c), "valid");
 }

@@ -1,5 +1,6 @@
 // Scenario tests of the whole tracker on small synthetic sequences built here.
 #include "mot3d/angles.hpp"
+#include "mot3d/footprint.hpp"
 #include "mot3d/trace.hpp"
 #include "mot3d/tracker.hpp"
 
@@ -60,6 +61,52 @@ TEST(TrackerScenario, TwoCrossingCarsKeepTheirIds) {
   std::mt19937 rng(1);
   Tracker tracker(ground_preset());
   const auto ids = ids_per_object(truth, tracker, [](int, int) { return true; }, rng);
+  ASSERT_EQ(ids.size(), 2u);
+  EXPECT_EQ(ids.at(0).size(), 1u);
+  EXPECT_EQ(ids.at(1).size(), 1u);
+  EXPECT_NE(*ids.at(0).begin(), *ids.at(1).begin());
+}
+
+TEST(TrackerScenario, GiouPositionAffinityScoresThePredictedBoxAndKeepsCrossingCarsApart) {
+  std::vector<std::vector<Truth>> truth;
+  for (int f = 0; f < 60; ++f) {
+    const double t = f * kDt;
+    truth.push_back({{0.0, -20 + 10 * t, kPi / 2}, {-24 + 10 * t, 0.0, 0.0}});
+  }
+  TrackerConfig cfg = ground_preset();
+  ClassConfig& car = cfg.of(Category::Car);
+  car.position_affinity = PositionAffinity::Giou;
+  car.position_giou_scale = 2.0;
+  std::mt19937 rng(1);
+  Tracker tracker(cfg);
+  FrameTrace trace;
+  std::map<int, std::set<std::int64_t>> ids;
+  int local_entries = 0;
+  for (int f = 0; f < static_cast<int>(truth.size()); ++f) {
+    std::vector<Detection> dets;
+    for (const Truth& o : truth[static_cast<std::size_t>(f)]) dets.push_back(car_at(o, rng));
+    const FrameResult r = tracker.step(f, f * kDt, dets, std::nullopt, &trace);
+    for (const auto& t : r.tracks)
+      for (std::size_t o = 0; o < 2; ++o)
+        if (t.reported && std::hypot(t.box.x - truth[static_cast<std::size_t>(f)][o].x, t.box.y - truth[static_cast<std::size_t>(f)][o].y) < 1.5)
+          ids[static_cast<int>(o)].insert(t.id);
+    // Every local entry's position term is s * (GIoU - 1) of that tracklet's predicted box.
+    for (const CategoryTrace& c : trace.categories) {
+      const TraceMatrix& m = c.local;
+      for (const TraceEntry& e : m.entries) {
+        const std::int64_t id = m.row_labels[static_cast<std::size_t>(e.row)].value;
+        const Detection& d = dets[static_cast<std::size_t>(m.col_labels[static_cast<std::size_t>(e.col)].value)];
+        for (const TraceTracklet& t : trace.tracklets)
+          if (t.id == id) {
+            const double giou = giou_3d(t.predicted_box, d.box);
+            EXPECT_GT(giou, car.position_giou_min);
+            EXPECT_NEAR(e.position, 2.0 * (giou - 1.0), 1e-9);
+            ++local_entries;
+          }
+      }
+    }
+  }
+  EXPECT_GT(local_entries, 100);
   ASSERT_EQ(ids.size(), 2u);
   EXPECT_EQ(ids.at(0).size(), 1u);
   EXPECT_EQ(ids.at(1).size(), 1u);

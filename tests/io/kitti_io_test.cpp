@@ -201,9 +201,15 @@ TEST(ConfigYaml, DumpRoundTrips) {
   TrackerConfig c = nuscenes_preset();
   c.of(Category::Cyclist).process.yaw = 0.77;
   c.of(Category::Cyclist).giou_weight = 0.3;
+  c.of(Category::Pedestrian).position_affinity = PositionAffinity::Giou;
+  c.of(Category::Pedestrian).position_giou_scale = 9.5;
+  c.of(Category::Pedestrian).position_giou_min = 0.25;
   c.ablation.force_cv = true;
   const TrackerConfig back = apply_tracker_config_yaml(kitti_preset(), tracker_config_to_yaml(c), "dump");
   EXPECT_EQ(tracker_config_to_yaml(back), tracker_config_to_yaml(c));
+  EXPECT_EQ(back.of(Category::Pedestrian).position_affinity, PositionAffinity::Giou);
+  EXPECT_DOUBLE_EQ(back.of(Category::Pedestrian).position_giou_scale, 9.5);
+  EXPECT_DOUBLE_EQ(back.of(Category::Pedestrian).position_giou_min, 0.25);
 }
 
 TEST(ConfigYaml, ShippedExamplesLoad) {
@@ -254,6 +260,21 @@ TEST(ConfigYaml, RulesCheckedAfterReadingNameTheLineOfTheField) {
   const TrackerConfig g = apply_tracker_config_yaml(kitti_preset(), "classes:\n  Cyclist:\n    giou_weight: 0.5\n", "x.yaml");
   EXPECT_DOUBLE_EQ(g.of(Category::Cyclist).giou_weight, 0.5);
   EXPECT_DOUBLE_EQ(g.of(Category::Car).giou_weight, 0.0);
+  // The GIoU position term: a name, a bounded scale, a scale the gate can use.
+  const TrackerConfig p = apply_tracker_config_yaml(
+      kitti_preset(), "classes:\n  all:\n    position_affinity: giou\n    position_giou_scale: 13\n", "x.yaml");
+  EXPECT_EQ(p.of(Category::Pedestrian).position_affinity, PositionAffinity::Giou);
+  EXPECT_DOUBLE_EQ(p.of(Category::Car).position_giou_scale, 13.0);
+  EXPECT_EQ(kitti_preset().of(Category::Car).position_affinity, PositionAffinity::Mahalanobis);
+  EXPECT_NE(expect_parse_error([] { apply_tracker_config_yaml(kitti_preset(), "classes:\n  Car:\n    position_affinity: iou\n", "x.yaml"); })
+                .find("x.yaml:3: key 'classes.Car.position_affinity'"),
+            std::string::npos);
+  EXPECT_EQ(expect_parse_error([] { apply_tracker_config_yaml(kitti_preset(), "classes:\n  Car:\n    position_giou_scale: 0\n", "x.yaml"); }),
+            "x.yaml:3: key 'classes.Car.position_giou_scale': invalid configuration: Car.position_giou_scale must be in (0, 100]");
+  EXPECT_EQ(expect_parse_error([] {
+              apply_tracker_config_yaml(kitti_preset(), "classes:\n  Cyclist:\n    position_affinity: giou\n    position_giou_min: 1\n", "x.yaml");
+            }),
+            "x.yaml:4: key 'classes.Cyclist.position_giou_min': invalid configuration: Cyclist.position_giou_min must be in [-1, 1)");
 }
 
 TEST(Poses, ReadWriteAndErrors) {

@@ -22,6 +22,12 @@ enum class TrackletAffinity {
   Filter,        ///< propagate both filters (process noise); S = both covariances
   MeanVelocity,  ///< seed code: propagate with the tracklet's mean velocity; S = the target's covariance only
 };
+/// Position term of the tracklet-detection affinities (local stage and global block C).
+enum class PositionAffinity {
+  Mahalanobis,  ///< -d^2/2, d the Mahalanobis distance of z = [x, y, z, yaw] under S = H P H' + R (paper)
+  Giou,         ///< position_giou_scale * (3D GIoU - 1) of the predicted box and the detection, in [-2 s, 0],
+                ///< pairs gated at GIoU > position_giou_min
+};
 /// Linear assignment solver used by both association stages.
 enum class LapSolverKind { Hungarian, Greedy };
 /// Cost of terminating a low-confidence tracklet in the global association (block B).
@@ -93,6 +99,18 @@ struct ClassConfig {
   /// Weight w of the overlap term w * (3D GIoU - 1) added to tracklet-detection affinities,
   /// in [0, 10]; 0 (every preset) leaves the paper's affinity as it is.
   double giou_weight = 0.0;
+  /// Mahalanobis (every preset) or Giou: the position term of tracklet-detection affinities
+  /// becomes s * (GIoU - 1), s = position_giou_scale, and such a pair is feasible only if
+  /// GIoU > position_giou_min (and, as every pair, if its affinity is above the gate).
+  /// Tracklet-tracklet affinities keep theirs.
+  PositionAffinity position_affinity = PositionAffinity::Mahalanobis;
+  /// s of PositionAffinity::Giou, affinity units per unit of GIoU, in (0, 100]. Matched pairs'
+  /// Mahalanobis terms are mostly in [-0.5, 0] on KITTI, GIoU mostly in [0.5, 0.9]: s ~ 1 keeps
+  /// the confidence (sum of exp(affinity)) and the costs against termination on that scale.
+  double position_giou_scale = 1.0;
+  /// GIoU a tracklet-detection pair must exceed under PositionAffinity::Giou, in [-1, 1); the
+  /// gate of this mode (with s <= 3.25 the -6.5 affinity gate never binds, as s (GIoU - 1) > -2 s).
+  double position_giou_min = -0.5;
   int size_window = 15;                ///< size = mean of the last N associated sizes
   double termination_constant = 0.6;   ///< c of TerminationCost::SeedCode
   double birth_confidence_factor = 0.9;///< a newborn tracklet starts at this * tau_c (low)

@@ -31,7 +31,9 @@ enum class TraceBlock : std::uint8_t { Local, Merge, Terminate, Extend };
 /// One gated (feasible) pair of a cost matrix, with its affinity terms.
 struct TraceEntry {
   int row = 0, col = 0;
-  double position = 0;  ///< position (Mahalanobis) term of the affinity, <= 0
+  double position = 0;  ///< position term of the affinity, <= 0: -d^2/2 (Mahalanobis), or for a
+                        ///< tracklet-detection pair with ClassConfig::position_affinity giou
+                        ///< position_giou_scale * (GIoU - 1); Mahalanobis in every preset
   double size = 0;      ///< size term, <= 0
   double cost = 0;      ///< what the LAP saw: -(position + size + overlap), where the overlap
                         ///< term (ClassConfig::giou_weight) is 0 in every preset

@@ -10,10 +10,11 @@
 
 namespace mot3d {
 
-/// Calls fn(track_index, detection_index) for every pair inside the planar pre-gate.
+/// Calls fn(track_index, detection_index) for every pair inside the planar pre-gate
+/// (candidate_radius: cfg's gate and position term).
 template <class Fn>
 void for_each_candidate(const std::vector<Tracklet*>& tracks, const std::vector<const Detection*>& dets,
-                        const motion::MeasMat& R, double gate, Fn&& fn) {
+                        const motion::MeasMat& R, const ClassConfig& cfg, Fn&& fn) {
   if (tracks.empty() || dets.empty()) return;
   std::vector<int> order(dets.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
@@ -22,12 +23,10 @@ void for_each_candidate(const std::vector<Tracklet*>& tracks, const std::vector<
   });
   std::vector<double> xs(order.size());
   for (std::size_t i = 0; i < order.size(); ++i) xs[i] = dets[static_cast<std::size_t>(order[i])]->box.x;
+  const BoxExtent largest = largest_extent(dets);
   for (std::size_t t = 0; t < tracks.size(); ++t) {
     const motion::Ekf& p = tracks[t]->predicted;
-    const motion::MeasMat S = p.innovation_covariance(R);
-    const double a = S(0, 0), b = S(0, 1), c = S(1, 1);
-    const double lmax = 0.5 * (a + c) + std::sqrt(0.25 * (a - c) * (a - c) + b * b);
-    const double radius = std::sqrt(2.0 * std::abs(gate) * lmax);  // metres
+    const double radius = candidate_radius(*tracks[t], R, cfg, largest);  // metres, may be infinite
     const double x = p.x()(0), y = p.x()(1);
     auto it = std::lower_bound(xs.begin(), xs.end(), x - radius);
     for (; it != xs.end() && *it <= x + radius; ++it) {

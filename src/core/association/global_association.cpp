@@ -79,10 +79,10 @@ GlobalDecisions global_association(const std::vector<Tracklet*>& low, const std:
   for (int i = 0; i < l; ++i)
     add(i, h + i, {}, termination_cost(low[static_cast<std::size_t>(i)]->confidence, cfg, tc.termination), TraceBlock::Terminate);
   // C: left-over detection k extends low tracklet i.
-  for_each_candidate(low, leftovers, R, cfg.gate_log_affinity, [&](int i, int k) {
+  for_each_candidate(low, leftovers, R, cfg, [&](int i, int k) {
     const AffinityTerms t = detection_affinity(*low[static_cast<std::size_t>(i)],
                                                *leftovers[static_cast<std::size_t>(k)], R,
-                                               tc.ablation.size_affinity, cfg.size_form, cfg.giou_weight);
+                                               tc.ablation.size_affinity, cfg);
     if (t.total() > cfg.gate_log_affinity) add(l + k, h + i, t, -t.total(), TraceBlock::Extend);
   });
 

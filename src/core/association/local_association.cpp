@@ -11,11 +11,11 @@ std::vector<Pair> local_association(const std::vector<Tracklet*>& high,
   cost.clear(static_cast<int>(high.size()), static_cast<int>(detections.size()));
   std::vector<AffinityTerms> terms;
   int considered = 0;
-  for_each_candidate(high, detections, R, cfg.gate_log_affinity, [&](int t, int d) {
+  for_each_candidate(high, detections, R, cfg, [&](int t, int d) {
     ++considered;
     const AffinityTerms a = detection_affinity(*high[static_cast<std::size_t>(t)],
                                                *detections[static_cast<std::size_t>(d)], R,
-                                               tc.ablation.size_affinity, cfg.size_form, cfg.giou_weight);
+                                               tc.ablation.size_affinity, cfg);
     if (a.total() <= cfg.gate_log_affinity) return;
     cost.add(t, d, -a.total());
     terms.push_back(a);

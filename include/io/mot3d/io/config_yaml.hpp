@@ -16,6 +16,9 @@
 //       motion: ctrv | cv | seed_ctrv | seed_cv
 //       size_form: product | sum, size_update: window_mean | recursive,
 //       tracklet_affinity: filter | mean_velocity
+//       position_affinity: mahalanobis | giou, position_giou_scale, position_giou_min
+//                                                 # tracklet-detection position term and its gate
+//       giou_weight                                                  # extra w * (GIoU - 1) term
 //       beta, tau_c, gate_log_affinity, size_window, termination_constant,
 //       birth_confidence_factor, min_report_confidence, max_missed_seconds,
 //       score: detection|confidence|product   # reported score of this class
