@@ -14,6 +14,7 @@ output:
   only_associated: true
   only_high: false
   image_box: detection
+  box: filter                     # 3D box written: filter | detection (the associated detection's)
 ablation:
   reidentification: true
   local_stage: true

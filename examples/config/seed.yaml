@@ -13,6 +13,7 @@ output:
   only_associated: true
   only_high: false
   image_box: projection
+  box: filter                     # 3D box written: filter | detection (the associated detection's)
 ablation:
   reidentification: true
   local_stage: true

@@ -24,6 +24,8 @@ const std::vector<std::pair<std::string, PositionAffinity>> kPositionAffinities{
     {"mahalanobis", PositionAffinity::Mahalanobis}, {"giou", PositionAffinity::Giou}};
 const std::vector<std::pair<std::string, ImageBoxSource>> kImageBoxes{{"detection", ImageBoxSource::Detection},
                                                                       {"projection", ImageBoxSource::Projection}};
+const std::vector<std::pair<std::string, ReportedBox>> kReportedBoxes{{"filter", ReportedBox::Filter},
+                                                                     {"detection", ReportedBox::Detection}};
 
 using Field = YamlReader::Field;
 
@@ -107,6 +109,7 @@ void apply_root(const YamlReader& r, TrackerConfig& t) {
           r.section(n, p,
                     {{"skip_newborn", flag(t.output.skip_newborn)},
                      {"image_box", [&](const YAML::Node& v, const std::string& k) { t.output.image_box = r.choice(v, k, kImageBoxes); }},
+                     {"box", [&](const YAML::Node& v, const std::string& k) { t.output.box = r.choice(v, k, kReportedBoxes); }},
                      {"only_associated", flag(t.output.only_associated)},
                      {"only_high", flag(t.output.only_high)},
                      {"score", [&](const YAML::Node& v, const std::string& k) {  // every class at once
@@ -213,6 +216,7 @@ std::string tracker_config_to_yaml(const TrackerConfig& t) {
   e << YAML::Key << "only_high" << YAML::Value << b(t.output.only_high);
   e << YAML::Key << "image_box" << YAML::Value
     << (t.output.image_box == ImageBoxSource::Projection ? "projection" : "detection");
+  e << YAML::Key << "box" << YAML::Value << (t.output.box == ReportedBox::Detection ? "detection" : "filter");
   e << YAML::EndMap;
   e << YAML::Key << "ablation" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "reidentification" << YAML::Value << b(t.ablation.reidentification);

@@ -82,7 +82,8 @@ ns::Submission track_nuscenes(const ns::Database& db, const ns::Submission& dets
         for (const TrackReport& t : r.tracks) {
           if (!t.reported) continue;
           ns::SubmissionBox b;
-          const bool use_det = opt.detection_boxes && t.detection_index >= 0;
+          const bool use_det = (opt.detection_boxes || tracker.config().output.box == ReportedBox::Detection) &&
+                               t.detection_index >= 0;
           ns::from_box3d(use_det ? frame[static_cast<std::size_t>(t.detection_index)].box : t.box, b.translation, b.size,
                          b.rotation);
           b.velocity = {(t.predicted_xy.x() - t.box.x) / opt.config.predict_dt,

@@ -39,6 +39,7 @@ SequenceOutput track_sequence(
   std::vector<Detection> dets;
   std::vector<const io::KittiDetection*> raw;
   const ImageBoxSource image_box = tracker.config().output.image_box;
+  const bool detection_box = tracker.config().output.box == ReportedBox::Detection;
   for (int frame = 0; frame < in.num_frames; ++frame) {
     if (!on_trace && tracker.size() == 0 && (next == in.detections.size() || in.detections[next].frame > frame)) {
       // Nothing alive and nothing seen: jump to the next frame with detections. A trace
@@ -73,7 +74,8 @@ SequenceOutput track_sequence(
       o.frame = frame;
       o.track_id = static_cast<int>(t.id);
       o.type = to_string(t.category);
-      o.box = io::ground_to_camera(t.box);
+      const bool use_det = detection_box && t.detection_index >= 0;
+      o.box = io::ground_to_camera(use_det ? dets[static_cast<std::size_t>(t.detection_index)].box : t.box);
       o.alpha = io::observation_angle(o.box);
       if (image_box == ImageBoxSource::Projection) {
         if (in.calib)

@@ -205,7 +205,9 @@ TEST(ConfigYaml, DumpRoundTrips) {
   c.of(Category::Pedestrian).position_giou_scale = 9.5;
   c.of(Category::Pedestrian).position_giou_min = 0.25;
   c.ablation.force_cv = true;
+  c.output.box = ReportedBox::Detection;
   const TrackerConfig back = apply_tracker_config_yaml(kitti_preset(), tracker_config_to_yaml(c), "dump");
+  EXPECT_EQ(back.output.box, ReportedBox::Detection);
   EXPECT_EQ(tracker_config_to_yaml(back), tracker_config_to_yaml(c));
   EXPECT_EQ(back.of(Category::Pedestrian).position_affinity, PositionAffinity::Giou);
   EXPECT_DOUBLE_EQ(back.of(Category::Pedestrian).position_giou_scale, 9.5);
@@ -266,6 +268,10 @@ TEST(ConfigYaml, RulesCheckedAfterReadingNameTheLineOfTheField) {
   EXPECT_EQ(p.of(Category::Pedestrian).position_affinity, PositionAffinity::Giou);
   EXPECT_DOUBLE_EQ(p.of(Category::Car).position_giou_scale, 13.0);
   EXPECT_EQ(kitti_preset().of(Category::Car).position_affinity, PositionAffinity::Mahalanobis);
+  EXPECT_EQ(kitti_preset().output.box, ReportedBox::Filter);
+  EXPECT_NE(expect_parse_error([] { apply_tracker_config_yaml(kitti_preset(), "output:\n  box: lidar\n", "x.yaml"); })
+                .find("x.yaml:2: key 'output.box'"),
+            std::string::npos);
   EXPECT_NE(expect_parse_error([] { apply_tracker_config_yaml(kitti_preset(), "classes:\n  Car:\n    position_affinity: iou\n", "x.yaml"); })
                 .find("x.yaml:3: key 'classes.Car.position_affinity'"),
             std::string::npos);

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -54,3 +56,38 @@ TEST(TrackSequence, AFarFrameCostsNothingAndPoseGapsAreFoundBeforeTracking) {
   expect_error([&] { pipeline::validate_sequence_input(gap); }, gap.poses_source + ":0: ", "no ego pose for frame 2");
 }
 
+
+// output.box: a car whose detections jitter sideways. With `detection` every written box is
+// the associated detection's (in the camera frame); with `filter` (every preset) it is the
+// smoothed estimate, which differs from the detections.
+TEST(TrackSequence, OutputBoxIsTheFiltersOrTheAssociatedDetections) {
+  pipeline::SequenceInput in;
+  in.name = "0000";
+  in.num_frames = 12;
+  for (int f = 0; f < in.num_frames; ++f) {
+    io::KittiDetection d;
+    d.frame = f;
+    d.detection.category = Category::Car;
+    d.detection.score = 0.9;
+    d.detection.box = {/*x*/ 10.0 + 1.0 * f, /*y*/ (f % 2 ? 0.3 : -0.3), /*z*/ 0, /*l*/ 4.2, /*w*/ 1.8, /*h*/ 1.5, /*yaw*/ 0};
+    in.detections.push_back(d);
+  }
+  auto run = [&](ReportedBox box) {
+    TrackerConfig cfg = kitti_preset();
+    cfg.output.box = box;
+    Tracker tracker(cfg);
+    return pipeline::track_sequence(tracker, in).results;
+  };
+  const auto det = run(ReportedBox::Detection), filt = run(ReportedBox::Filter);
+  ASSERT_GE(det.size(), 8u);
+  ASSERT_EQ(det.size(), filt.size());
+  double largest_filter_gap_m = 0;
+  for (std::size_t i = 0; i < det.size(); ++i) {
+    const io::CameraBox want = io::ground_to_camera(in.detections[static_cast<std::size_t>(det[i].frame)].detection.box);
+    EXPECT_NEAR(det[i].box.x, want.x, 1e-9) << "frame " << det[i].frame;
+    EXPECT_NEAR(det[i].box.z, want.z, 1e-9) << "frame " << det[i].frame;
+    EXPECT_NEAR(det[i].box.l, want.l, 1e-9);
+    largest_filter_gap_m = std::max(largest_filter_gap_m, std::abs(filt[i].box.x - want.x));
+  }
+  EXPECT_GT(largest_filter_gap_m, 0.05) << "the filter should smooth the 0.6 m side-to-side jitter";
+}

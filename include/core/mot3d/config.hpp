@@ -126,9 +126,16 @@ enum class ImageBoxSource {
   Projection,  ///< always the reported 3D box projected, unclipped, as the seed code does (P2 * R0_rect)
 };
 
+/// 3D box written with each result.
+enum class ReportedBox {
+  Filter,     ///< the filter's estimate (position, yaw) with the tracklet's size window
+  Detection,  ///< the box of the detection associated this frame; coasting: the filter's
+};
+
 /// Which tracklets are reported in a FrameResult / written to result files.
 struct OutputPolicy {
   ImageBoxSource image_box = ImageBoxSource::Detection;
+  ReportedBox box = ReportedBox::Filter;  ///< applied where results are written (pipeline)
   bool skip_newborn = true;        ///< do not report a tracklet born this frame
   bool only_associated = true;     ///< report only tracklets that got a detection this frame
   bool only_high = false;          ///< report only high-confidence tracklets

@@ -9,6 +9,7 @@
 //   max_dt: 10.0                      # seconds
 //   predict_dt: 0.1                   # seconds, horizon of the reported prediction
 //   output: {skip_newborn, only_associated, only_high: bool, image_box: detection|projection,
+//            box: filter|detection (3D box written; detection: the associated detection's),
 //            score: detection|confidence|product (sets every class)}
 //   ablation: {reidentification, local_stage, force_cv, size_affinity: bool}
 //   classes:
