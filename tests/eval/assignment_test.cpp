@@ -77,7 +77,9 @@ TEST(FrameMatching, MatchesBruteForceWithTiesAndZeroWeights) {
         got.weight += pairs[static_cast<std::size_t>(p)].iou;
       }
       const Best want = brute_force(pairs, G, T, max_cardinality);
-      if (max_cardinality) EXPECT_EQ(got.pairs, want.pairs) << "trial " << trial;
+      if (max_cardinality) {
+        EXPECT_EQ(got.pairs, want.pairs) << "trial " << trial;
+      }
       EXPECT_NEAR(got.weight, want.weight, 1e-12) << "trial " << trial << " max_cardinality " << max_cardinality;
     }
   }

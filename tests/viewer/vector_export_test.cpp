@@ -85,7 +85,9 @@ TEST(VectorExport, SvgIsXmlWithTheLabelsAndVectorGeometry) {
   const std::string svg = out_dir("svg") + "/frame.svg";
   renderer().draw(full_drawing(full_scene(), 640, 360));
   renderer().export_vector(svg, VectorFormat::Svg, {});
-  if (test::have_program("xmllint")) EXPECT_TRUE(test::xml_well_formed(svg)) << svg;
+  if (test::have_program("xmllint")) {
+    EXPECT_TRUE(test::xml_well_formed(svg)) << svg;
+  }
   const std::string s = test::slurp(svg);
   ASSERT_NE(s.find("<svg"), std::string::npos);
   for (const char* label : {">10 Car 0.10<", ">12 Car 0.40<", ">14 Car 0.70<"})
