@@ -1,5 +1,6 @@
-# KITTI preset (paper / seed-code values: beta 5.35, tau_c 0.45, gate -6.5, size window 15,
-# termination constant 0.6); noise values measured on the KITTI train split. Same as --preset kitti.
+# Default preset for KITTI-style sequences without ego poses: the seed paper's own code's rules
+# (seed.yaml) with the detector's own 2D boxes in the results, the one change that won the
+# leave-one-sequence-out cross-validation (bench/RESULTS.md). Same as --preset kitti.
 preset: kitti
 solver: greedy
 termination: seed
@@ -11,6 +12,8 @@ output:
   skip_newborn: true
   only_associated: true
   only_high: false
+  image_box: detection
+  box: filter                     # 3D box written: filter | detection (the associated detection's)
 ablation:
   reidentification: true
   local_stage: true
@@ -18,44 +21,89 @@ ablation:
   size_affinity: true
 classes:
   Car:
-    motion: ctrv
+    motion: seed_ctrv
+    size_form: sum
+    size_update: recursive
+    tracklet_affinity: mean_velocity
     beta: 5.3499999999999996
     tau_c: 0.45000000000000001
     gate_log_affinity: -6.5
+    giou_weight: 0
+    position_affinity: mahalanobis
+    position_giou_scale: 1
+    position_giou_min: -0.5
     size_window: 15
     termination_constant: 0.59999999999999998
     birth_confidence_factor: 0.90000000000000002
     min_report_confidence: 0
-    max_missed_seconds: 5
-    score: product
-    process: {accel: 6, yaw_accel: 1.5, vertical_accel: 0.5, position: 0.10000000000000001, yaw: 0.10000000000000001, sensor_frame_position: 4}
-    measurement: {xy: 0.5, z: 0.5, yaw: 1}
-    initial: {speed: 10, yaw_rate: 1, vertical: 1}
-  Pedestrian:
-    motion: cv
-    beta: 5.3499999999999996
-    tau_c: 0.45000000000000001
-    gate_log_affinity: -6.5
-    size_window: 15
-    termination_constant: 0.59999999999999998
-    birth_confidence_factor: 0.90000000000000002
-    min_report_confidence: 0
-    max_missed_seconds: 5
+    max_missed_seconds: 600
     score: detection
-    process: {accel: 2, yaw_accel: 3, vertical_accel: 0.5, position: 0.10000000000000001, yaw: 0.29999999999999999, sensor_frame_position: 2}
-    measurement: {xy: 0.40000000000000002, z: 0.20000000000000001, yaw: 1.5}
-    initial: {speed: 2, yaw_rate: 1, vertical: 0.5}
-  Cyclist:
-    motion: cv
+    process: {accel: 2, yaw_accel: 1, vertical_accel: 0.5, position: 0.050000000000000003, yaw: 0.050000000000000003, sensor_frame_position: 0}
+    measurement: {xy: 0.29999999999999999, z: 0.29999999999999999, yaw: 0.29999999999999999}
+    initial: {speed: 10, yaw_rate: 1, vertical: 1}
+    step:
+      seconds: 0.10000000000000001
+      initial: [0.089003719999999995, 0.094120049999999997, 0.03265469, 1.0053569600000001]
+      initial_rate: 10
+      process: [0.15891852300000001, 0.124935318, 0.0053557316499999999, 0.092280079099999995]
+      process_rate: [0.15891852300000001, 0.124935318, 0.0053557316499999999, 0.092280079099999995]
+      process_speed: 0.31783704600000001
+      measurement: [0.089003719999999995, 0.094120049999999997, 0.03265469, 1.0053569600000001]
+  Pedestrian:
+    motion: seed_cv
+    size_form: sum
+    size_update: recursive
+    tracklet_affinity: mean_velocity
     beta: 5.3499999999999996
     tau_c: 0.45000000000000001
     gate_log_affinity: -6.5
+    giou_weight: 0
+    position_affinity: mahalanobis
+    position_giou_scale: 1
+    position_giou_min: -0.5
     size_window: 15
     termination_constant: 0.59999999999999998
     birth_confidence_factor: 0.90000000000000002
     min_report_confidence: 0
-    max_missed_seconds: 5
-    score: confidence
-    process: {accel: 2, yaw_accel: 1.5, vertical_accel: 0.5, position: 0.10000000000000001, yaw: 0.10000000000000001, sensor_frame_position: 3}
-    measurement: {xy: 0.5, z: 0.5, yaw: 1}
-    initial: {speed: 5, yaw_rate: 1, vertical: 1}
+    max_missed_seconds: 600
+    score: detection
+    process: {accel: 2, yaw_accel: 1, vertical_accel: 0.5, position: 0.050000000000000003, yaw: 0.050000000000000003, sensor_frame_position: 0}
+    measurement: {xy: 0.29999999999999999, z: 0.29999999999999999, yaw: 0.29999999999999999}
+    initial: {speed: 10, yaw_rate: 1, vertical: 1}
+    step:
+      seconds: 0.10000000000000001
+      initial: [0.038552749999999997, 0.037711099999999997, 0.02482115, 2.0751833]
+      initial_rate: 10
+      process: [0.033481456600000001, 0.024735492099999999, 0.0059459252900000001, 0.42496253499999997]
+      process_rate: [0.033481456600000001, 0.024735492099999999, 0.0059459252900000001, 0.42496253499999997]
+      process_speed: 0.066962913200000002
+      measurement: [0.038552749999999997, 0.037711099999999997, 0.02482115, 2.0751833]
+  Cyclist:
+    motion: seed_ctrv
+    size_form: sum
+    size_update: recursive
+    tracklet_affinity: mean_velocity
+    beta: 5.3499999999999996
+    tau_c: 0.45000000000000001
+    gate_log_affinity: -6.5
+    giou_weight: 0
+    position_affinity: mahalanobis
+    position_giou_scale: 1
+    position_giou_min: -0.5
+    size_window: 15
+    termination_constant: 0.59999999999999998
+    birth_confidence_factor: 0.90000000000000002
+    min_report_confidence: 0
+    max_missed_seconds: 600
+    score: detection
+    process: {accel: 2, yaw_accel: 1, vertical_accel: 0.5, position: 0.050000000000000003, yaw: 0.050000000000000003, sensor_frame_position: 0}
+    measurement: {xy: 0.29999999999999999, z: 0.29999999999999999, yaw: 0.29999999999999999}
+    initial: {speed: 10, yaw_rate: 1, vertical: 1}
+    step:
+      seconds: 0.10000000000000001
+      initial: [0.053909819999999997, 0.050394309999999998, 0.018630440000000002, 1.29464435]
+      initial_rate: 10
+      process: [0.019888134700000001, 0.0136552276, 0.0051017574200000002, 0.133430252]
+      process_rate: [0.019888134700000001, 0.0136552276, 0.0051017574200000002, 0.133430252]
+      process_speed: 0.039776269400000001
+      measurement: [0.053909819999999997, 0.050394309999999998, 0.018630440000000002, 1.29464435]

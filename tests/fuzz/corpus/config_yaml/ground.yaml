@@ -1,0 +1,110 @@
+# Ground-frame preset: mot3d's CTRV (Car) / CV (Pedestrian, Cyclist) filters with the paper's values
+# (beta 5.35, tau_c 0.45, gate -6.5, size window 15, termination constant 0.6) and noise measured on
+# the KITTI train split. The default when ego poses are given (--poses, mot3d demo, mot3d run).
+# Same as --preset ground.
+preset: ground
+solver: greedy
+termination: seed
+history_length: 32
+max_dt: 10
+predict_dt: 0.10000000000000001
+report_prediction: true
+output:
+  skip_newborn: true
+  only_associated: true
+  only_high: false
+  image_box: detection
+  box: filter                     # 3D box written: filter | detection (the associated detection's)
+ablation:
+  reidentification: true
+  local_stage: true
+  force_cv: false
+  size_affinity: true
+classes:
+  Car:
+    motion: ctrv
+    size_form: product
+    size_update: window_mean
+    tracklet_affinity: filter
+    beta: 5.3499999999999996
+    tau_c: 0.45000000000000001
+    gate_log_affinity: -6.5
+    giou_weight: 0
+    position_affinity: mahalanobis
+    position_giou_scale: 1
+    position_giou_min: -0.5
+    size_window: 15
+    termination_constant: 0.59999999999999998
+    birth_confidence_factor: 0.90000000000000002
+    min_report_confidence: 0
+    max_missed_seconds: 5
+    score: detection
+    process: {accel: 6, yaw_accel: 1.5, vertical_accel: 0.5, position: 0.10000000000000001, yaw: 0.10000000000000001, sensor_frame_position: 4}
+    measurement: {xy: 0.5, z: 0.5, yaw: 1}
+    initial: {speed: 10, yaw_rate: 1, vertical: 1}
+    step:
+      seconds: 0.10000000000000001
+      initial: [0.10000000000000001, 0.10000000000000001, 0.10000000000000001, 1]
+      initial_rate: 10
+      process: [0.10000000000000001, 0.10000000000000001, 0.01, 0.10000000000000001]
+      process_rate: [0.10000000000000001, 0.10000000000000001, 0.01, 0.10000000000000001]
+      process_speed: 0.20000000000000001
+      measurement: [0.10000000000000001, 0.10000000000000001, 0.10000000000000001, 1]
+  Pedestrian:
+    motion: cv
+    size_form: product
+    size_update: window_mean
+    tracklet_affinity: filter
+    beta: 5.3499999999999996
+    tau_c: 0.45000000000000001
+    gate_log_affinity: -6.5
+    giou_weight: 0
+    position_affinity: mahalanobis
+    position_giou_scale: 1
+    position_giou_min: -0.5
+    size_window: 15
+    termination_constant: 0.59999999999999998
+    birth_confidence_factor: 0.90000000000000002
+    min_report_confidence: 0
+    max_missed_seconds: 5
+    score: detection
+    process: {accel: 2, yaw_accel: 3, vertical_accel: 0.5, position: 0.10000000000000001, yaw: 0.29999999999999999, sensor_frame_position: 2}
+    measurement: {xy: 0.40000000000000002, z: 0.20000000000000001, yaw: 1.5}
+    initial: {speed: 2, yaw_rate: 1, vertical: 0.5}
+    step:
+      seconds: 0.10000000000000001
+      initial: [0.10000000000000001, 0.10000000000000001, 0.10000000000000001, 1]
+      initial_rate: 10
+      process: [0.10000000000000001, 0.10000000000000001, 0.01, 0.10000000000000001]
+      process_rate: [0.10000000000000001, 0.10000000000000001, 0.01, 0.10000000000000001]
+      process_speed: 0.20000000000000001
+      measurement: [0.10000000000000001, 0.10000000000000001, 0.10000000000000001, 1]
+  Cyclist:
+    motion: cv
+    size_form: product
+    size_update: window_mean
+    tracklet_affinity: filter
+    beta: 5.3499999999999996
+    tau_c: 0.45000000000000001
+    gate_log_affinity: -6.5
+    giou_weight: 0
+    position_affinity: mahalanobis
+    position_giou_scale: 1
+    position_giou_min: -0.5
+    size_window: 15
+    termination_constant: 0.59999999999999998
+    birth_confidence_factor: 0.90000000000000002
+    min_report_confidence: 0
+    max_missed_seconds: 5
+    score: detection
+    process: {accel: 2, yaw_accel: 1.5, vertical_accel: 0.5, position: 0.10000000000000001, yaw: 0.10000000000000001, sensor_frame_position: 3}
+    measurement: {xy: 0.5, z: 0.5, yaw: 1}
+    initial: {speed: 5, yaw_rate: 1, vertical: 1}
+    step:
+      seconds: 0.10000000000000001
+      initial: [0.10000000000000001, 0.10000000000000001, 0.10000000000000001, 1]
+      initial_rate: 10
+      process: [0.10000000000000001, 0.10000000000000001, 0.01, 0.10000000000000001]
+      process_rate: [0.10000000000000001, 0.10000000000000001, 0.01, 0.10000000000000001]
+      process_speed: 0.20000000000000001
+      measurement: [0.10000000000000001, 0.10000000000000001, 0.10000000000000001, 1]
