@@ -206,6 +206,17 @@ TEST(PointCloudFilters, VoxelCentroidsInFirstSeenOrder) {
   EXPECT_FLOAT_EQ(v.x[1], 5.2f);
   EXPECT_FLOAT_EQ(v.x[2], -0.5f);
   EXPECT_EQ(voxel_downsample(c, 0.0f).size(), 4u) << "leaf 0 keeps every point";
+
+  // A NaN or a coordinate beyond the key range (possible in a cloud built in memory) is
+  // dropped, not aliased onto another voxel (3e38 m and 2^21 m used to land on the origin's)
+  // nor cast with undefined behaviour (the sanitizer build checks the casts).
+  PointCloud odd = c;
+  odd.push_back(3e38f, 0.5f, 0.5f, 9.0f);
+  odd.push_back(2097152.5f, 0.5f, 0.5f, 9.0f);
+  odd.push_back(0.5f, std::numeric_limits<float>::quiet_NaN(), 0.5f, 9.0f);
+  const PointCloud v2 = voxel_downsample(odd, 1.0f);
+  ASSERT_EQ(v2.size(), 3u);
+  EXPECT_FLOAT_EQ(v2.intensity[0], 2.0f) << "the origin's voxel keeps only its own points";
 }
 
 // Against a plain reference (std::map on the floored indices), on a random cloud with

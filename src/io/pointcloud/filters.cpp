@@ -3,7 +3,6 @@
 // index overflow on large extents, and a deterministic output order.
 #include "mot3d/io/pointcloud.hpp"
 
-#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -12,18 +11,21 @@ namespace mot3d::io {
 namespace {
 
 // floor() for a voxel index: std::floor is a libm call without SSE4.1, which cost more than
-// the table itself. Clamped first: a float past 2^63 would make the cast undefined (the
-// readers do not bound coordinates, and such a point lands in some far voxel either way).
+// the table itself. Only called with |v| < 2^20 (in_key_range), where the cast is exact.
 std::int64_t floor_index(float v) {
-  const auto i = static_cast<std::int64_t>(std::clamp(v, -4e18f, 4e18f));
+  const auto i = static_cast<std::int64_t>(v);
   return i - (v < static_cast<float>(i) ? 1 : 0);
 }
 
-// 21 bits per axis: voxels up to 2^20 apart on each side of 0 get distinct keys
-// (10 km at a 1 cm leaf), which covers any LiDAR frame.
-std::uint64_t voxel_key(float x, float y, float z, float inv_leaf) {
+// 21 bits per axis: voxels up to 2^20 apart on each side of 0 get distinct keys (10 km at a
+// 1 cm leaf), which covers any LiDAR frame. A point beyond that, or with a NaN, has no key
+// (it would alias another voxel, and the cast would be undefined for huge values).
+constexpr float kKeyRange = 1048576.0f;  // 2^20 leaves
+bool in_key_range(float v) { return v > -kKeyRange && v < kKeyRange; }
+
+std::uint64_t voxel_key(float sx, float sy, float sz) {  // coordinates in leaves
   constexpr std::uint64_t mask = (1u << 21) - 1;
-  const std::int64_t ix = floor_index(x * inv_leaf), iy = floor_index(y * inv_leaf), iz = floor_index(z * inv_leaf);
+  const std::int64_t ix = floor_index(sx), iy = floor_index(sy), iz = floor_index(sz);
   return ((static_cast<std::uint64_t>(ix) & mask) << 42) | ((static_cast<std::uint64_t>(iy) & mask) << 21) |
          (static_cast<std::uint64_t>(iz) & mask);
 }
@@ -59,7 +61,9 @@ PointCloud voxel_downsample(const PointCloud& cloud, float leaf_m) {
   std::vector<double> sx, sy, sz, si;
   std::vector<std::uint32_t> count;
   for (std::size_t i = 0; i < cloud.size(); ++i) {
-    const std::uint64_t key = voxel_key(cloud.x[i], cloud.y[i], cloud.z[i], inv);
+    const float sx_leaves = cloud.x[i] * inv, sy_leaves = cloud.y[i] * inv, sz_leaves = cloud.z[i] * inv;
+    if (!in_key_range(sx_leaves) || !in_key_range(sy_leaves) || !in_key_range(sz_leaves)) continue;
+    const std::uint64_t key = voxel_key(sx_leaves, sy_leaves, sz_leaves);
     std::size_t h = static_cast<std::size_t>(mix(key) & mask);
     while (table[h].key != kEmpty && table[h].key != key) h = (h + 1) & mask;
     if (table[h].key == kEmpty) {

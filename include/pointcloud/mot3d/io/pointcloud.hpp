@@ -54,7 +54,8 @@ void write_kitti_bin(const std::string& path, const PointCloud& cloud);
 
 /// One point per occupied voxel of edge `leaf_m` metres: the centroid of its points
 /// (intensity averaged too). Output order follows the first point of each voxel, so the
-/// result is deterministic. leaf_m <= 0 returns the input unchanged.
+/// result is deterministic. leaf_m <= 0 returns the input unchanged. Points with a NaN, or
+/// more than 2^20 leaves from the origin on an axis (10 km at 1 cm), are dropped.
 PointCloud voxel_downsample(const PointCloud& cloud, float leaf_m);
 
 /// Keeps points whose horizontal range sqrt(x^2 + y^2) lies in [min_range_m, max_range_m]
