@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Leave-one-sequence-out cross-validation of tracker configurations on the KITTI train split.
 #
-# Usage: bench/crossval.sh [-b BUILD_DIR] CANDIDATE...
+# Usage: bench/crossval.sh [-b BUILD_DIR] CANDIDATE...   (BUILD_DIR: absolute, or relative to the repository)
 #   CANDIDATE = LABEL=ARGS  ARGS are `mot3d track` options, e.g. 'seed=--preset seed',
 #                           'gate7=--preset seed --set classes.all.gate_log_affinity=-7'
 #             | LABEL=@DIR  an existing result folder (SSSS.txt), e.g. another tracker's output
@@ -13,8 +13,10 @@
 # Every candidate is run once over all train sequences (a tracker is online and sequences are
 # independent, so nothing crosses sequences), then every sequence is one fold:
 #   * per candidate: the held-out sequence's sAMOTA, MOTA, IDS and HOTA; the table gives their
-#     mean, worst fold and spread (max - min) and, for every candidate after the first, on how
-#     many folds it beats the first one in sAMOTA (ties count as not winning);
+#     mean, worst fold and spread (max - min) and, for every candidate after the first, against
+#     the first one in sAMOTA: folds won-lost (within 1e-6 points is a tie) and the mean paired
+#     difference with its 95% bootstrap interval (the folds resampled with replacement, 2000
+#     times, fixed seed): an interval that holds 0 says the folds cannot tell the two apart;
 #   * with two or more candidates, the "selected" row: for each fold the candidate with the
 #     best sAMOTA on the other 9 sequences (evaluated together, as one split) is chosen, and its
 #     held-out sequence scored: this is what picking among the candidates is worth on data it
@@ -27,7 +29,7 @@ while getopts "b:" opt; do case $opt in b) build=$OPTARG ;; *) exit 1 ;; esac; d
 shift $((OPTIND - 1))
 [ $# -ge 1 ] || { sed -n '2,8p' "$0" >&2; exit 1; }
 root=$(cd "$(dirname "$0")/.." && pwd)
-bin="$root/$build/mot3d"
+case $build in /*) bin="$build/mot3d" ;; *) bin="$root/$build/mot3d" ;; esac
 shared=${MOT3D_SHARED:-$root/../shared}
 data=${DATA:-$shared/data/kitti}
 seqmap="$shared/reference/kitti_train/seqmap.train"
@@ -134,26 +136,25 @@ function stat(arr, list, cnt,   j, v, sum, lo, hi) {
 }
 END {
   printf "Leave-one-sequence-out on %s, 3D IoU %s; per class over its folds: mean, worst fold, spread (max - min).\n", ENVIRON["NAME"], ENVIRON["IOU"] == "" ? "0.25" : ENVIRON["IOU"]
-  printf "Values in %% (IDS: counts, worst = highest). wins: folds where sAMOTA beats the first candidate.\n"
+  printf "Values in %% (IDS: counts, worst = highest). won-lost: folds where sAMOTA beats / trails the first candidate\n"
+  printf "(by more than 1e-6); delta: mean paired sAMOTA difference to it [95%% bootstrap interval over the folds].\n"
   printf "pooled: the held-out results of all sequences evaluated together (one split).\n\n"
-  printf "| class | folds | config | sAMOTA mean | worst | spread | MOTA mean | worst | spread | IDS mean | worst | spread | HOTA mean | worst | spread | wins | pooled sAMOTA | pooled MOTA |\n"
-  printf "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n"
+  printf "| class | folds | config | sAMOTA mean | worst | spread | MOTA mean | worst | spread | IDS mean | worst | spread | HOTA mean | worst | spread | won-lost | delta [95%% interval] | pooled sAMOTA | pooled MOTA |\n"
+  printf "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n"
   for (c = 1; c <= m; ++c) {
     cls = order[c]; cnt = 0; delete list
     for (k in folds) if (gt[0 SUBSEP "held" SUBSEP k SUBSEP cls] > 0) list[++cnt] = k
     if (cnt == 0) continue
     for (i = 0; i < n; ++i) {
       delete S; delete M; delete I; delete H; delete K
-      wins = 0
       for (j = 1; j <= cnt; ++j) {
         key = i SUBSEP "held" SUBSEP list[j] SUBSEP cls
         S[j] = s[key]; M[j] = mo[key]; I[j] = id[key]; H[j] = h[key]; K[j] = j
-        if (i > 0 && s[key] > s[0 SUBSEP "held" SUBSEP list[j] SUBSEP cls]) ++wins
       }
-      row(cls, cnt, L[i + 1], S, M, I, H, K, (i > 0 ? wins "/" cnt : "—"), ps[i SUBSEP cls], pm[i SUBSEP cls])
+      row(cls, cnt, L[i + 1], S, M, I, H, K, (i > 0 ? versus(S, cls, cnt) : "— | —"), ps[i SUBSEP cls], pm[i SUBSEP cls])
     }
     if (n > 1) {  # selected on the other nine, scored on the held-out one
-      delete S; delete M; delete I; delete H; delete K; wins = 0
+      delete S; delete M; delete I; delete H; delete K
       for (j = 1; j <= cnt; ++j) {
         best = 0; bestv = -1e9
         for (i = 0; i < n; ++i) {
@@ -163,13 +164,36 @@ END {
         }
         key = best SUBSEP "held" SUBSEP list[j] SUBSEP cls
         S[j] = s[key]; M[j] = mo[key]; I[j] = id[key]; H[j] = h[key]; K[j] = j
-        if (s[key] > s[0 SUBSEP "held" SUBSEP list[j] SUBSEP cls]) ++wins
         picked[L[best + 1]]++
       }
       p = ""; for (x in picked) p = p (p == "" ? "" : ", ") x " " picked[x]; delete picked
-      row(cls, cnt, "selected (" p ")", S, M, I, H, K, wins "/" cnt, ps["sel" SUBSEP cls], pm["sel" SUBSEP cls])
+      row(cls, cnt, "selected (" p ")", S, M, I, H, K, versus(S, cls, cnt), ps["sel" SUBSEP cls], pm["sel" SUBSEP cls])
     }
   }
+}
+# "won-lost | delta [lo, hi]" of the held-out sAMOTA values V[1..cnt] against the first candidate:
+# the paired differences, their mean and its 95% percentile bootstrap interval (2000 resamples of
+# the folds; srand(1) so that a table is reproducible).
+function versus(V, cls, cnt,   j, d, won, lost, sum, B, b, t, m, lo, hi) {
+  won = 0; lost = 0; sum = 0
+  for (j = 1; j <= cnt; ++j) {
+    d[j] = V[j] - s[0 SUBSEP "held" SUBSEP list[j] SUBSEP cls]
+    if (d[j] > 1e-6) ++won; else if (d[j] < -1e-6) ++lost
+    sum += d[j]
+  }
+  srand(1); B = 2000
+  for (b = 1; b <= B; ++b) { t = 0; for (j = 1; j <= cnt; ++j) t += d[int(rand() * cnt) + 1]; m[b] = t / cnt }
+  shellsort(m, B)
+  lo = m[int(0.025 * B) + 1]; hi = m[int(0.975 * B)]
+  return sprintf("%d–%d | %+.2f [%+.2f, %+.2f]", won, lost, sum / cnt, lo, hi)
+}
+function shellsort(A, n,   gap, i, j, v) {  # ascending, in place (mawk has no asort)
+  for (gap = int(n / 2); gap > 0; gap = int(gap / 2))
+    for (i = gap + 1; i <= n; ++i) {
+      v = A[i]
+      for (j = i; j > gap && A[j - gap] > v; j -= gap) A[j] = A[j - gap]
+      A[j] = v
+    }
 }
 function row(cls, cnt, label, S, M, I, H, K, wins, pool_s, pool_m,   a, b, d, e, pa, pb, pd, pe) {
   a = stat(S, K, cnt); b = stat(M, K, cnt); d = stat(I, K, cnt); e = stat(H, K, cnt)
