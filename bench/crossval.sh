@@ -9,6 +9,9 @@
 #      DATA=dir: another dataset in the KITTI layout (label_02/, detection/, calib/, optional
 #      poses/, used with --poses), every sequence of its label_02/ one fold; e.g. the simulator
 #      scenes of bench/sim_dataset.sh
+#      FOLDS=file: lines "SEQUENCE GROUP ..."; every group is one fold (leave one group out),
+#      e.g. DATA's scenes.txt from bench/sim_dataset.sh, whose 5 seeds of a scene are not
+#      independent of each other
 #
 # Every candidate is run once over all train sequences (a tracker is online and sequences are
 # independent, so nothing crosses sequences), then every sequence is one fold:
@@ -56,6 +59,24 @@ else
   mapfile -t seqs < <(awk 'NF {print $1}' "$seqmap")
 fi
 all=$(IFS=,; echo "${seqs[*]}")
+# Folds: fold_names[k] and its comma-separated sequences fold_seqs[k].
+fold_names=() fold_seqs=() unit=sequence
+if [ -n "${FOLDS:-}" ]; then
+  [ -f "$FOLDS" ] || { echo "crossval: FOLDS=$FOLDS: no such file" >&2; exit 1; }
+  unit=group
+  mapfile -t fold_names < <(awk 'NF >= 2 && $1 !~ /^#/ && !seen[$2]++ {print $2}' "$FOLDS")
+  for g in "${fold_names[@]}"; do
+    fold_seqs+=("$(awk -v g="$g" 'NF >= 2 && $2 == g {print $1}' "$FOLDS" | paste -sd,)")
+  done
+  for q in "${seqs[@]}"; do
+    n_in=$(awk -v q="$q" 'NF >= 2 && $1 == q' "$FOLDS" | wc -l)
+    [ "$n_in" -eq 1 ] || { echo "crossval: $FOLDS: sequence $q is in $n_in groups (must be in 1)" >&2; exit 1; }
+  done
+  [ "$(IFS=,; echo "${fold_seqs[*]}" | tr , '\n' | sort | paste -sd,)" = "$(printf '%s\n' "${seqs[@]}" | sort | paste -sd,)" ] ||
+    { echo "crossval: $FOLDS names sequences that $data/label_02 does not have" >&2; exit 1; }
+else
+  fold_names=("${seqs[@]}") fold_seqs=("${seqs[@]}")
+fi
 cats=$(echo "$classes" | tr ' ' ',')
 
 labels=()
@@ -77,14 +98,14 @@ for cand in "$@"; do
 done
 n=${#labels[@]}
 
-# Evaluations: every (candidate, held-out sequence), and with n > 1 every (candidate, 9 others).
+# Evaluations: every (candidate, held-out fold), and with n > 1 every (candidate, the other folds).
 evals=()
 for i in $(seq 0 $((n - 1))); do
   evals+=("$i pooled all $all")
-  for k in "${!seqs[@]}"; do
-    evals+=("$i held $k ${seqs[$k]}")
+  for k in "${!fold_names[@]}"; do
+    evals+=("$i held $k ${fold_seqs[$k]}")
     if [ "$n" -gt 1 ]; then
-      rest=$(printf '%s\n' "${seqs[@]}" | grep -vx "${seqs[$k]}" | paste -sd,)
+      rest=$(printf '%s\n' "${seqs[@]}" | grep -vxF -f <(tr , '\n' <<< "${fold_seqs[$k]}") | paste -sd,)
       evals+=("$i train $k $rest")
     fi
   done
@@ -112,10 +133,12 @@ if [ "$n" -gt 1 ]; then
   for cls in $classes; do
     lc=$(echo "$cls" | tr '[:upper:]' '[:lower:]')
     mkdir -p "$work/sel_$cls"
-    for k in "${!seqs[@]}"; do
+    for k in "${!fold_names[@]}"; do
       best=$(awk -F'\t' -v k="$k" -v c="$lc" -v shared="${SHARED:-0}" '$2 == "train" && $3 == k &&
         (shared == 1 || $4 == c) { v[$1] += $5 } END { b = 0; bv = -1e9; for (i in v) if (v[i] > bv || (v[i] == bv && i < b)) { bv = v[i]; b = i }; print b }' "$rows")
-      ln -sfn "$(readlink -f "$work/res_$best")/${seqs[$k]}.txt" "$work/sel_$cls/${seqs[$k]}.txt"
+      for q in ${fold_seqs[$k]//,/ }; do
+        ln -sfn "$(readlink -f "$work/res_$best")/$q.txt" "$work/sel_$cls/$q.txt"
+      done
     done
     "$bin" eval --format kitti --gt "$data/label_02" --results "$work/sel_$cls" --category "$cls" --iou "$iou" \
       --sequences "$all" --json "$work/sel_$cls.json" --quiet 2> /dev/null
@@ -124,7 +147,7 @@ if [ "$n" -gt 1 ]; then
   done
 fi
 
-NAME="$name" awk -F'\t' -v n="$n" -v labels="$(IFS='|'; echo "${labels[*]}")" -v want="$cats" -v shared="${SHARED:-0}" '
+NAME="$name" UNIT="$unit" awk -F'\t' -v n="$n" -v labels="$(IFS='|'; echo "${labels[*]}")" -v want="$cats" -v shared="${SHARED:-0}" '
 BEGIN { split(labels, L, "|"); m = split(tolower(want), W, ","); for (c = 1; c <= m; ++c) order[c] = W[c] }
 $2 == "pooled" { ps[$1 SUBSEP $4] = $5; pm[$1 SUBSEP $4] = $6; next }
 { key = $1 SUBSEP $2 SUBSEP $3 SUBSEP $4; s[key] = $5; mo[key] = $6; id[key] = $7; h[key] = $8; gt[key] = $9
@@ -135,7 +158,7 @@ function stat(arr, list, cnt,   j, v, sum, lo, hi) {
   return sprintf("%.2f", sum / cnt) SUBSEP sprintf("%.2f", lo) SUBSEP sprintf("%.2f", hi - lo) SUBSEP hi
 }
 END {
-  printf "Leave-one-sequence-out on %s, 3D IoU %s; per class over its folds: mean, worst fold, spread (max - min).\n", ENVIRON["NAME"], ENVIRON["IOU"] == "" ? "0.25" : ENVIRON["IOU"]
+  printf "Leave-one-%s-out on %s, 3D IoU %s; per class over its folds: mean, worst fold, spread (max - min).\n", ENVIRON["UNIT"], ENVIRON["NAME"], ENVIRON["IOU"] == "" ? "0.25" : ENVIRON["IOU"]
   printf "Values in %% (IDS: counts, worst = highest). won-lost: folds where sAMOTA beats / trails the first candidate\n"
   printf "(by more than 1e-6); delta: mean paired sAMOTA difference to it [95%% bootstrap interval over the folds].\n"
   printf "pooled: the held-out results of all sequences evaluated together (one split).\n\n"

@@ -113,3 +113,37 @@ TEST(CrossvalScript, PairedRecordAndBootstrapIntervalOfKnownFolds) {
   EXPECT_EQ(row_of(table, "none")[17], expect) << table;
   fs::remove_all(dir);
 }
+
+// FOLDS=file: each group of sequences is one fold, held out and scored together.
+TEST(CrossvalScript, GroupsOfSequencesAreFolds) {
+  const std::string dir = mot3d::test::temp_dir("crossval_groups"), data = dir + "/data";
+  fs::create_directories(data + "/detection");
+  const std::vector<std::string> seqs{"0000", "0001", "0002"};
+  for (const auto& s : seqs) {
+    write_sequence(data + "/label_02", s, true, std::nullopt);
+    write_sequence(dir + "/a", s, s != "0002", 0.9);  // the car on 0000 and 0001 only
+    write_sequence(dir + "/b", s, s == "0002", 0.9);  // on 0002 only
+  }
+  std::ofstream(dir + "/groups.txt") << "# sequence group\n0000 left\n0001 left\n0002 right\n";
+  const std::string bin_dir = fs::path(MOT3D_BINARY).parent_path().string();
+  const std::string run = "DATA='" + data + "' CLASSES=Car FOLDS='" + dir + "/groups.txt' '" MOT3D_SOURCE_DIR
+                          "/bench/crossval.sh' -b '" + bin_dir + "' 'a=@" + dir + "/a' 'b=@" + dir + "/b'";
+  const std::string log = dir + "/table.md";
+  ASSERT_EQ(mot3d::test::run_shell(run, log), 0) << mot3d::test::slurp(log);
+  const std::string table = mot3d::test::slurp(log);
+  EXPECT_EQ(table.rfind("Leave-one-group-out on ", 0), 0u) << table;
+  const auto a = row_of(table, "a"), b = row_of(table, "b");
+  ASSERT_EQ(a.size(), 20u) << table;
+  ASSERT_EQ(b.size(), 20u) << table;
+  EXPECT_EQ(a[2], "2");  // two folds, not three
+  // a: "left" perfect (both sequences at once), "right" 0; b the reverse.
+  EXPECT_EQ(b[16], "1–1");
+  EXPECT_EQ(b[5], "0.00");  // worst fold
+  EXPECT_EQ(a[5], "0.00");
+
+  // A sequence that is in no group is refused, naming it.
+  std::ofstream(dir + "/groups.txt") << "0000 left\n0002 right\n";
+  ASSERT_EQ(mot3d::test::run_shell(run, log), 1);
+  EXPECT_NE(mot3d::test::slurp(log).find("sequence 0001 is in 0 groups"), std::string::npos) << mot3d::test::slurp(log);
+  fs::remove_all(dir);
+}
