@@ -180,7 +180,7 @@ struct TrackerConfig {
 TrackerConfig kitti_preset();
 /// Ground-frame CTRV (Car) / CV (Pedestrian, Cyclist) filters with the paper's association
 /// values (beta 5.35, tau_c 0.45, gate -6.5, size window 15, termination constant 0.6) and
-/// noise measured on the KITTI train split; the default when ego poses are given (better
+/// noise chosen on the KITTI train split; the default when ego poses are given (better
 /// than kitti_preset() on the simulator scenes, worse on KITTI without poses).
 TrackerConfig ground_preset();
 /// Paper / seed-code values for nuScenes (2 Hz keyframes): beta 1.35, tau_c 0.45,
