@@ -33,6 +33,7 @@ classes:
     position_affinity: mahalanobis
     position_giou_scale: 1
     position_giou_min: -0.5
+    footprint_gate_speed: 3
     size_window: 15
     termination_constant: 0.59999999999999998
     birth_confidence_factor: 0.90000000000000002
@@ -62,6 +63,7 @@ classes:
     position_affinity: mahalanobis
     position_giou_scale: 1
     position_giou_min: -0.5
+    footprint_gate_speed: 3
     size_window: 15
     termination_constant: 0.59999999999999998
     birth_confidence_factor: 0.90000000000000002
@@ -91,6 +93,7 @@ classes:
     position_affinity: mahalanobis
     position_giou_scale: 1
     position_giou_min: -0.5
+    footprint_gate_speed: 3
     size_window: 15
     termination_constant: 0.59999999999999998
     birth_confidence_factor: 0.90000000000000002

@@ -26,6 +26,7 @@ classes:
     position_affinity: mahalanobis
     position_giou_scale: 1
     position_giou_min: -0.5
+    footprint_gate_speed: 3
     size_window: 5
     termination_constant: 0.050000000000000003
     birth_confidence_factor: 0.90000000000000002
@@ -44,6 +45,7 @@ classes:
     position_affinity: mahalanobis
     position_giou_scale: 1
     position_giou_min: -0.5
+    footprint_gate_speed: 3
     size_window: 5
     termination_constant: 0.050000000000000003
     birth_confidence_factor: 0.90000000000000002
@@ -62,6 +64,7 @@ classes:
     position_affinity: mahalanobis
     position_giou_scale: 1
     position_giou_min: -0.5
+    footprint_gate_speed: 3
     size_window: 5
     termination_constant: 0.050000000000000003
     birth_confidence_factor: 0.90000000000000002

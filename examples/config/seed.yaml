@@ -32,6 +32,7 @@ classes:
     position_affinity: mahalanobis
     position_giou_scale: 1
     position_giou_min: -0.5
+    footprint_gate_speed: 0
     size_window: 15
     termination_constant: 0.59999999999999998
     birth_confidence_factor: 0.90000000000000002
@@ -61,6 +62,7 @@ classes:
     position_affinity: mahalanobis
     position_giou_scale: 1
     position_giou_min: -0.5
+    footprint_gate_speed: 0
     size_window: 15
     termination_constant: 0.59999999999999998
     birth_confidence_factor: 0.90000000000000002
@@ -90,6 +92,7 @@ classes:
     position_affinity: mahalanobis
     position_giou_scale: 1
     position_giou_min: -0.5
+    footprint_gate_speed: 0
     size_window: 15
     termination_constant: 0.59999999999999998
     birth_confidence_factor: 0.90000000000000002

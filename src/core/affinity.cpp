@@ -36,9 +36,20 @@ double position_affinity(const motion::Ekf& predicted, const MeasVec& z, const M
   return half_mahalanobis(motion::innovation(z, predicted.measurement()), predicted.innovation_covariance(R));
 }
 
+bool outside_footprint_gate(const Tracklet& t, const Detection& d, double gate_speed) {
+  if (!(gate_speed > 0)) return false;
+  const double reach = 0.5 * std::hypot(t.size.x(), t.size.y()) + gate_speed * std::abs(t.predicted_dt);
+  const double dx = d.box.x - t.predicted.x()(0), dy = d.box.y - t.predicted.x()(1);
+  return dx * dx + dy * dy > reach * reach;
+}
+
 AffinityTerms detection_affinity(const Tracklet& t, const Detection& d, const MeasMat& R, bool use_size,
                                  const ClassConfig& cfg) {
   AffinityTerms a;
+  if (outside_footprint_gate(t, d, cfg.footprint_gate_speed)) {  // infeasible whatever the rest says
+    a.position = -std::numeric_limits<double>::infinity();
+    return a;
+  }
   const bool giou_position = cfg.position_affinity == PositionAffinity::Giou;
   const double giou = giou_position || cfg.giou_weight > 0 ? giou_3d(t.box_of(t.predicted), d.box) : 1.0;
   if (!giou_position) a.position = position_affinity(t.predicted, measurement_of(d.box, t.predicted.kind()), R);

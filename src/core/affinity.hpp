@@ -29,10 +29,16 @@ double size_affinity(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
 /// -d^2/2 of measurement z against the predicted estimate, S = H P H' + R.
 double position_affinity(const motion::Ekf& predicted, const motion::MeasVec& z, const motion::MeasMat& R);
 
+/// ClassConfig::footprint_gate_speed: true when the detection's centre is farther from the
+/// tracklet's predicted centre than half its footprint diagonal plus gate_speed (m/s) times
+/// Tracklet::predicted_dt (bird's-eye view); false when gate_speed is 0.
+bool outside_footprint_gate(const Tracklet& t, const Detection& d, double gate_speed);
+
 /// Tracklet (already predicted to the detection time) vs detection, with cfg's position term
 /// (Mahalanobis, or position_giou_scale * (GIoU - 1) with pairs at GIoU <= position_giou_min
 /// made infeasible), size form and giou_weight (> 0 adds the overlap term). GIoU: of the
-/// predicted box (current size) and the detection's box.
+/// predicted box (current size) and the detection's box. A pair outside the footprint gate
+/// (outside_footprint_gate) gets position -infinity and nothing else.
 AffinityTerms detection_affinity(const Tracklet& t, const Detection& d, const motion::MeasMat& R,
                                  bool use_size, const ClassConfig& cfg);
 

@@ -59,7 +59,14 @@ TrackerConfig ground_preset() {
   cyc.process.sensor_frame_position = 3.0;
   cyc.initial.speed = 5.0;
   t.classes[static_cast<int>(Category::Cyclist)] = cyc;
-  for (auto& c : t.classes) set_kitti_association(c);
+  for (auto& c : t.classes) {
+    set_kitti_association(c);
+    // With ego poses: a detection beyond the tracklet's own footprint plus 3 m/s of velocity
+    // error per second since its last association is another object's. Cross-validated on the
+    // simulator scenes and checked on the nuScenes synthetic cases (bench/RESULTS.md); 1-8 m/s
+    // all win there, 3 is the middle of that range.
+    c.footprint_gate_speed = 3.0;
+  }
   t.predict_dt = 0.1;
   return t;
 }
@@ -174,6 +181,8 @@ void validate(const TrackerConfig& t) {
          p + "position_giou_scale must be in (0, 100]");
     need(c.position_giou_min >= -1 && c.position_giou_min < 1, k + "position_giou_min",
          p + "position_giou_min must be in [-1, 1)");
+    need(std::isfinite(c.footprint_gate_speed) && c.footprint_gate_speed >= 0 && c.footprint_gate_speed <= 100,
+         k + "footprint_gate_speed", p + "footprint_gate_speed must be in [0, 100] m/s");
     need(c.size_window >= 1 && c.size_window <= kMaxSizeWindow, k + "size_window",
          p + "size_window must be in [1, " + std::to_string(kMaxSizeWindow) + "]");
     bounded(c.termination_constant, "termination_constant", true);

@@ -178,7 +178,10 @@ FrameResult Tracker::step(std::int64_t frame, double time, const std::vector<Det
 
   for (int c = 0; c < kNumCategories; ++c) {
     ClassConfig cc = m.cfg.classes[static_cast<std::size_t>(c)];
-    if (!ego_pose) cc.process.position = std::hypot(cc.process.position, cc.process.sensor_frame_position);
+    if (!ego_pose) {
+      cc.process.position = std::hypot(cc.process.position, cc.process.sensor_frame_position);
+      cc.footprint_gate_speed = 0;  // a bound on the object's motion over the ground only
+    }
     m.step_cfg[static_cast<std::size_t>(c)] = cc;
   }
   if (trace) {
@@ -191,6 +194,7 @@ FrameResult Tracker::step(std::int64_t frame, double time, const std::vector<Det
     t.detection_now = -1;
     const double dt = std::min(time - t.tail_time, m.cfg.max_dt);
     t.predicted = t.tail.predicted(dt, m.of(t.category).process);
+    t.predicted_dt = dt;
   }
   for (int ci = 0; ci < kNumCategories; ++ci) {
     const Category c = static_cast<Category>(ci);

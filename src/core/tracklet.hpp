@@ -43,6 +43,7 @@ struct Tracklet {
 
   // Per-frame scratch, rewritten at every step.
   motion::Ekf predicted;        ///< tail predicted to the current time
+  double predicted_dt = 0;      ///< seconds from the last association to the current time
   bool associated_now = false;
   bool born_now = false;
   bool removed = false;         ///< terminated or merged this frame

@@ -41,6 +41,7 @@ void apply_class(const YamlReader& r, const YAML::Node& node, ClassConfig& c, co
               [&](const YAML::Node& v, const std::string& k) { c.position_affinity = r.choice(v, k, kPositionAffinities); }},
              {"position_giou_scale", num(c.position_giou_scale)},
              {"position_giou_min", num(c.position_giou_min)},
+             {"footprint_gate_speed", num(c.footprint_gate_speed)},
              {"size_window", [&](const YAML::Node& v, const std::string& k) { c.size_window = r.integer(v, k, 1, kMaxSizeWindow); }},
              {"termination_constant", num(c.termination_constant)},
              {"birth_confidence_factor", num(c.birth_confidence_factor)},
@@ -238,6 +239,7 @@ std::string tracker_config_to_yaml(const TrackerConfig& t) {
     e << YAML::Key << "position_affinity" << YAML::Value << name_in(kPositionAffinities, c.position_affinity);
     e << YAML::Key << "position_giou_scale" << YAML::Value << c.position_giou_scale;
     e << YAML::Key << "position_giou_min" << YAML::Value << c.position_giou_min;
+    e << YAML::Key << "footprint_gate_speed" << YAML::Value << c.footprint_gate_speed;
     e << YAML::Key << "size_window" << YAML::Value << c.size_window;
     e << YAML::Key << "termination_constant" << YAML::Value << c.termination_constant;
     e << YAML::Key << "birth_confidence_factor" << YAML::Value << c.birth_confidence_factor;

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -203,4 +204,45 @@ TEST(Affinity, GiouPositionConfigurationIsBounded) {
   }
   c.of(Category::Car).position_giou_min = -1;
   EXPECT_EQ(field_of(c), "valid");
+}
+
+TEST(Affinity, FootprintGateIsHalfTheDiagonalPlusSpeedTimesElapsedTime) {
+  ClassConfig cfg;
+  cfg.motion = MotionModelKind::CV;
+  Detection first = det(0, 0, 0, 0.8, 0.6, 1.7);  // half diagonal 0.5 m
+  first.category = Category::Pedestrian;
+  Tracklet t(1, Category::Pedestrian, first, 0, 0.0, cfg, MotionModelKind::CV, 8);
+  t.predicted_dt = 0.2;  // seconds since its last association
+  const motion::MeasMat R = motion::measurement_covariance(cfg.measurement);
+  // Reach at 3 m/s: 0.5 + 3 * 0.2 = 1.1 m, in any direction.
+  for (const double angle : {0.0, 0.7, 2.0, -2.5}) {
+    const Detection in = det(1.09 * std::cos(angle), 1.09 * std::sin(angle), 0, 0.8, 0.6, 1.7);
+    const Detection out = det(1.11 * std::cos(angle), 1.11 * std::sin(angle), 0, 0.8, 0.6, 1.7);
+    EXPECT_FALSE(outside_footprint_gate(t, in, 3.0)) << angle;
+    EXPECT_TRUE(outside_footprint_gate(t, out, 3.0)) << angle;
+    EXPECT_FALSE(outside_footprint_gate(t, out, 0.0)) << "0 m/s: the gate is off";
+    cfg.footprint_gate_speed = 3.0;
+    EXPECT_EQ(detection_affinity(t, out, R, true, cfg).total(), -std::numeric_limits<double>::infinity());
+    EXPECT_GT(detection_affinity(t, in, R, true, cfg).total(), -std::numeric_limits<double>::infinity());
+    cfg.footprint_gate_speed = 0.0;
+    EXPECT_GT(detection_affinity(t, out, R, true, cfg).total(), -std::numeric_limits<double>::infinity());
+  }
+  t.predicted_dt = 0.5;  // a longer gap reaches farther: 0.5 + 1.5 m
+  EXPECT_FALSE(outside_footprint_gate(t, det(1.99, 0, 0, 0.8, 0.6, 1.7), 3.0));
+  EXPECT_TRUE(outside_footprint_gate(t, det(2.01, 0, 0, 0.8, 0.6, 1.7), 3.0));
+}
+
+TEST(Affinity, FootprintGateSpeedIsBounded) {
+  TrackerConfig c = ground_preset();
+  c.of(Category::Cyclist).footprint_gate_speed = -1;
+  try {
+    validate(c);
+    FAIL() << "a negative gate speed was accepted";
+  } catch (const FieldError& e) {
+    EXPECT_EQ(e.field(), "classes.Cyclist.footprint_gate_speed");
+  }
+  c.of(Category::Cyclist).footprint_gate_speed = std::nan("");
+  EXPECT_THROW(validate(c), FieldError);
+  c.of(Category::Cyclist).footprint_gate_speed = 100;
+  EXPECT_NO_THROW(validate(c));
 }

@@ -379,3 +379,44 @@ TEST(TrackerInput, RejectsNonFiniteDetectionVelocity) {
   d.velocity = Eigen::Vector2d(std::nan(""), 0);
   EXPECT_THROW(tracker.step(0, 0.0, {d}, EgoPose{}), std::invalid_argument);
 }
+
+TEST(TrackerScenario, FootprintGateKeepsAPedestrianOffItsNeighboursDetection) {
+  // A pedestrian walks +x at 1.3 m/s for 1 s; then its detection is missing for a frame while a
+  // second pedestrian appears 1.2 m beside its prediction. Within the loose Mahalanobis gate of
+  // `ground`, the track takes that detection; the footprint gate (0.46 m + 3 m/s * 0.1 s)
+  // leaves it to a new track. Without ego poses the gate is not applied.
+  auto ped = [](double x, double y) {
+    Detection d;
+    d.category = Category::Pedestrian;
+    d.box = {x, y, 0.9, 0.7, 0.6, 1.75, 0.0};
+    d.score = 0.8;
+    return d;
+  };
+  auto jumps = [&](double gate_speed, bool with_pose) {
+    TrackerConfig cfg = ground_preset();
+    cfg.of(Category::Pedestrian).footprint_gate_speed = gate_speed;
+    Tracker tracker(cfg);
+    std::int64_t id = -1;
+    for (int f = 0; f <= 11; ++f) {
+      const double x = 1.3 * f * kDt;
+      std::vector<Detection> dets;
+      if (f <= 10) dets.push_back(ped(x, 0.0));
+      else dets.push_back(ped(x, 1.2));  // frame 11: only the neighbour, beside the prediction
+      const FrameResult r = with_pose ? tracker.step(f, f * kDt, dets, EgoPose{}) : tracker.step(f, f * kDt, dets);
+      if (f == 10) {
+        EXPECT_EQ(r.tracks.size(), 1u);
+        id = r.tracks.at(0).id;
+      }
+      if (f == 11)
+        for (const auto& t : r.tracks)
+          if (t.id == id) return t.associated;
+    }
+    ADD_FAILURE() << "the track ended";
+    return false;
+  };
+  EXPECT_TRUE(jumps(0.0, true)) << "without the gate the track takes the neighbour's detection";
+  EXPECT_FALSE(jumps(3.0, true)) << "the footprint gate leaves it to a new track";
+  EXPECT_TRUE(jumps(3.0, false)) << "without ego poses the gate is off";
+  EXPECT_EQ(ground_preset().of(Category::Pedestrian).footprint_gate_speed, 3.0);
+  EXPECT_EQ(seed_preset().of(Category::Pedestrian).footprint_gate_speed, 0.0);
+}

@@ -259,6 +259,14 @@ TEST(ConfigYaml, RulesCheckedAfterReadingNameTheLineOfTheField) {
             "x.yaml:3: key 'classes.Pedestrian.measurement.velocity': invalid configuration: Pedestrian.measurement.velocity must be in [0, 1e6]");
   EXPECT_EQ(expect_parse_error([] { apply_tracker_config_yaml(kitti_preset(), "classes:\n  Car:\n    giou_weight: 11\n", "x.yaml"); }),
             "x.yaml:3: key 'classes.Car.giou_weight': invalid configuration: Car.giou_weight must be in [0, 10]");
+  EXPECT_EQ(expect_parse_error([] {
+              apply_tracker_config_yaml(ground_preset(), "classes:\n  Car:\n    footprint_gate_speed: 101\n", "x.yaml");
+            }),
+            "x.yaml:3: key 'classes.Car.footprint_gate_speed': invalid configuration: Car.footprint_gate_speed must be in [0, 100] m/s");
+  const TrackerConfig fg =
+      apply_tracker_config_yaml(ground_preset(), "classes:\n  Pedestrian:\n    footprint_gate_speed: 0\n", "x.yaml");
+  EXPECT_DOUBLE_EQ(fg.of(Category::Pedestrian).footprint_gate_speed, 0.0);
+  EXPECT_DOUBLE_EQ(fg.of(Category::Car).footprint_gate_speed, 3.0);
   const TrackerConfig g = apply_tracker_config_yaml(kitti_preset(), "classes:\n  Cyclist:\n    giou_weight: 0.5\n", "x.yaml");
   EXPECT_DOUBLE_EQ(g.of(Category::Cyclist).giou_weight, 0.5);
   EXPECT_DOUBLE_EQ(g.of(Category::Car).giou_weight, 0.0);

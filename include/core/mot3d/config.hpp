@@ -111,6 +111,13 @@ struct ClassConfig {
   /// GIoU a tracklet-detection pair must exceed under PositionAffinity::Giou, in [-1, 1); the
   /// gate of this mode (with s <= 3.25 the -6.5 affinity gate never binds, as s (GIoU - 1) > -2 s).
   double position_giou_min = -0.5;
+  /// Footprint gate, m/s; 0 (the default) leaves it off. With ego poses, a tracklet-detection
+  /// pair is infeasible when the detection's centre lies farther from the predicted centre
+  /// (bird's-eye view) than half the tracklet's footprint diagonal plus this speed times the
+  /// time since the tracklet's last association. Two objects do not overlap, so such a detection
+  /// is another object's. The speed stands for the velocity error a prediction may carry.
+  /// Without ego poses the apparent motion includes the ego's own, and the gate is not applied.
+  double footprint_gate_speed = 0.0;
   int size_window = 15;                ///< size = mean of the last N associated sizes
   double termination_constant = 0.6;   ///< c of TerminationCost::SeedCode
   double birth_confidence_factor = 0.9;///< a newborn tracklet starts at this * tau_c (low)
