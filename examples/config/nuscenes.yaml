@@ -1,5 +1,5 @@
 # nuScenes preset (paper / seed-code values: beta 1.35, tau_c 0.45, gate -4.5, size window 5, constant 0.05;
-# detection velocities measured with 0.5 m/s per axis).
+# detection velocities measured with 0.5 m/s per axis; ground's footprint gate, 3 m/s).
 preset: nuscenes
 solver: greedy
 termination: seed

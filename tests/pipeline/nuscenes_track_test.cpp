@@ -124,6 +124,24 @@ TEST(NuScenesTrack, BeatsTheCenterPointBaselineInAmota) {
   }
 }
 
+TEST(NuScenesTrack, FootprintGateRaisesAmotaOnCasesItWasNotChosenOn) {
+  // The gate's speed was chosen on the simulator's scenes; these cases are independent of that.
+  MOT3D_REQUIRE_SHARED("reference/nuscenes_synthetic/dense/detections.json");
+  for (const std::string name : {"basic", "dense", "edge"}) {
+    const std::string dir = mot3d::test::shared_path("reference/nuscenes_synthetic/" + name);
+    const ns::Database db = ns::load_database(dir, "v1.0-synthetic");
+    const ns::Submission dets = ns::read_submission(dir + "/detections.json", ns::SubmissionKind::Detection);
+    mot3d::pipeline::NuScenesTrackOptions off;
+    ASSERT_EQ(off.config.of(mot3d::Category::Car).footprint_gate_speed, 3.0);  // the preset's
+    for (auto& c : off.config.classes) c.footprint_gate_speed = 0;
+    const double with = mot3d::eval::nuscenes::evaluate_tracking(db, mot3d::pipeline::track_nuscenes(db, dets, all_scenes(db), {}),
+                                                                 all_scenes(db)).overall.amota;
+    const double without = mot3d::eval::nuscenes::evaluate_tracking(db, mot3d::pipeline::track_nuscenes(db, dets, all_scenes(db), off),
+                                                                    all_scenes(db)).overall.amota;
+    EXPECT_GT(with, without + 0.02) << name;
+  }
+}
+
 TEST(NuScenesCli, TrackThenEvalAndMalformedInput) {
   MOT3D_REQUIRE_SHARED("reference/nuscenes_synthetic/basic/detections.json");
   const std::string ref = mot3d::test::shared_path("reference/nuscenes_synthetic/basic");

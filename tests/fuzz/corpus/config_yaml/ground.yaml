@@ -1,6 +1,7 @@
 # Ground-frame preset: mot3d's CTRV (Car) / CV (Pedestrian, Cyclist) filters with the paper's values
 # (beta 5.35, tau_c 0.45, gate -6.5, size window 15, termination constant 0.6) and noise chosen on
-# the KITTI train split. The default when ego poses are given (--poses, mot3d demo, mot3d run).
+# the KITTI train split, and a footprint gate (3 m/s) that applies with ego poses only. The
+# default when ego poses are given (--poses, mot3d demo, mot3d run).
 # Same as --preset ground.
 preset: ground
 solver: greedy
