@@ -6,7 +6,7 @@
 #include "mot3d/detect/detector.hpp"
 #include "mot3d/detect/odometry.hpp"
 #include "mot3d/eval/odometry_drift.hpp"
-#include "mot3d/io/pointcloud_sequence.hpp"
+#include "mot3d/io/cloud_files.hpp"
 #include "mot3d/sim/scenario_yaml.hpp"
 #include "mot3d/sim/simulator.hpp"
 
@@ -23,8 +23,8 @@ using namespace mot3d;
 
 const std::string kUdacity = std::string(MOT3D_SHARED_DIR) + "/data/lidar_pcd/udacity_data_1";
 
-io::PointCloud to_cloud(const sim::Scan& scan) {
-  io::PointCloud c;
+pointcloud::PointCloud to_cloud(const sim::Scan& scan) {
+  pointcloud::PointCloud c;
   c.reserve(scan.points.size() / 4);
   for (std::size_t i = 0; i + 3 < scan.points.size(); i += 4)
     c.push_back(scan.points[i], scan.points[i + 1], scan.points[i + 2], scan.points[i + 3]);
@@ -36,18 +36,18 @@ sim::Scenario scenario(const std::string& name) {
                       : sim::load_scenario(std::string(MOT3D_SOURCE_DIR) + "/examples/scenarios/" + name);
 }
 
-const std::vector<io::PointCloud>& udacity_frames() {
-  static const std::vector<io::PointCloud> frames = [] {
-    std::vector<io::PointCloud> out;
+const std::vector<pointcloud::PointCloud>& udacity_frames() {
+  static const std::vector<pointcloud::PointCloud> frames = [] {
+    std::vector<pointcloud::PointCloud> out;
     if (!std::filesystem::exists(kUdacity)) return out;
-    for (const auto& [f, path] : io::list_point_cloud_frames(kUdacity)) out.push_back(io::read_point_cloud(path));
+    for (const auto& [f, path] : io::list_point_cloud_frames(kUdacity)) out.push_back(pointcloud::read_point_cloud(path));
     return out;
   }();
   return frames;
 }
 
-const io::PointCloud& street_frame() {
-  static const io::PointCloud c = [] {
+const pointcloud::PointCloud& street_frame() {
+  static const pointcloud::PointCloud c = [] {
     const auto s = scenario("street_drive.yaml");
     return to_cloud(sim::Simulator(s, s.seed).frame(30, true).scan);
   }();
@@ -56,7 +56,7 @@ const io::PointCloud& street_frame() {
 
 // --- Detection per frame --------------------------------------------------------------
 
-void run_detect(benchmark::State& st, const io::PointCloud& c, const detect::DetectorConfig& cfg) {
+void run_detect(benchmark::State& st, const pointcloud::PointCloud& c, const detect::DetectorConfig& cfg) {
   detect::DetectTimings t;
   std::size_t n = 0;
   for (auto _ : st) {
@@ -96,7 +96,7 @@ BENCHMARK(BM_Detect_SimStreet)->Unit(benchmark::kMillisecond)->UseRealTime();
 // --- Ground filters on a sloped, kerbed synthetic road ------------------------------
 
 struct GroundScene {
-  io::PointCloud cloud;
+  pointcloud::PointCloud cloud;
   std::vector<std::uint8_t> is_ground;
 };
 
@@ -220,7 +220,7 @@ void BM_OdometryDrift_Sim(benchmark::State& st) {
   st.SetLabel(std::string(scenes[st.range(0)]) + ", " + odo_label(method));
   const auto s = scenario(scenes[st.range(0)]);
   const sim::Simulator sim(s, s.seed);
-  std::vector<io::PointCloud> clouds;
+  std::vector<pointcloud::PointCloud> clouds;
   std::vector<EgoPose> truth;
   for (int f = 0; f < sim.num_frames(); ++f) {
     const auto fr = sim.frame(f, true);

@@ -15,8 +15,8 @@ constexpr double kGroundZ = -1.73;
 
 // A 64-beam spinning LiDAR 1.73 m above a flat road inside a 40 m cylinder of "walls":
 // 64 x 1875 = 120,000 returns, like one HDL-64 frame.
-inline std::shared_ptr<io::PointCloud> synthetic_cloud() {
-  auto c = std::make_shared<io::PointCloud>();
+inline std::shared_ptr<pointcloud::PointCloud> synthetic_cloud() {
+  auto c = std::make_shared<pointcloud::PointCloud>();
   c->has_intensity = true;
   for (int beam = 0; beam < 64; ++beam) {
     const double elev = (-24.8 + 26.8 * beam / 63.0) * M_PI / 180.0;

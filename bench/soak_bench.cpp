@@ -5,7 +5,7 @@
 //   with time and peak resident memory (VmHWM, reset before each read).
 // Run: build/bench/soak_bench (MOT3D_SOAK_FRAMES overrides the frame count).
 #include "mot3d/io/kitti.hpp"
-#include "mot3d/io/pointcloud.hpp"
+#include "mot3d/pointcloud/pointcloud.hpp"
 #include "mot3d/tracker.hpp"
 
 #include <benchmark/benchmark.h>
@@ -148,22 +148,22 @@ void BM_Read200MBDetections(benchmark::State& state) {
 void BM_Read10MPointCloud(benchmark::State& state, bool pcd) {
   const std::string path = temp_path(pcd ? "_cloud.pcd" : "_cloud.bin");
   {
-    io::PointCloud c;
+    pointcloud::PointCloud c;
     c.reserve(10'000'000);
     std::mt19937 rng(5);
     std::uniform_real_distribution<float> u(-80, 80);
     for (int i = 0; i < 10'000'000; ++i) c.push_back(u(rng), u(rng), u(rng) / 20, 0.5f);
     if (pcd)
-      io::write_pcd(path, c, io::PcdEncoding::Binary);
+      pointcloud::write_pcd(path, c, pointcloud::PcdEncoding::Binary);
     else
-      io::write_kitti_bin(path, c);
+      pointcloud::write_kitti_bin(path, c);
   }
   std::size_t n = 0;
   double peak = 0;
   for (auto _ : state) {
     reset_peak();
     const double before = status_mb("VmRSS:");
-    n = io::read_point_cloud(path).size();
+    n = pointcloud::read_point_cloud(path).size();
     peak = status_mb("VmHWM:") - before;
   }
   state.counters["file_MB"] = std::filesystem::file_size(path) / 1e6;

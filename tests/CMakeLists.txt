@@ -30,6 +30,11 @@ if(MOT3D_WITH_POINTCLOUD)
                        nlohmann_json::nlohmann_json)
 endif()
 if(MOT3D_WITH_VIEWER)
+  # The scene layer alone: these tests must build and pass without VTK or GL.
+  mot3d_add_test_suite(scene mot3d_scene mot3d_io mot3d_core)
+  # Nothing of VTK or GL is linked by the scene layer itself, and no GL at all is loaded
+  # (PCL's own file readers pull in VTK's IO libraries, which draw nothing).
+  add_test(NAME scene.links_no_vtk COMMAND sh -c "readelf -d '$<TARGET_FILE:test_scene>' | grep NEEDED | grep -iE 'vtk|OSMesa|libGL|libEGL' && exit 1; ldd '$<TARGET_FILE:test_scene>' | grep -E 'OSMesa|libGL|libEGL|OpenGL2' && exit 1; exit 0")
   mot3d_add_test_suite(viewer mot3d_viewer mot3d_io mot3d_core)
   # Videos and PNGs are decoded back with FFmpeg's libraries (tests/viewer/media_util.cpp).
   target_link_libraries(test_viewer PRIVATE PkgConfig::MOT3D_FFMPEG)

@@ -1,5 +1,5 @@
 # Headless renderer: VTK 9 on an OSMesa (default) or EGL context that we create ourselves,
-# so no X server or DISPLAY is needed. See docs/readme-render.md ("How headless works").
+# so no X server or DISPLAY is needed. See docs/render.md ("How headless works").
 #
 # Targets
 #   mot3d_viewer_gl  OBJECT: the GL context + the glX* functions Debian's GLX-built GLEW calls.
@@ -65,22 +65,36 @@ foreach(_f ${_cmap_files})
 endforeach()
 configure_file(src/colormaps_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/colormaps_data.cpp @ONLY)
 
-add_library(mot3d_viewer STATIC
+# The scene layer: what is drawn (geometry, colours, labels, legend, HUD, event marks) as
+# plain data, and the frames' clouds read for drawing. No VTK, no GL: tested on its own
+# (tests/scene). Its headers live in scene/include and only there.
+add_library(mot3d_scene STATIC
   src/colormap.cpp ${CMAKE_CURRENT_BINARY_DIR}/colormaps_data.cpp
   src/style.cpp
   src/scene.cpp
   src/trajectories.cpp
+  src/events.cpp
+  src/cost_heatmap.cpp
+  src/sequence.cpp)
+add_library(mot3d::scene ALIAS mot3d_scene)
+target_include_directories(mot3d_scene PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/scene/include>
+                                              $<INSTALL_INTERFACE:include>
+                                       PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(mot3d_scene PUBLIC mot3d_pointcloud mot3d_io mot3d_core PRIVATE yaml-cpp $<BUILD_INTERFACE:mot3d_warnings>)
+set_target_properties(mot3d_scene PROPERTIES EXPORT_NAME scene)
+set_property(GLOBAL APPEND PROPERTY MOT3D_INSTALL_TARGETS mot3d_scene)
+set_property(GLOBAL APPEND PROPERTY MOT3D_INSTALL_INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/scene/include)
+
+# The VTK backend (renderer.cpp, chart.cpp: the only VTK translation units) and the media
+# writers (PNG, MP4, PDF finishing), the render job, plots and figures.
+add_library(mot3d_viewer STATIC
   src/png.cpp
   src/video.cpp
   src/ffmpeg_log.cpp
   src/temporary_file.cpp
-  src/sequence.cpp
   src/frame_sink.cpp
   src/render_job.cpp
-  src/nuscenes_sequence.cpp
   src/nuscenes_render.cpp
-  src/events.cpp
-  src/cost_heatmap.cpp
   src/debug_sheet.cpp
   src/plots.cpp
   src/figure.cpp
@@ -96,7 +110,7 @@ target_include_directories(mot3d_viewer PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT
 target_sources(mot3d_viewer INTERFACE $<TARGET_OBJECTS:mot3d_viewer_gl>)
 # GL libraries first, so that they precede VTK's libGL/libOpenGL on every link line.
 target_link_libraries(mot3d_viewer PUBLIC ${_gl_libs})
-target_link_libraries(mot3d_viewer PUBLIC mot3d_debug mot3d_pointcloud mot3d_io mot3d_core mot3d_viewer_gl_kind
+target_link_libraries(mot3d_viewer PUBLIC mot3d_scene mot3d_pointcloud mot3d_io mot3d_core mot3d_viewer_gl_kind
                       PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore
                       VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::RenderingAnnotation
                       VTK::RenderingContext2D VTK::RenderingContextOpenGL2 VTK::ChartsCore

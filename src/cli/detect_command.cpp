@@ -1,9 +1,10 @@
-// `mot3d detect`: options -> mot3d::pipeline::detect_sequence. Nothing else here.
+// `mot3d detect`: options -> mot3d::lidar::detect_sequence. Nothing else here.
 #include "commands.hpp"
 #include "detect_options.hpp"
 #include "progress.hpp"
 
-#include "mot3d/pipeline/lidar_run.hpp"
+#include "mot3d/io/sequence.hpp"
+#include "mot3d/lidar/run.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -19,18 +20,17 @@ struct DetectOptions {
 };
 
 void run(const DetectOptions& o) {
-  pipeline::DetectRequest rq;
+  lidar::DetectRequest rq;
   rq.points = o.points;
-  rq.output = o.output;
-  rq.sequence = o.sequence.empty() ? pipeline::sequence_name_for(o.points) : o.sequence;
+  rq.sequence = o.sequence.empty() ? io::cloud_sequence_name(o.points) : o.sequence;
   rq.detector = detect_file_config(o.config, o.preset).detector;
-  if (!o.calib.empty()) rq.calib = pipeline::read_calib_for(o.calib, rq.sequence);
+  if (!o.calib.empty()) rq.calib = io::read_calib_for(o.calib, rq.sequence);
   std::unique_ptr<Progress> bar;
   rq.progress = [&](const std::string& stage, int done, int total) {
     if (!bar) bar = std::make_unique<Progress>("mot3d " + stage, total, o.quiet);
     bar->update(done);
   };
-  const auto r = pipeline::detect_sequence(rq);
+  const auto r = lidar::detect_sequence(rq, o.output);
   if (o.quiet) return;
   std::vector<double> ms = r.detect_ms;
   std::sort(ms.begin(), ms.end());

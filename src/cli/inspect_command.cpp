@@ -8,6 +8,7 @@
 // Compiled twice: into the executable, and with MOT3D_HAVE_VIEWER into the visual plugin,
 // which runs `inspect --frame` (a debugging sheet; visual_commands.hpp).
 #ifdef MOT3D_HAVE_VIEWER
+#include "failure_marks.hpp"
 #include "mot3d/viewer/debug_sheet.hpp"
 #endif
 
@@ -60,7 +61,7 @@ void run(const InspectArgs& a) {
     sq.sequence = a.sequence;
     sq.frame = *a.frame;
     sq.context = a.context;
-    sq.failures = &report;
+    sq.failures = failure_marks(report);
     sq.output_dir = a.output;
     const std::string path = viewer::render_debug_sheet(sq);
     if (!a.quiet) std::cout << "debugging sheet: " << path << "\n";

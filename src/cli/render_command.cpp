@@ -4,6 +4,7 @@
 #include "arguments.hpp"
 #include "progress.hpp"
 
+#include "failure_marks.hpp"
 #include "mot3d/debug/failures.hpp"
 #include "mot3d/viewer/debug_sheet.hpp"
 #include "mot3d/io/output_run.hpp"
@@ -33,7 +34,7 @@ struct RenderOptions {
   double iou = 0.25;
   bool only_failures = false;
   std::optional<int> sheet, context;
-  std::optional<debug::FailureReport> failures;
+  std::vector<viewer::FailureMark> failures;
   // nuScenes (--results is the tracking submission there).
   std::string dataroot, version, scenes, states;
 };
@@ -71,8 +72,8 @@ void find_ground_truth_failures(RenderOptions& o) {
   rq.category = category_from_string(o.category);
   rq.iou = o.iou;
   if (!src.sequence.empty()) rq.sequences = {src.sequence};
-  o.failures = debug::find_failures(rq);
-  o.job.failures = &*o.failures;
+  o.failures = failure_marks(debug::find_failures(rq));
+  o.job.failures = o.failures;
 }
 
 void parse_size(const std::string& s, int& w, int& h) {
@@ -141,7 +142,7 @@ void run(RenderOptions& o) {
   check_format_options(o);
   parse_size(o.size, o.job.width, o.job.height);
   if (!o.view.empty()) o.job.view = viewer::view_mode_from_string(o.view);
-  if (!o.frames.empty()) viewer::parse_frame_range(o.frames, o.job.sources.first_frame, o.job.sources.last_frame);
+  if (!o.frames.empty()) io::parse_frame_range(o.frames, o.job.sources.first_frame, o.job.sources.last_frame);
   o.job.write_frames = !o.no_frames;
   if (o.pdf) o.job.vector_formats.insert(viewer::VectorFormat::Pdf);
   if (o.svg) o.job.vector_formats.insert(viewer::VectorFormat::Svg);
@@ -178,7 +179,7 @@ void run(RenderOptions& o) {
     rq.sequence = o.job.sources.sequence;
     rq.frame = *o.sheet;
     rq.context = o.context.value_or(1);
-    rq.failures = o.failures ? &*o.failures : nullptr;
+    rq.failures = o.failures;
     rq.output_dir = o.job.output_dir;
     if (o.size != "1280x720") parse_size(o.size, rq.width, rq.height);
     const std::string staged = viewer::render_debug_sheet(rq);

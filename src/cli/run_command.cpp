@@ -1,11 +1,12 @@
-// `mot3d run`: options -> mot3d::pipeline::run_lidar_sequence, with the renderer passed in
-// as a library call. Prints the progress and the summary; nothing else here.
+// `mot3d run`: options -> mot3d::lidar::run_sequence, with the renderer as its frame sink
+// (frames drawn from memory as they are tracked). Prints the progress and the summary.
 #include "commands.hpp"
 #include "detect_options.hpp"
 #include "progress.hpp"
 
 #include "mot3d/io/config_yaml.hpp"
-#include "mot3d/pipeline/lidar_run.hpp"
+#include "mot3d/io/output_run.hpp"
+#include "mot3d/lidar/run.hpp"
 
 #ifdef MOT3D_HAVE_VIEWER
 #include "mot3d/viewer/render_job.hpp"
@@ -24,11 +25,35 @@ struct RunOptions {
   bool no_render = false, quiet = false;
 };
 
+#ifdef MOT3D_HAVE_VIEWER
+// Frames and the video go into the run's staging folder (the video to --video when given,
+// staged beside it), so they appear with the other outputs or not at all.
+class RenderSink : public lidar::RunSink {
+ public:
+  RenderSink(const RunOptions& o, io::OutputRuns& video_runs) : o_(o), video_runs_(video_runs) {}
+  void begin(const io::Sequence& sequence, const std::string& staging) override {
+    viewer::RenderJob job;
+    job.output_dir = staging + "/render";
+    job.video = o_.video.empty() ? staging + "/video.mp4" : video_runs_.stage_file(o_.video);
+    job.fps = o_.frame_rate;
+    stream_ = std::make_unique<viewer::FrameStream>(job, sequence);
+  }
+  void frame(lidar::RunFrame&& f) override { stream_->push(f.frame, f.cloud.get()); }
+  void finish() override { stats_ = stream_->finish(); }
+  const viewer::RenderStats& stats() const { return stats_; }
+
+ private:
+  const RunOptions& o_;
+  io::OutputRuns& video_runs_;
+  std::unique_ptr<viewer::FrameStream> stream_;
+  viewer::RenderStats stats_;
+};
+#endif
+
 void run(const RunOptions& o) {
-  pipeline::RunRequest rq;
+  lidar::RunRequest rq;
   rq.points = o.points;
   rq.output = o.output;
-  rq.video = o.video;
   rq.calib = o.calib;
   rq.poses = o.poses;
   rq.sequence = o.sequence;
@@ -38,41 +63,36 @@ void run(const RunOptions& o) {
   if (!o.tracker_config.empty()) rq.tracker = io::load_tracker_config(o.tracker_config);
   rq.frame_rate = o.frame_rate;
   std::unique_ptr<Progress> bar;
-  std::string current;
-  rq.progress = [&](const std::string& stage, int done, int total) {
-    if (stage != current) bar = std::make_unique<Progress>("mot3d run: " + stage, total, o.quiet), current = stage;
+  rq.progress = [&](const std::string&, int done, int total) {
+    if (!bar) bar = std::make_unique<Progress>("mot3d run", total, o.quiet);
     bar->update(done);
   };
-  if (!o.no_render) {
+  io::OutputRuns video_runs;  // a --video outside OUTPUT
 #ifdef MOT3D_HAVE_VIEWER
-    rq.render = [&](const pipeline::RenderInputs& in) {
-      viewer::RenderJob job;
-      job.sources.points = in.points;
-      job.sources.tracks = in.states;
-      job.sources.detections = in.detections;
-      job.sources.calib = in.calib;
-      job.sources.poses = in.poses;
-      job.sources.sequence = in.sequence;
-      job.output_dir = in.output_dir;
-      job.video = in.video;
-      job.fps = o.frame_rate;
-      viewer::run_render(job, [&](int done, int total) { rq.progress("render", done, total); });
-    };
+  std::unique_ptr<RenderSink> sink;
+  if (!o.no_render) rq.sink = (sink = std::make_unique<RenderSink>(o, video_runs)).get();
 #else
-    if (!o.quiet) std::fprintf(stderr, "mot3d run: rendering skipped (built without the viewer)\n");
+  if (!o.no_render && !o.quiet) std::fprintf(stderr, "mot3d run: rendering skipped (built without the viewer)\n");
+  if (!o.video.empty()) throw std::invalid_argument("--video needs the renderer (configure with -DMOT3D_WITH_VIEWER=ON)");
 #endif
-  }
-  const pipeline::RunSummary s = pipeline::run_lidar_sequence(rq);
+  const lidar::RunSummary s = lidar::run_sequence(rq);
+  video_runs.commit_all();
   if (o.quiet) return;
   const double per_frame = s.frames ? static_cast<double>(s.detections[0] + s.detections[1] + s.detections[2]) / s.frames : 0;
   std::printf("mot3d run: sequence %s, %d frames, %.1f detections/frame (Car %zu, Pedestrian %zu, Cyclist %zu), "
               "%d tracks (%d longer than 1 s), %d frames with tracks\n",
               s.sequence.c_str(), s.frames, per_frame, s.detections[0], s.detections[1], s.detections[2], s.tracks,
               s.tracks_longer_than_1s, s.frames_with_tracks);
-  std::printf("  median per frame: detection %.1f ms, odometry %.1f ms\n", s.median_detect_ms, s.median_odometry_ms);
-  for (const auto& st : s.stages) std::printf("  %-16s %8.2f s\n", st.stage.c_str(), st.seconds);
-  std::printf("  -> %s (detection/ poses/ tracks/ states/%s)\n", o.output.c_str(),
-              s.video.empty() ? "" : (" render/, " + s.video).c_str());
+  std::printf("  median per frame: detection %.1f ms, odometry %.1f ms; whole run %.2f s\n", s.median_detect_ms,
+              s.median_odometry_ms, s.seconds);
+  std::string rendered;
+#ifdef MOT3D_HAVE_VIEWER
+  if (sink) {
+    rendered = " render/, " + (o.video.empty() ? o.output + "/video.mp4" : o.video);
+    std::printf("  render: median %.1f ms/frame (%s)\n", sink->stats().median_frame_ms, sink->stats().context.c_str());
+  }
+#endif
+  std::printf("  -> %s (detection/ poses/ tracks/ states/%s)\n", o.output.c_str(), rendered.c_str());
 }
 
 }  // namespace

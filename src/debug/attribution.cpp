@@ -1,5 +1,5 @@
 // Classifies the evaluator's per-frame marks and blames identity errors on a stage of
-// the association, following the rules of docs/readme-debug.md ("Stage attribution").
+// the association, following the rules of docs/debug.md ("Stage attribution").
 #include "mot3d/debug/attribution.hpp"
 
 #include "mot3d/eval/iou.hpp"

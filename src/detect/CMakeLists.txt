@@ -6,7 +6,7 @@ find_package(PCL 1.10 REQUIRED COMPONENTS common kdtree search filters sample_co
 mot3d_add_library(detect SOURCES detector.cpp box_fit.cpp classify.cpp ground.cpp ground_ransac.cpp
                   ground_morphological.cpp cluster.cpp odometry.cpp PUBLIC mot3d_pointcloud)
 set(_pcl_inc ${PCL_INCLUDE_DIRS})
-list(REMOVE_ITEM _pcl_inc /usr/include)  # see src/io/pointcloud/CMakeLists.txt
+list(REMOVE_ITEM _pcl_inc /usr/include)  # see src/pointcloud/CMakeLists.txt
 target_include_directories(mot3d_detect PRIVATE ${_pcl_inc})
 target_compile_definitions(mot3d_detect PRIVATE DISABLE_PCAP DISABLE_PNG)
 target_link_libraries(mot3d_detect PRIVATE

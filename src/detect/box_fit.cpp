@@ -13,7 +13,7 @@ namespace mot3d::detect {
 
 using P2 = Eigen::Vector2d;
 
-ClusterBox fit_box(const io::PointCloud& cloud, const std::vector<int>& indices, double ground_margin_m) {
+ClusterBox fit_box(const pointcloud::PointCloud& cloud, const std::vector<int>& indices, double ground_margin_m) {
   ClusterBox out;
   out.points = static_cast<int>(indices.size());
   if (indices.empty()) return out;

@@ -120,7 +120,7 @@ NeighbourLists neighbour_lists(const Tree& tree, const std::vector<float>& xyz, 
   return all;
 }
 
-std::vector<std::vector<int>> conditional_clusters(const io::PointCloud& cloud, const ClusterConfig& cfg) {
+std::vector<std::vector<int>> conditional_clusters(const pointcloud::PointCloud& cloud, const ClusterConfig& cfg) {
   const int n = static_cast<int>(cloud.size());
   std::vector<float> xyz(3 * static_cast<std::size_t>(n)), range(static_cast<std::size_t>(n));  // metres
   for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i) {
@@ -208,7 +208,7 @@ std::vector<std::vector<int>> conditional_clusters(const io::PointCloud& cloud, 
 
 }  // namespace
 
-std::vector<std::vector<int>> cluster_points(const io::PointCloud& cloud, const ClusterConfig& cfg) {
+std::vector<std::vector<int>> cluster_points(const pointcloud::PointCloud& cloud, const ClusterConfig& cfg) {
   std::vector<std::vector<int>> out;
   if (static_cast<int>(cloud.size()) < cfg.min_points) return out;
   if (cfg.method == ClusterMethod::Conditional) return conditional_clusters(cloud, cfg);

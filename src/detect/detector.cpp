@@ -13,26 +13,26 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
-io::PointCloud preprocess(const io::PointCloud& cloud, const DetectorConfig& cfg) {
-  io::CropBox box;
+pointcloud::PointCloud preprocess(const pointcloud::PointCloud& cloud, const DetectorConfig& cfg) {
+  pointcloud::CropBox box;
   box.min_range_m = static_cast<float>(cfg.crop.min_range_m);
   box.max_range_m = static_cast<float>(cfg.crop.max_range_m);
   box.min_z_m = static_cast<float>(cfg.crop.min_z_m);
   box.max_z_m = static_cast<float>(cfg.crop.max_z_m);
-  return io::voxel_downsample(io::crop(cloud, box), static_cast<float>(cfg.voxel_leaf_m));
+  return pointcloud::voxel_downsample(pointcloud::crop(cloud, box), static_cast<float>(cfg.voxel_leaf_m));
 }
 
-std::vector<Detection> detect(const io::PointCloud& cloud, const DetectorConfig& cfg, DetectTimings* timings) {
+std::vector<Detection> detect(const pointcloud::PointCloud& cloud, const DetectorConfig& cfg, DetectTimings* timings) {
   DetectTimings t;
   t.input_points = cloud.size();
   auto t0 = std::chrono::steady_clock::now();
-  const io::PointCloud kept = preprocess(cloud, cfg);
+  const pointcloud::PointCloud kept = preprocess(cloud, cfg);
   t.preprocess_ms = ms_since(t0);
   t.kept_points = kept.size();
 
   t0 = std::chrono::steady_clock::now();
   const std::vector<std::uint8_t> ground = classify_ground(kept, cfg.ground);
-  io::PointCloud obstacles;
+  pointcloud::PointCloud obstacles;
   obstacles.reserve(kept.size());
   for (std::size_t i = 0; i < kept.size(); ++i)
     if (!ground[i]) obstacles.push_back(kept.x[i], kept.y[i], kept.z[i], kept.intensity[i]);

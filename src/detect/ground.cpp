@@ -4,7 +4,7 @@
 
 namespace mot3d::detect {
 
-std::vector<std::uint8_t> classify_ground(const io::PointCloud& cloud, const GroundConfig& cfg) {
+std::vector<std::uint8_t> classify_ground(const pointcloud::PointCloud& cloud, const GroundConfig& cfg) {
   if (cloud.empty()) return {};
   return cfg.method == GroundMethod::Morphological ? ground_morphological(cloud, cfg)
                                                    : ground_ransac_bands(cloud, cfg);

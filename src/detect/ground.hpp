@@ -2,8 +2,8 @@
 // bench/detect_bench.cpp; docs/detect.md says which one is the default and why).
 #pragma once
 
-#include "mot3d/detect/config.hpp"
-#include "mot3d/io/pointcloud.hpp"
+#include "mot3d/detect_config.hpp"
+#include "mot3d/pointcloud/pointcloud.hpp"
 
 #include <cstdint>
 #include <vector>
@@ -12,8 +12,8 @@ namespace mot3d::detect {
 
 /// RANSAC plane (pcl::SACSegmentation, plane perpendicular to z within max_slope) per
 /// azimuth sector and range band, grown outwards from the band around the sensor.
-std::vector<std::uint8_t> ground_ransac_bands(const io::PointCloud& cloud, const GroundConfig& cfg);
+std::vector<std::uint8_t> ground_ransac_bands(const pointcloud::PointCloud& cloud, const GroundConfig& cfg);
 /// pcl::ProgressiveMorphologicalFilter on the whole cloud.
-std::vector<std::uint8_t> ground_morphological(const io::PointCloud& cloud, const GroundConfig& cfg);
+std::vector<std::uint8_t> ground_morphological(const pointcloud::PointCloud& cloud, const GroundConfig& cfg);
 
 }  // namespace mot3d::detect

@@ -7,7 +7,7 @@
 
 namespace mot3d::detect {
 
-std::vector<std::uint8_t> ground_morphological(const io::PointCloud& cloud, const GroundConfig& cfg) {
+std::vector<std::uint8_t> ground_morphological(const pointcloud::PointCloud& cloud, const GroundConfig& cfg) {
   std::vector<std::uint8_t> ground(cloud.size(), 0);
   pcl::ProgressiveMorphologicalFilter<pcl::PointXYZ> pmf;
   pmf.setInputCloud(to_pcl(cloud));

@@ -29,7 +29,7 @@ struct Plane {
 
 }  // namespace
 
-std::vector<std::uint8_t> ground_ransac_bands(const io::PointCloud& cloud, const GroundConfig& cfg) {
+std::vector<std::uint8_t> ground_ransac_bands(const pointcloud::PointCloud& cloud, const GroundConfig& cfg) {
   const std::size_t n = cloud.size();
   std::vector<std::uint8_t> ground(n, 0);
   const int sectors = cfg.sectors;

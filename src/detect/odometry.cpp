@@ -15,11 +15,11 @@ namespace mot3d::detect {
 
 namespace {
 
-pcl::PointCloud<pcl::PointXYZ>::Ptr prepare(const io::PointCloud& scan, const OdometryConfig& cfg) {
-  io::CropBox box;
+pcl::PointCloud<pcl::PointXYZ>::Ptr prepare(const pointcloud::PointCloud& scan, const OdometryConfig& cfg) {
+  pointcloud::CropBox box;
   box.min_range_m = static_cast<float>(cfg.min_range_m);
   box.max_range_m = static_cast<float>(cfg.max_range_m);
-  return to_pcl(io::voxel_downsample(io::crop(scan, box), static_cast<float>(cfg.voxel_leaf_m)));
+  return to_pcl(pointcloud::voxel_downsample(pointcloud::crop(scan, box), static_cast<float>(cfg.voxel_leaf_m)));
 }
 
 constexpr std::size_t kMinPoints = 50;  // fewer: registration is not attempted
@@ -107,7 +107,7 @@ struct LidarOdometry::Impl {
 LidarOdometry::LidarOdometry(const OdometryConfig& cfg) : cfg_(cfg), impl_(std::make_unique<Impl>(cfg)) { validate(cfg_); }
 LidarOdometry::~LidarOdometry() = default;
 
-Eigen::Isometry3d LidarOdometry::add_scan(const io::PointCloud& scan) {
+Eigen::Isometry3d LidarOdometry::add_scan(const pointcloud::PointCloud& scan) {
   auto current = prepare(scan, cfg_);
   if (scans_++ == 0) {
     impl_->registration.set_target(current);
@@ -133,7 +133,7 @@ Eigen::Isometry3d LidarOdometry::add_scan(const io::PointCloud& scan) {
   return pose_;
 }
 
-Eigen::Isometry3d LidarOdometry::register_scans(const io::PointCloud& target, const io::PointCloud& source,
+Eigen::Isometry3d LidarOdometry::register_scans(const pointcloud::PointCloud& target, const pointcloud::PointCloud& source,
                                                 const Eigen::Isometry3d& guess, const OdometryConfig& cfg,
                                                 bool* converged) {
   validate(cfg);

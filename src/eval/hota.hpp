@@ -1,5 +1,5 @@
 // HOTA (Luiten et al., IJCV 2020) with 3D IoU as the similarity, computed like
-// TrackEval's HOTA class; see docs/readme-eval.md for the exact definition.
+// TrackEval's HOTA class; see docs/eval.md for the exact definition.
 #pragma once
 
 #include "prepared.hpp"

@@ -263,6 +263,12 @@ std::string format_kitti_detection(const KittiDetection& d) {
                      c.l, c.x, c.y, c.z, c.ry, observation_angle(c));
 }
 
+KittiDetection as_written(const KittiDetection& d) {
+  const auto back = parse_kitti_detections(format_kitti_detection(d), "as_written");
+  if (back.size() != 1) throw std::logic_error("as_written: detection not formatted as one line");
+  return back.front();
+}
+
 void write_kitti_detections(const std::string& path, const std::vector<KittiDetection>& detections) {
   AtomicFile f(path);
   for (const auto& d : detections) f.stream() << format_kitti_detection(d) << '\n';

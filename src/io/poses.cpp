@@ -6,6 +6,7 @@
 #include "text_fields.hpp"
 
 #include <cstdio>
+#include <stdexcept>
 
 namespace mot3d::io {
 
@@ -36,13 +37,27 @@ std::map<int, StampedPose> read_poses(const std::string& path) {
   return out;
 }
 
+namespace {
+
+// The one line format, shared by the writer and as_written.
+constexpr const char* kPoseFields = "%.6f %.6f %.6f %.6f %.8f";
+
+}  // namespace
+
 void write_poses(const std::string& path, const std::map<int, StampedPose>& poses) {
   AtomicFile f(path);
   f.stream() << "# frame time_s x_m y_m z_m yaw_rad (world <- ego)\n";
   for (const auto& [frame, p] : poses)
-    f.stream() << format_text("%d %.6f %.6f %.6f %.6f %.8f\n", frame, p.time, p.pose.x, p.pose.y, p.pose.z,
-                              p.pose.yaw);
+    f.stream() << frame << ' ' << format_text(kPoseFields, p.time, p.pose.x, p.pose.y, p.pose.z, p.pose.yaw) << '\n';
   f.commit();
+}
+
+StampedPose as_written(const StampedPose& p) {
+  const std::string text = format_text(kPoseFields, p.time, p.pose.x, p.pose.y, p.pose.z, p.pose.yaw);
+  StampedPose q;
+  if (std::sscanf(text.c_str(), "%lf %lf %lf %lf %lf", &q.time, &q.pose.x, &q.pose.y, &q.pose.z, &q.pose.yaw) != 5)
+    throw std::logic_error("as_written: pose not formatted");
+  return q;
 }
 
 }  // namespace mot3d::io

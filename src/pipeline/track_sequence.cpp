@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <set>
 #include <stdexcept>
+#include <utility>
 
 namespace mot3d::pipeline {
 
@@ -27,34 +28,64 @@ void validate_sequence_input(const SequenceInput& in) {
   }
 }
 
+SequenceStepper::SequenceStepper(Tracker& tracker, std::optional<io::KittiCalib> calib)
+    : tracker_(tracker), calib_(std::move(calib)) {
+  tracker_.reset();
+}
+
+const FrameResult* SequenceStepper::step(int frame, double time, const std::vector<io::KittiDetection>& detections,
+                                         const std::optional<EgoPose>& pose, FrameTrace* trace) {
+  if (!trace && tracker_.size() == 0 && detections.empty()) {
+    // Nothing alive and nothing seen: stepping changes nothing. A trace keeps every frame
+    // (the debugging tools read it frame by frame).
+    ++out_.frames;
+    return nullptr;
+  }
+  dets_.clear();
+  for (const auto& d : detections) dets_.push_back(d.detection);
+  result_ = tracker_.step(frame, time, dets_, pose, trace);
+  const ImageBoxSource image_box = tracker_.config().output.image_box;
+  const bool detection_box = tracker_.config().output.box == ReportedBox::Detection;
+  for (const TrackReport& t : result_.tracks) {
+    if (!t.reported) continue;
+    io::KittiObject o;
+    o.frame = frame;
+    o.track_id = static_cast<int>(t.id);
+    o.type = to_string(t.category);
+    const bool use_det = detection_box && t.detection_index >= 0;
+    o.box = io::ground_to_camera(use_det ? dets_[static_cast<std::size_t>(t.detection_index)].box : t.box);
+    o.alpha = io::observation_angle(o.box);
+    if (image_box == ImageBoxSource::Projection) {
+      if (calib_)
+        if (auto b = io::seed_code_image_box(o.box, *calib_)) o.image_box = *b;
+    } else if (t.detection_index >= 0 && detections[static_cast<std::size_t>(t.detection_index)].detection.image_box) {
+      o.image_box = *detections[static_cast<std::size_t>(t.detection_index)].detection.image_box;
+    } else if (calib_) {
+      if (auto b = io::project_to_image(o.box, *calib_)) o.image_box = *b;
+    }
+    o.score = t.score;
+    ids_.insert(t.id);
+    out_.results.push_back(std::move(o));
+  }
+  ++out_.frames;
+  out_.tracks = static_cast<int>(ids_.size());
+  return &result_;
+}
+
 SequenceOutput track_sequence(
     Tracker& tracker, const SequenceInput& in,
     const std::function<void(const FrameResult&, const std::vector<Detection>&)>& on_frame,
     const std::function<void(const FrameTrace&)>& on_trace) {
   FrameTrace trace;
-  tracker.reset();
-  SequenceOutput out;
-  std::set<std::int64_t> ids;
+  SequenceStepper stepper(tracker, in.calib);
   std::size_t next = 0;
-  std::vector<Detection> dets;
-  std::vector<const io::KittiDetection*> raw;
-  const ImageBoxSource image_box = tracker.config().output.image_box;
-  const bool detection_box = tracker.config().output.box == ReportedBox::Detection;
+  std::vector<io::KittiDetection> frame_dets;
   for (int frame = 0; frame < in.num_frames; ++frame) {
-    if (!on_trace && tracker.size() == 0 && (next == in.detections.size() || in.detections[next].frame > frame)) {
-      // Nothing alive and nothing seen: jump to the next frame with detections. A trace
-      // keeps every frame (the debugging tools read it frame by frame), bounded by the cap.
-      const int to = next == in.detections.size() ? in.num_frames : std::min(in.detections[next].frame, in.num_frames);
-      out.frames += to - frame;
-      frame = to;
-      if (frame >= in.num_frames) break;
-    }
-    dets.clear();
-    raw.clear();
-    while (next < in.detections.size() && in.detections[next].frame == frame) {
-      dets.push_back(in.detections[next].detection);
-      raw.push_back(&in.detections[next]);
-      ++next;
+    frame_dets.clear();
+    while (next < in.detections.size() && in.detections[next].frame == frame) frame_dets.push_back(in.detections[next++]);
+    if (!on_trace && tracker.size() == 0 && frame_dets.empty()) {
+      stepper.step(frame, 0, frame_dets, std::nullopt, nullptr);  // skipped: no pose needed
+      continue;
     }
     double time = frame / in.frame_rate;
     std::optional<EgoPose> pose;
@@ -65,37 +96,14 @@ SequenceOutput track_sequence(
       time = it->second.time;
       pose = it->second.pose;
     }
-    const FrameResult r = tracker.step(frame, time, dets, pose, on_trace ? &trace : nullptr);
-    if (on_frame) on_frame(r, dets);
+    const FrameResult* r = stepper.step(frame, time, frame_dets, pose, on_trace ? &trace : nullptr);
+    if (on_frame) on_frame(*r, stepper.detections());
     if (on_trace) on_trace(trace);
-    for (const TrackReport& t : r.tracks) {
-      if (!t.reported) continue;
-      io::KittiObject o;
-      o.frame = frame;
-      o.track_id = static_cast<int>(t.id);
-      o.type = to_string(t.category);
-      const bool use_det = detection_box && t.detection_index >= 0;
-      o.box = io::ground_to_camera(use_det ? dets[static_cast<std::size_t>(t.detection_index)].box : t.box);
-      o.alpha = io::observation_angle(o.box);
-      if (image_box == ImageBoxSource::Projection) {
-        if (in.calib)
-          if (auto b = io::seed_code_image_box(o.box, *in.calib)) o.image_box = *b;
-      } else if (t.detection_index >= 0 && raw[static_cast<std::size_t>(t.detection_index)]->detection.image_box) {
-        o.image_box = *raw[static_cast<std::size_t>(t.detection_index)]->detection.image_box;
-      } else if (in.calib) {
-        if (auto b = io::project_to_image(o.box, *in.calib)) o.image_box = *b;
-      }
-      o.score = t.score;
-      ids.insert(t.id);
-      out.results.push_back(std::move(o));
-    }
-    ++out.frames;
   }
   if (next < in.detections.size())
     throw std::runtime_error("sequence " + in.name + ": detections beyond the last frame (" +
                              std::to_string(in.detections[next].frame) + ")");
-  out.tracks = static_cast<int>(ids.size());
-  return out;
+  return stepper.take_output();
 }
 
 }  // namespace mot3d::pipeline

@@ -11,8 +11,8 @@
 namespace mot3d::detect {
 namespace {
 
-io::PointCloud to_cloud(const sim::Scan& scan) {
-  io::PointCloud c;
+pointcloud::PointCloud to_cloud(const sim::Scan& scan) {
+  pointcloud::PointCloud c;
   c.reserve(scan.points.size() / 4);
   for (std::size_t i = 0; i + 3 < scan.points.size(); i += 4)
     c.push_back(scan.points[i], scan.points[i + 1], scan.points[i + 2], scan.points[i + 3]);

@@ -30,10 +30,10 @@ struct Street {
       boxes.push_back({x + 2, x + 2.2, -7, -6.8, -1.73, 3});
     }
   }
-  io::PointCloud sample(const Eigen::Isometry3d& sensor, std::uint32_t seed) const {
+  pointcloud::PointCloud sample(const Eigen::Isometry3d& sensor, std::uint32_t seed) const {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> u(0, 1);
-    io::PointCloud c;
+    pointcloud::PointCloud c;
     const Eigen::Isometry3d inv = sensor.inverse();
     auto add = [&](double x, double y, double z) {
       const Eigen::Vector3d p = inv * Eigen::Vector3d(x, y, z);
@@ -75,7 +75,7 @@ void expect_recovered(const Eigen::Isometry3d& got, const Eigen::Isometry3d& tru
 TEST(Odometry, RecoversAKnownRigidMotion) {
   const Street street;
   const Eigen::Isometry3d truth = motion(1.0, 0.1, 2.0);  // 10 m/s, turning 20 deg/s at 10 Hz
-  const io::PointCloud a = street.sample(Eigen::Isometry3d::Identity(), 1), b = street.sample(truth, 2);
+  const pointcloud::PointCloud a = street.sample(Eigen::Isometry3d::Identity(), 1), b = street.sample(truth, 2);
   for (OdometryMethod m : {OdometryMethod::Ndt, OdometryMethod::Gicp}) {
     OdometryConfig cfg;
     cfg.method = m;
@@ -114,7 +114,7 @@ TEST(Odometry, AStandingSensorAccumulatesNoDrift) {
   LidarOdometry odo{OdometryConfig{}};
   Eigen::Isometry3d got = Eigen::Isometry3d::Identity();
   for (int k = 0; k < 25; ++k) {
-    io::PointCloud c = street.sample(Eigen::Isometry3d::Identity(), 100 + static_cast<std::uint32_t>(k));
+    pointcloud::PointCloud c = street.sample(Eigen::Isometry3d::Identity(), 100 + static_cast<std::uint32_t>(k));
     const float x0 = -20.0f + 1.0f * static_cast<float>(k);  // a 4.4 m car at 10 m/s, 3 m to the left
     for (float s = 0; s <= 4.4f; s += 0.05f)
       for (float z = -1.6f; z <= -0.3f; z += 0.05f) {
@@ -146,13 +146,13 @@ TEST(Odometry, KeyframesFollowAMovingSensor) {
 
 TEST(Odometry, TooFewPointsKeepsThePrediction) {
   LidarOdometry odo{OdometryConfig{}};
-  io::PointCloud few;
+  pointcloud::PointCloud few;
   few.push_back(5, 0, 0, 0);
   odo.add_scan(few);
   const Eigen::Isometry3d p = odo.add_scan(few);
   EXPECT_FALSE(odo.last_converged());
   EXPECT_TRUE(p.isApprox(Eigen::Isometry3d::Identity()));
-  EXPECT_TRUE(odo.add_scan(io::PointCloud{}).isApprox(Eigen::Isometry3d::Identity()));
+  EXPECT_TRUE(odo.add_scan(pointcloud::PointCloud{}).isApprox(Eigen::Isometry3d::Identity()));
 
   // The first usable scan becomes the keyframe: registration starts there.
   const Street street;

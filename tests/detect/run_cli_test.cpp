@@ -1,7 +1,7 @@
 // `mot3d simulate` (its point clouds) -> `mot3d run` -> `mot3d eval` against the labels,
 // and `mot3d detect` on bad input. Uses the built binary.
 #include "mot3d/io/kitti.hpp"
-#include "mot3d/io/pointcloud.hpp"
+#include "mot3d/pointcloud/pointcloud.hpp"
 #include "mot3d/io/poses.hpp"
 #include "run_binary.hpp"
 #include "shared_data.hpp"
@@ -46,7 +46,7 @@ TEST(RunCli, SimulatedSceneTrackedFromItsPointCloudsOnly) {
   for (const char* f : {"detection/det_Car/0000.txt", "detection/det_Pedestrian/0000.txt",
                         "detection/det_Cyclist/0000.txt", "poses/0000.txt", "tracks/0000.txt", "states/0000.jsonl"})
     EXPECT_TRUE(fs::exists(dir + "/out/" + f)) << f;
-  EXPECT_NE(log.find("detect+odometry"), std::string::npos);
+  EXPECT_NE(log.find("whole run"), std::string::npos);
 
   // One estimated pose per frame (its accuracy: the braking-ego test below).
   const auto truth = io::read_poses(dir + "/data/poses/0000.txt"), est = io::read_poses(dir + "/out/poses/0000.txt");
@@ -80,13 +80,80 @@ TEST(RunCli, OdometryFollowsABrakingEgoWithin30cm) {
   fs::remove_all(dir);
 }
 
+// `mot3d run` keeps its data in memory (each cloud read once, by the detector) and writes
+// the files on the side: they, and the rendered frames, must be what the separate commands
+// make from them. 25 frames: more than the 20 the renderer holds back for the ground height.
+TEST(RunCli, SameFilesAsDetectThenTrackThenRender) {
+  const std::string dir = test::temp_dir("run_same");
+  ASSERT_EQ(run_mot3d("simulate --output '" + dir + "/data' --quiet", dir + "/sim.log"), 0) << slurp(dir + "/sim.log");
+  const std::string clouds = dir + "/clouds/0000", calib = dir + "/data/calib";
+  fs::create_directories(clouds);
+  for (int f = 0; f < 25; ++f) {
+    char name[16];
+    std::snprintf(name, sizeof name, "%06d.bin", f);
+    fs::copy_file(dir + "/data/velodyne/0000/" + name, clouds + "/" + name);
+  }
+  const std::string run = dir + "/run", sep = dir + "/sep";
+  ASSERT_EQ(run_mot3d("run --points '" + clouds + "' --calib '" + calib + "' --output '" + run + "' --quiet", dir + "/run.log"), 0)
+      << slurp(dir + "/run.log");
+  ASSERT_EQ(run_mot3d("detect --points '" + clouds + "' --calib '" + calib + "' --output '" + sep + "/detection' --quiet",
+                      dir + "/detect.log"),
+            0)
+      << slurp(dir + "/detect.log");
+  ASSERT_EQ(run_mot3d("track --detections '" + sep + "/detection' --calib '" + calib + "' --poses '" + run +
+                          "/poses' --output '" + sep + "/tracks' --export-states '" + sep + "/states' --quiet",
+                      dir + "/track.log"),
+            0)
+      << slurp(dir + "/track.log");
+  ASSERT_EQ(run_mot3d("render --points '" + clouds + "' --tracks '" + sep + "/states' --detections '" + sep +
+                          "/detection' --calib '" + calib + "' --poses '" + run + "/poses' --output '" + sep +
+                          "/render' --quiet",
+                      dir + "/render.log"),
+            0)
+      << slurp(dir + "/render.log");
+  for (const char* f : {"detection/det_Car/0000.txt", "detection/det_Pedestrian/0000.txt", "detection/det_Cyclist/0000.txt",
+                        "tracks/0000.txt", "states/0000.jsonl"}) {
+    ASSERT_TRUE(fs::exists(run + "/" + f)) << f;
+    EXPECT_EQ(slurp(run + "/" + f), slurp(sep + "/" + f)) << f;
+  }
+  EXPECT_FALSE(slurp(run + "/tracks/0000.txt").empty()) << "something was tracked";
+  EXPECT_TRUE(fs::exists(run + "/video.mp4"));
+  int frames = 0;
+  for (const auto& e : fs::directory_iterator(sep + "/render/frames")) {
+    const std::string name = e.path().filename().string();
+    EXPECT_EQ(slurp(run + "/render/frames/" + name), slurp(e.path().string())) << name;
+    ++frames;
+  }
+  EXPECT_EQ(frames, 25);
+  fs::remove_all(dir);
+}
+
+TEST(RunCli, BadCloudMidRunLeavesNothingUnderAFinalName) {
+  const std::string dir = test::temp_dir("run_bad");
+  fs::create_directories(dir + "/clouds");
+  pointcloud::PointCloud c;
+  for (int i = 0; i < 1000; ++i) c.push_back(5.0f + 0.01f * i, 1, -1, 0);
+  for (int f = 0; f < 3; ++f)
+    pointcloud::write_pcd(dir + "/clouds/00000" + std::to_string(f) + ".pcd", c, pointcloud::PcdEncoding::Binary);
+  const std::string bytes = slurp(dir + "/clouds/000002.pcd");
+  std::ofstream(dir + "/clouds/000002.pcd", std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() - 100);
+  EXPECT_EQ(run_mot3d("run --points '" + dir + "/clouds' --output '" + dir + "/out'", dir + "/log"), 1);
+  const std::string log = slurp(dir + "/log");
+  EXPECT_NE(log.find(dir + "/clouds/000002.pcd:"), std::string::npos) << log;
+  int left = 0;
+  if (fs::exists(dir + "/out"))
+    for (const auto& e : fs::recursive_directory_iterator(dir + "/out")) left += e.is_regular_file();
+  EXPECT_EQ(left, 0) << "frames 0-1 were tracked and drawn, but nothing may be left";
+  fs::remove_all(dir);
+}
+
 TEST(RunCli, TruncatedCloudStopsWithItsNameAndWritesNothing) {
   const std::string dir = test::temp_dir("detect_bad");
   fs::create_directories(dir + "/clouds");
-  io::PointCloud c;
+  pointcloud::PointCloud c;
   for (int i = 0; i < 1000; ++i) c.push_back(5.0f + 0.01f * i, 1, -1, 0);
-  io::write_pcd(dir + "/clouds/000000.pcd", c, io::PcdEncoding::Binary);
-  io::write_pcd(dir + "/clouds/000001.pcd", c, io::PcdEncoding::Binary);
+  pointcloud::write_pcd(dir + "/clouds/000000.pcd", c, pointcloud::PcdEncoding::Binary);
+  pointcloud::write_pcd(dir + "/clouds/000001.pcd", c, pointcloud::PcdEncoding::Binary);
   const std::string bytes = slurp(dir + "/clouds/000001.pcd");
   std::ofstream(dir + "/clouds/000001.pcd", std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() - 100);
   EXPECT_EQ(run_mot3d("detect --points '" + dir + "/clouds' --output '" + dir + "/det'", dir + "/log"), 1);
@@ -99,7 +166,7 @@ TEST(RunCli, TruncatedCloudStopsWithItsNameAndWritesNothing) {
 TEST(RunCli, EmptyAndAllGroundCloudsGiveEmptyFramesAndGoOn) {
   const std::string dir = test::temp_dir("detect_empty");
   fs::create_directories(dir + "/0007");
-  io::PointCloud ground, car;
+  pointcloud::PointCloud ground, car;
   for (float x = -30; x <= 30; x += 0.25f)
     for (float y = -30; y <= 30; y += 0.25f) ground.push_back(x, y, -1.73f, 0.1f);
   car = ground;
@@ -108,9 +175,9 @@ TEST(RunCli, EmptyAndAllGroundCloudsGiveEmptyFramesAndGoOn) {
       car.push_back(10.0f + s, 3.0f, z, 0.5f);
       if (s <= 1.8f) car.push_back(10.0f, 3.0f + s, z, 0.5f);
     }
-  io::write_pcd(dir + "/0007/000000.pcd", io::PointCloud{}, io::PcdEncoding::Binary);  // a cloud with no point
-  io::write_kitti_bin(dir + "/0007/000001.bin", ground);
-  io::write_kitti_bin(dir + "/0007/000002.bin", car);
+  pointcloud::write_pcd(dir + "/0007/000000.pcd", pointcloud::PointCloud{}, pointcloud::PcdEncoding::Binary);  // a cloud with no point
+  pointcloud::write_kitti_bin(dir + "/0007/000001.bin", ground);
+  pointcloud::write_kitti_bin(dir + "/0007/000002.bin", car);
   ASSERT_EQ(run_mot3d("detect --points '" + dir + "/0007' --output '" + dir + "/det'", dir + "/log"), 0) << slurp(dir + "/log");
   const auto dets = io::read_kitti_detections(dir + "/det/det_Car/0007.txt");  // sequence from the folder name
   ASSERT_EQ(dets.size(), 1u) << slurp(dir + "/log");

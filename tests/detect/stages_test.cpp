@@ -25,10 +25,10 @@ double axis_error_deg(double a, double b) {
   return std::min(d, kPi - d) / kDeg;
 }
 
-io::PointCloud non_ground(const io::PointCloud& c, const DetectorConfig& cfg) {
-  const io::PointCloud kept = preprocess(c, cfg);
+pointcloud::PointCloud non_ground(const pointcloud::PointCloud& c, const DetectorConfig& cfg) {
+  const pointcloud::PointCloud kept = preprocess(c, cfg);
   const auto g = classify_ground(kept, cfg.ground);
-  io::PointCloud out;
+  pointcloud::PointCloud out;
   for (std::size_t i = 0; i < kept.size(); ++i)
     if (!g[i]) out.push_back(kept.x[i], kept.y[i], kept.z[i], kept.intensity[i]);
   return out;
@@ -48,7 +48,7 @@ TEST(DetectStages, LongClustersAcrossASmallGapMergeShortOnesDoNot) {
   // Two upright strips at 10 m (tol 0.14 m) with a 0.17 m gap between their ends (within
   // tol + merge_gap_m = 0.19 m).
   auto strips = [](double length) {
-    io::PointCloud c;
+    pointcloud::PointCloud c;
     for (double s = 0; s <= length + 1e-9; s += 0.05)
       for (double z = -1.5; z <= 0; z += 0.05) {
         c.push_back(10, static_cast<float>(-0.085 - s), static_cast<float>(z), 0.5);
@@ -68,10 +68,10 @@ TEST(DetectStages, LongClustersAcrossASmallGapMergeShortOnesDoNot) {
 void expect_one_car_with_heading(const std::vector<double>& headings_deg) {
   const DetectorConfig cfg = detector_preset_64();
   for (double yaw_deg : headings_deg) {
-    io::PointCloud c;
+    pointcloud::PointCloud c;
     test::add_ground(c, 30, 0.2, flat);
     test::add_visible_box(c, 12, 4, kGroundZ, 4.2, 1.8, 1.5, yaw_deg * kDeg, 0.05);
-    const io::PointCloud obst = non_ground(c, cfg);
+    const pointcloud::PointCloud obst = non_ground(c, cfg);
     const auto clusters = cluster_points(obst, cfg.cluster);
     ASSERT_EQ(clusters.size(), 1u) << "yaw " << yaw_deg;
     const ClusterBox b = fit_box(obst, clusters[0], cfg.ground.distance_threshold_m);
@@ -90,8 +90,8 @@ void expect_one_car_with_heading(const std::vector<double>& headings_deg) {
 }
 
 // Two people side by side, shoulders 0.45 m wide, centres 0.6 m apart (0.15 m gap).
-io::PointCloud two_people(double range) {
-  io::PointCloud c;
+pointcloud::PointCloud two_people(double range) {
+  pointcloud::PointCloud c;
   test::add_ground(c, range + 5, 0.2, flat);
   test::add_visible_box(c, range, -0.3, kGroundZ, 0.3, 0.45, 1.75, 0, 0.04);
   test::add_visible_box(c, range, 0.3, kGroundZ, 0.3, 0.45, 1.75, 0, 0.04);
@@ -102,7 +102,7 @@ TEST(DetectStages, TwoPeopleSixtyCentimetresApartAreTwoClusters) {
   const DetectorConfig cfg = detector_preset_64();
   ASSERT_EQ(cfg.cluster.method, ClusterMethod::Conditional);
   for (double range : {5.0, 8.0, 10.0}) {
-    const io::PointCloud obst = non_ground(two_people(range), cfg);
+    const pointcloud::PointCloud obst = non_ground(two_people(range), cfg);
     const auto clusters = cluster_points(obst, cfg.cluster);
     ASSERT_EQ(clusters.size(), 2u) << "range " << range;
     for (const auto& cl : clusters) {
@@ -127,7 +127,7 @@ TEST(DetectStages, ConditionalClustersAreTheConnectedComponentsOfTheRangeRule) {
   cfg.merge_gap_m = 0;  // the pair rule alone (the merge: LongClustersAcrossASmallGap...)
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  io::PointCloud c;
+  pointcloud::PointCloud c;
   for (int blob = 0; blob < 40; ++blob) {  // blobs of varying density from 2 m to 45 m
     const double r = 2 + 43 * (0.5 + 0.5 * u(rng)), a = 3.14159 * u(rng), spread = 0.2 + 0.6 * (0.5 + 0.5 * u(rng));
     const int n = 5 + static_cast<int>(40 * (0.5 + 0.5 * u(rng)));
@@ -166,7 +166,7 @@ TEST(DetectStages, ClustersDoNotDependOnTheNumberOfThreads) {
   // Large enough (> 2048 points per worker) for the neighbour searches to be split.
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  io::PointCloud c;
+  pointcloud::PointCloud c;
   for (int blob = 0; blob < 400; ++blob) {
     const double r = 3 + 40 * (0.5 + 0.5 * u(rng)), a = 3.14159 * u(rng);
     for (int i = 0; i < 60; ++i) c.push_back(r * std::cos(a) + 0.5 * u(rng), r * std::sin(a) + 0.5 * u(rng), u(rng), 0.5);
@@ -189,7 +189,7 @@ TEST(DetectStages, TheUnknownShortcutNeverDropsAnObject) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   int fired = 0;
   for (int k = 0; k < 3000; ++k) {
-    io::PointCloud c;
+    pointcloud::PointCloud c;
     const double l = 0.2 + 12 * u(rng), w = 0.1 + 3 * u(rng), h = 0.3 + 3 * u(rng), yaw = 3.14159 * u(rng);
     const double cx = 5 + 30 * u(rng), cy = -10 + 20 * u(rng);
     std::vector<int> idx;
@@ -215,7 +215,7 @@ TEST(DetectStages, TheUnknownShortcutNeverDropsAnObject) {
 TEST(DetectStages, SlopedAndKerbedGroundIsRemoved) {
   // Road rising at 8 % from x = 10 m, a 15 cm kerb to a sidewalk at y < -5 m, and a car.
   auto height = [](double x, double y) { return kGroundZ + 0.08 * std::max(0.0, x - 10) + (y < -5 ? 0.15 : 0.0); };
-  io::PointCloud c;
+  pointcloud::PointCloud c;
   test::add_ground(c, 40, 0.15, height);
   const std::size_t ground_points = c.size();
   test::add_visible_box(c, 25, 2, height(25, 2), 4.2, 1.8, 1.5, 0.2, 0.05);
@@ -238,8 +238,8 @@ TEST(DetectStages, SlopedAndKerbedGroundIsRemoved) {
 
 TEST(DetectStages, EmptyAndAllGroundCloudsGiveNoDetection) {
   const DetectorConfig cfg = detector_preset_64();
-  EXPECT_TRUE(detect(io::PointCloud{}, cfg).empty());
-  io::PointCloud ground;
+  EXPECT_TRUE(detect(pointcloud::PointCloud{}, cfg).empty());
+  pointcloud::PointCloud ground;
   test::add_ground(ground, 40, 0.2, flat);
   DetectTimings t;
   EXPECT_TRUE(detect(ground, cfg, &t).empty());
@@ -248,7 +248,7 @@ TEST(DetectStages, EmptyAndAllGroundCloudsGiveNoDetection) {
 }
 
 TEST(DetectStages, WallsAndPolesAreNotObjects) {
-  io::PointCloud c;
+  pointcloud::PointCloud c;
   test::add_ground(c, 30, 0.2, flat);
   test::add_visible_box(c, 15, -8, kGroundZ, 20, 0.3, 3.0, 0, 0.1);   // building front
   test::add_visible_box(c, 10, 5, kGroundZ, 0.2, 0.2, 5.0, 0, 0.04);  // pole

@@ -1,7 +1,7 @@
 // Small synthetic clouds with known answers for the detector and odometry tests.
 #pragma once
 
-#include "mot3d/io/pointcloud.hpp"
+#include "mot3d/pointcloud/pointcloud.hpp"
 
 #include <cmath>
 #include <random>
@@ -10,7 +10,7 @@ namespace mot3d::test {
 
 /// Points on the faces of an upright box (centre cx, cy; bottom at z0; metres, yaw in
 /// radians) that face the sensor at the origin, `step` metres apart: what a LiDAR sees.
-inline void add_visible_box(io::PointCloud& c, double cx, double cy, double z0, double l, double w, double h, double yaw,
+inline void add_visible_box(pointcloud::PointCloud& c, double cx, double cy, double z0, double l, double w, double h, double yaw,
                             double step) {
   const double cs = std::cos(yaw), sn = std::sin(yaw);
   // Four side faces: outward normal n, face centre offset and extent along the face.
@@ -35,7 +35,7 @@ inline void add_visible_box(io::PointCloud& c, double cx, double cy, double z0, 
 
 /// Ground points on a grid: z = height(x, y), over the square |x|, |y| <= half metres.
 template <class Height>
-void add_ground(io::PointCloud& c, double half, double step, Height height, double min_range = 2.0) {
+void add_ground(pointcloud::PointCloud& c, double half, double step, Height height, double min_range = 2.0) {
   for (double x = -half; x <= half; x += step)
     for (double y = -half; y <= half; y += step)
       if (std::hypot(x, y) >= min_range) c.push_back(static_cast<float>(x), static_cast<float>(y),

@@ -6,7 +6,7 @@
 #include "mot3d/io/input_file.hpp"
 #include "mot3d/io/kitti.hpp"
 #include "mot3d/io/output_run.hpp"
-#include "mot3d/io/pointcloud.hpp"
+#include "mot3d/pointcloud/pointcloud.hpp"
 #include "mot3d/io/poses.hpp"
 #include "mot3d/io/state_export.hpp"
 #include "mot3d/io/text_format.hpp"
@@ -102,36 +102,36 @@ TEST(InputFiles, DirectoriesAndFifosAreRefusedWithoutBlocking) {
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   // Without O_NONBLOCK this open would wait for a writer forever.
   expect_error([&] { io::read_kitti_detections(fifo); }, fifo + ":0: ", "not a regular file (a FIFO)");
-  expect_error([&] { io::read_point_cloud(dir + "/x.pcd"); }, dir + "/x.pcd:0: ", "cannot open");
+  expect_error([&] { pointcloud::read_point_cloud(dir + "/x.pcd"); }, dir + "/x.pcd:0: ", "cannot open");
   expect_error([&] { io::read_kitti_tracking("/dev/null"); }, "/dev/null:0: ", "a device");
   expect_error([&] { io::load_tracker_config(fifo); }, fifo + ":0: ", "a FIFO");
 }
 
 TEST(PcdReader, HeadersAreValidatedBeforePclReadsAByte) {
   const std::string c = kData + "clouds/";
-  expect_error([&] { io::read_point_cloud(c + "one_byte.pcd"); }, c + "one_byte.pcd:0: ", "not a PCD file");
-  expect_error([&] { io::read_point_cloud(c + "size_type_mismatch.pcd"); }, c + "size_type_mismatch.pcd:",
+  expect_error([&] { pointcloud::read_point_cloud(c + "one_byte.pcd"); }, c + "one_byte.pcd:0: ", "not a PCD file");
+  expect_error([&] { pointcloud::read_point_cloud(c + "size_type_mismatch.pcd"); }, c + "size_type_mismatch.pcd:",
                "SIZE 1 does not match TYPE F");
-  expect_error([&] { io::read_point_cloud(c + "short_binary.pcd"); }, c + "short_binary.pcd:0: ",
+  expect_error([&] { pointcloud::read_point_cloud(c + "short_binary.pcd"); }, c + "short_binary.pcd:0: ",
                "the header declares 16000");
-  expect_error([&] { io::read_point_cloud(c + "count_mismatch.pcd"); }, c + "count_mismatch.pcd:",
+  expect_error([&] { pointcloud::read_point_cloud(c + "count_mismatch.pcd"); }, c + "count_mismatch.pcd:",
                "must list the same number of entries");
-  expect_error([&] { io::read_point_cloud(c + "points_mismatch.pcd"); }, c + "points_mismatch.pcd:0: ",
+  expect_error([&] { pointcloud::read_point_cloud(c + "points_mismatch.pcd"); }, c + "points_mismatch.pcd:0: ",
                "differs from POINTS");
-  expect_error([&] { io::read_point_cloud(c + "huge_points.pcd"); }, c + "huge_points.pcd:", "is more than");
-  expect_error([&] { io::read_point_cloud(c + "compressed_lies.pcd"); }, c + "compressed_lies.pcd:0: ",
+  expect_error([&] { pointcloud::read_point_cloud(c + "huge_points.pcd"); }, c + "huge_points.pcd:", "is more than");
+  expect_error([&] { pointcloud::read_point_cloud(c + "compressed_lies.pcd"); }, c + "compressed_lies.pcd:0: ",
                "compressed size");
-  expect_error([&] { io::read_point_cloud(c + "no_data_line.pcd"); }, c + "no_data_line.pcd:0: ", "DATA line");
+  expect_error([&] { pointcloud::read_point_cloud(c + "no_data_line.pcd"); }, c + "no_data_line.pcd:0: ", "DATA line");
   // Found by fuzz_pcd: VERSION 0 made PCL read the data by older rules and crash.
-  expect_error([&] { io::read_point_cloud(c + "fuzz_version0_crash.pcd"); }, c + "fuzz_version0_crash.pcd:2: ",
+  expect_error([&] { pointcloud::read_point_cloud(c + "fuzz_version0_crash.pcd"); }, c + "fuzz_version0_crash.pcd:2: ",
                "VERSION must be 0.7");
   // Found by fuzz_pcd: a second FIELDS line made PCL throw std::length_error.
-  expect_error([&] { io::read_point_cloud(c + "fuzz_fields_twice.pcd"); }, c + "fuzz_fields_twice.pcd:3: ",
+  expect_error([&] { pointcloud::read_point_cloud(c + "fuzz_fields_twice.pcd"); }, c + "fuzz_fields_twice.pcd:3: ",
                "FIELDS given twice");
   // Found by fuzz_pcd: without a 'z' field PCL requested a garbage-sized allocation.
-  expect_error([&] { io::read_point_cloud(c + "fuzz_no_lowercase_z.pcd"); }, c + "fuzz_no_lowercase_z.pcd:2: ",
+  expect_error([&] { pointcloud::read_point_cloud(c + "fuzz_no_lowercase_z.pcd"); }, c + "fuzz_no_lowercase_z.pcd:2: ",
                "FIELDS has no 'z'");
-  const auto good = io::read_point_cloud(c + "good_ascii.pcd");
+  const auto good = pointcloud::read_point_cloud(c + "good_ascii.pcd");
   ASSERT_EQ(good.size(), 2u);
   EXPECT_EQ(good.z[1], 6.0f);
   EXPECT_EQ(good.intensity[0], 0.5f);
@@ -141,41 +141,41 @@ TEST(PcdReader, DataThatReadsLikeHeaderLinesIsRefusedBeforePcl) {
   // Found by fuzz_pcd: binary data starting "# ..." then "FIELDS0.7" after the DATA line;
   // PCL parsed those as header lines and crashed (SEGV).
   const std::string c = kData + "clouds/";
-  expect_error([&] { io::read_point_cloud(c + "fuzz_header_after_data.pcd"); }, c + "fuzz_header_after_data.pcd:11: ",
+  expect_error([&] { pointcloud::read_point_cloud(c + "fuzz_header_after_data.pcd"); }, c + "fuzz_header_after_data.pcd:11: ",
                "starts like a header line ('FIELDS')");
   // A binary payload that merely starts with '#' or a blank line still reads.
   const std::string dir = test::temp_dir("pcd_hash_data");
-  io::PointCloud cloud;
+  pointcloud::PointCloud cloud;
   cloud.push_back(35.0f / 256 + 1e-7f, 0, 0, 0);  // whatever its bytes, the writer's own file must read
-  io::write_pcd(dir + "/c.pcd", cloud, io::PcdEncoding::Binary);
-  EXPECT_EQ(io::read_point_cloud(dir + "/c.pcd").size(), 1u);
+  pointcloud::write_pcd(dir + "/c.pcd", cloud, pointcloud::PcdEncoding::Binary);
+  EXPECT_EQ(pointcloud::read_point_cloud(dir + "/c.pcd").size(), 1u);
 }
 
 TEST(PcdReader, HeaderLinesAreReadAsPclReadsThem) {
   // PCL trims every header line and ends its header at a line left empty. Found by fuzz_pcd:
   // a line of one blank before VERSION ended PCL's header there, and PCL crashed (SEGV).
   const std::string c = kData + "clouds/";
-  expect_error([&] { io::read_point_cloud(c + "fuzz_blank_led_header_line.pcd"); }, c + "fuzz_blank_led_header_line.pcd:7: ",
+  expect_error([&] { pointcloud::read_point_cloud(c + "fuzz_blank_led_header_line.pcd"); }, c + "fuzz_blank_led_header_line.pcd:7: ",
                "line of only blanks");
   // Also found: a form feed before FIELDS in the data after DATA; trimmed, PCL applied it.
-  expect_error([&] { io::read_point_cloud(c + "fuzz_formfeed_header_after_data.pcd"); },
+  expect_error([&] { pointcloud::read_point_cloud(c + "fuzz_formfeed_header_after_data.pcd"); },
                c + "fuzz_formfeed_header_after_data.pcd:12: ", "starts like a header line ('FIELDS')");
   // What PCL trims away is accepted: CRLF line ends, indented lines.
   const std::string dir = test::temp_dir("pcd_crlf");
   std::ofstream(dir + "/crlf.pcd") << "VERSION 0.7\r\nFIELDS x y z\r\n  SIZE 4 4 4\r\nTYPE F F F\r\nWIDTH 1\r\n"
                                       "HEIGHT 1\r\nPOINTS 1\r\nDATA ascii\r\n1 2 3\r\n";
-  const io::PointCloud crlf = io::read_point_cloud(dir + "/crlf.pcd");
+  const pointcloud::PointCloud crlf = pointcloud::read_point_cloud(dir + "/crlf.pcd");
   ASSERT_EQ(crlf.size(), 1u);
   EXPECT_EQ(crlf.z[0], 3.0f);
 }
 
 TEST(PcdReader, ItsOwnBinaryOutputStillReads) {
   const std::string dir = test::temp_dir("pcd_roundtrip");
-  io::PointCloud cloud;
+  pointcloud::PointCloud cloud;
   for (int i = 0; i < 100; ++i) cloud.push_back(i, -i, 0.5f * i, 0.01f * i);
-  for (auto enc : {io::PcdEncoding::Ascii, io::PcdEncoding::Binary, io::PcdEncoding::BinaryCompressed}) {
-    io::write_pcd(dir + "/c.pcd", cloud, enc);
-    const auto back = io::read_point_cloud(dir + "/c.pcd");
+  for (auto enc : {pointcloud::PcdEncoding::Ascii, pointcloud::PcdEncoding::Binary, pointcloud::PcdEncoding::BinaryCompressed}) {
+    pointcloud::write_pcd(dir + "/c.pcd", cloud, enc);
+    const auto back = pointcloud::read_point_cloud(dir + "/c.pcd");
     ASSERT_EQ(back.size(), 100u);
     EXPECT_EQ(back.y[99], -99.0f);
   }
@@ -183,20 +183,20 @@ TEST(PcdReader, ItsOwnBinaryOutputStillReads) {
 
 TEST(BinReader, SizeMustBeAMultipleOfTheRecord) {
   const std::string c = kData + "clouds/";
-  expect_error([&] { io::read_point_cloud(c + "seventeen_bytes.bin"); }, c + "seventeen_bytes.bin:0: ",
+  expect_error([&] { pointcloud::read_point_cloud(c + "seventeen_bytes.bin"); }, c + "seventeen_bytes.bin:0: ",
                "not a multiple of 16");
 }
 
 TEST(PlyReader, AVertexCountTheFileCannotHoldIsRefused) {
   const std::string c = kData + "clouds/";
-  const std::string e = error_of([&] { io::read_point_cloud(c + "lying_vertex_count.ply"); });
+  const std::string e = error_of([&] { pointcloud::read_point_cloud(c + "lying_vertex_count.ply"); });
   EXPECT_EQ(e.rfind(c + "lying_vertex_count.ply:", 0), 0u) << e;
 }
 
 TEST(PlyReader, AListInTheVertexElementIsRefusedBeforePcl) {
   // Found by fuzz_ply: PCL's reader aborted on an assertion for this file.
   const std::string c = kData + "clouds/";
-  expect_error([&] { io::read_point_cloud(c + "fuzz_vertex_list_assert.ply"); }, c + "fuzz_vertex_list_assert.ply:4: ",
+  expect_error([&] { pointcloud::read_point_cloud(c + "fuzz_vertex_list_assert.ply"); }, c + "fuzz_vertex_list_assert.ply:4: ",
                "in element vertex: point clouds need scalar vertex properties");
 }
 

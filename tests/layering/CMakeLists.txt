@@ -7,7 +7,7 @@ set(_checks
   "core|mot3d/eval.hpp"
   "io|mot3d/eval.hpp"
   "io|mot3d/sim/simulator.hpp"
-  "io|mot3d/io/pointcloud.hpp"
+  "io|mot3d/pointcloud/pointcloud.hpp"
   "io|mot3d/pipeline/demo.hpp"
   "eval|mot3d/sim/simulator.hpp"
   "eval|mot3d/debug/failures.hpp"
@@ -16,9 +16,31 @@ set(_checks
   "debug|mot3d/pipeline/demo.hpp"
   "debug|mot3d/viewer/renderer.hpp"
   "pipeline|mot3d/viewer/renderer.hpp"
-  "pipeline|mot3d/io/pointcloud.hpp")
+  "pipeline|mot3d/pointcloud/pointcloud.hpp"
+  "pipeline|mot3d/lidar/run.hpp")
+# With point clouds: the PCL layers sit beside the dataset pipelines, below the viewer.
+if(TARGET mot3d_pointcloud)
+  list(APPEND _checks "pointcloud|mot3d/detect/detector.hpp" "pointcloud|mot3d/eval.hpp"
+                      "pointcloud|mot3d/lidar/run.hpp" "detect|mot3d/lidar/run.hpp"
+                      "detect|mot3d/pipeline/track_sequence.hpp" "detect|mot3d/eval.hpp"
+                      "lidar|mot3d/viewer/renderer.hpp")
+endif()
+# The viewer only draws: it sees the sequence model and clouds, not evaluation, failure
+# finding, detection or the pipelines; its scene layer sees no VTK backend either.
+if(TARGET mot3d_viewer)
+  list(APPEND _checks "viewer|mot3d/debug/failures.hpp" "viewer|mot3d/eval.hpp" "viewer|mot3d/pipeline/demo.hpp"
+                      "viewer|mot3d/lidar/run.hpp" "viewer|mot3d/detect/detector.hpp"
+                      "scene|mot3d/viewer/renderer.hpp" "scene|mot3d/viewer/render_job.hpp" "scene|mot3d/eval.hpp")
+endif()
 set(_controls "core|mot3d/tracker.hpp" "io|mot3d/io/kitti.hpp" "eval|mot3d/eval.hpp" "sim|mot3d/sim/simulator.hpp"
               "debug|mot3d/debug/failures.hpp" "pipeline|mot3d/pipeline/demo.hpp")
+if(TARGET mot3d_pointcloud)
+  list(APPEND _controls "pointcloud|mot3d/pointcloud/pointcloud.hpp" "detect|mot3d/detect/detector.hpp"
+                        "lidar|mot3d/lidar/run.hpp")
+endif()
+if(TARGET mot3d_viewer)
+  list(APPEND _controls "viewer|mot3d/viewer/renderer.hpp" "scene|mot3d/viewer/scene.hpp")
+endif()
 
 set(_i 0)
 foreach(_c ${_controls})

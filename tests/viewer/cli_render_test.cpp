@@ -95,12 +95,12 @@ TEST(RenderCli, InterruptLeavesNoVideoAndNoTemporary) {
   const std::string d = temp_dir("cli_render_sigint");
   fs::create_directories(d + "/clouds");
   for (int f = 0; f < 600; ++f) {  // enough frames to still be rendering when the signal comes
-    io::PointCloud c;
+    pointcloud::PointCloud c;
     c.has_intensity = true;
     for (int i = 0; i < 100; ++i) c.push_back(5.0f + 0.1f * i, 0.01f * f, -1.6f, 0.5f);
     char name[64];
     std::snprintf(name, sizeof name, "/clouds/%06d.bin", f);
-    io::write_kitti_bin(d + name, c);
+    pointcloud::write_kitti_bin(d + name, c);
   }
   const std::string out = d + "/out", clouds = d + "/clouds", video = out + "/v.mp4";
   const pid_t pid = ::fork();

@@ -186,13 +186,13 @@ TEST(EventMarks, IdentityErrorsFalsePositivesAndMissesInTheirOwnStyles) {
   in.frame = 2;
   in.tracks = {make_track(1, 5, 5, 4, 2, 0.9, true), make_track(2, -5, -5, 4, 2, 0.9, true)};
   in.ground_truth = {{7, "Car", {-5, 5, 0.75, 4, 2, 1.5, 0}}};
-  debug::FailureReport rep;
-  rep.events.push_back({"0000", 2, debug::FailureKind::IdSwitch, debug::FailureStage::LocalWrongMatch, 4, {1}, 1, ""});
-  rep.events.push_back({"0000", 2, debug::FailureKind::FalsePositive, debug::FailureStage::None, -1, {2}, 1, ""});
-  rep.events.push_back({"0000", 2, debug::FailureKind::Miss, debug::FailureStage::None, 7, {}, 1, ""});
-  rep.events.push_back({"0001", 2, debug::FailureKind::Miss, debug::FailureStage::None, 7, {}, 1, ""});  // other seq
+  // Failures reach the viewer as plain data (the CLI converts debug::FailureReport).
+  const std::vector<FailureMark> failures = {{"0000", 2, FailureKind::IdSwitch, {1}, 4},
+                                             {"0000", 2, FailureKind::FalsePositive, {2}, -1},
+                                             {"0000", 2, FailureKind::Miss, {}, 7},
+                                             {"0001", 2, FailureKind::Miss, {}, 7}};  // other sequence
   EventMarks marks;
-  add_failure_marks(marks, rep, "0000");
+  add_failure_marks(marks, failures, "0000");
   ASSERT_EQ(marks.at(2).size(), 3u);
   FrameDrawing d = bev(in);
   EXPECT_EQ(draw_event_marks(d, in, marks.at(2), 0.0), 3);

@@ -13,7 +13,8 @@
 #include "mot3d/io/nuscenes_frames.hpp"
 #include "mot3d/io/nuscenes_submission.hpp"
 #include "mot3d/viewer/colormap.hpp"
-#include "mot3d/viewer/nuscenes_sequence.hpp"
+#include "mot3d/io/nuscenes_sequence.hpp"
+#include "mot3d/viewer/sequence.hpp"
 
 #include <gtest/gtest.h>
 
@@ -83,21 +84,21 @@ TEST(NuScenesRenderSequence, BoxesAndCloudsInEachSamplesEgoFrame) {
   write_pcd_bin(cloud_path(db, 0), {{{1.0f, 0.0f, 0.0f, 7.0f, 3.0f}}});
   write_pcd_bin(cloud_path(db, 1), {{{1.0f, 0.0f, 0.0f, 7.0f, 3.0f}}, {{2.0f, 0.0f, 0.0f, 1.0f, 4.0f}}});
   const ns::Submission sub = ns::read_submission(results, ns::SubmissionKind::Tracking);
-  viewer::NuScenesSceneSources src;
+  io::NuScenesSceneSources src;
   src.db = &db;
   src.scene = db.scene_index_by_name("scene-a");
   src.results = &sub;
   src.results_path = results;
-  const viewer::Sequence seq = viewer::load_nuscenes_scene(src);
+  const io::Sequence seq = io::open_nuscenes_scene(src);
   ASSERT_EQ(seq.frames.size(), 3u);
   EXPECT_EQ(seq.name, "scene-a");
   EXPECT_NEAR(seq.fps, 2.0, 1e-9);
-  EXPECT_EQ(seq.point_files.size(), 2u);  // sample 2 has no file: no cloud, no error
-  EXPECT_EQ(seq.point_files.count(2), 0u);
+  EXPECT_EQ(seq.cloud_files.size(), 2u);  // sample 2 has no file: no cloud, no error
+  EXPECT_EQ(seq.cloud_files.count(2), 0u);
 
   // Sample 0: ego at (0, 20) facing +y, the scene frame's origin. The car (12, 21.5) is
   // 1.5 m ahead and 12 m to the right, heading 45 - 90 deg.
-  const viewer::FrameInput& f0 = seq.frames[0];
+  const io::SequenceFrame& f0 = seq.frames[0];
   EXPECT_NEAR(f0.ego.x, 0.0, 1e-9);
   EXPECT_NEAR(f0.ego.yaw, 0.0, 1e-12);
   ASSERT_EQ(f0.ground_truth.size(), 1u);
@@ -113,7 +114,7 @@ TEST(NuScenesRenderSequence, BoxesAndCloudsInEachSamplesEgoFrame) {
   // Sample 1: ego 10 m further along global +x = 10 m to the right of the first ego; the
   // car (13, 21.5) is (1.5, -3) in that ego's frame, (1.5, -13) in the scene frame. The
   // bicycle rack is not a tracking class.
-  const viewer::FrameInput& f1 = seq.frames[1];
+  const io::SequenceFrame& f1 = seq.frames[1];
   EXPECT_NEAR(f1.ego.x, 0.0, 1e-9);
   EXPECT_NEAR(f1.ego.y, -10.0, 1e-9);
   EXPECT_NEAR(f1.ego.yaw, 0.0, 1e-12);
@@ -163,15 +164,15 @@ TEST(NuScenesRenderSequence, StateExportTracksInTheEgoFrame) {
   d.box = t.box;
   e.detections.push_back(d);
   std::vector<io::ExportedFrame> states{e};
-  viewer::NuScenesSceneSources src;
+  io::NuScenesSceneSources src;
   src.db = &db;
   src.scene = db.scene_index_by_name("scene-a");
   src.results = &sub;
   src.results_path = results;
   src.states = &states;
   src.states_path = root + "/states/scene-a.jsonl";
-  const viewer::Sequence seq = viewer::load_nuscenes_scene(src);
-  const viewer::FrameInput& f0 = seq.frames.at(0);
+  const io::Sequence seq = io::open_nuscenes_scene(src);
+  const io::SequenceFrame& f0 = seq.frames.at(0);
   ASSERT_EQ(f0.tracks.size(), 1u);  // the export's tracklets replace the submission's boxes
   const TrackReport& r = f0.tracks[0];
   EXPECT_NEAR(r.box.x, 1.5, 1e-9);
@@ -189,7 +190,7 @@ TEST(NuScenesRenderSequence, StateExportTracksInTheEgoFrame) {
     std::vector<io::ExportedFrame> v{bad};
     src.states = &v;
     try {
-      viewer::load_nuscenes_scene(src);
+      io::open_nuscenes_scene(src);
     } catch (const std::exception& x) {
       return std::string(x.what());
     }

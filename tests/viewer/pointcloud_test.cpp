@@ -4,7 +4,7 @@
 #include "shared_data.hpp"
 
 #include "mot3d/io/errors.hpp"
-#include "mot3d/io/pointcloud.hpp"
+#include "mot3d/pointcloud/pointcloud.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,8 +16,10 @@
 #include <fstream>
 #include <limits>
 
-namespace mot3d::io {
+namespace mot3d::pointcloud {
 namespace {
+
+using io::ParseError;
 
 class PointCloudFiles : public ::testing::Test {
  protected:
@@ -284,4 +286,4 @@ TEST(PointCloudRealData, UdacityFrameReads) {
 }
 
 }  // namespace
-}  // namespace mot3d::io
+}  // namespace mot3d::pointcloud

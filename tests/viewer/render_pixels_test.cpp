@@ -152,7 +152,7 @@ TEST(RenderPixels, PointsAreDrawnWhereTheyAre) {
   s.points.color_by = PointColoring::Solid;
   s.points.solid = {250, 10, 200};
   s.points.size_px = 3;
-  auto cloud = std::make_shared<io::PointCloud>();
+  auto cloud = std::make_shared<pointcloud::PointCloud>();
   cloud->push_back(3.05f, -4.05f, 0.2f, 0.f);  // column 140, row 69
   FrameInput in;
   in.points = cloud;

@@ -37,7 +37,7 @@ FrameInput full_scene(std::size_t points = 3000) {
   Detection d;
   d.box = {10, 3, -0.25, 4, 1.8, 1.5, 0.3};
   in.detections.push_back(d);
-  auto cloud = std::make_shared<io::PointCloud>();
+  auto cloud = std::make_shared<pointcloud::PointCloud>();
   for (std::size_t i = 0; i < points; ++i) {
     const double a = 0.002 * static_cast<double>(i), r = 4 + static_cast<double>(i % 40);
     cloud->push_back(static_cast<float>(r * std::cos(a)), static_cast<float>(r * std::sin(a)), -1.0f, 0.5f);

@@ -153,13 +153,13 @@ std::string render_debug_sheet(const DebugSheetRequest& rq) {
   std::vector<FrameInput> history;  // for trails and the ground height
   bool from_states = false;
   if (!rq.states.empty() || !rq.gt_dir.empty()) {
-    SequenceSources src;
+    io::SequenceSources src;
     src.tracks = rq.states;
     src.ground_truth = rq.gt_dir;
     src.sequence = seq_name;
-    Sequence s = load_sequence(src);
+    const io::Sequence s = io::open_sequence(src);
     from_states = !rq.states.empty();
-    for (auto& in : s.frames)
+    for (auto& in : scene_inputs(s))
       if (in.frame <= panel_frames[2]) history.push_back(in);
   }
   for (std::int64_t f = std::max(first, panel_frames[0] - 10); f <= panel_frames[2]; ++f) {
@@ -178,7 +178,7 @@ std::string render_debug_sheet(const DebugSheetRequest& rq) {
   }
 
   EventMarks marks = marks_from_trace(trace, seq_name, /*lifecycle=*/true);
-  if (rq.failures) add_failure_marks(marks, *rq.failures, seq_name);
+  add_failure_marks(marks, rq.failures, seq_name);
   const std::vector<EventMark> no_marks;
   const auto marks_at = [&](std::int64_t f) -> const std::vector<EventMark>& {
     const auto it = marks.find(f);

@@ -9,8 +9,7 @@
 namespace mot3d::viewer {
 
 const NameTable<MarkKind>& mark_kind_names() {
-  using debug::FailureKind;
-  const auto& f = debug::failure_kind_names();
+  const auto& f = failure_kind_names();
   static const NameTable<MarkKind> t{{name_in(f, FailureKind::IdSwitch), MarkKind::IdSwitch},
                                      {name_in(f, FailureKind::Fragmentation), MarkKind::Fragmentation},
                                      {name_in(f, FailureKind::FalsePositive), MarkKind::FalsePositive},
@@ -87,15 +86,15 @@ EventMarks marks_from_trace(const std::vector<io::TracedFrame>& trace, const std
   return out;
 }
 
-void add_failure_marks(EventMarks& marks, const debug::FailureReport& report, const std::string& sequence) {
-  for (const auto& e : report.events) {
+void add_failure_marks(EventMarks& marks, const std::vector<FailureMark>& failures, const std::string& sequence) {
+  for (const auto& e : failures) {
     if (!sequence.empty() && e.sequence != sequence) continue;
     EventMark m;
     switch (e.kind) {
-      case debug::FailureKind::IdSwitch: m.kind = MarkKind::IdSwitch; break;
-      case debug::FailureKind::Fragmentation: m.kind = MarkKind::Fragmentation; break;
-      case debug::FailureKind::FalsePositive: m.kind = MarkKind::FalsePositive; break;
-      case debug::FailureKind::Miss: m.kind = MarkKind::Miss; break;
+      case FailureKind::IdSwitch: m.kind = MarkKind::IdSwitch; break;
+      case FailureKind::Fragmentation: m.kind = MarkKind::Fragmentation; break;
+      case FailureKind::FalsePositive: m.kind = MarkKind::FalsePositive; break;
+      case FailureKind::Miss: m.kind = MarkKind::Miss; break;
     }
     m.track_ids = e.track_ids;
     m.trace_boxes.assign(e.track_ids.size(), std::nullopt);

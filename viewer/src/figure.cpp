@@ -50,23 +50,24 @@ Style panel_style(const io::FigureSpec& spec, const io::FigureDataset& ds, const
   return s;
 }
 
-FrameDrawing render_frame_panel(const io::FigureSpec& spec, const io::FigurePanel& p, Sequence& seq,
+FrameDrawing render_frame_panel(const io::FigureSpec& spec, const io::FigurePanel& p, const io::Sequence& seq,
                                 const io::FigureDataset& ds, int w, int h) {
   const Style style = panel_style(spec, ds, p);
-  std::size_t at = seq.frames.size();
-  for (std::size_t i = 0; i < seq.frames.size(); ++i)
-    if (seq.frames[i].frame == p.frame) at = i;
-  if (at == seq.frames.size())
+  const std::vector<FrameInput> frames = scene_inputs(seq);
+  std::size_t at = frames.size();
+  for (std::size_t i = 0; i < frames.size(); ++i)
+    if (frames[i].frame == p.frame) at = i;
+  if (at == frames.size())
     throw std::runtime_error(spec.path + ": dataset '" + p.dataset + "' has no frame " + std::to_string(p.frame));
   TrailBook trails(style.tracks.trail_frames);
   CameraRig rig;
   for (std::size_t i = 0; i <= at; ++i) {
-    trails.update(seq.frames[i], style);
-    rig.update(seq.frames[i].ego, seq.frames[i].time, style.camera);
+    trails.update(frames[i], style);
+    rig.update(frames[i].ego, frames[i].time, style.camera);
   }
-  FrameInput in = seq.frames[at];
-  if (!seq.point_files.empty()) in.points = load_frame_points(seq, in, style.points);
-  const double ground_z = style.ground_z_m.value_or(estimate_ground_z(seq.frames, in.points.get()));
+  FrameInput in = frames[at];
+  in.points = load_frame_points(seq, in, style.points);
+  const double ground_z = style.ground_z_m.value_or(estimate_ground_z(frames, in.points.get()));
   FrameDrawing d = build_frame(in, trails, rig.framing(), ground_z, style, w, h);
   d.hud.clear();  // frame counters and legends: the figure has its own letters and legend
   return d;
@@ -126,7 +127,7 @@ Page build_figure_page(const io::FigureSpec& spec) {
   const double ch = (H - legend_h - rows * title_h - (rows + 1) * gap) / rows;
   if (cw < 16 || ch < 16) throw std::runtime_error(spec.path + ": the page is too small for its panels");
 
-  std::map<std::string, Sequence> sequences;
+  std::map<std::string, io::Sequence> sequences;
   std::optional<Style> legend_style;
   for (std::size_t i = 0; i < spec.panels.size(); ++i) {
     const auto& p = spec.panels[i];
@@ -150,7 +151,7 @@ Page build_figure_page(const io::FigureSpec& spec) {
       const io::FigureDataset& ds = spec.datasets.at(p.dataset);
       auto it = sequences.find(p.dataset);
       if (it == sequences.end()) {
-        SequenceSources src;
+        io::SequenceSources src;
         src.points = ds.points;
         src.tracks = ds.tracks;
         src.detections = ds.detections;
@@ -158,7 +159,7 @@ Page build_figure_page(const io::FigureSpec& spec) {
         src.calib = ds.calib;
         src.poses = ds.poses;
         src.sequence = ds.sequence;
-        it = sequences.emplace(p.dataset, load_sequence(src)).first;
+        it = sequences.emplace(p.dataset, io::open_sequence(src)).first;
       }
       const int pw = static_cast<int>(std::lround(w)), ph = static_cast<int>(std::lround(ch));
       page.frames.push_back({render_frame_panel(spec, p, it->second, ds, pw, ph), area});

@@ -1,7 +1,7 @@
 // A headless OpenGL 3.2 core context that VTK's vtkGenericOpenGLRenderWindow draws on.
 // One implementation is compiled, chosen by the MOT3D_GL CMake option: gl_context_osmesa.cpp
 // (default, software) or gl_context_egl.cpp (GPU servers). Each also defines the glX*
-// functions that Debian's GLX-flavoured GLEW calls (see docs/readme-render.md, "Headless").
+// functions that Debian's GLX-flavoured GLEW calls (see docs/render.md, "Headless").
 #pragma once
 
 #include <memory>

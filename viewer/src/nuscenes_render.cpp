@@ -5,7 +5,8 @@
 #include "mot3d/io/nuscenes_db.hpp"
 #include "mot3d/io/nuscenes_submission.hpp"
 #include "mot3d/io/state_export.hpp"
-#include "mot3d/viewer/nuscenes_sequence.hpp"
+#include "mot3d/io/nuscenes_sequence.hpp"
+#include "mot3d/viewer/sequence.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -39,11 +40,11 @@ NuScenesRenderStats run_nuscenes_render(const NuScenesRenderJob& job, const Rend
 
   // Every scene's inputs are checked before anything is drawn.
   const auto& range = job.render.sources;
-  std::vector<Sequence> sequences;
+  std::vector<io::Sequence> sequences;
   std::vector<std::vector<io::ExportedFrame>> states(scenes.size());
   int total = 0;
   for (std::size_t k = 0; k < scenes.size(); ++k) {
-    NuScenesSceneSources src;
+    io::NuScenesSceneSources src;
     src.db = &db;
     src.scene = scenes[k];
     src.results = &results;
@@ -58,7 +59,7 @@ NuScenesRenderStats run_nuscenes_render(const NuScenesRenderJob& job, const Rend
       states[k] = io::read_state_export(src.states_path);
       src.states = &states[k];
     }
-    sequences.push_back(load_nuscenes_scene(src));
+    sequences.push_back(io::open_nuscenes_scene(src));
     total += static_cast<int>(sequences.back().frames.size() - sequences.back().begin);
   }
 
@@ -70,7 +71,7 @@ NuScenesRenderStats run_nuscenes_render(const NuScenesRenderJob& job, const Rend
     scene_job.output_dir = (fs::path(job.render.output_dir) / name).string();
     scene_job.video = nuscenes_video_path(job.render.video, name, sequences.size());
     const int offset = out.frames;
-    const RenderStats st = render_sequence(scene_job, std::move(sequences[k]), [&](int done, int) {
+    const RenderStats st = render_sequence(scene_job, sequences[k], [&](int done, int) {
       if (progress) progress(offset + done, total);
     });
     ++out.scenes;

@@ -96,7 +96,7 @@ struct BoxTint {
   Rgb color;
 };
 
-void add_points(DrawList& out, const io::PointCloud& cloud, const std::vector<BoxTint>& tints, double ground_z,
+void add_points(DrawList& out, const pointcloud::PointCloud& cloud, const std::vector<BoxTint>& tints, double ground_z,
                 const Style& style, double intensity_max) {
   const auto& ps = style.points;
   Layer layer = make_layer(Layer::Kind::Points, ps.size_px);
@@ -171,7 +171,7 @@ void add_points(DrawList& out, const io::PointCloud& cloud, const std::vector<Bo
   out.layers.push_back(std::move(layer));
 }
 
-double guess_intensity_max(const io::PointCloud& cloud) {
+double guess_intensity_max(const pointcloud::PointCloud& cloud) {
   float m = 0;
   for (float v : cloud.intensity) m = std::max(m, v);
   return m > 1.5f ? 255.0 : 1.0;
@@ -267,15 +267,14 @@ void CameraRig::update(const EgoPose& ego, double time_s, const CameraStyle& sty
   framing_.yaw = unwrapped_yaw_;
 }
 
-double estimate_ground_z(const std::vector<FrameInput>& frames, const io::PointCloud* cloud) {
+double estimate_ground_z(const std::vector<FrameInput>& frames, const pointcloud::PointCloud* cloud) {
   std::vector<double> bottoms;
-  int used = 0;
-  for (const auto& f : frames) {
-    const std::size_t before = bottoms.size();
+  const std::size_t window = std::min(frames.size(), static_cast<std::size_t>(kGroundWindowFrames));
+  for (std::size_t i = 0; i < window; ++i) {
+    const FrameInput& f = frames[i];
     for (const auto& g : f.ground_truth) bottoms.push_back(g.box.z - 0.5 * g.box.h);
     for (const auto& t : f.tracks) bottoms.push_back(t.box.z - 0.5 * t.box.h);
     for (const auto& d : f.detections) bottoms.push_back(d.box.z - 0.5 * d.box.h);
-    if (bottoms.size() > before && ++used >= 20) break;
   }
   if (!bottoms.empty()) {
     std::nth_element(bottoms.begin(), bottoms.begin() + bottoms.size() / 2, bottoms.end());

@@ -2,7 +2,7 @@
 //
 // Reproduces AB3DMOT's scripts/KITTI/evaluate.py (3D IoU matching) number for number,
 // including its quirks (track-score re-averaging drift, sticky "matched" flag, N+1 frame
-// slots per seqmap entry); see docs/readme-eval.md for every rule. Boxes stay in KITTI
+// slots per seqmap entry); see docs/eval.md for every rule. Boxes stay in KITTI
 // camera coordinates (IoU in the x-z plane, y down), exactly as the reference.
 #pragma once
 

@@ -3,6 +3,7 @@
 // which stage of the tracker caused each identity error. Library: mot3d_debug (src/debug).
 #pragma once
 
+#include "mot3d/failure_kind.hpp"
 #include "mot3d/names.hpp"
 #include "mot3d/types.hpp"
 
@@ -12,7 +13,8 @@
 
 namespace mot3d::debug {
 
-enum class FailureKind { IdSwitch, Fragmentation, FalsePositive, Miss };
+using mot3d::FailureKind;  // mot3d/failure_kind.hpp, shared with the viewer
+using mot3d::failure_kind_names;
 /// Which association decision caused an identity error (IdSwitch / Fragmentation).
 enum class FailureStage {
   LocalWrongMatch,    ///< the local stage matched a track to another object's detection
@@ -25,15 +27,6 @@ enum class FailureStage {
   Gap,                ///< FRAG with the same ID: the track resumed after unmatched frames
   LateMerge,          ///< a correct merge restored an older ID after the newer one was reported
 };
-/// id_switch, fragmentation, false_positive, miss: the one spelling (reports, JSON,
-/// --failure-kinds, labels via display_name). Inline: the viewer uses it without the library.
-inline const NameTable<FailureKind>& failure_kind_names() {
-  static const NameTable<FailureKind> t{{"id_switch", FailureKind::IdSwitch},
-                                        {"fragmentation", FailureKind::Fragmentation},
-                                        {"false_positive", FailureKind::FalsePositive},
-                                        {"miss", FailureKind::Miss}};
-  return t;
-}
 const char* to_string(FailureKind k);
 const char* to_string(FailureStage s);
 

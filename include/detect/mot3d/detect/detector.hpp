@@ -4,8 +4,8 @@
 // Input and output are in the sensor frame (x forward, y left, z up, metres).
 #pragma once
 
-#include "mot3d/detect/config.hpp"
-#include "mot3d/io/pointcloud.hpp"
+#include "mot3d/detect_config.hpp"
+#include "mot3d/pointcloud/pointcloud.hpp"
 #include "mot3d/types.hpp"
 
 #include <cstdint>
@@ -14,13 +14,13 @@
 namespace mot3d::detect {
 
 /// Crop (range, height) then voxel grid: io's filters, the ones the renderer uses.
-io::PointCloud preprocess(const io::PointCloud& cloud, const DetectorConfig& cfg);
+pointcloud::PointCloud preprocess(const pointcloud::PointCloud& cloud, const DetectorConfig& cfg);
 
 /// 1 for ground points, 0 for the rest (same order as `cloud`).
-std::vector<std::uint8_t> classify_ground(const io::PointCloud& cloud, const GroundConfig& cfg);
+std::vector<std::uint8_t> classify_ground(const pointcloud::PointCloud& cloud, const GroundConfig& cfg);
 
 /// Point indices of each cluster (clusters below min_points or above max_points dropped).
-std::vector<std::vector<int>> cluster_points(const io::PointCloud& cloud, const ClusterConfig& cfg);
+std::vector<std::vector<int>> cluster_points(const pointcloud::PointCloud& cloud, const ClusterConfig& cfg);
 
 /// Oriented box of one cluster as seen: heading from an L-shape fit (the rectangle around
 /// the bird's-eye-view convex hull whose edges the points lie closest to; length along the
@@ -30,7 +30,7 @@ struct ClusterBox {
   int points = 0;
   double range_m = 0;  ///< horizontal distance of the box centre
 };
-ClusterBox fit_box(const io::PointCloud& cloud, const std::vector<int>& indices, double ground_margin_m);
+ClusterBox fit_box(const pointcloud::PointCloud& cloud, const std::vector<int>& indices, double ground_margin_m);
 
 /// Class and score from the fitted box and its point count; sizes below the class prior
 /// are completed (the box grows away from the sensor, the side it cannot see).
@@ -50,6 +50,6 @@ struct DetectTimings {
 
 /// The whole chain; detections sorted by decreasing score. An empty or all-ground cloud
 /// gives no detection.
-std::vector<Detection> detect(const io::PointCloud& cloud, const DetectorConfig& cfg, DetectTimings* timings = nullptr);
+std::vector<Detection> detect(const pointcloud::PointCloud& cloud, const DetectorConfig& cfg, DetectTimings* timings = nullptr);
 
 }  // namespace mot3d::detect

@@ -5,8 +5,8 @@
 // or slow ego adds no error per scan. The world frame is the sensor frame of the first scan.
 #pragma once
 
-#include "mot3d/detect/config.hpp"
-#include "mot3d/io/pointcloud.hpp"
+#include "mot3d/detect_config.hpp"
+#include "mot3d/pointcloud/pointcloud.hpp"
 #include "mot3d/types.hpp"
 
 #include <Eigen/Geometry>
@@ -26,14 +26,14 @@ class LidarOdometry {
 
   /// Adds the next scan; returns world <- sensor for it. The first scan is the identity.
   /// A scan with too few points to register keeps the constant-velocity prediction.
-  Eigen::Isometry3d add_scan(const io::PointCloud& scan);
+  Eigen::Isometry3d add_scan(const pointcloud::PointCloud& scan);
   /// Motion of the last scan relative to the one before: previous <- current.
   const Eigen::Isometry3d& last_motion() const { return motion_; }
   /// Whether the last registration converged (false for the first scan).
   bool last_converged() const { return converged_; }
 
   /// One registration, target <- source, from `guess`: the unit tested core.
-  static Eigen::Isometry3d register_scans(const io::PointCloud& target, const io::PointCloud& source,
+  static Eigen::Isometry3d register_scans(const pointcloud::PointCloud& target, const pointcloud::PointCloud& source,
                                           const Eigen::Isometry3d& guess, const OdometryConfig& cfg,
                                           bool* converged = nullptr);
 

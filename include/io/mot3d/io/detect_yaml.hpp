@@ -22,7 +22,7 @@
 //              keyframe_distance_m, keyframe_angle_deg}
 #pragma once
 
-#include "mot3d/detect/config.hpp"
+#include "mot3d/detect_config.hpp"
 
 #include <string>
 

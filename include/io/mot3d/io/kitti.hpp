@@ -71,6 +71,9 @@ std::vector<KittiDetection> parse_kitti_detections(const std::string& text, cons
 std::string format_kitti_detection(const KittiDetection& d);
 /// Writes detections atomically, in the order given.
 void write_kitti_detections(const std::string& path, const std::vector<KittiDetection>& detections);
+/// The detection as write_kitti_detections writes it and read_kitti_detections reads it
+/// back (rounded to the file's 4 decimals), so that what flows in memory equals the file.
+KittiDetection as_written(const KittiDetection& detection);
 
 /// Calibration of one sequence (calib/SSSS.txt): P2 (3x4), R_rect (3x3), Tr_velo_cam (3x4).
 struct KittiCalib {

@@ -1,4 +1,4 @@
-// nuScenes database reader (the devkit's JSON tables, schema of docs/schema_nuscenes.md).
+// nuScenes database reader (the devkit's JSON tables, schema of docs/nuscenes.md).
 //
 // Only what tracking and its evaluation need is kept, compactly: scenes, samples,
 // the LIDAR_TOP keyframe sample_data of each sample and its ego pose, the calibrated

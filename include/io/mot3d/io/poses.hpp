@@ -18,5 +18,8 @@ struct StampedPose {
 /// frames or times that do not increase.
 std::map<int, StampedPose> read_poses(const std::string& path);
 void write_poses(const std::string& path, const std::map<int, StampedPose>& poses);
+/// The pose as write_poses writes it and read_poses reads it back (rounded to the file's
+/// precision): what flows in memory equals what a later run reads from the file.
+StampedPose as_written(const StampedPose& pose);
 
 }  // namespace mot3d::io

@@ -10,6 +10,7 @@
 
 #include <functional>
 #include <map>
+#include <set>
 #include <optional>
 #include <string>
 #include <vector>
@@ -31,10 +32,37 @@ struct SequenceInput {
 /// Throws ParseError naming the poses file (or std::invalid_argument for the sequence).
 void validate_sequence_input(const SequenceInput& in);
 
+
 struct SequenceOutput {
   std::vector<io::KittiObject> results;  ///< reported boxes, KITTI camera frame
   int frames = 0;
   int tracks = 0;                    ///< distinct reported track IDs
+};
+
+/// One sequence tracked frame by frame: the tracker's reports become result lines (KITTI
+/// camera frame). For callers that produce frames as they go (`mot3d run`); track_sequence
+/// drives it over a whole SequenceInput.
+class SequenceStepper {
+ public:
+  /// Resets `tracker`. `calib` gives the 2D boxes of coasting tracks.
+  SequenceStepper(Tracker& tracker, std::optional<io::KittiCalib> calib);
+  /// Steps one frame (time in seconds, pose world <- ego) with its detections in the
+  /// tracking frame. Without `trace`, a frame with nothing alive and nothing seen is not
+  /// stepped (stepping it changes nothing): then nullptr.
+  const FrameResult* step(int frame, double time, const std::vector<io::KittiDetection>& detections,
+                          const std::optional<EgoPose>& pose, FrameTrace* trace);
+  /// The last stepped frame's detections, as the tracker saw them.
+  const std::vector<Detection>& detections() const { return dets_; }
+  const SequenceOutput& output() const { return out_; }
+  SequenceOutput take_output() { return std::move(out_); }
+
+ private:
+  Tracker& tracker_;
+  std::optional<io::KittiCalib> calib_;
+  std::vector<Detection> dets_;
+  FrameResult result_;
+  SequenceOutput out_;
+  std::set<std::int64_t> ids_;
 };
 
 /// Steps `tracker` (reset first) through the frames. Stretches of frames with neither

@@ -1,4 +1,4 @@
-// Writes a simulated sequence in the dataset layout of docs/interfaces.md:
+// Writes a simulated sequence in the KITTI-style dataset layout (docs/sim.md):
 //   OUT/label_02/SSSS.txt, OUT/detection/sim_{Car,Pedestrian,Cyclist}/SSSS.txt,
 //   OUT/calib/SSSS.txt, OUT/velodyne/SSSS/NNNNNN.bin, OUT/poses/SSSS.txt, OUT/manifest.json
 // Every file is written atomically (temporary file, then rename).

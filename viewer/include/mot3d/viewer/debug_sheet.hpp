@@ -4,9 +4,10 @@
 // tracklet ID and detection index, and a text panel with affinity terms and confidences.
 #pragma once
 
-#include "mot3d/debug/failures.hpp"
+#include "mot3d/viewer/events.hpp"
 
 #include <string>
+#include <vector>
 
 namespace mot3d::viewer {
 
@@ -17,7 +18,7 @@ struct DebugSheetRequest {
   std::string sequence;      ///< e.g. "0000"
   int frame = 0;
   int context = 1;           ///< frames before / after shown beside the event frame
-  const debug::FailureReport* failures = nullptr;  ///< events to mark (optional)
+  std::vector<FailureMark> failures;  ///< events to mark (optional)
   std::string output_dir;    ///< writes <output_dir>/sheet_<sequence>_<frame 6 digits>.png
   int width = 1920, height = 1080;
 };

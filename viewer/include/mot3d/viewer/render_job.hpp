@@ -2,7 +2,6 @@
 // an MP4, vector figures (PDF/SVG/EPS) and the trajectories figure. The CLI only fills RenderJob.
 #pragma once
 
-#include "mot3d/debug/failures.hpp"
 #include "mot3d/viewer/events.hpp"
 #include "mot3d/viewer/renderer.hpp"
 #include "mot3d/viewer/sequence.hpp"
@@ -10,6 +9,7 @@
 
 #include <atomic>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -18,7 +18,7 @@
 namespace mot3d::viewer {
 
 struct RenderJob {
-  SequenceSources sources;
+  io::SequenceSources sources;
   std::string output_dir;        ///< frames go to OUTPUT/frames/NNNNNN.png
   std::string video;             ///< MP4 path, empty = none
   std::string style_file;        ///< YAML, empty = defaults
@@ -41,9 +41,9 @@ struct RenderJob {
   /// "<output>: interrupted" and the video's temporary is removed. Null: never.
   const std::atomic<bool>* stop = nullptr;
 
-  // Association debugging (docs/readme-debug-visual.md).
+  // Association debugging (docs/debug.md).
   std::string trace;             ///< SSSS.trace.jsonl or a folder of them: merges marked on the frames
-  const debug::FailureReport* failures = nullptr;  ///< ID switches, fragments, FPs, misses to mark
+  std::vector<FailureMark> failures;  ///< ID switches, fragments, FPs, misses to mark
   bool lifecycle_marks = false;  ///< also mark terminations and births
   /// Draw only frames with an event of these kinds, each with `context_frames` around it.
   std::set<MarkKind> only_kinds;
@@ -67,6 +67,28 @@ using RenderProgress = std::function<void(int done, int total)>;
 RenderStats run_render(const RenderJob& job, const RenderProgress& progress = {});
 
 /// The same for a sequence loaded elsewhere (job.sources is not read; e.g. a nuScenes scene).
-RenderStats render_sequence(const RenderJob& job, Sequence sequence, const RenderProgress& progress = {});
+RenderStats render_sequence(const RenderJob& job, const io::Sequence& sequence, const RenderProgress& progress = {});
+
+/// A render whose frames arrive one at a time, in order (`mot3d run`: each cloud is read
+/// once, by the detector, and drawn from memory). The same drawing, files and video as
+/// run_render; the first kGroundWindowFrames frames are held until the ground height is
+/// known (bounded memory). job.sources, trace, failures and only_kinds are not used.
+class FrameStream {
+ public:
+  /// `sequence`: the run's sequence model without frames (name, calib, frame rate).
+  FrameStream(const RenderJob& job, io::Sequence sequence);
+  ~FrameStream();
+  FrameStream(const FrameStream&) = delete;
+  FrameStream& operator=(const FrameStream&) = delete;
+
+  /// A frame in the scene frame and its cloud in the sensor frame (null: none).
+  void push(const io::SequenceFrame& frame, const pointcloud::PointCloud* sensor_cloud);
+  /// Draws what is held, waits for the encoder, closes the video.
+  RenderStats finish();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace mot3d::viewer

@@ -1,0 +1,118 @@
+// Parameters of the point-cloud detector and of the LiDAR odometry: plain data with no
+// dependencies, kept with the core's other configuration so that io's YAML reader
+// (mot3d/io/detect_yaml.hpp) can fill it like TrackerConfig. Its namespace is the
+// detector's; the header sits in core, at the top level like every core header. Sensor frame everywhere:
+// x forward, y left, z up, origin at the LiDAR; metres, degrees where the name says so.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace mot3d::detect {
+
+enum class GroundMethod { RansacBands, Morphological };
+enum class ClusterMethod { Euclidean, Conditional };
+enum class OdometryMethod { Ndt, Gicp };
+
+struct CropConfig {
+  double min_range_m = 2.0;   ///< horizontal range; drops returns from the ego vehicle
+  double max_range_m = 50.0;
+  double min_z_m = -3.0;      ///< sensor frame (ground is about -height below the LiDAR)
+  double max_z_m = 1.0;       ///< objects end ~0.6 m above a roof-mounted sensor; trees and walls above
+};
+
+struct GroundConfig {
+  GroundMethod method = GroundMethod::RansacBands;
+  double sensor_height_m = 1.73;     ///< LiDAR above the road; seeds the innermost band
+  // RANSAC plane per sector x range band.
+  int sectors = 16;                  ///< azimuth sectors of 360/sectors degrees
+  std::vector<double> band_edges_m = {0, 6, 12, 18, 26, 36, 50, 80};  ///< horizontal range band edges
+  double distance_threshold_m = 0.2;   ///< a point this close to its cell's plane is ground (kerbs too)
+  double max_slope_deg = 15;         ///< planes steeper than this are not ground
+  double max_step_m = 0.35;          ///< plane height jump allowed between adjacent bands
+  double seed_margin_m = 0.4;        ///< candidate points: at most this above the inner plane
+  int min_cell_points = 20;          ///< fewer candidates: the inner band's plane is reused
+  int ransac_iterations = 60;
+  // pcl::ProgressiveMorphologicalFilter.
+  double pmf_cell_m = 0.5;
+  double pmf_max_window_m = 6.0;
+  double pmf_slope = 0.7;            ///< rise over run used to grow the height threshold
+  double pmf_initial_distance_m = 0.15;
+  double pmf_max_distance_m = 2.0;
+};
+
+struct ClusterConfig {
+  ClusterMethod method = ClusterMethod::Conditional;
+  double tolerance_m = 0.45;         ///< euclidean: fixed neighbour distance
+  // conditional: neighbour distance grows with range (beam spacing grows with range)
+  double min_tolerance_m = 0.08;
+  double tolerance_per_m = 0.006;    ///< added per metre of horizontal range
+  double max_tolerance_m = 0.35;   ///< also the kd-tree search radius: the main cost
+  int min_points = 5;
+  int max_points = 25000;
+  /// conditional: clusters closer than tol + merge_gap_m are merged when both are at least
+  /// merge_min_extent_m long in x or y (faces split by voxel quantisation); 0 turns it off
+  double merge_gap_m = 0.05;
+  double merge_min_extent_m = 1.2;   ///< longer than a pedestrian (classify: at most 1.1 m); cyclists side on are not
+  int threads = 0;                   ///< conditional: workers for the neighbour searches; 0: every hardware thread
+};
+
+/// Size window of a class and the prior used to complete partly seen objects.
+struct ClassShape {
+  std::array<double, 2> length_m{};  ///< [min, max] of the longer footprint side
+  std::array<double, 2> width_m{};   ///< [min, max] of the shorter side
+  std::array<double, 2> height_m{};
+  std::array<double, 3> prior_lwh_m{};  ///< typical l, w, h
+  double full_score_points = 60;     ///< points at 10 m for a full-confidence score
+};
+
+struct ClassifyConfig {
+  ClassShape car{{1.2, 6.5}, {0.0, 2.6}, {1.0, 2.3}, {4.3, 1.8, 1.55}, 150};
+  ClassShape pedestrian{{0.15, 1.1}, {0.1, 0.9}, {1.0, 2.1}, {0.7, 0.6, 1.75}, 40};
+  ClassShape cyclist{{1.2, 2.2}, {0.2, 1.0}, {1.3, 2.1}, {1.8, 0.6, 1.75}, 50};
+  double min_score = 0.15;           ///< detections below are dropped
+  double max_footprint_m = 8.0;      ///< longer side above this: static structure
+};
+
+struct DetectorConfig {
+  std::string preset = "hdl64";
+  CropConfig crop;
+  double voxel_leaf_m = 0.1;         ///< below the smallest neighbour distance, or near objects split
+  GroundConfig ground;
+  ClusterConfig cluster;
+  ClassifyConfig classify;
+};
+
+struct OdometryConfig {
+  OdometryMethod method = OdometryMethod::Gicp;  ///< GICP with keyframes: less drift and faster (bench/RESULTS.md)
+  double voxel_leaf_m = 1.0;         ///< downsampling of both scans before registration
+  double max_range_m = 60.0;
+  double min_range_m = 3.0;
+  double ndt_resolution_m = 3.0;
+  double ndt_step_m = 0.3;
+  double gicp_max_correspondence_m = 1.5;
+  int max_iterations = 30;
+  double epsilon_m = 0.001;          ///< convergence: translation change per iteration
+  bool constant_velocity_guess = true;  ///< initial guess: the previous frame's motion
+  /// Scans are registered against a keyframe, replaced once the sensor is this far (metres) or
+  /// this much turned (degrees) from it: a standing or slow ego then adds no error per scan
+  /// (scan to scan, a stopped ego drifted 1.5 m to 43 m on the simulator). 0 and 0: every
+  /// scan against the previous one.
+  double keyframe_distance_m = 4.0;
+  double keyframe_angle_deg = 10.0;
+};
+
+/// Dense 64-beam sensors (HDL-64, KITTI): fine voxels, tight clustering.
+DetectorConfig detector_preset_64();
+/// 16/32-beam sensors (VLP-16/32, HDL-32): rings 1-2 degrees apart, so neighbour distances
+/// grow faster with range and fewer points make a full score.
+DetectorConfig detector_preset_16_32();
+/// "hdl64" (also "64") or "vlp32" (also "vlp16", "16", "32").
+DetectorConfig detector_preset(const std::string& name);
+/// Throws mot3d::FieldError naming the first bad field (its YAML key under `detector`).
+void validate(const DetectorConfig& c);
+/// Throws mot3d::FieldError naming the first bad field (its YAML key under `odometry`).
+void validate(const OdometryConfig& c);
+
+}  // namespace mot3d::detect
