@@ -36,3 +36,6 @@ if(MOT3D_WITH_VIEWER)
 endif()
 add_subdirectory(layering)
 add_subdirectory(install)
+# Every docs/…, bench/… or README page (and #section) that a tracked file names exists.
+add_test(NAME docs.links COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_links.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.links PROPERTIES TIMEOUT 60)
