@@ -5,7 +5,7 @@
 #
 # Checks, in every tracked .md, .cpp, .hpp, .h, .txt, .cmake, .sh, .yaml, .yml and .py file:
 #  - plain mentions of a docs or bench Markdown page or of a README (as in a comment
-#    "see docs/NAME.md"), resolved against the repository root first, then against the
+#    "see docs/<name>.md"), resolved against the repository root first, then against the
 #    folder of the file that names them; mentions that leave the repository (../shared/...)
 #    are not checked;
 #  - in Markdown files, every relative link target "](target)", resolved against the folder
