@@ -8,7 +8,7 @@ solver: greedy
 termination: seed
 history_length: 32
 max_dt: 10
-predict_dt: 0.10000000000000001
+predict_dt: 0                     # s; 0: one frame period (1 / --frame-rate)
 report_prediction: true
 output:
   skip_newborn: true

@@ -5,7 +5,7 @@ solver: greedy
 termination: seed
 history_length: 32
 max_dt: 10
-predict_dt: 0.5
+predict_dt: 0                     # s; 0: one frame period (0.5 s on nuScenes keyframes)
 report_prediction: true
 output:
   skip_newborn: true

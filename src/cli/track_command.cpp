@@ -32,7 +32,6 @@ struct TrackOptions {
   int jobs = 0;
   std::string dataroot, version, scenes, split;  // nuScenes
   std::vector<std::string> score_floors;         // nuScenes: class=score
-  bool detection_boxes = false;                  // nuScenes: write detection boxes
 };
 
 // `base` replaces the named preset when given (and no --config file).
@@ -46,7 +45,6 @@ TrackerConfig build_config(const TrackOptions& o, const TrackerConfig* base = nu
   if (o.cv_only) cfg.ablation.force_cv = true;
   if (o.no_size) cfg.ablation.size_affinity = false;
   for (const auto& s : o.overrides) io::apply_override(cfg, s);
-  cfg.predict_dt = 1.0 / o.frame_rate;
   validate(cfg);
   return cfg;
 }
@@ -58,11 +56,9 @@ int run_track_nuscenes(const TrackOptions& o, bool preset_given) {
   if (!o.sequences.empty()) throw std::invalid_argument("--sequences: use --scenes with --format nuscenes");
   TrackOptions co = o;
   if (!preset_given) co.preset = "nuscenes";
-  co.frame_rate = 2.0;  // keyframes: predict_dt = 0.5 s, the velocity horizon
   pipeline::NuScenesTrackOptions opt;
   const TrackerConfig base = pipeline::nuscenes_tracking_config(preset(co.preset));
   opt.config = build_config(co, &base);
-  opt.detection_boxes = o.detection_boxes;
   for (const auto& kv : o.score_floors) {
     const auto eq = kv.find('=');
     if (eq == std::string::npos) throw std::invalid_argument("--score-floor: expected class=score, got '" + kv + "'");
@@ -139,8 +135,6 @@ void add_track_command(CLI::App& app) {
   cmd->add_option("--version", o->version, "nuScenes: database version, e.g. v1.0-trainval");
   cmd->add_option("--scenes", o->scenes, "nuScenes: comma-separated scene names (default: every scene)");
   cmd->add_option("--split", o->split, "nuScenes: split name from VERSION/splits.json");
-  cmd->add_flag("--detection-boxes", o->detection_boxes,
-                "nuScenes: write the associated detection's box instead of the filtered one");
   cmd->add_option("--score-floor", o->score_floors,
                   "nuScenes: drop detections of CLASS below SCORE (class=score; default 0.1 for every class)");
   cmd->add_option("--category", o->category, "Car, Pedestrian, Cyclist, a comma list, or all")->capture_default_str();
@@ -159,8 +153,17 @@ void add_track_command(CLI::App& app) {
   cmd->add_flag("--global-only", o->global_only, "Ablation: global association only (no local stage)");
   cmd->add_flag("--cv-only", o->cv_only, "Ablation: constant velocity for every class");
   cmd->add_flag("--no-size-affinity", o->no_size, "Ablation: position term only");
-  cmd->add_option("--set", o->overrides, "Override any config field: key=value (e.g. classes.Car.beta=5)");
-  cmd->add_option("--frame-rate", o->frame_rate, "Frames per second when there are no pose timestamps")
+  cmd->add_option("--set", o->overrides,
+                  "Override any config field: key=value (e.g. classes.Car.beta=5; keys: docs/config.md)");
+  // A callback, as --help: it runs before the required options are checked.
+  cmd->add_flag_callback(
+      "--config-reference",
+      [] {
+        std::fputs(io::tracker_config_reference().c_str(), stdout);
+        throw CLI::Success();
+      },
+      "Print the reference of every configuration key (docs/config.md) and exit");
+  cmd->add_option("--frame-rate", o->frame_rate, "Frames per second: the time step without pose timestamps, and the horizon of predict_dt 0 (one frame)")
       ->capture_default_str();
   cmd->add_option("--export-states", o->export_states, "Folder for per-frame tracker states (SSSS.jsonl)");
   cmd->add_option("--trace", o->trace, "Folder for per-frame association traces (SSSS.trace.jsonl)");

@@ -1,9 +1,9 @@
 #include "mot3d/config.hpp"
-#include "mot3d/config_limits.hpp"
+#include "mot3d/config_fields.hpp"
 #include "mot3d/field_error.hpp"
 
-#include <cmath>
 #include <stdexcept>
+#include <variant>
 
 namespace mot3d {
 
@@ -67,7 +67,6 @@ TrackerConfig ground_preset() {
     // all win there, 3 is the middle of that range.
     c.footprint_gate_speed = 3.0;
   }
-  t.predict_dt = 0.1;
   return t;
 }
 
@@ -112,7 +111,6 @@ TrackerConfig seed_preset() {
   t.termination = TerminationCost::SeedCode;
   t.output = OutputPolicy{};  // not born this frame, associated this frame
   t.output.image_box = ImageBoxSource::Projection;
-  t.predict_dt = 0.1;
   return t;
 }
 
@@ -139,7 +137,6 @@ TrackerConfig nuscenes_preset() {
     // measured on the synthetic reference detections (docs/nuscenes.md), one value for all.
     c.measurement.velocity = 0.5;
   }
-  t.predict_dt = 0.5;
   return t;
 }
 
@@ -153,74 +150,35 @@ TrackerConfig preset(const std::string& name) {
 
 std::string default_preset_name(bool with_ego_poses) { return with_ego_poses ? "ground" : "kitti"; }
 
-namespace {
-// Upper bounds keep memory and time per frame bounded whatever a configuration says.
-constexpr double kMaxSeconds = 3600.0;
-constexpr double kMaxNoise = 1e6;
-}  // namespace
-
 void validate(const TrackerConfig& t) {
   // Each rule names the YAML key it concerns (FieldError), so a file reader can give its line.
-  auto need = [](bool ok, const std::string& field, const std::string& what) {
-    if (!ok) throw FieldError(field, "invalid configuration: " + what);
+  TrackerConfig copy = t;  // ConfigField::at hands out mutable members; they are only read here
+  auto check = [&copy](const ConfigField& f, std::size_t i) {
+    const FieldBounds& b = f.bounds;
+    const FieldRef ref = f.at(copy, i);
+    bool ok = true;
+    if (const auto* d = std::get_if<double*>(&ref)) ok = b.contains(**d);
+    if (const auto* n = std::get_if<int*>(&ref)) ok = b.contains(**n);
+    if (const auto* a = std::get_if<std::array<double, 4>*>(&ref))
+      for (double v : **a) ok = ok && b.contains(v);
+    if (ok) return;
+    const std::string name = f.scope == FieldScope::PerClass
+                                 ? std::string(to_string(static_cast<Category>(i))) + "." + std::string(f.key)
+                                 : std::string(f.key);
+    throw FieldError(field_key(f, i), "invalid configuration: " + name + " must be " + b.text() +
+                                          (f.unit.empty() ? "" : " " + std::string(f.unit)));
   };
-  for (int i = 0; i < kNumCategories; ++i) {
-    const ClassConfig& c = t.classes[static_cast<std::size_t>(i)];
-    const std::string name = to_string(static_cast<Category>(i));
-    const std::string p = name + ".", k = "classes." + name + ".";
-    auto bounded = [&](double v, const std::string& key, bool positive) {
-      need(std::isfinite(v) && (positive ? v > 0 : v >= 0) && v <= kMaxNoise, k + key,
-           p + key + (positive ? " must be in (0, 1e6]" : " must be in [0, 1e6]"));
-    };
-    bounded(c.beta, "beta", false);
-    need(c.tau_c > 0 && c.tau_c < 1, k + "tau_c", p + "tau_c must be in (0, 1)");
-    need(std::isfinite(c.gate_log_affinity) && c.gate_log_affinity < 0, k + "gate_log_affinity",
-         p + "gate_log_affinity must be < 0");
-    need(c.giou_weight >= 0 && c.giou_weight <= 10, k + "giou_weight", p + "giou_weight must be in [0, 10]");
-    need(c.position_giou_scale > 0 && c.position_giou_scale <= 100, k + "position_giou_scale",
-         p + "position_giou_scale must be in (0, 100]");
-    need(c.position_giou_min >= -1 && c.position_giou_min < 1, k + "position_giou_min",
-         p + "position_giou_min must be in [-1, 1)");
-    need(std::isfinite(c.footprint_gate_speed) && c.footprint_gate_speed >= 0 && c.footprint_gate_speed <= 100,
-         k + "footprint_gate_speed", p + "footprint_gate_speed must be in [0, 100] m/s");
-    need(c.size_window >= 1 && c.size_window <= kMaxSizeWindow, k + "size_window",
-         p + "size_window must be in [1, " + std::to_string(kMaxSizeWindow) + "]");
-    bounded(c.termination_constant, "termination_constant", true);
-    need(c.birth_confidence_factor > 0 && c.birth_confidence_factor <= 1, k + "birth_confidence_factor",
-         p + "birth_confidence_factor must be in (0, 1]");
-    bounded(c.measurement.xy, "measurement.xy", true);
-    bounded(c.measurement.z, "measurement.z", true);
-    bounded(c.measurement.yaw, "measurement.yaw", true);
-    bounded(c.measurement.velocity, "measurement.velocity", false);
-    bounded(c.process.accel, "process.accel", false);
-    bounded(c.process.yaw_accel, "process.yaw_accel", false);
-    bounded(c.process.vertical_accel, "process.vertical_accel", false);
-    bounded(c.process.position, "process.position", false);
-    bounded(c.process.yaw, "process.yaw", false);
-    bounded(c.process.sensor_frame_position, "process.sensor_frame_position", false);
-    bounded(c.initial.speed, "initial.speed", true);
-    bounded(c.initial.yaw_rate, "initial.yaw_rate", true);
-    bounded(c.initial.vertical, "initial.vertical", true);
-    need(c.max_missed_seconds > 0 && c.max_missed_seconds <= kMaxSeconds, k + "max_missed_seconds",
-         p + "max_missed_seconds must be in (0, 3600]");
-    const StepNoise& s = c.step;
-    need(std::isfinite(s.step_seconds) && s.step_seconds > 0, k + "step.seconds", p + "step.seconds must be > 0");
-    bounded(s.initial_rate, "step.initial_rate", true);
-    bounded(s.process_speed, "step.process_speed", false);
-    for (int u = 0; u < 4; ++u) {
-      const std::size_t j = static_cast<std::size_t>(u);
-      bounded(s.initial[j], "step.initial", true);
-      bounded(s.measurement[j], "step.measurement", true);
-      bounded(s.process[j], "step.process", false);
-      bounded(s.process_rate[j], "step.process_rate", false);
-    }
-  }
-  need(t.history_length >= 2 && t.history_length <= kMaxHistoryLength, "history_length",
-       "history_length must be in [2, " + std::to_string(kMaxHistoryLength) + "]");
-  need(t.max_dt > 0 && t.max_dt <= kMaxSeconds, "max_dt", "max_dt must be in (0, 3600] s");
-  need(t.predict_dt > 0 && t.predict_dt <= kMaxSeconds, "predict_dt", "predict_dt must be in (0, 3600] s");
-  need(t.detection_nms_iou >= 0 && t.detection_nms_iou < 1, "detection_nms_iou",
-       "detection_nms_iou must be in [0, 1) (0: off)");
+  for (std::size_t i = 0; i < t.classes.size(); ++i)
+    for (const ConfigField& f : config_fields())
+      if (f.scope == FieldScope::PerClass) check(f, i);
+  for (const ConfigField& f : config_fields())
+    if (f.scope == FieldScope::Global) check(f, 0);
+}
+
+TrackerConfig resolved_for_frame_rate(TrackerConfig config, double frame_rate_hz) {
+  if (!(frame_rate_hz > 0)) throw std::invalid_argument("frame rate must be > 0 Hz");
+  if (config.predict_dt == TrackerConfig::kOneFramePeriod) config.predict_dt = 1.0 / frame_rate_hz;
+  return config;
 }
 
 }  // namespace mot3d

@@ -40,6 +40,39 @@ const NameTable<ReportScore>& score_names() {
   return t;
 }
 
+const NameTable<SizeAffinityForm>& size_form_names() {
+  static const NameTable<SizeAffinityForm> t{{"product", SizeAffinityForm::Product}, {"sum", SizeAffinityForm::Sum}};
+  return t;
+}
+
+const NameTable<SizeUpdate>& size_update_names() {
+  static const NameTable<SizeUpdate> t{{"window_mean", SizeUpdate::WindowMean}, {"recursive", SizeUpdate::Recursive}};
+  return t;
+}
+
+const NameTable<TrackletAffinity>& tracklet_affinity_names() {
+  static const NameTable<TrackletAffinity> t{{"filter", TrackletAffinity::Filter},
+                                             {"mean_velocity", TrackletAffinity::MeanVelocity}};
+  return t;
+}
+
+const NameTable<PositionAffinity>& position_affinity_names() {
+  static const NameTable<PositionAffinity> t{{"mahalanobis", PositionAffinity::Mahalanobis},
+                                             {"giou", PositionAffinity::Giou}};
+  return t;
+}
+
+const NameTable<ImageBoxSource>& image_box_names() {
+  static const NameTable<ImageBoxSource> t{{"detection", ImageBoxSource::Detection},
+                                           {"projection", ImageBoxSource::Projection}};
+  return t;
+}
+
+const NameTable<ReportedBox>& reported_box_names() {
+  static const NameTable<ReportedBox> t{{"filter", ReportedBox::Filter}, {"detection", ReportedBox::Detection}};
+  return t;
+}
+
 const NameTable<TraceEvent>& trace_event_names() {
   static const NameTable<TraceEvent> t{{"local_match", TraceEvent::LocalMatch}, {"extend", TraceEvent::Extend},
                                        {"merge", TraceEvent::Merge},            {"terminate", TraceEvent::Terminate},

@@ -117,6 +117,7 @@ struct Tracker::Impl {
   bool has_time = false;
   double last_time = 0;
   std::int64_t last_frame = 0;
+  double predict_horizon = 0;  // seconds: cfg.predict_dt, or this step's frame period
 
   // This step's class parameters: the process noise gains the sensor-frame random walk
   // when there is no ego pose.
@@ -216,6 +217,10 @@ FrameResult Tracker::step(std::int64_t frame, double time, const std::vector<Det
     t.confidence = t.born_now ? cc.birth_confidence_factor * cc.tau_c
                               : tracklet_confidence(t.sum_exp_affinity, t.num_associated, t.missed(frame), cc.beta);
   }
+  // predict_dt kOneFramePeriod, unresolved (no frame rate given): the time since the last step.
+  m.predict_horizon = m.cfg.predict_dt != TrackerConfig::kOneFramePeriod ? m.cfg.predict_dt
+                      : m.has_time                                     ? time - m.last_time
+                                                                       : 0.0;
   m.has_time = true;
   m.last_time = time;
   m.last_frame = frame;
@@ -321,7 +326,7 @@ FrameResult Tracker::Impl::report(std::int64_t frame, double time, const std::op
   for (const Tracklet& t : tracks) {
     const ClassConfig& cc = of(t.category);
     motion::Ekf est = t.current();
-    motion::Ekf next = est.predicted(cfg.predict_dt, cc.process);
+    motion::Ekf next = est.predicted(predict_horizon, cc.process);
     if (pose) {  // back into this frame's ego frame
       const double c = std::cos(-pose->yaw), s = std::sin(-pose->yaw);
       const Eigen::Vector3d back(-(c * pose->x - s * pose->y), -(s * pose->x + c * pose->y), -pose->z);

@@ -20,7 +20,6 @@ Category parameter_class(const std::string& c) {
 TrackerConfig nuscenes_tracking_config(TrackerConfig base) {
   base.output.skip_newborn = false;
   for (auto& c : base.classes) c.score = ReportScore::Detection;
-  base.predict_dt = 0.5;  // keyframe period, seconds: the velocity horizon
   return base;
 }
 
@@ -34,8 +33,8 @@ ns::Submission track_nuscenes(const ns::Database& db, const ns::Submission& dets
                               const NuScenesTrackOptions& opt, NuScenesTrackStats* stats, const NuScenesFrameSink& sink) {
   if (dets.kind != ns::SubmissionKind::Detection) throw std::invalid_argument("track_nuscenes needs a detection submission");
   validate(opt.config);
-  if (!opt.config.report_prediction || !(opt.config.predict_dt > 0))
-    throw std::invalid_argument("velocities need report_prediction with predict_dt > 0");
+  const TrackerConfig config = resolved_for_frame_rate(opt.config, kKeyframeRateHz);
+  if (!config.report_prediction) throw std::invalid_argument("velocities need report_prediction");
   NuScenesTrackStats st;
   ns::Submission out;
   out.kind = ns::SubmissionKind::Tracking;
@@ -58,7 +57,7 @@ ns::Submission track_nuscenes(const ns::Database& db, const ns::Submission& dets
       const Category core = parameter_class(cls);
       const auto floor_it = opt.score_floor.find(cls);
       const double floor = floor_it == opt.score_floor.end() ? 0.0 : floor_it->second;
-      Tracker tracker(opt.config);
+      Tracker tracker(config);
       std::vector<Detection> frame;
       for (std::size_t f = 0; f < scene.samples.size(); ++f) {
         const ns::Sample& s = db.samples[static_cast<std::size_t>(scene.samples[f])];
@@ -82,12 +81,11 @@ ns::Submission track_nuscenes(const ns::Database& db, const ns::Submission& dets
         for (const TrackReport& t : r.tracks) {
           if (!t.reported) continue;
           ns::SubmissionBox b;
-          const bool use_det = (opt.detection_boxes || tracker.config().output.box == ReportedBox::Detection) &&
-                               t.detection_index >= 0;
+          const bool use_det = config.output.box == ReportedBox::Detection && t.detection_index >= 0;
           ns::from_box3d(use_det ? frame[static_cast<std::size_t>(t.detection_index)].box : t.box, b.translation, b.size,
                          b.rotation);
-          b.velocity = {(t.predicted_xy.x() - t.box.x) / opt.config.predict_dt,
-                        (t.predicted_xy.y() - t.box.y) / opt.config.predict_dt};
+          b.velocity = {(t.predicted_xy.x() - t.box.x) / config.predict_dt,
+                        (t.predicted_xy.y() - t.box.y) / config.predict_dt};
           b.name = cls;
           b.score = t.score;
           b.tracking_id = scene.name + "_" + cls + "_" + std::to_string(t.id);

@@ -62,7 +62,7 @@ TrackSummary track_kitti_dataset(const KittiTrackJob& job,
   std::mutex mu;
   const int total = static_cast<int>(inputs.size());
   auto worker = [&] {
-    Tracker tracker(job.config);
+    Tracker tracker(resolved_for_frame_rate(job.config, job.frame_rate));
     for (int i = next++; i < total; i = next++) {
       try {
         const SequenceInput& in = inputs[static_cast<std::size_t>(i)];

@@ -117,6 +117,54 @@ TEST(TrackCli, BadConfigAndOverrideAreErrors) {
   EXPECT_EQ(run_mot3d("track --detections " + dir + "/det --output " + dir + "/out --set classes.Car.tau_c=2 --quiet",
                 dir + "/log2"),
             1);
-  EXPECT_NE(slurp(dir + "/log2").find("tau_c must be in (0, 1)"), std::string::npos) << slurp(dir + "/log2");
+  EXPECT_NE(slurp(dir + "/log2").find("--set classes.Car.tau_c=2: key 'classes.Car.tau_c': invalid configuration: "
+                                     "Car.tau_c must be in (0, 1)"),
+            std::string::npos)
+      << slurp(dir + "/log2");
   EXPECT_FALSE(fs::exists(dir + "/out/0000.txt"));
+}
+
+TEST(TrackCli, PredictDtFromSetAndConfigFileWinsOverTheFramePeriod) {
+  // predict_dt 0 (every preset) is one frame period (0.1 s at the default 10 Hz); a value
+  // given with --set or in a file is used as it is.
+  const std::string dir = mot3d::test::temp_dir("predictdt");
+  fs::create_directories(dir + "/det/sim_Car");
+  std::ofstream f(dir + "/det/sim_Car/0000.txt");
+  for (int i = 0; i < 10; ++i)  // a car driving away at 5 m/s
+    f << i << ",2,500,150,600,250,5.0,1.5,1.6,3.9,2.0,1.6," << 20 + 0.5 * i << ",-1.5708,-1.6\n";
+  f.close();
+  std::ofstream(dir + "/half.yaml") << "preset: kitti\npredict_dt: 0.5\n";
+  std::ofstream(dir + "/frame.yaml") << "preset: kitti\npredict_dt: 0.1\n";
+  auto run = [&](const std::string& name, const std::string& args) {
+    EXPECT_EQ(run_mot3d("track --detections " + dir + "/det --category Car --output " + dir + "/out_" + name +
+                            " --export-states " + dir + "/states_" + name + " --quiet " + args,
+                        dir + "/log_" + name),
+              0)
+        << slurp(dir + "/log_" + name);
+    return slurp(dir + "/states_" + name + "/0000.jsonl");
+  };
+  const std::string one_frame = run("default", "");
+  ASSERT_NE(one_frame.find("\"pred_xy\""), std::string::npos);
+  const std::string set = run("set", "--set predict_dt=0.5");
+  EXPECT_NE(set, one_frame);
+  EXPECT_EQ(run("file", "--config " + dir + "/half.yaml"), set);
+  EXPECT_EQ(run("frame", "--config " + dir + "/frame.yaml"), one_frame);
+  // Only the reported prediction moves: the results are the same.
+  EXPECT_EQ(slurp(dir + "/out_set/0000.txt"), slurp(dir + "/out_default/0000.txt"));
+  EXPECT_EQ(run_mot3d("track --detections " + dir + "/det --output " + dir + "/out_bad --set predict_dt=-1 --quiet",
+                      dir + "/log_bad"),
+            1);
+  EXPECT_NE(slurp(dir + "/log_bad")
+                .find("--set predict_dt=-1: key 'predict_dt': invalid configuration: predict_dt must be in [0, 3600] s"),
+            std::string::npos)
+      << slurp(dir + "/log_bad");
+}
+
+TEST(TrackCli, ConfigReferenceInDocsIsCurrent) {
+  // docs/config.md is generated from the field table; this fails when it was not regenerated.
+  const std::string dir = mot3d::test::temp_dir("configref");
+  ASSERT_EQ(run_mot3d("track --config-reference", dir + "/config.md"), 0) << slurp(dir + "/config.md");
+  const std::string docs = std::string(MOT3D_SOURCE_DIR) + "/docs/config.md";
+  EXPECT_TRUE(slurp(dir + "/config.md") == slurp(docs))
+      << docs << " is stale; regenerate it with\n  " << MOT3D_BINARY << " track --config-reference > " << docs;
 }

@@ -1,5 +1,6 @@
 // KITTI readers/writers: frame conversion round trip and every kind of bad input.
 #include "mot3d/angles.hpp"
+#include "mot3d/config_fields.hpp"
 #include "mot3d/io/config_yaml.hpp"
 #include "mot3d/io/errors.hpp"
 #include "mot3d/io/kitti.hpp"
@@ -14,6 +15,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <variant>
 
 using namespace mot3d;
 using namespace mot3d::io;
@@ -256,7 +258,7 @@ TEST(ConfigYaml, RulesCheckedAfterReadingNameTheLineOfTheField) {
   EXPECT_EQ(expect_parse_error([] {
               apply_tracker_config_yaml(kitti_preset(), "classes:\n  Pedestrian:\n    measurement: {xy: 0.3, velocity: -1}\n", "x.yaml");
             }),
-            "x.yaml:3: key 'classes.Pedestrian.measurement.velocity': invalid configuration: Pedestrian.measurement.velocity must be in [0, 1e6]");
+            "x.yaml:3: key 'classes.Pedestrian.measurement.velocity': invalid configuration: Pedestrian.measurement.velocity must be in [0, 1e6] m/s");
   EXPECT_EQ(expect_parse_error([] { apply_tracker_config_yaml(kitti_preset(), "classes:\n  Car:\n    giou_weight: 11\n", "x.yaml"); }),
             "x.yaml:3: key 'classes.Car.giou_weight': invalid configuration: Car.giou_weight must be in [0, 10]");
   EXPECT_EQ(expect_parse_error([] {
@@ -289,6 +291,78 @@ TEST(ConfigYaml, RulesCheckedAfterReadingNameTheLineOfTheField) {
               apply_tracker_config_yaml(kitti_preset(), "classes:\n  Cyclist:\n    position_affinity: giou\n    position_giou_min: 1\n", "x.yaml");
             }),
             "x.yaml:4: key 'classes.Cyclist.position_giou_min': invalid configuration: Cyclist.position_giou_min must be in [-1, 1)");
+}
+
+// A value within `b` (as text), other than `now`.
+std::string other_number(const FieldBounds& b, double now) {
+  const double lo = std::isinf(b.lo) ? b.hi - 2 : b.lo, hi = std::isinf(b.hi) ? lo + 2 : b.hi;
+  for (double v : {(lo + hi) / 2, (3 * lo + hi) / 4, std::floor((lo + hi) / 2) + 1})
+    if (v != now && b.contains(v)) return std::to_string(v);
+  ADD_FAILURE() << "no other value in " << b.text();
+  return "0";
+}
+
+TEST(ConfigYaml, EveryKeyOfTheFieldTableTakesEffectFromSet) {
+  // Set with --set (which goes through the file reader), each key changes its member and
+  // only its member, and the dump writes it back.
+  const std::size_t cyclist = TrackerConfig::index_of(Category::Cyclist);
+  for (const ConfigField& f : config_fields()) {
+    SCOPED_TRACE(std::string(f.key));
+    const TrackerConfig before = ground_preset();
+    TrackerConfig c = before, probe = before;
+    const std::size_t i = f.scope == FieldScope::Global ? 0 : cyclist;
+    const FieldRef now = f.at(probe, i);
+    std::string value;
+    if (const auto* d = std::get_if<double*>(&now)) value = other_number(f.bounds, **d);
+    if (const auto* n = std::get_if<int*>(&now)) value = std::to_string(static_cast<int>(std::stod(other_number(f.bounds, **n))));
+    if (const auto* b = std::get_if<bool*>(&now)) value = **b ? "false" : "true";
+    if (const auto* a = std::get_if<std::array<double, 4>*>(&now)) {
+      const std::string x = other_number(f.bounds, (**a)[0]);
+      value = "[" + x + ", " + x + ", " + x + ", " + x + "]";
+    }
+    if (const auto* ch = std::get_if<ChoiceRef>(&now)) {
+      const std::string names = ch->names(), current = ch->get(ch->value);
+      for (std::size_t start = 0; start <= names.size();) {
+        const std::size_t end = std::min(names.find(", ", start), names.size());
+        if (names.substr(start, end - start) != current) value = names.substr(start, end - start);
+        start = end + 2;
+      }
+    }
+    const std::string key = f.scope == FieldScope::PerClass ? field_key(f, i) : std::string(f.key);
+    apply_override(c, key + "=" + value);
+    EXPECT_NE(tracker_config_to_yaml(c), tracker_config_to_yaml(before)) << key << "=" << value;
+    // The same member through the table; the other classes keep theirs for a per-class key.
+    TrackerConfig changed_back = c;
+    const FieldRef set = f.at(changed_back, i), old = f.at(probe, i);
+    if (const auto* d = std::get_if<double*>(&set)) **d = **std::get_if<double*>(&old);
+    if (const auto* n = std::get_if<int*>(&set)) **n = **std::get_if<int*>(&old);
+    if (const auto* b = std::get_if<bool*>(&set)) **b = **std::get_if<bool*>(&old);
+    if (const auto* a = std::get_if<std::array<double, 4>*>(&set)) **a = **std::get_if<std::array<double, 4>*>(&old);
+    if (const auto* ch = std::get_if<ChoiceRef>(&set)) {
+      const ChoiceRef& o = std::get<ChoiceRef>(old);
+      ch->set(ch->value, o.get(o.value));
+    }
+    if (f.scope != FieldScope::EveryClass)
+      EXPECT_EQ(tracker_config_to_yaml(changed_back), tracker_config_to_yaml(before)) << key << "=" << value;
+    EXPECT_EQ(tracker_config_to_yaml(apply_tracker_config_yaml(kitti_preset(), tracker_config_to_yaml(c), "dump")),
+              tracker_config_to_yaml(c));
+  }
+  // A key the table does not have, and a value outside its bounds, name the key.
+  TrackerConfig c = kitti_preset();
+  try {
+    apply_override(c, "classes.Car.min_report_confidence=2");
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "--set classes.Car.min_report_confidence=2: key 'classes.Car.min_report_confidence': "
+                                     "invalid configuration: Car.min_report_confidence must be in [0, 1]");
+  }
+  try {
+    apply_override(c, "output.boxes=detection");
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("--set output.boxes=detection: unknown key 'output.boxes' (known: box, ", 0), 0u)
+        << e.what();
+  }
 }
 
 TEST(Poses, ReadWriteAndErrors) {

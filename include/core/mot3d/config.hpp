@@ -1,5 +1,6 @@
 // Tracker configuration: plain structs carrying the paper's / seed code's defaults.
-// YAML loading lives in src/io (config_yaml), never in the core.
+// Every field's YAML key, bounds, unit and meaning: config_fields.hpp, whose table
+// generates docs/config.md. YAML loading lives in src/io (config_yaml), never in the core.
 #pragma once
 
 #include "mot3d/types.hpp"
@@ -165,7 +166,11 @@ struct TrackerConfig {
   int history_length = 32;        ///< bounded per-tracklet history (states kept)
   double max_dt = 10.0;           ///< seconds; larger gaps reset prediction (treated as this)
   bool report_prediction = true;  ///< fill TrackReport::predicted_* (one step ahead)
-  double predict_dt = 0.1;        ///< seconds, horizon of that prediction
+  /// Seconds, horizon of that prediction; kOneFramePeriod (every preset): one frame period,
+  /// set from the input's frame rate by resolved_for_frame_rate() (a Tracker given it as is
+  /// predicts over the time since its previous step).
+  double predict_dt = kOneFramePeriod;
+  static constexpr double kOneFramePeriod = 0.0;
   /// Duplicate suppression before association: of two detections of one class whose
   /// bird's-eye footprints overlap with IoU above this, the lower-scored one is dropped
   /// (greedy, by score). 0 = off (every preset).
@@ -207,5 +212,9 @@ std::string default_preset_name(bool with_ego_poses);
 
 /// Throws std::invalid_argument naming the first field that is out of range.
 void validate(const TrackerConfig& config);
+
+/// `config` with predict_dt == kOneFramePeriod replaced by 1 / frame_rate_hz (seconds); an
+/// explicit predict_dt is kept. Throws std::invalid_argument unless frame_rate_hz > 0.
+TrackerConfig resolved_for_frame_rate(TrackerConfig config, double frame_rate_hz);
 
 }  // namespace mot3d

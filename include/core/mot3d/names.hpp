@@ -51,14 +51,26 @@ std::string display_name(std::string_view name);
 
 /// Car, Pedestrian, Cyclist (Unknown is never a valid input).
 const NameTable<Category>& category_names();
-/// ctrv, cv
+/// ctrv, cv, seed_ctrv, seed_cv
 const NameTable<MotionModelKind>& motion_model_names();
 /// greedy, hungarian
 const NameTable<LapSolverKind>& solver_names();
 /// seed, paper
 const NameTable<TerminationCost>& termination_names();
-/// detection, confidence, product
+/// detection, confidence, product, mean_detection
 const NameTable<ReportScore>& score_names();
+/// product, sum
+const NameTable<SizeAffinityForm>& size_form_names();
+/// window_mean, recursive
+const NameTable<SizeUpdate>& size_update_names();
+/// filter, mean_velocity
+const NameTable<TrackletAffinity>& tracklet_affinity_names();
+/// mahalanobis, giou
+const NameTable<PositionAffinity>& position_affinity_names();
+/// detection, projection
+const NameTable<ImageBoxSource>& image_box_names();
+/// filter, detection
+const NameTable<ReportedBox>& reported_box_names();
 /// local_match, extend, merge, terminate, birth, missed
 const NameTable<TraceEvent>& trace_event_names();
 /// local, merge, terminate, extend (the trace's cost-matrix blocks)

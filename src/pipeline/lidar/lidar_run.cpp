@@ -91,9 +91,7 @@ RunSummary run_lidar_sequence(const RunRequest& rq) {
   const std::string poses_dir = rq.poses.empty() ? (out / "poses").string() : rq.poses;
   in.poses = rq.poses.empty() ? io::read_poses((out / "poses" / (sum.sequence + ".txt")).string()) : given_poses;
   if (!in.poses.empty()) in.num_frames = std::max(in.num_frames, in.poses.rbegin()->first + 1);
-  TrackerConfig tcfg = rq.tracker;
-  tcfg.predict_dt = 1.0 / rq.frame_rate;
-  Tracker tracker(tcfg);
+  Tracker tracker(resolved_for_frame_rate(rq.tracker, rq.frame_rate));
   fs::create_directories(out / "tracks");
   fs::create_directories(out / "states");
   io::StateExportWriter states((out / "states" / (sum.sequence + ".jsonl")).string());

@@ -18,6 +18,10 @@ namespace mot3d::pipeline {
 /// car, truck, bus, trailer -> Car; pedestrian -> Pedestrian; bicycle, motorcycle -> Cyclist.
 Category parameter_class(const std::string& tracking_class);
 
+/// Keyframes (samples) per second: a predict_dt of one frame period is 0.5 s, the horizon
+/// of the velocities written.
+constexpr double kKeyframeRateHz = 2.0;
+
 /// Detection score floors per tracking class (detections below are dropped before tracking).
 std::map<std::string, double> default_score_floors();
 
@@ -29,9 +33,6 @@ TrackerConfig nuscenes_tracking_config(TrackerConfig base = nuscenes_preset());
 struct NuScenesTrackOptions {
   TrackerConfig config = nuscenes_tracking_config();
   std::map<std::string, double> score_floor = default_score_floors();
-  /// Write the associated detection's box (centre, size, heading) instead of the filtered
-  /// one; velocity and score are the same either way.
-  bool detection_boxes = false;
 };
 
 struct NuScenesTrackStats {
