@@ -163,7 +163,8 @@ void add_track_command(CLI::App& app) {
         throw CLI::Success();
       },
       "Print the reference of every configuration key (docs/config.md) and exit");
-  cmd->add_option("--frame-rate", o->frame_rate, "Frames per second: the time step without pose timestamps, and the horizon of predict_dt 0 (one frame)")
+  cmd->add_option("--frame-rate", o->frame_rate,
+                  "Frames per second: the time step without pose timestamps, and the horizon of predict_dt 0 (one frame)")
       ->capture_default_str();
   cmd->add_option("--export-states", o->export_states, "Folder for per-frame tracker states (SSSS.jsonl)");
   cmd->add_option("--trace", o->trace, "Folder for per-frame association traces (SSSS.trace.jsonl)");

@@ -145,10 +145,12 @@ TEST(TrackCli, PredictDtFromSetAndConfigFileWinsOverTheFramePeriod) {
   };
   const std::string one_frame = run("default", "");
   ASSERT_NE(one_frame.find("\"pred_xy\""), std::string::npos);
+  // Whole state files compared (pred_xy, pred_cov differ), hence no values printed.
   const std::string set = run("set", "--set predict_dt=0.5");
-  EXPECT_NE(set, one_frame);
-  EXPECT_EQ(run("file", "--config " + dir + "/half.yaml"), set);
-  EXPECT_EQ(run("frame", "--config " + dir + "/frame.yaml"), one_frame);
+  EXPECT_TRUE(set != one_frame) << "--set predict_dt=0.5 left the predictions as they were";
+  EXPECT_TRUE(run("file", "--config " + dir + "/half.yaml") == set) << "predict_dt: 0.5 in a file differs from --set";
+  EXPECT_TRUE(run("frame", "--config " + dir + "/frame.yaml") == one_frame)
+      << "predict_dt: 0.1 differs from one frame period at 10 Hz";
   // Only the reported prediction moves: the results are the same.
   EXPECT_EQ(slurp(dir + "/out_set/0000.txt"), slurp(dir + "/out_default/0000.txt"));
   EXPECT_EQ(run_mot3d("track --detections " + dir + "/det --output " + dir + "/out_bad --set predict_dt=-1 --quiet",
