@@ -56,14 +56,18 @@ std::map<std::string, Field> level(const YamlReader& r, const std::vector<Entry>
   return fields;
 }
 
+// Reads field `f` into the classes `first` to `last` (the one member of a Global field: 0, 0).
+Field reader_of(const YamlReader& r, TrackerConfig& t, const ConfigField& f, std::size_t first, std::size_t last) {
+  return [&r, &t, &f, first, last](const YAML::Node& v, const std::string& k) {
+    for (std::size_t i = first; i <= last; ++i) read_value(r, v, k, f, f.at(t, i));
+  };
+}
+
 // The per-class keys, read into the classes `first` to `last` (every class for `all`).
 std::map<std::string, Field> class_level(const YamlReader& r, TrackerConfig& t, std::size_t first, std::size_t last) {
   std::vector<Entry> entries;
   for (const ConfigField& f : config_fields())
-    if (f.scope == FieldScope::PerClass)
-      entries.push_back({f.key, [&r, &t, &f, first, last](const YAML::Node& v, const std::string& k) {
-                           for (std::size_t i = first; i <= last; ++i) read_value(r, v, k, f, f.at(t, i));
-                         }});
+    if (f.scope == FieldScope::PerClass) entries.push_back({f.key, reader_of(r, t, f, first, last)});
   return level(r, entries);
 }
 
@@ -71,15 +75,12 @@ void apply_root(const YamlReader& r, TrackerConfig& t) {
   const YAML::Node& root = r.root();
   if (!root || root.IsNull()) return;
   std::vector<Entry> entries{{"preset", [](const YAML::Node&, const std::string&) {}}};  // read by the caller
+  const std::size_t last_class = t.classes.size() - 1;
   for (const ConfigField& f : config_fields()) {
-    if (f.scope == FieldScope::Global)
-      entries.push_back({f.key, [&r, &t, &f](const YAML::Node& v, const std::string& k) { read_value(r, v, k, f, f.at(t, 0)); }});
-    if (f.scope == FieldScope::EveryClass)
-      entries.push_back({f.key, [&r, &t, &f](const YAML::Node& v, const std::string& k) {
-                           for (std::size_t i = 0; i < t.classes.size(); ++i) read_value(r, v, k, f, f.at(t, i));
-                         }});
+    if (f.scope == FieldScope::Global) entries.push_back({f.key, reader_of(r, t, f, 0, 0)});
+    if (f.scope == FieldScope::EveryClass) entries.push_back({f.key, reader_of(r, t, f, 0, last_class)});
   }
-  entries.push_back({"classes", [&r, &t](const YAML::Node& n, const std::string& p) {
+  entries.push_back({"classes", [&r, &t, last_class](const YAML::Node& n, const std::string& p) {
                        // "all" first, then each class, whatever their order in the file.
                        std::map<std::string, Field> classes{{"all", [](const YAML::Node&, const std::string&) {}}};
                        for (const auto& [name, cat] : category_names()) {
@@ -88,7 +89,7 @@ void apply_root(const YamlReader& r, TrackerConfig& t) {
                            r.section(v, k, class_level(r, t, i, i));
                          };
                        }
-                       if (n.IsMap() && n["all"]) r.section(n["all"], p + ".all", class_level(r, t, 0, t.classes.size() - 1));
+                       if (n.IsMap() && n["all"]) r.section(n["all"], p + ".all", class_level(r, t, 0, last_class));
                        r.section(n, p, classes);
                      }});
   r.section(root, "", level(r, entries));
