@@ -46,9 +46,7 @@ RunSummary run_sequence(const RunRequest& rq) {
 
   io::OutputRun run(rq.output);
   const std::string seq = sum.sequence;
-  TrackerConfig tcfg = rq.tracker;
-  tcfg.predict_dt = 1.0 / rq.frame_rate;
-  Tracker tracker(tcfg);
+  Tracker tracker(resolved_for_frame_rate(rq.tracker, rq.frame_rate));
   pipeline::SequenceStepper stepper(tracker, calib);
   io::StateExportWriter states(staged(run, "states/" + seq + ".jsonl"));
   std::array<std::vector<io::KittiDetection>, kNumCategories> per_class;
