@@ -341,18 +341,20 @@ std::vector<View> make_views(const Style& style, const EgoPose& framing, double 
   return views;
 }
 
-FrameDrawing build_frame(const FrameInput& in, const TrailBook& trails, const EgoPose& framing, double ground_z,
-                         const Style& style, int width, int height) {
-  FrameDrawing d;
-  d.width = width;
-  d.height = height;
-  d.background = style.background;
-  d.views = make_views(style, framing, ground_z, width, height);
-  DrawList& out = d.scene;
-  const double zf = ground_z + kLift;
-  const Eigen::Vector2d ego_xy(in.ego.x, in.ego.y);
+namespace {
 
-  // Ground grid, fixed in the scene (snapped to the spacing) so it never slides.
+// The builders of build_frame, one per layer of the picture. Each appends to the drawing;
+// `ShownTracks` carries the tracks drawn this frame and their colours to all of them.
+struct ShownTracks {
+  std::vector<const TrackReport*> tracks;
+  std::vector<Rgb> colors;
+  int high = 0, low = 0;  ///< counted by add_track_boxes, shown by the HUD
+};
+
+// Ground grid, fixed in the scene (snapped to the spacing) so it never slides; range rings
+// around the ego.
+void add_grid(DrawList& out, const FrameInput& in, const EgoPose& framing, double ground_z, const Style& style) {
+  const Eigen::Vector2d ego_xy(in.ego.x, in.ego.y);
   if (style.grid.show && style.grid.spacing_m > 0 && style.grid.extent_m > 0) {
     Layer grid = make_layer(Layer::Kind::Lines, 1.0f);
     const double s = style.grid.spacing_m, e = style.grid.extent_m;
@@ -373,20 +375,12 @@ FrameDrawing build_frame(const FrameInput& in, const TrailBook& trails, const Eg
     out.layers.push_back(std::move(grid));
   }
 
-  const auto tracks = shown_tracks(in, style);
-  std::vector<BoxTint> tints;
-  std::vector<Rgb> colors;
-  for (const TrackReport* t : tracks) {
-    colors.push_back(track_color(*t, in.tracks_have_confidence, style));
-    tints.push_back({t->box, colors.back()});
-  }
+}
 
-  if (in.points && style.points.show) {
-    const double imax = style.points.intensity_max.value_or(guess_intensity_max(*in.points));
-    add_points(out, *in.points, tints, ground_z, style, imax);
-  }
-
-  // Trails: older positions fade towards the background.
+// Trails: older positions fade towards the background.
+void add_trails(DrawList& out, const ShownTracks& shown, const TrailBook& trails, double zf, const Style& style) {
+  const auto& tracks = shown.tracks;
+  const auto& colors = shown.colors;
   if (style.tracks.trail_frames > 0 && !tracks.empty()) {
     Layer trail = make_layer(Layer::Kind::Lines, style.tracks.trail_width_px);
     for (std::size_t i = 0; i < tracks.size(); ++i) {
@@ -400,6 +394,10 @@ FrameDrawing build_frame(const FrameInput& in, const TrailBook& trails, const Eg
     out.layers.push_back(std::move(trail));
   }
 
+}
+
+// Detections and ground truth: fixed styles, no confidence.
+void add_inputs(DrawList& out, const FrameInput& in, const Style& style) {
   if (style.detections.show && !in.detections.empty()) {
     Layer det = make_layer(Layer::Kind::Lines, style.detections.line_width_px);
     for (const auto& x : in.detections) add_box(det, x.box, style.detections.color, 0);
@@ -411,8 +409,13 @@ FrameDrawing build_frame(const FrameInput& in, const TrailBook& trails, const Eg
     out.layers.push_back(std::move(gt));
   }
 
-  // Predicted position for the next frame with its 1/2/3-sigma ellipses (from the
-  // exported 2x2 position block of the predicted covariance).
+}
+
+// Predicted position for the next frame with its 1/2/3-sigma ellipses (from the exported
+// 2x2 position block of the predicted covariance).
+void add_predictions(DrawList& out, const FrameInput& in, const ShownTracks& shown, double zf, const Style& style) {
+  const auto& tracks = shown.tracks;
+  const auto& colors = shown.colors;
   if (style.prediction.show && in.tracks_have_prediction && !tracks.empty()) {
     Layer ell = make_layer(Layer::Kind::Lines, style.prediction.line_width_px);
     for (std::size_t i = 0; i < tracks.size(); ++i) {
@@ -429,8 +432,14 @@ FrameDrawing build_frame(const FrameInput& in, const TrailBook& trails, const Eg
     out.layers.push_back(std::move(ell));
   }
 
-  // Boxes: high-confidence solid, low-confidence dashed; heading line on the top face.
-  int high = 0, low = 0;
+}
+
+// Boxes: high-confidence solid, low-confidence dashed; heading line on the top face; labels.
+void add_track_boxes(DrawList& out, const FrameInput& in, ShownTracks& shown, const EgoPose& framing, const Style& style) {
+  const auto& tracks = shown.tracks;
+  const auto& colors = shown.colors;
+  int& high = shown.high;
+  int& low = shown.low;
   const Eigen::Vector2d bev_up = style.bev.rotate_with_ego ? ego_forward(framing) : Eigen::Vector2d(1, 0);
   if (!tracks.empty()) {
     Layer box = make_layer(Layer::Kind::Lines, style.tracks.line_width_px);
@@ -462,6 +471,11 @@ FrameDrawing build_frame(const FrameInput& in, const TrailBook& trails, const Eg
     out.layers.push_back(std::move(box));
   }
 
+}
+
+// The ego vehicle: a see-through roof and its outline with a forward chevron.
+void add_ego(DrawList& out, const FrameInput& in, double ground_z, const Style& style) {
+  const Eigen::Vector2d ego_xy(in.ego.x, in.ego.y);
   if (style.ego.show) {
     Box3D e;
     const Eigen::Vector2d c = ego_xy + ego_forward(in.ego) * style.ego.offset_x_m;
@@ -481,6 +495,11 @@ FrameDrawing build_frame(const FrameInput& in, const TrailBook& trails, const Eg
     out.layers.push_back(std::move(outline));
   }
 
+}
+
+// Text over the views: frame and counts, view names, legend, colour bar.
+void add_hud(FrameDrawing& d, const FrameInput& in, const ShownTracks& shown, const Style& style) {
+  const int high = shown.high, low = shown.low;
   if (style.hud.show) {
     const int fs = style.hud.font_px;
     char head[160];
@@ -532,6 +551,37 @@ FrameDrawing build_frame(const FrameInput& in, const TrailBook& trails, const Eg
       d.color_bar = bar;
     }
   }
+}
+
+}  // namespace
+
+FrameDrawing build_frame(const FrameInput& in, const TrailBook& trails, const EgoPose& framing, double ground_z,
+                         const Style& style, int width, int height) {
+  FrameDrawing d;
+  d.width = width;
+  d.height = height;
+  d.background = style.background;
+  d.views = make_views(style, framing, ground_z, width, height);
+  const double zf = ground_z + kLift;
+
+  ShownTracks shown;
+  shown.tracks = shown_tracks(in, style);
+  std::vector<BoxTint> tints;
+  for (const TrackReport* t : shown.tracks) {
+    shown.colors.push_back(track_color(*t, in.tracks_have_confidence, style));
+    tints.push_back({t->box, shown.colors.back()});
+  }
+  add_grid(d.scene, in, framing, ground_z, style);
+  if (in.points && style.points.show) {
+    const double imax = style.points.intensity_max.value_or(guess_intensity_max(*in.points));
+    add_points(d.scene, *in.points, tints, ground_z, style, imax);
+  }
+  add_trails(d.scene, shown, trails, zf, style);
+  add_inputs(d.scene, in, style);
+  add_predictions(d.scene, in, shown, zf, style);
+  add_track_boxes(d.scene, in, shown, framing, style);
+  add_ego(d.scene, in, ground_z, style);
+  add_hud(d, in, shown, style);
   scale_to_resolution(d, style.dpi);
   return d;
 }
