@@ -17,10 +17,14 @@ if(MOT3D_WITH_VIEWER)
 endif()
 set(MOT3D_GL "OSMESA" CACHE STRING "Headless GL context for the viewer: OSMESA or EGL")
 set_property(CACHE MOT3D_GL PROPERTY STRINGS OSMESA EGL)
+option(MOT3D_WITH_PYTHON "Build the Python package (python/) when pybind11, Python 3 and numpy are found" ON)
 option(MOT3D_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(MOT3D_BUILD_BENCH "Build the Google Benchmark programs (bench/)" OFF)
 option(MOT3D_SANITIZE "AddressSanitizer + UndefinedBehaviorSanitizer (+ float-cast-overflow) on every target" OFF)
 option(MOT3D_FUZZ "libFuzzer targets for every parser (clang only; see scripts/fuzz.sh)" OFF)
+if(MOT3D_BUILD_TESTS)
+  enable_testing()  # before python/, which registers its tests too
+endif()
 
 # Sanitizers: any report aborts (no recovery), so a test that triggers one fails.
 # float-cast-overflow is not part of GCC's `undefined` group and is named on its own.
@@ -82,9 +86,11 @@ if(MOT3D_WITH_VIEWER)
   add_subdirectory(viewer)
 endif()
 add_subdirectory(src/cli)
+if(MOT3D_WITH_PYTHON)
+  add_subdirectory(python)  # skipped with a message when pybind11 or Python is missing
+endif()
 
 if(MOT3D_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 if(MOT3D_BUILD_BENCH)

@@ -20,26 +20,14 @@ namespace mot3d::pipeline {
 namespace {
 
 std::vector<SequenceInput> read_inputs(const KittiTrackJob& job) {
-  if (!(job.frame_rate > 0)) throw std::invalid_argument("frame rate must be > 0 Hz");
+  if (!(job.frame_rate > 0)) throw std::invalid_argument("frame rate must be > 0 Hz");  // before any file is read
   const io::DetectionSource source(job.detections, job.classes);
   const std::vector<std::string> names = job.sequences.empty() ? source.sequences() : job.sequences;
   if (names.empty()) throw std::invalid_argument(job.detections + ": no SSSS.txt detection files found");
   std::vector<SequenceInput> inputs;
-  for (const auto& name : names) {
-    SequenceInput in;
-    in.name = name;
-    in.frame_rate = job.frame_rate;
-    in.detections = source.read(name);
-    in.num_frames = in.detections.empty() ? 0 : in.detections.back().frame + 1;
-    if (!job.calib.empty()) in.calib = io::read_kitti_calib(job.calib + "/" + name + ".txt");
-    if (!job.poses.empty()) {
-      in.poses_source = job.poses + "/" + name + ".txt";
-      in.poses = io::read_poses(in.poses_source);
-      if (!in.poses.empty()) in.num_frames = std::max(in.num_frames, in.poses.rbegin()->first + 1);
-    }
-    validate_sequence_input(in);
-    inputs.push_back(std::move(in));
-  }
+  for (const auto& name : names)
+    inputs.push_back(read_sequence_input(source, name, job.calib.empty() ? "" : job.calib + "/" + name + ".txt",
+                                         job.poses.empty() ? "" : job.poses + "/" + name + ".txt", job.frame_rate));
   return inputs;
 }
 

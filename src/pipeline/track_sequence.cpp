@@ -27,6 +27,50 @@ void validate_sequence_input(const SequenceInput& in) {
   }
 }
 
+void append_kitti_results(int frame, const FrameResult& r, const std::vector<Detection>& dets,
+                          const OutputPolicy& policy, const io::KittiCalib* calib,
+                          std::vector<io::KittiObject>& out) {
+  const bool detection_box = policy.box == ReportedBox::Detection;
+  for (const TrackReport& t : r.tracks) {
+    if (!t.reported) continue;
+    const Detection* det = t.detection_index >= 0 ? &dets.at(static_cast<std::size_t>(t.detection_index)) : nullptr;
+    io::KittiObject o;
+    o.frame = frame;
+    o.track_id = static_cast<int>(t.id);
+    o.type = to_string(t.category);
+    o.box = io::ground_to_camera(detection_box && det ? det->box : t.box);
+    o.alpha = io::observation_angle(o.box);
+    if (policy.image_box == ImageBoxSource::Projection) {
+      if (calib)
+        if (auto b = io::seed_code_image_box(o.box, *calib)) o.image_box = *b;
+    } else if (det && det->image_box) {
+      o.image_box = *det->image_box;
+    } else if (calib) {
+      if (auto b = io::project_to_image(o.box, *calib)) o.image_box = *b;
+    }
+    o.score = t.score;
+    out.push_back(std::move(o));
+  }
+}
+
+SequenceInput read_sequence_input(const io::DetectionSource& source, const std::string& name,
+                                  const std::string& calib_file, const std::string& poses_file, double frame_rate) {
+  if (!(frame_rate > 0)) throw std::invalid_argument("frame rate must be > 0 Hz");
+  SequenceInput in;
+  in.name = name;
+  in.frame_rate = frame_rate;
+  in.detections = source.read(name);
+  in.num_frames = in.detections.empty() ? 0 : in.detections.back().frame + 1;
+  if (!calib_file.empty()) in.calib = io::read_kitti_calib(calib_file);
+  if (!poses_file.empty()) {
+    in.poses_source = poses_file;
+    in.poses = io::read_poses(poses_file);
+    if (!in.poses.empty()) in.num_frames = std::max(in.num_frames, in.poses.rbegin()->first + 1);
+  }
+  validate_sequence_input(in);
+  return in;
+}
+
 SequenceOutput track_sequence(
     Tracker& tracker, const SequenceInput& in,
     const std::function<void(const FrameResult&, const std::vector<Detection>&)>& on_frame,
@@ -37,9 +81,6 @@ SequenceOutput track_sequence(
   std::set<std::int64_t> ids;
   std::size_t next = 0;
   std::vector<Detection> dets;
-  std::vector<const io::KittiDetection*> raw;
-  const ImageBoxSource image_box = tracker.config().output.image_box;
-  const bool detection_box = tracker.config().output.box == ReportedBox::Detection;
   for (int frame = 0; frame < in.num_frames; ++frame) {
     if (!on_trace && tracker.size() == 0 && (next == in.detections.size() || in.detections[next].frame > frame)) {
       // Nothing alive and nothing seen: jump to the next frame with detections. A trace
@@ -50,12 +91,7 @@ SequenceOutput track_sequence(
       if (frame >= in.num_frames) break;
     }
     dets.clear();
-    raw.clear();
-    while (next < in.detections.size() && in.detections[next].frame == frame) {
-      dets.push_back(in.detections[next].detection);
-      raw.push_back(&in.detections[next]);
-      ++next;
-    }
+    while (next < in.detections.size() && in.detections[next].frame == frame) dets.push_back(in.detections[next++].detection);
     double time = frame / in.frame_rate;
     std::optional<EgoPose> pose;
     if (!in.poses.empty()) {
@@ -68,27 +104,9 @@ SequenceOutput track_sequence(
     const FrameResult r = tracker.step(frame, time, dets, pose, on_trace ? &trace : nullptr);
     if (on_frame) on_frame(r, dets);
     if (on_trace) on_trace(trace);
-    for (const TrackReport& t : r.tracks) {
-      if (!t.reported) continue;
-      io::KittiObject o;
-      o.frame = frame;
-      o.track_id = static_cast<int>(t.id);
-      o.type = to_string(t.category);
-      const bool use_det = detection_box && t.detection_index >= 0;
-      o.box = io::ground_to_camera(use_det ? dets[static_cast<std::size_t>(t.detection_index)].box : t.box);
-      o.alpha = io::observation_angle(o.box);
-      if (image_box == ImageBoxSource::Projection) {
-        if (in.calib)
-          if (auto b = io::seed_code_image_box(o.box, *in.calib)) o.image_box = *b;
-      } else if (t.detection_index >= 0 && raw[static_cast<std::size_t>(t.detection_index)]->detection.image_box) {
-        o.image_box = *raw[static_cast<std::size_t>(t.detection_index)]->detection.image_box;
-      } else if (in.calib) {
-        if (auto b = io::project_to_image(o.box, *in.calib)) o.image_box = *b;
-      }
-      o.score = t.score;
-      ids.insert(t.id);
-      out.results.push_back(std::move(o));
-    }
+    for (const TrackReport& t : r.tracks)
+      if (t.reported) ids.insert(t.id);
+    append_kitti_results(frame, r, dets, tracker.config().output, in.calib ? &*in.calib : nullptr, out.results);
     ++out.frames;
   }
   if (next < in.detections.size())

@@ -2,6 +2,7 @@
 // lines: the glue between the readers, the core and the writers.
 #pragma once
 
+#include "mot3d/io/dataset_layout.hpp"
 #include "mot3d/io/kitti.hpp"
 #include "mot3d/io/poses.hpp"
 #include "mot3d/io/state_export.hpp"
@@ -30,6 +31,19 @@ struct SequenceInput {
 /// inside 0 .. num_frames-1, and (with poses) one pose for every frame 0 .. num_frames-1.
 /// Throws ParseError naming the poses file (or std::invalid_argument for the sequence).
 void validate_sequence_input(const SequenceInput& in);
+
+/// One sequence read as `mot3d track` reads it: the detections of `source` (its classes),
+/// the calibration and ego poses when their files are given (empty: none); num_frames
+/// covers the last detection and the last pose. Checked with validate_sequence_input.
+SequenceInput read_sequence_input(const io::DetectionSource& source, const std::string& name,
+                                  const std::string& calib_file, const std::string& poses_file, double frame_rate);
+
+/// The result lines `mot3d track` writes for one frame: every reported track of `r`, in
+/// the KITTI camera frame, with the 3D box and 2D box `policy` asks for (`dets` are the
+/// frame's detections as given to Tracker::step; `calib` may be null). Appended to `out`.
+void append_kitti_results(int frame, const FrameResult& r, const std::vector<Detection>& dets,
+                          const OutputPolicy& policy, const io::KittiCalib* calib,
+                          std::vector<io::KittiObject>& out);
 
 struct SequenceOutput {
   std::vector<io::KittiObject> results;  ///< reported boxes, KITTI camera frame
