@@ -77,6 +77,7 @@ add_library(mot3d_viewer STATIC
   src/sequence.cpp
   src/frame_sink.cpp
   src/render_job.cpp
+  src/render_frame.cpp
   src/nuscenes_sequence.cpp
   src/nuscenes_render.cpp
   src/events.cpp

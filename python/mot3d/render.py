@@ -4,6 +4,9 @@ Available when mot3d was built with the viewer (-DMOT3D_WITH_VIEWER=ON, the defa
 `available` says whether it was, and frame() raises RuntimeError otherwise.
 """
 
+import numpy as _np
+
+from ._args import path_arg
 from ._mot3d import render as _render
 
 #: True when the extension was built with the viewer.
@@ -24,7 +27,19 @@ def frame(points=None, result=None, detections=None, gt=None, size=(1280, 720), 
     if not available:
         raise RuntimeError("mot3d.render.frame: this mot3d was built without the viewer "
                            "(configure with -DMOT3D_WITH_VIEWER=ON and rebuild)")
-    return _render.frame(points, result, detections, gt, size, view, style)
+    if points is not None and _np.ndim(points) == 2 and _np.shape(points)[1] == 3:
+        points = _np.column_stack([points, _np.zeros(len(points))])  # no intensity
+    categories = None
+    if detections is not None and hasattr(detections, "boxes"):  # a DetectionFrame
+        detections, categories = detections.boxes, detections.categories
+    try:
+        width, height = (int(v) for v in size)
+    except (TypeError, ValueError):
+        raise TypeError(f"size must be (width, height), got {size!r}") from None
+    if not isinstance(view, str):
+        raise TypeError(f"view must be 'bev', 'chase' or 'both', got {type(view).__name__}")
+    return _render.frame(points, result, detections, categories, gt, width, height, view,
+                         "" if style is None else path_arg(style, "style"))
 
 
 __all__ = ["available", "frame"]
