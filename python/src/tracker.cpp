@@ -188,7 +188,7 @@ predicted_xy (M, 2), predicted_cov_xy (M, 2, 2). `tracks` lists TrackReport obje
                std::to_string(r.result.tracks.size()) + " reported=" + std::to_string(reported) + ">";
       });
 
-  py::class_<Tracker>(m, "Tracker", R"doc(
+  py::class_<Tracker> tracker(m, "Tracker", R"doc(
 Tracker(config=None)
 
 The two-stage tracker of Dao & Fremont (2021), one per sequence. `config` is a
@@ -198,14 +198,22 @@ TrackerConfig (default: the kitti preset); it is validated (ValueError).
     for f in frames:
         r = trk.step(f.boxes, f.scores, f.categories, f.frame, f.time)
         r.ids[r.reported], r.boxes[r.reported]
-)doc")
+)doc");
+  tracker
       .def(py::init([](const std::optional<TrackerConfig>& cfg) {
              const TrackerConfig c = cfg ? *cfg : kitti_preset();
              validate(c);
              return Tracker(c);
            }),
            py::arg("config") = py::none())
-      .def(
+      .def("reset", &Tracker::reset, "Forget every track (new sequence); IDs start again at 1.")
+      .def_property_readonly("config", [](const Tracker& t) { return TrackerConfig(t.config()); }, "A copy of the TrackerConfig in use.")
+      .def("__len__", &Tracker::size, "Number of live tracks.");
+  // Arguments are checked here, not by pybind11, so that errors name the expected shape;
+  // the signature pybind11 would print (handles) says less than this one.
+  py::options plain;
+  plain.disable_function_signatures();
+  tracker.def(
           "step",
           [](Tracker& self, py::handle boxes, py::handle scores, py::handle categories, std::int64_t frame,
              double time, py::handle ego_pose, py::handle image_boxes, py::handle velocities) {
@@ -221,7 +229,8 @@ TrackerConfig (default: the kitti preset); it is validated (ValueError).
           },
           py::arg("boxes"), py::arg("scores"), py::arg("categories"), py::arg("frame"), py::arg("time"),
           py::arg("ego_pose") = py::none(), py::arg("image_boxes") = py::none(), py::arg("velocities") = py::none(),
-          R"doc(
+          R"doc(step(boxes, scores, categories, frame, time, ego_pose=None, image_boxes=None, velocities=None) -> FrameResult
+
 Advances the tracker by one frame and returns a FrameResult.
 
 boxes        (N, 7) [x, y, z, l, w, h, yaw]: ground frame (x, y on the ground, z up, z the
@@ -236,10 +245,7 @@ velocities   None or (N, 2) ground velocities (m/s) from the detector
 
 Raises ValueError for wrong shapes, dtypes, NaN or a time that does not increase,
 TypeError for arguments that are not array-like.
-)doc")
-      .def("reset", &Tracker::reset, "Forget every track (new sequence); IDs start again at 1.")
-      .def_property_readonly("config", [](const Tracker& t) { return TrackerConfig(t.config()); }, "A copy of the TrackerConfig in use.")
-      .def("__len__", &Tracker::size, "Number of live tracks.");
+)doc");
 }
 
 }  // namespace mot3d::python
