@@ -44,7 +44,7 @@ def main():
 
     det, calib = os.path.join(data, "detection"), os.path.join(data, "calib")
     cfg = mot3d.TrackerConfig.preset("kitti")
-    names = ex.list_sequences(det, [a.category])
+    names = mot3d.io.list_sequences(det, a.category)
     rows = {"cli_wall": [], "cli_track": [], "py_wall": [], "py_track": []}
     frames = 0
     for _ in range(a.repeats):

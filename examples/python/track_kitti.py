@@ -18,16 +18,6 @@ import time
 import mot3d
 
 
-def list_sequences(detections, categories):
-    """SSSS names of a detection file or folder (flat, or AB3DMOT's <prefix>_<Class>/)."""
-    if os.path.isfile(detections):
-        return [os.path.splitext(os.path.basename(detections))[0]]
-    folders = [detections] + [os.path.join(detections, d) for d in os.listdir(detections)
-                              if any(d.endswith("_" + c) for c in categories)]
-    names = {f[:-4] for d in folders if os.path.isdir(d) for f in os.listdir(d) if f.endswith(".txt")}
-    return sorted(names)
-
-
 def track_sequence(config, seq):
     """One Tracker, one step per frame: the FrameResults of the sequence."""
     trk = mot3d.Tracker(config)
@@ -37,10 +27,9 @@ def track_sequence(config, seq):
 
 def track_folder(detections, output, config, categories="all", calib=None, poses=None, sequences=None):
     """Tracks every sequence into OUTPUT/SSSS.txt; returns (frames, seconds of tracking)."""
-    cats = categories.split(",") if categories != "all" else ["Car", "Pedestrian", "Cyclist"]
     os.makedirs(output, exist_ok=True)
     frames, seconds = 0, 0.0
-    for name in sequences or list_sequences(detections, cats):
+    for name in sequences or mot3d.io.list_sequences(detections, categories):
         seq = mot3d.io.read_kitti_detections(detections, calib=calib, sequence=name, categories=categories,
                                              poses=poses)
         t0 = time.perf_counter()
@@ -56,8 +45,7 @@ def render_first_busy_frame(detections, config, categories, png):
     if not mot3d.render.available:
         print("render: skipped (mot3d built without the viewer)")
         return False
-    cats = categories.split(",") if categories != "all" else ["Car", "Pedestrian", "Cyclist"]
-    name = list_sequences(detections, cats)[0]
+    name = mot3d.io.list_sequences(detections, categories)[0]
     seq = mot3d.io.read_kitti_detections(detections, sequence=name, categories=categories)
     trk = mot3d.Tracker(config)
     for f in seq:

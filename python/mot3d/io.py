@@ -64,6 +64,12 @@ def read_kitti_detections(path, calib=None, *, sequence=None, categories="all", 
     return DetectionSequence(name, frames, cal)
 
 
+def list_sequences(path, categories="all"):
+    """Sequence names (SSSS) of a detection file or folder that hold any of `categories`,
+    sorted: the sequences `mot3d track --detections PATH --category ...` tracks."""
+    return _io._list_sequences(path_arg(path, "path"), categories_arg(categories, "categories"))
+
+
 def write_kitti_tracking(path, results, calib=None):
     """Writes Tracker.step results as a KITTI tracking result file, exactly as `mot3d track`
     (atomically: a temporary file renamed into place).
@@ -78,5 +84,5 @@ def write_kitti_tracking(path, results, calib=None):
     _io._write_kitti_tracking(p, results, calib)
 
 
-__all__ = ["DetectionFrame", "DetectionSequence", "KittiCalib", "read_kitti_calib", "read_kitti_detections",
+__all__ = ["DetectionFrame", "DetectionSequence", "KittiCalib", "list_sequences", "read_kitti_calib", "read_kitti_detections",
            "read_point_cloud", "write_kitti_tracking"]

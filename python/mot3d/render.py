@@ -16,7 +16,7 @@ available = bool(getattr(_render, "available", True))
 def frame(points=None, result=None, detections=None, gt=None, size=(1280, 720), view="bev", style=None):
     """Renders one frame and returns it as an (h, w, 3) uint8 RGB array.
 
-    points      None or (N, 3+) array [x, y, z, (intensity)], metres, ground frame
+    points      None or (N, 3) / (N, 4) array [x, y, z(, intensity)], metres, ground frame
     result      None or a FrameResult (tracks coloured by confidence, prediction ellipses)
     detections  None, a DetectionFrame, or (N, 7) boxes [x, y, z, l, w, h, yaw]
     gt          None or (N, 7) ground-truth boxes

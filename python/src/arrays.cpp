@@ -95,6 +95,8 @@ std::vector<Category> categories_arg(py::handle obj, const char* name, py::ssize
                             " out of range (0 Car, 1 Pedestrian, 2 Cyclist, 3 Unknown)");
     out.push_back(static_cast<Category>(v));
   };
+  if (rows == 0 && py::isinstance<py::array>(obj) && py::reinterpret_borrow<py::array>(obj).size() == 0)
+    return out;  // np.array([]) is float64: any empty array is no categories
   const char kind = py::isinstance<py::array>(obj) ? py::reinterpret_borrow<py::array>(obj).dtype().kind() : 0;
   if (kind && kind != 'U' && kind != 'O') {  // a numeric array: integers only; names go the slow way
     auto a = py::reinterpret_borrow<py::array>(obj);

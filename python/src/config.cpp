@@ -29,7 +29,7 @@ Build one with TrackerConfig.preset(name) or TrackerConfig.from_yaml(path), then
 fields with cfg.set(key, value), which takes the keys of `mot3d track --set key=value`
 (e.g. "classes.Car.beta", "solver", "output.score") and raises the same errors.
 )doc")
-      .def(py::init<>(), "The kitti preset.")
+      .def(py::init([] { return kitti_preset(); }), "The kitti preset.")
       .def_static("preset", &preset, py::arg("name"),
                   "One of the named presets: 'kitti', 'ground', 'seed' or 'nuscenes'. ValueError for others.")
       .def_static("from_yaml", &io::load_tracker_config, py::arg("path"),

@@ -123,6 +123,12 @@ categories (N,) Category integers, image_boxes (N, 4) [x1, y1, x2, y2] pixels.
       .def_readonly("R_rect", &io::KittiCalib::R_rect)
       .def_readonly("Tr_velo_cam", &io::KittiCalib::Tr_velo_cam);
   m.def("read_kitti_calib", &io::read_kitti_calib, py::arg("path"), "Reads calib/SSSS.txt.");
+  m.def(
+      "_list_sequences",
+      [](const std::string& path, const std::vector<std::string>& categories) {
+        return io::DetectionSource(path, category_names(categories, "categories")).sequences();
+      },
+      py::arg("path"), py::arg("categories"));
   m.def("_read_kitti_sequence", &read_sequence, py::arg("path"), py::arg("categories"), py::arg("sequence"),
         py::arg("calib_file"), py::arg("poses_file"), py::arg("frame_rate"));
   m.def("_write_kitti_tracking", &write_tracking, py::arg("path"), py::arg("results"), py::arg("calib"));

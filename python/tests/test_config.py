@@ -55,3 +55,8 @@ def test_invalid_config_is_rejected_by_tracker():
     with pytest.raises(ValueError):
         cfg.set("classes.Car.tau_c", 2.0)
         mot3d.Tracker(cfg)
+
+
+def test_default_config_is_the_kitti_preset():
+    assert mot3d.TrackerConfig().to_yaml() == mot3d.TrackerConfig.preset("kitti").to_yaml()
+    assert mot3d.Tracker().config.to_yaml() == mot3d.TrackerConfig.preset("kitti").to_yaml()

@@ -81,3 +81,12 @@ def test_real_pcd():
     first = sorted(f for f in os.listdir(folder) if f.endswith(".pcd"))[0]
     c = mot3d.io.read_point_cloud(os.path.join(folder, first))
     assert c.shape[1] == 4 and c.shape[0] > 100000 and np.isfinite(c).all()
+
+
+def test_list_sequences_follows_the_dataset_layout(sim, tmp_path):
+    assert mot3d.io.list_sequences(os.path.join(sim, "detection")) == ["0000"]
+    assert mot3d.io.list_sequences(os.path.join(sim, "detection", "sim_Car", "0000.txt"), "Car") == ["0000"]
+    (tmp_path / "x_Car").mkdir()
+    for n in ["0003", "0001"]:
+        (tmp_path / "x_Car" / f"{n}.txt").write_text("")
+    assert mot3d.io.list_sequences(str(tmp_path), "Car") == ["0001", "0003"]
