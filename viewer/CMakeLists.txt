@@ -85,23 +85,39 @@ set_target_properties(mot3d_scene PROPERTIES EXPORT_NAME scene)
 set_property(GLOBAL APPEND PROPERTY MOT3D_INSTALL_TARGETS mot3d_scene)
 set_property(GLOBAL APPEND PROPERTY MOT3D_INSTALL_INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/scene/include)
 
-# The VTK backend (renderer.cpp, chart.cpp: the only VTK translation units) and the media
-# writers (PNG, MP4, PDF finishing), the render job, plots and figures.
-add_library(mot3d_viewer STATIC
+# The media writers: PNG (libdeflate), MP4 (FFmpeg's libraries in-process), PDF finishing
+# (qpdf, embedded fonts), the frame sink that encodes while the next frame renders. No VTK.
+add_library(mot3d_media STATIC
   src/png.cpp
   src/video.cpp
   src/ffmpeg_log.cpp
   src/temporary_file.cpp
   src/frame_sink.cpp
+  src/pdf_finish.cpp
+  src/pdf_fonts.cpp)
+add_library(mot3d::media ALIAS mot3d_media)
+target_include_directories(mot3d_media PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/media/include>
+                                              $<INSTALL_INTERFACE:include>
+                                       PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${MOT3D_LIBDEFLATE_INCLUDE})
+target_link_libraries(mot3d_media PUBLIC mot3d_scene mot3d_io
+                      PRIVATE ${MOT3D_LIBDEFLATE} PkgConfig::MOT3D_FFMPEG PkgConfig::MOT3D_QPDF Threads::Threads
+                      $<BUILD_INTERFACE:mot3d_warnings>)
+target_compile_definitions(mot3d_media PRIVATE POINTERHOLDER_TRANSITION=4)
+set_target_properties(mot3d_media PROPERTIES EXPORT_NAME media)
+set_property(GLOBAL APPEND PROPERTY MOT3D_INSTALL_TARGETS mot3d_media)
+set_property(GLOBAL APPEND PROPERTY MOT3D_INSTALL_INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/media/include)
+
+# The VTK backend (renderer.cpp, chart.cpp, vector_overlay.cpp: the only VTK translation
+# units), the render job, plots and figures.
+add_library(mot3d_viewer STATIC
   src/render_job.cpp
+  src/render_frame.cpp
   src/nuscenes_render.cpp
   src/debug_sheet.cpp
   src/plots.cpp
   src/figure.cpp
   src/chart.cpp
   src/vector_overlay.cpp
-  src/pdf_fonts.cpp
-  src/pdf_finish.cpp
   src/renderer.cpp)
 add_library(mot3d::viewer ALIAS mot3d_viewer)
 target_include_directories(mot3d_viewer PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -110,7 +126,7 @@ target_include_directories(mot3d_viewer PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT
 target_sources(mot3d_viewer INTERFACE $<TARGET_OBJECTS:mot3d_viewer_gl>)
 # GL libraries first, so that they precede VTK's libGL/libOpenGL on every link line.
 target_link_libraries(mot3d_viewer PUBLIC ${_gl_libs})
-target_link_libraries(mot3d_viewer PUBLIC mot3d_scene mot3d_pointcloud mot3d_io mot3d_core mot3d_viewer_gl_kind
+target_link_libraries(mot3d_viewer PUBLIC mot3d_media mot3d_scene mot3d_pointcloud mot3d_io mot3d_core mot3d_viewer_gl_kind
                       PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore
                       VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::RenderingAnnotation
                       VTK::RenderingContext2D VTK::RenderingContextOpenGL2 VTK::ChartsCore

@@ -4,6 +4,7 @@
 #include "commands.hpp"
 
 #include "mot3d/debug/failures.hpp"
+#include "mot3d/io/sequence.hpp"
 
 // Compiled twice: into the executable, and with MOT3D_HAVE_VIEWER into the visual plugin,
 // which runs `inspect --frame` (a debugging sheet; visual_commands.hpp).
@@ -54,9 +55,9 @@ void run(const InspectArgs& a) {
   if (a.frame) {
     viewer::DebugSheetRequest sq;
     sq.trace = a.trace;
-    if (std::filesystem::is_directory(sq.trace)) sq.trace += "/" + a.sequence + ".trace.jsonl";
+    sq.trace = io::sequence_file_for(sq.trace, a.sequence, io::SequenceFile::Trace, "--trace");
     sq.states = a.states;
-    if (!sq.states.empty() && std::filesystem::is_directory(sq.states)) sq.states += "/" + a.sequence + ".jsonl";
+    if (!sq.states.empty()) sq.states = io::sequence_file_for(sq.states, a.sequence, io::SequenceFile::StateExport, "--states");
     sq.gt_dir = a.gt;
     sq.sequence = a.sequence;
     sq.frame = *a.frame;

@@ -6,6 +6,7 @@
 
 #include "failure_marks.hpp"
 #include "mot3d/debug/failures.hpp"
+#include "mot3d/io/sequence.hpp"
 #include "mot3d/viewer/debug_sheet.hpp"
 #include "mot3d/io/output_run.hpp"
 #include "mot3d/viewer/nuscenes_render.hpp"
@@ -169,11 +170,11 @@ void run(RenderOptions& o) {
     rq.trace = o.job.trace;
     if (std::filesystem::is_directory(rq.trace)) {
       if (o.job.sources.sequence.empty()) throw std::invalid_argument("--sheet with a --trace folder needs --sequence");
-      rq.trace += "/" + o.job.sources.sequence + ".trace.jsonl";
+      rq.trace = io::sequence_file_for(rq.trace, o.job.sources.sequence, io::SequenceFile::Trace, "--trace");
     }
     rq.states = o.job.sources.tracks;
     if (!rq.states.empty() && std::filesystem::is_directory(rq.states))
-      rq.states += "/" + o.job.sources.sequence + ".jsonl";
+      rq.states = io::sequence_file_for(rq.states, o.job.sources.sequence, io::SequenceFile::StateExport, "--tracks");
     if (!rq.states.empty() && rq.states.size() >= 4 && rq.states.substr(rq.states.size() - 4) == ".txt") rq.states.clear();
     rq.gt_dir = o.job.sources.ground_truth;
     rq.sequence = o.job.sources.sequence;

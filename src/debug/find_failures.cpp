@@ -2,6 +2,7 @@
 // matches, replay the trace, attribute every failure.
 #include "mot3d/debug/attribution.hpp"
 #include "mot3d/strings.hpp"
+#include "mot3d/io/sequence.hpp"
 #include "mot3d/io/trace_io.hpp"
 
 #include <algorithm>
@@ -15,8 +16,6 @@ namespace mot3d::debug {
 
 namespace {
 
-constexpr const char* kSuffix = ".trace.jsonl";
-
 // sequence -> frames, from a trace file or a folder of SSSS.trace.jsonl.
 std::map<std::string, std::vector<FrameTrace>> load_traces(const std::string& path,
                                                            const std::vector<std::string>& wanted) {
@@ -27,17 +26,12 @@ std::map<std::string, std::vector<FrameTrace>> load_traces(const std::string& pa
   if (fs::is_directory(path)) {
     if (!wanted.empty()) {
       for (const auto& s : wanted) {
-        const std::string file = path + "/" + s + kSuffix;
-        if (!fs::exists(file)) throw std::runtime_error(file + ": trace not found");
-        add_file(file);
+        add_file(io::sequence_file_for(path, s, io::SequenceFile::Trace, "trace"));
       }
     } else {
-      std::vector<std::string> files;
-      for (const auto& e : fs::directory_iterator(path))
-        if (e.is_regular_file() && ends_with(e.path().filename().string(), kSuffix)) files.push_back(e.path().string());
-      std::sort(files.begin(), files.end());
-      if (files.empty()) throw std::runtime_error(path + ": no *" + std::string(kSuffix) + " files");
-      for (const auto& f : files) add_file(f);
+      const auto names = io::sequences_with(path, io::SequenceFile::Trace);
+      if (names.empty()) throw std::runtime_error(path + ": no *.trace.jsonl files");
+      for (const auto& s : names) add_file(io::sequence_file_for(path, s, io::SequenceFile::Trace, "trace"));
     }
   } else if (fs::exists(path)) {
     add_file(path);

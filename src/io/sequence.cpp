@@ -278,6 +278,52 @@ Sequence open_sequence(const SequenceSources& src) {
   return out;
 }
 
+namespace {
+
+const char* extension_of(SequenceFile kind) {
+  switch (kind) {
+    case SequenceFile::Text: return ".txt";
+    case SequenceFile::StateExport: return ".jsonl";
+    case SequenceFile::Trace: return ".trace.jsonl";
+  }
+  return ".txt";
+}
+
+}  // namespace
+
+std::string sequence_file_name(const std::string& sequence, SequenceFile kind) {
+  return sequence + extension_of(kind);
+}
+
+std::string sequence_file_for(const std::string& file_or_dir, const std::string& sequence, SequenceFile kind,
+                              const std::string& what) {
+  std::error_code ec;
+  if (fs::is_directory(file_or_dir, ec)) {
+    const std::string f = (fs::path(file_or_dir) / sequence_file_name(sequence, kind)).string();
+    if (!fs::is_regular_file(f, ec))
+      throw std::runtime_error(what + ": no " + sequence_file_name(sequence, kind) + " in " + file_or_dir);
+    return f;
+  }
+  if (!fs::exists(file_or_dir, ec)) throw std::runtime_error(what + ": " + file_or_dir + " does not exist");
+  return file_or_dir;
+}
+
+std::vector<std::string> sequences_with(const std::string& dir, SequenceFile kind) {
+  std::vector<std::string> out;
+  const std::string ext = extension_of(kind);
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (!e.is_regular_file() || !ends_with(name, ext)) continue;
+    const std::string stem = name.substr(0, name.size() - ext.size());
+    // "0000.trace.jsonl" is not the state export of a sequence "0000.trace".
+    if (kind == SequenceFile::StateExport && ends_with(stem, ".trace")) continue;
+    out.push_back(stem);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 std::string cloud_sequence_name(const std::string& points_dir) {
   fs::path p(points_dir);
   if (p.filename().empty()) p = p.parent_path();  // trailing slash

@@ -89,11 +89,11 @@ DetectResult detect_sequence(const DetectRequest& rq, const std::string& output,
   io::OutputRuns runs;
   io::OutputRun* det_run = runs.for_folder(output);
   for (int c = 0; c < kNumCategories; ++c) {
-    const std::string rel = "det_" + std::string(to_string(static_cast<Category>(c))) + "/" + res.sequence + ".txt";
+    const std::string rel = "det_" + std::string(to_string(static_cast<Category>(c))) + "/" + io::sequence_file_name(res.sequence, io::SequenceFile::Text);
     fs::create_directories(fs::path(det_run->path(rel)).parent_path());
     io::write_kitti_detections(det_run->path(rel), per_class[static_cast<std::size_t>(c)]);
   }
-  if (rq.odometry && !poses_output.empty()) io::write_poses(runs.for_folder(poses_output)->path(res.sequence + ".txt"), poses);
+  if (rq.odometry && !poses_output.empty()) io::write_poses(runs.for_folder(poses_output)->path(io::sequence_file_name(res.sequence, io::SequenceFile::Text)), poses);
   runs.commit_all();
   return res;
 }

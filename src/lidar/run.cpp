@@ -48,7 +48,7 @@ RunSummary run_sequence(const RunRequest& rq) {
   const std::string seq = sum.sequence;
   Tracker tracker(resolved_for_frame_rate(rq.tracker, rq.frame_rate));
   pipeline::SequenceStepper stepper(tracker, calib);
-  io::StateExportWriter states(staged(run, "states/" + seq + ".jsonl"));
+  io::StateExportWriter states(staged(run, "states/" + io::sequence_file_name(seq, io::SequenceFile::StateExport)));
   std::array<std::vector<io::KittiDetection>, kNumCategories> per_class;
   std::map<int, io::StampedPose> odometry_poses;
 
@@ -111,11 +111,11 @@ RunSummary run_sequence(const RunRequest& rq) {
     for (int g = next_frame; g <= given_poses.rbegin()->first; ++g) step(g, {}, pose_of(g));
 
   for (int c = 0; c < kNumCategories; ++c)
-    io::write_kitti_detections(staged(run, "detection/det_" + std::string(to_string(static_cast<Category>(c))) + "/" + seq + ".txt"),
+    io::write_kitti_detections(staged(run, "detection/det_" + std::string(to_string(static_cast<Category>(c))) + "/" + io::sequence_file_name(seq, io::SequenceFile::Text)),
                                per_class[static_cast<std::size_t>(c)]);
-  if (rq.poses.empty()) io::write_poses(staged(run, "poses/" + seq + ".txt"), odometry_poses);
+  if (rq.poses.empty()) io::write_poses(staged(run, "poses/" + io::sequence_file_name(seq, io::SequenceFile::Text)), odometry_poses);
   const pipeline::SequenceOutput& result = stepper.output();
-  io::write_kitti_tracking(staged(run, "tracks/" + seq + ".txt"), result.results);
+  io::write_kitti_tracking(staged(run, "tracks/" + io::sequence_file_name(seq, io::SequenceFile::Text)), result.results);
   states.commit();
   if (rq.sink) rq.sink->finish();
   run.commit();

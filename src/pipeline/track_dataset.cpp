@@ -2,6 +2,7 @@
 
 #include "mot3d/io/dataset_layout.hpp"
 #include "mot3d/io/output_run.hpp"
+#include "mot3d/io/sequence.hpp"
 #include "mot3d/io/state_export.hpp"
 #include "mot3d/io/trace_io.hpp"
 #include "mot3d/pipeline/track_sequence.hpp"
@@ -20,26 +21,16 @@ namespace mot3d::pipeline {
 namespace {
 
 std::vector<SequenceInput> read_inputs(const KittiTrackJob& job) {
-  if (!(job.frame_rate > 0)) throw std::invalid_argument("frame rate must be > 0 Hz");
+  if (!(job.frame_rate > 0)) throw std::invalid_argument("frame rate must be > 0 Hz");  // before any file is read
   const io::DetectionSource source(job.detections, job.classes);
   const std::vector<std::string> names = job.sequences.empty() ? source.sequences() : job.sequences;
   if (names.empty()) throw std::invalid_argument(job.detections + ": no SSSS.txt detection files found");
   std::vector<SequenceInput> inputs;
-  for (const auto& name : names) {
-    SequenceInput in;
-    in.name = name;
-    in.frame_rate = job.frame_rate;
-    in.detections = source.read(name);
-    in.num_frames = in.detections.empty() ? 0 : in.detections.back().frame + 1;
-    if (!job.calib.empty()) in.calib = io::read_kitti_calib(job.calib + "/" + name + ".txt");
-    if (!job.poses.empty()) {
-      in.poses_source = job.poses + "/" + name + ".txt";
-      in.poses = io::read_poses(in.poses_source);
-      if (!in.poses.empty()) in.num_frames = std::max(in.num_frames, in.poses.rbegin()->first + 1);
-    }
-    validate_sequence_input(in);
-    inputs.push_back(std::move(in));
-  }
+  for (const auto& name : names)
+    inputs.push_back(read_sequence_input(
+        source, name, job.calib.empty() ? "" : io::sequence_file_for(job.calib, name, io::SequenceFile::Text, "--calib"),
+        job.poses.empty() ? "" : io::sequence_file_for(job.poses, name, io::SequenceFile::Text, "--poses"),
+        job.frame_rate));
   return inputs;
 }
 
@@ -67,9 +58,9 @@ TrackSummary track_kitti_dataset(const KittiTrackJob& job,
       try {
         const SequenceInput& in = inputs[static_cast<std::size_t>(i)];
         std::optional<io::StateExportWriter> states;
-        if (states_run) states.emplace(states_run->path(in.name + ".jsonl"));
+        if (states_run) states.emplace(states_run->path(io::sequence_file_name(in.name, io::SequenceFile::StateExport)));
         std::optional<io::TraceWriter> trace;
-        if (trace_run) trace.emplace(trace_run->path(in.name + ".trace.jsonl"));
+        if (trace_run) trace.emplace(trace_run->path(io::sequence_file_name(in.name, io::SequenceFile::Trace)));
         std::function<void(const FrameTrace&)> on_trace;
         if (trace) on_trace = [&](const FrameTrace& t) { trace->write(in.name, t); };
         const auto out = track_sequence(

@@ -28,6 +28,50 @@ void validate_sequence_input(const SequenceInput& in) {
   }
 }
 
+void append_kitti_results(int frame, const FrameResult& r, const std::vector<Detection>& dets,
+                          const OutputPolicy& policy, const io::KittiCalib* calib,
+                          std::vector<io::KittiObject>& out) {
+  const bool detection_box = policy.box == ReportedBox::Detection;
+  for (const TrackReport& t : r.tracks) {
+    if (!t.reported) continue;
+    const Detection* det = t.detection_index >= 0 ? &dets.at(static_cast<std::size_t>(t.detection_index)) : nullptr;
+    io::KittiObject o;
+    o.frame = frame;
+    o.track_id = static_cast<int>(t.id);
+    o.type = to_string(t.category);
+    o.box = io::ground_to_camera(detection_box && det ? det->box : t.box);
+    o.alpha = io::observation_angle(o.box);
+    if (policy.image_box == ImageBoxSource::Projection) {
+      if (calib)
+        if (auto b = io::seed_code_image_box(o.box, *calib)) o.image_box = *b;
+    } else if (det && det->image_box) {
+      o.image_box = *det->image_box;
+    } else if (calib) {
+      if (auto b = io::project_to_image(o.box, *calib)) o.image_box = *b;
+    }
+    o.score = t.score;
+    out.push_back(std::move(o));
+  }
+}
+
+SequenceInput read_sequence_input(const io::DetectionSource& source, const std::string& name,
+                                  const std::string& calib_file, const std::string& poses_file, double frame_rate) {
+  if (!(frame_rate > 0)) throw std::invalid_argument("frame rate must be > 0 Hz");
+  SequenceInput in;
+  in.name = name;
+  in.frame_rate = frame_rate;
+  in.detections = source.read(name);
+  in.num_frames = in.detections.empty() ? 0 : in.detections.back().frame + 1;
+  if (!calib_file.empty()) in.calib = io::read_kitti_calib(calib_file);
+  if (!poses_file.empty()) {
+    in.poses_source = poses_file;
+    in.poses = io::read_poses(poses_file);
+    if (!in.poses.empty()) in.num_frames = std::max(in.num_frames, in.poses.rbegin()->first + 1);
+  }
+  validate_sequence_input(in);
+  return in;
+}
+
 SequenceStepper::SequenceStepper(Tracker& tracker, std::optional<io::KittiCalib> calib)
     : tracker_(tracker), calib_(std::move(calib)) {
   tracker_.reset();
@@ -44,29 +88,9 @@ const FrameResult* SequenceStepper::step(int frame, double time, const std::vect
   dets_.clear();
   for (const auto& d : detections) dets_.push_back(d.detection);
   result_ = tracker_.step(frame, time, dets_, pose, trace);
-  const ImageBoxSource image_box = tracker_.config().output.image_box;
-  const bool detection_box = tracker_.config().output.box == ReportedBox::Detection;
-  for (const TrackReport& t : result_.tracks) {
-    if (!t.reported) continue;
-    io::KittiObject o;
-    o.frame = frame;
-    o.track_id = static_cast<int>(t.id);
-    o.type = to_string(t.category);
-    const bool use_det = detection_box && t.detection_index >= 0;
-    o.box = io::ground_to_camera(use_det ? dets_[static_cast<std::size_t>(t.detection_index)].box : t.box);
-    o.alpha = io::observation_angle(o.box);
-    if (image_box == ImageBoxSource::Projection) {
-      if (calib_)
-        if (auto b = io::seed_code_image_box(o.box, *calib_)) o.image_box = *b;
-    } else if (t.detection_index >= 0 && detections[static_cast<std::size_t>(t.detection_index)].detection.image_box) {
-      o.image_box = *detections[static_cast<std::size_t>(t.detection_index)].detection.image_box;
-    } else if (calib_) {
-      if (auto b = io::project_to_image(o.box, *calib_)) o.image_box = *b;
-    }
-    o.score = t.score;
-    ids_.insert(t.id);
-    out_.results.push_back(std::move(o));
-  }
+  for (const TrackReport& t : result_.tracks)
+    if (t.reported) ids_.insert(t.id);
+  append_kitti_results(frame, result_, dets_, tracker_.config().output, calib_ ? &*calib_ : nullptr, out_.results);
   ++out_.frames;
   out_.tracks = static_cast<int>(ids_.size());
   return &result_;

@@ -20,17 +20,6 @@ namespace mot3d::viewer {
 
 namespace {
 
-// A trace file, or DIR/SSSS.trace.jsonl for the sequence being drawn.
-std::string trace_file(const std::string& path, const std::string& sequence) {
-  if (!fs::is_directory(path)) {
-    if (!fs::exists(path)) throw std::runtime_error("--trace: " + path + " does not exist");
-    return path;
-  }
-  const std::string f = path + "/" + sequence + ".trace.jsonl";
-  if (!fs::exists(f)) throw std::runtime_error("--trace: no " + sequence + ".trace.jsonl in " + path);
-  return f;
-}
-
 // The job's checks and its style with the job's overrides.
 Style job_style(const RenderJob& job) {
   if (job.output_dir.empty()) throw std::invalid_argument("an output folder is required");
@@ -142,7 +131,7 @@ RenderStats render_loaded(const RenderJob& job, const Style& style, const io::Se
   // Selecting termination / birth frames shows those marks too.
   const bool lifecycle = job.lifecycle_marks || job.only_kinds.count(MarkKind::Termination) ||
                          job.only_kinds.count(MarkKind::Birth);
-  if (!job.trace.empty()) marks = marks_from_trace(io::read_trace(trace_file(job.trace, seq.name)), seq.name, lifecycle);
+  if (!job.trace.empty()) marks = marks_from_trace(io::read_trace(io::sequence_file_for(job.trace, seq.name, io::SequenceFile::Trace, "--trace")), seq.name, lifecycle);
   add_failure_marks(marks, job.failures, seq.name);
   std::vector<std::size_t> todo;
   {

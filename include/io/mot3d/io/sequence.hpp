@@ -79,6 +79,19 @@ struct Sequence {
 /// sequence, a path of the wrong kind) with a message naming the path.
 Sequence open_sequence(const SequenceSources& sources);
 
+/// The per-sequence files of the KITTI-style layout: DIR/SSSS.txt (labels, results,
+/// detections, calibration, poses), DIR/SSSS.jsonl (state exports), DIR/SSSS.trace.jsonl.
+enum class SequenceFile { Text, StateExport, Trace };
+/// "0000.txt", "0000.jsonl", "0000.trace.jsonl".
+std::string sequence_file_name(const std::string& sequence, SequenceFile kind);
+/// A path argument that is the sequence's file itself, or a folder holding it. Throws
+/// std::runtime_error naming the path and `what` ("calibration", "--trace", ...) when
+/// neither exists.
+std::string sequence_file_for(const std::string& file_or_dir, const std::string& sequence, SequenceFile kind,
+                              const std::string& what);
+/// The sequence names of the files of a kind in a folder, sorted.
+std::vector<std::string> sequences_with(const std::string& dir, SequenceFile kind);
+
 /// The sequence name of a bare folder of clouds (`mot3d detect`, `mot3d run`): the folder's
 /// name when it is four digits (KITTI velodyne/SSSS), else "0000".
 std::string cloud_sequence_name(const std::string& points_dir);
