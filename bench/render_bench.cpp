@@ -4,10 +4,10 @@
 // frames, repeated; read the *_median rows.
 //   build/bench/render_bench --benchmark_enable_random_interleaving=true (about 60 s)
 #include "ffmpeg_pipe_baseline.hpp"
-#include "mot3d/viewer/encode.hpp"
-#include "mot3d/viewer/frame_sink.hpp"
+#include "mot3d/media/encode.hpp"
+#include "mot3d/media/frame_sink.hpp"
 #include "mot3d/viewer/renderer.hpp"
-#include "mot3d/viewer/scene.hpp"
+#include "mot3d/scene/scene.hpp"
 #include "render_scene.hpp"
 
 #include <benchmark/benchmark.h>

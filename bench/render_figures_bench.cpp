@@ -4,7 +4,7 @@
 // + PNG encode) of the same view, measured in the same run. Read the *_median rows; the
 // `bytes` counter is the file size.
 //   build/bench/render_figures_bench (about 1-2 minutes on 2 cores)
-#include "mot3d/viewer/encode.hpp"
+#include "mot3d/media/encode.hpp"
 #include "mot3d/viewer/renderer.hpp"
 #include "render_scene.hpp"
 

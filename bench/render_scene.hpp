@@ -2,7 +2,7 @@
 // 50 tracks with covariances and detections.
 #pragma once
 
-#include "mot3d/viewer/scene.hpp"
+#include "mot3d/scene/scene.hpp"
 
 #include <cmath>
 #include <memory>

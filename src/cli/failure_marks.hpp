@@ -3,7 +3,7 @@
 #pragma once
 
 #include "mot3d/debug/failures.hpp"
-#include "mot3d/viewer/events.hpp"
+#include "mot3d/scene/events.hpp"
 
 #include <vector>
 

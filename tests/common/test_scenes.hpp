@@ -1,8 +1,8 @@
 // Small hand-built scenes with known geometry and covariances for the viewer tests.
 #pragma once
 
-#include "mot3d/viewer/scene.hpp"
-#include "mot3d/viewer/style.hpp"
+#include "mot3d/scene/scene.hpp"
+#include "mot3d/scene/style.hpp"
 
 namespace mot3d::test {
 

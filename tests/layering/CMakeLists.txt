@@ -32,7 +32,7 @@ if(TARGET mot3d_viewer)
   list(APPEND _checks "viewer|mot3d/debug/failures.hpp" "viewer|mot3d/eval.hpp" "viewer|mot3d/pipeline/demo.hpp"
                       "viewer|mot3d/lidar/run.hpp" "viewer|mot3d/detect/detector.hpp"
                       "scene|mot3d/viewer/renderer.hpp" "scene|mot3d/viewer/render_job.hpp" "scene|mot3d/eval.hpp"
-                      "scene|mot3d/viewer/encode.hpp" "media|mot3d/viewer/renderer.hpp" "media|mot3d/viewer/render_job.hpp")
+                      "scene|mot3d/media/encode.hpp" "media|mot3d/viewer/renderer.hpp" "media|mot3d/viewer/render_job.hpp")
 endif()
 set(_controls "core|mot3d/tracker.hpp" "io|mot3d/io/kitti.hpp" "eval|mot3d/eval.hpp" "sim|mot3d/sim/simulator.hpp"
               "debug|mot3d/debug/failures.hpp" "pipeline|mot3d/pipeline/demo.hpp")
@@ -41,8 +41,8 @@ if(TARGET mot3d_pointcloud)
                         "lidar|mot3d/lidar/run.hpp")
 endif()
 if(TARGET mot3d_viewer)
-  list(APPEND _controls "viewer|mot3d/viewer/renderer.hpp" "scene|mot3d/viewer/scene.hpp"
-                        "media|mot3d/viewer/encode.hpp")
+  list(APPEND _controls "viewer|mot3d/viewer/renderer.hpp" "scene|mot3d/scene/scene.hpp"
+                        "media|mot3d/media/encode.hpp")
 endif()
 
 set(_i 0)

@@ -2,8 +2,8 @@
 // HUD and the trajectories figure. Expected values are worked out by hand in comments.
 #include "test_scenes.hpp"
 
-#include "mot3d/viewer/colormap.hpp"
-#include "mot3d/viewer/scene.hpp"
+#include "mot3d/scene/colormap.hpp"
+#include "mot3d/scene/scene.hpp"
 
 #include <Eigen/LU>
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 // Style files: defaults, every kind of bad value named by file, line and key, and the
 // example file documenting exactly the defaults.
 #include "mot3d/io/errors.hpp"
-#include "mot3d/viewer/style.hpp"
+#include "mot3d/scene/style.hpp"
 
 #include <gtest/gtest.h>
 

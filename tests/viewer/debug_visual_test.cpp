@@ -9,9 +9,9 @@
 #include "tiny_trace.hpp"
 
 #include "mot3d/io/trace_io.hpp"
-#include "mot3d/viewer/cost_heatmap.hpp"
+#include "mot3d/scene/cost_heatmap.hpp"
 #include "mot3d/viewer/debug_sheet.hpp"
-#include "mot3d/viewer/events.hpp"
+#include "mot3d/scene/events.hpp"
 #include "mot3d/viewer/renderer.hpp"
 
 #include <gtest/gtest.h>

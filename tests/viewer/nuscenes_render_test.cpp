@@ -12,9 +12,9 @@
 #include "mot3d/io/nuscenes_db.hpp"
 #include "mot3d/io/nuscenes_frames.hpp"
 #include "mot3d/io/nuscenes_submission.hpp"
-#include "mot3d/viewer/colormap.hpp"
+#include "mot3d/scene/colormap.hpp"
 #include "mot3d/io/nuscenes_sequence.hpp"
-#include "mot3d/viewer/sequence.hpp"
+#include "mot3d/scene/sequence.hpp"
 
 #include <gtest/gtest.h>
 

@@ -4,7 +4,7 @@
 #include "test_scenes.hpp"
 #include "vector_test_util.hpp"
 
-#include "mot3d/viewer/colormap.hpp"
+#include "mot3d/scene/colormap.hpp"
 #include "mot3d/viewer/renderer.hpp"
 
 #include <gtest/gtest.h>

@@ -6,7 +6,7 @@
 #include "run_binary.hpp"
 #include "shared_data.hpp"
 
-#include "mot3d/viewer/image.hpp"
+#include "mot3d/scene/image.hpp"
 
 #include <gtest/gtest.h>
 

@@ -5,8 +5,8 @@
 #include "media_util.hpp"
 #include "shared_data.hpp"
 
-#include "mot3d/viewer/encode.hpp"
-#include "mot3d/viewer/frame_sink.hpp"
+#include "mot3d/media/encode.hpp"
+#include "mot3d/media/frame_sink.hpp"
 
 #include <gtest/gtest.h>
 

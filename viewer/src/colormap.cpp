@@ -1,4 +1,4 @@
-#include "mot3d/viewer/colormap.hpp"
+#include "mot3d/scene/colormap.hpp"
 
 #include "colormap_data.hpp"
 

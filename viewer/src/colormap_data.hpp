@@ -1,7 +1,7 @@
 // The compiled-in colormap tables (generated colormaps_data.cpp).
 #pragma once
 
-#include "mot3d/viewer/image.hpp"
+#include "mot3d/scene/image.hpp"
 
 #include <array>
 #include <string>

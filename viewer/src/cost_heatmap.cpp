@@ -1,8 +1,8 @@
 // Cost-matrix heatmaps. Drawing space: one unit per cell, cell (r, c) covers
 // x in [c, c + 1], y in [-(r + 1), -r]; an orthographic camera looks down on it.
-#include "mot3d/viewer/cost_heatmap.hpp"
+#include "mot3d/scene/cost_heatmap.hpp"
 
-#include "mot3d/viewer/colormap.hpp"
+#include "mot3d/scene/colormap.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -5,11 +5,11 @@
 #include "mot3d/viewer/debug_sheet.hpp"
 
 #include "mot3d/io/trace_io.hpp"
-#include "mot3d/viewer/cost_heatmap.hpp"
-#include "mot3d/viewer/encode.hpp"
-#include "mot3d/viewer/events.hpp"
+#include "mot3d/scene/cost_heatmap.hpp"
+#include "mot3d/media/encode.hpp"
+#include "mot3d/scene/events.hpp"
 #include "mot3d/viewer/renderer.hpp"
-#include "mot3d/viewer/sequence.hpp"
+#include "mot3d/scene/sequence.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // Event marks: which frames have which association events, and their geometry.
-#include "mot3d/viewer/events.hpp"
+#include "mot3d/scene/events.hpp"
 
 #include "mot3d/angles.hpp"
 

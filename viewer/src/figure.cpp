@@ -3,9 +3,9 @@
 #include "mot3d/viewer/figure.hpp"
 
 #include "mot3d/io/errors.hpp"
-#include "mot3d/viewer/encode.hpp"
+#include "mot3d/media/encode.hpp"
 #include "mot3d/viewer/plots.hpp"
-#include "mot3d/viewer/sequence.hpp"
+#include "mot3d/scene/sequence.hpp"
 
 #include <algorithm>
 #include <cmath>

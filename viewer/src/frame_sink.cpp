@@ -1,4 +1,4 @@
-#include "mot3d/viewer/frame_sink.hpp"
+#include "mot3d/media/frame_sink.hpp"
 
 #include <chrono>
 #include <cstdio>

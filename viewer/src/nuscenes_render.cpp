@@ -6,7 +6,7 @@
 #include "mot3d/io/nuscenes_submission.hpp"
 #include "mot3d/io/state_export.hpp"
 #include "mot3d/io/nuscenes_sequence.hpp"
-#include "mot3d/viewer/sequence.hpp"
+#include "mot3d/scene/sequence.hpp"
 
 #include <algorithm>
 #include <filesystem>

@@ -1,4 +1,4 @@
-#include "mot3d/viewer/pdf_finish.hpp"
+#include "mot3d/media/pdf_finish.hpp"
 
 #include "pdf_fonts.hpp"
 

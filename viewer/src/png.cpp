@@ -5,7 +5,7 @@
 // flat background with sparse thin geometry, where the None filter both compresses best
 // (180 kB vs 220-250 kB with Sub/Up) and costs nothing.
 #include "mot3d/io/atomic_file.hpp"
-#include "mot3d/viewer/encode.hpp"
+#include "mot3d/media/encode.hpp"
 
 #include <libdeflate.h>
 

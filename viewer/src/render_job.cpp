@@ -3,9 +3,9 @@
 // encodes the previous one (PNG and/or the MP4 encoder).
 #include "mot3d/viewer/render_job.hpp"
 
-#include "mot3d/viewer/encode.hpp"
-#include "mot3d/viewer/events.hpp"
-#include "mot3d/viewer/frame_sink.hpp"
+#include "mot3d/media/encode.hpp"
+#include "mot3d/scene/events.hpp"
+#include "mot3d/media/frame_sink.hpp"
 #include "mot3d/viewer/renderer.hpp"
 
 #include <algorithm>

@@ -4,7 +4,7 @@
 // frame; only their data changes. Plots are built by chart.cpp.
 #include "mot3d/viewer/renderer.hpp"
 
-#include "mot3d/viewer/temporary_file.hpp"
+#include "mot3d/media/temporary_file.hpp"
 
 #include "chart.hpp"
 #include "gl_context.hpp"

@@ -1,6 +1,6 @@
 // Frame building: tracks, predictions, detections, ground truth, points, grid, ego and HUD
 // as plain geometry. Paint order is the order layers are added below.
-#include "mot3d/viewer/scene.hpp"
+#include "mot3d/scene/scene.hpp"
 
 #include "mot3d/angles.hpp"
 

@@ -1,4 +1,4 @@
-#include "mot3d/viewer/sequence.hpp"
+#include "mot3d/scene/sequence.hpp"
 
 namespace mot3d::viewer {
 

@@ -1,11 +1,11 @@
 // YAML style files with io's strict YAML reader: every key optional, unknown keys
 // rejected, each error naming file, line and key.
-#include "mot3d/viewer/style.hpp"
+#include "mot3d/scene/style.hpp"
 
 #include "mot3d/io/errors.hpp"
 #include "mot3d/io/yaml_reader.hpp"
 #include "mot3d/names.hpp"
-#include "mot3d/viewer/colormap.hpp"
+#include "mot3d/scene/colormap.hpp"
 
 #include "mot3d/io/input_file.hpp"
 #include "mot3d/io/limits.hpp"

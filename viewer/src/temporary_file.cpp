@@ -1,4 +1,4 @@
-#include "mot3d/viewer/temporary_file.hpp"
+#include "mot3d/media/temporary_file.hpp"
 
 #include "mot3d/io/output_run.hpp"
 

@@ -2,7 +2,7 @@
 // each for tracks (coloured by ID), ground truth (by ID) and detections. The renderer
 // draws one scene for all views, so the panels are laid side by side in the scene
 // itself (shifted along the image's right axis), each with its own camera.
-#include "mot3d/viewer/scene.hpp"
+#include "mot3d/scene/scene.hpp"
 
 #include <algorithm>
 #include <cmath>

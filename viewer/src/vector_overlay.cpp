@@ -4,7 +4,7 @@
 // are cut exactly as OpenGL would.
 #include "vector_overlay.hpp"
 
-#include "mot3d/viewer/colormap.hpp"
+#include "mot3d/scene/colormap.hpp"
 
 #include <vtkBrush.h>
 #include <vtkContext2D.h>

@@ -5,7 +5,7 @@
 // Context2D item in that view; the 3D actors they replace are hidden meanwhile.
 #pragma once
 
-#include "mot3d/viewer/draw_list.hpp"
+#include "mot3d/scene/draw_list.hpp"
 
 #include <vtkContextItem.h>
 

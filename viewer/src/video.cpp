@@ -1,6 +1,6 @@
 // MP4 output in-process: RGB frames -> libswscale (yuv420p) -> libavcodec (libx264) ->
 // libavformat (MP4, faststart) -> a temporary file, renamed at close().
-#include "mot3d/viewer/encode.hpp"
+#include "mot3d/media/encode.hpp"
 
 #include "ffmpeg_log.hpp"
 

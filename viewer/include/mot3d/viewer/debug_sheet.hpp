@@ -4,7 +4,7 @@
 // tracklet ID and detection index, and a text panel with affinity terms and confidences.
 #pragma once
 
-#include "mot3d/viewer/events.hpp"
+#include "mot3d/scene/events.hpp"
 
 #include <string>
 #include <vector>

@@ -4,7 +4,7 @@
 // (0, 0) at the bottom left, like Viewport.
 #pragma once
 
-#include "mot3d/viewer/draw_list.hpp"
+#include "mot3d/scene/draw_list.hpp"
 #include "mot3d/viewer/plot.hpp"
 
 #include <vector>

@@ -2,7 +2,7 @@
 // (vtkChartXY) by the renderer as one panel of a Page. Built from eval results by plots.cpp.
 #pragma once
 
-#include "mot3d/viewer/image.hpp"
+#include "mot3d/scene/image.hpp"
 
 #include <optional>
 #include <string>

@@ -2,9 +2,9 @@
 // the scene builder and renderer of `mot3d render`, without files or a sequence.
 #pragma once
 
-#include "mot3d/viewer/image.hpp"
-#include "mot3d/viewer/scene.hpp"
-#include "mot3d/viewer/style.hpp"
+#include "mot3d/scene/image.hpp"
+#include "mot3d/scene/scene.hpp"
+#include "mot3d/scene/style.hpp"
 
 namespace mot3d::viewer {
 

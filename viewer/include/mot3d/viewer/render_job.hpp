@@ -2,10 +2,10 @@
 // an MP4, vector figures (PDF/SVG/EPS) and the trajectories figure. The CLI only fills RenderJob.
 #pragma once
 
-#include "mot3d/viewer/events.hpp"
+#include "mot3d/scene/events.hpp"
 #include "mot3d/viewer/renderer.hpp"
-#include "mot3d/viewer/sequence.hpp"
-#include "mot3d/viewer/style.hpp"
+#include "mot3d/scene/sequence.hpp"
+#include "mot3d/scene/style.hpp"
 
 #include <atomic>
 #include <functional>

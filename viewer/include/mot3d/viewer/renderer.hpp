@@ -2,10 +2,10 @@
 // -DMOT3D_GL=EGL) and reads the pixels back. No X server or DISPLAY is involved.
 #pragma once
 
-#include "mot3d/viewer/draw_list.hpp"
-#include "mot3d/viewer/image.hpp"
+#include "mot3d/scene/draw_list.hpp"
+#include "mot3d/scene/image.hpp"
 #include "mot3d/viewer/page.hpp"
-#include "mot3d/viewer/pdf_finish.hpp"
+#include "mot3d/media/pdf_finish.hpp"
 
 #include <memory>
 #include <string>

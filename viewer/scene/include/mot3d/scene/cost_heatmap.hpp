@@ -6,7 +6,7 @@
 #pragma once
 
 #include "mot3d/trace.hpp"
-#include "mot3d/viewer/draw_list.hpp"
+#include "mot3d/scene/draw_list.hpp"
 
 #include <set>
 #include <string>

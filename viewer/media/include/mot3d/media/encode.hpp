@@ -2,8 +2,8 @@
 // through FFmpeg's libraries (libavcodec + libx264, libavformat, libswscale).
 #pragma once
 
-#include "mot3d/viewer/image.hpp"
-#include "mot3d/viewer/temporary_file.hpp"
+#include "mot3d/scene/image.hpp"
+#include "mot3d/media/temporary_file.hpp"
 
 #include <atomic>
 #include <memory>

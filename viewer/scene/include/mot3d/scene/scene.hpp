@@ -7,8 +7,8 @@
 #include "mot3d/io/sequence.hpp"
 #include "mot3d/pointcloud/pointcloud.hpp"
 #include "mot3d/types.hpp"
-#include "mot3d/viewer/draw_list.hpp"
-#include "mot3d/viewer/style.hpp"
+#include "mot3d/scene/draw_list.hpp"
+#include "mot3d/scene/style.hpp"
 
 #include <array>
 #include <deque>

@@ -3,8 +3,8 @@
 // drawn by renderer.cpp (VTK; vector figures through its GL2PS export).
 #pragma once
 
-#include "mot3d/viewer/colormap.hpp"
-#include "mot3d/viewer/image.hpp"
+#include "mot3d/scene/colormap.hpp"
+#include "mot3d/scene/image.hpp"
 
 #include <Eigen/Core>
 #include <optional>

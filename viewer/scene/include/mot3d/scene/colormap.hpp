@@ -2,7 +2,7 @@
 // r,g,b) and are compiled in by viewer/CMakeLists.txt, so the binary needs no data files.
 #pragma once
 
-#include "mot3d/viewer/image.hpp"
+#include "mot3d/scene/image.hpp"
 
 #include <array>
 #include <cstdint>

@@ -4,7 +4,7 @@
 #pragma once
 
 #include "mot3d/names.hpp"
-#include "mot3d/viewer/image.hpp"
+#include "mot3d/scene/image.hpp"
 
 #include <optional>
 #include <string>

@@ -5,7 +5,7 @@
 
 #include "mot3d/io/sequence.hpp"
 #include "mot3d/pointcloud/pointcloud.hpp"
-#include "mot3d/viewer/scene.hpp"
+#include "mot3d/scene/scene.hpp"
 
 #include <memory>
 #include <vector>

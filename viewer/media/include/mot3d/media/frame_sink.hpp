@@ -5,8 +5,8 @@
 // machine is busy with other work, where the extra thread competes with llvmpipe's).
 #pragma once
 
-#include "mot3d/viewer/encode.hpp"
-#include "mot3d/viewer/image.hpp"
+#include "mot3d/media/encode.hpp"
+#include "mot3d/scene/image.hpp"
 
 #include <condition_variable>
 #include <cstdint>

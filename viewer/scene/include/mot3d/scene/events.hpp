@@ -7,8 +7,8 @@
 
 #include "mot3d/failure_kind.hpp"
 #include "mot3d/io/trace_io.hpp"
-#include "mot3d/viewer/draw_list.hpp"
-#include "mot3d/viewer/scene.hpp"
+#include "mot3d/scene/draw_list.hpp"
+#include "mot3d/scene/scene.hpp"
 
 #include <map>
 #include <optional>
