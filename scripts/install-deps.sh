@@ -6,7 +6,7 @@ pkgs=(build-essential cmake ccache pkg-config
       libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libsimdjson-dev
       libpcl-dev libflann-dev liblz4-dev libvtk9-dev libosmesa6-dev libdeflate-dev
       libavcodec-dev libavformat-dev libswscale-dev libavutil-dev poppler-utils libxml2-utils jq
-      libqpdf-dev fonts-urw-base35
+      libqpdf-dev fonts-urw-base35 strace
       pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-setuptools python3-dev python3-pip)
 missing=()
 for p in "${pkgs[@]}"; do

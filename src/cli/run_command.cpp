@@ -72,8 +72,8 @@ void run(const RunOptions& o) {
   std::unique_ptr<RenderSink> sink;
   if (!o.no_render) rq.sink = (sink = std::make_unique<RenderSink>(o, video_runs)).get();
 #else
-  if (!o.no_render && !o.quiet) std::fprintf(stderr, "mot3d run: rendering skipped (built without the viewer)\n");
   if (!o.video.empty()) throw std::invalid_argument("--video needs the renderer (configure with -DMOT3D_WITH_VIEWER=ON)");
+  if (!o.no_render && !o.quiet) std::fprintf(stderr, "mot3d run: rendering skipped (built without the viewer)\n");
 #endif
   const lidar::RunSummary s = lidar::run_sequence(rq);
   video_runs.commit_all();
