@@ -2,6 +2,8 @@
 // viewer draws the video).
 #include "commands.hpp"
 
+#include "mot3d/io/dataset_layout.hpp"
+
 #include "mot3d/pipeline/demo.hpp"
 #include "mot3d/viewer/render_job.hpp"
 
@@ -21,10 +23,11 @@ void add_demo_command(CLI::App& app) {
     const auto render = [](const pipeline::DemoPaths& p, bool with_states) {
       viewer::RenderJob job;
       job.sources.sequence = "0000";
-      job.sources.points = p.data + "/velodyne/0000";
-      job.sources.ground_truth = p.data + "/label_02";
-      job.sources.detections = p.data + "/detection";
-      job.sources.calib = p.data + "/calib";
+      const io::DatasetTree tree{p.data};
+      job.sources.points = tree.velodyne("0000");
+      job.sources.ground_truth = tree.labels();
+      job.sources.detections = tree.detections();
+      job.sources.calib = tree.calib();
       // The state export carries confidence, high/low and the predicted covariance, so the
       // video shows confidence colours and ellipses (a KITTI result file would not).
       if (with_states) job.sources.tracks = p.states;

@@ -1,6 +1,7 @@
 // Loading a result set for `compare`: a flat folder, per-class folders or one file.
 #include "mot3d/eval/compare.hpp"
 
+#include "mot3d/io/sequence.hpp"
 #include "mot3d/io/dataset_layout.hpp"
 #include "mot3d/io/errors.hpp"
 
@@ -49,7 +50,7 @@ ResultSet read_result_set(const std::string& path, const std::vector<Category>& 
       for (const auto& name : io::list_sequences(folder)) {
         any_file = true;
         if (!sequences.empty() && std::find(sequences.begin(), sequences.end(), name) == sequences.end()) continue;
-        add_file(by_name, name, (fs::path(folder) / (name + ".txt")).string(), keep);
+        add_file(by_name, name, (fs::path(folder) / io::sequence_file_name(name, io::SequenceFile::Text)).string(), keep);
       }
       flat_read = flat_read || flat;
     }

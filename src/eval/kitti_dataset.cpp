@@ -1,6 +1,7 @@
 // Folder-level entry point: seqmap / sequence list, reading label and result files.
 #include "mot3d/eval.hpp"
 
+#include "mot3d/io/sequence.hpp"
 #include "mot3d/io/errors.hpp"
 #include "mot3d/io/input_file.hpp"
 #include "mot3d/io/limits.hpp"
@@ -87,7 +88,7 @@ std::vector<SequenceData> load_kitti_sequences(const KittiEvalRequest& req, std:
   for (const auto& e : entries) {
     SequenceData s;
     s.name = e.name;
-    const std::string gt_path = (fs::path(req.gt_dir) / (e.name + ".txt")).string();
+    const std::string gt_path = (fs::path(req.gt_dir) / io::sequence_file_name(e.name, io::SequenceFile::Text)).string();
     if (!fs::exists(fs::symlink_status(gt_path))) throw io::ParseError(gt_path, 0, "ground-truth file not found");
     s.gt = io::read_kitti_tracking(gt_path);
     if (from_seqmap) {
@@ -111,7 +112,7 @@ std::vector<SequenceData> load_kitti_sequences(const KittiEvalRequest& req, std:
       s.first_frame = 0;
       s.last_frame = max_frame + 1;
     }
-    const std::string res_path = (fs::path(req.results_dir) / (e.name + ".txt")).string();
+    const std::string res_path = (fs::path(req.results_dir) / io::sequence_file_name(e.name, io::SequenceFile::Text)).string();
     s.results_source = res_path;
     if (fs::exists(res_path)) {
       s.results = io::read_kitti_tracking(res_path);

@@ -2,6 +2,7 @@
 #include "mot3d/detect/detector.hpp"
 #include "mot3d/detect/odometry.hpp"
 #include "mot3d/io/cloud_files.hpp"
+#include "mot3d/io/dataset_layout.hpp"
 #include "mot3d/io/output_run.hpp"
 #include "mot3d/io/sensor_frames.hpp"
 #include "mot3d/lidar/run.hpp"
@@ -89,7 +90,7 @@ DetectResult detect_sequence(const DetectRequest& rq, const std::string& output,
   io::OutputRuns runs;
   io::OutputRun* det_run = runs.for_folder(output);
   for (int c = 0; c < kNumCategories; ++c) {
-    const std::string rel = "det_" + std::string(to_string(static_cast<Category>(c))) + "/" + io::sequence_file_name(res.sequence, io::SequenceFile::Text);
+    const std::string rel = io::class_folder_name("det", static_cast<Category>(c)) + "/" + io::sequence_file_name(res.sequence, io::SequenceFile::Text);
     fs::create_directories(fs::path(det_run->path(rel)).parent_path());
     io::write_kitti_detections(det_run->path(rel), per_class[static_cast<std::size_t>(c)]);
   }

@@ -2,6 +2,7 @@
 // a time and in memory; the files are side outputs, staged for the whole run.
 #include "mot3d/lidar/run.hpp"
 
+#include "mot3d/io/dataset_layout.hpp"
 #include "mot3d/io/output_run.hpp"
 #include "mot3d/io/state_export.hpp"
 #include "mot3d/pipeline/track_sequence.hpp"
@@ -111,9 +112,9 @@ RunSummary run_sequence(const RunRequest& rq) {
     for (int g = next_frame; g <= given_poses.rbegin()->first; ++g) step(g, {}, pose_of(g));
 
   for (int c = 0; c < kNumCategories; ++c)
-    io::write_kitti_detections(staged(run, "detection/det_" + std::string(to_string(static_cast<Category>(c))) + "/" + io::sequence_file_name(seq, io::SequenceFile::Text)),
+    io::write_kitti_detections(staged(run, io::DatasetTree{"."}.detections("det", static_cast<Category>(c)) + "/" + io::sequence_file_name(seq, io::SequenceFile::Text)),
                                per_class[static_cast<std::size_t>(c)]);
-  if (rq.poses.empty()) io::write_poses(staged(run, "poses/" + io::sequence_file_name(seq, io::SequenceFile::Text)), odometry_poses);
+  if (rq.poses.empty()) io::write_poses(staged(run, io::DatasetTree{"."}.poses() + "/" + io::sequence_file_name(seq, io::SequenceFile::Text)), odometry_poses);
   const pipeline::SequenceOutput& result = stepper.output();
   io::write_kitti_tracking(staged(run, "tracks/" + io::sequence_file_name(seq, io::SequenceFile::Text)), result.results);
   states.commit();

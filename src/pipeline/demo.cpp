@@ -1,5 +1,7 @@
 #include "mot3d/pipeline/demo.hpp"
 
+#include "mot3d/io/dataset_layout.hpp"
+
 #include "mot3d/eval.hpp"
 #include "mot3d/io/kitti.hpp"
 #include "mot3d/pipeline/track_dataset.hpp"
@@ -100,11 +102,11 @@ DemoReport run_demo(const DemoOptions& opt, std::ostream& out, const DemoRendere
   } else {
     have_tracks = run("track", [&] {
       KittiTrackJob job;
-      job.detections = P.data + "/detection";
+      job.detections = io::DatasetTree{P.data}.detections();
       job.classes = {Category::Car, Category::Pedestrian, Category::Cyclist};
       job.output = P.tracks;
-      job.calib = P.data + "/calib";
-      job.poses = P.data + "/poses";
+      job.calib = io::DatasetTree{P.data}.calib();
+      job.poses = io::DatasetTree{P.data}.poses();
       job.export_states = P.states;
       job.config = preset(default_preset_name(/*with_ego_poses=*/true));
       track_kitti_dataset(job);
@@ -121,7 +123,7 @@ DemoReport run_demo(const DemoOptions& opt, std::ostream& out, const DemoRendere
       const std::string json = (fs::path(opt.output) / (std::string("metrics_") + to_string(c) + ".json")).string();
       run(std::string("eval ") + to_string(c), [&] {
         eval::KittiEvalRequest req;
-        req.gt_dir = P.data + "/label_02";
+        req.gt_dir = io::DatasetTree{P.data}.labels();
         req.results_dir = P.tracks;
         req.categories = {c};
         req.iou_threshold = 0.25;

@@ -69,7 +69,7 @@ TrackSummary track_kitti_dataset(const KittiTrackJob& job,
               if (states) states->write(in.name, r, d);
             },
             on_trace);
-        io::write_kitti_tracking(results_run->path(in.name + ".txt"), out.results);
+        io::write_kitti_tracking(results_run->path(io::sequence_file_name(in.name, io::SequenceFile::Text)), out.results);
         if (states) states->commit();
         if (trace) trace->commit();
         frames += out.frames;

@@ -1,5 +1,8 @@
 #include "mot3d/sim/writer.hpp"
 
+#include "mot3d/io/dataset_layout.hpp"
+#include "mot3d/io/sequence.hpp"
+
 #include "mot3d/io/atomic_file.hpp"
 #include "mot3d/io/kitti.hpp"
 #include "mot3d/io/poses.hpp"
@@ -34,12 +37,12 @@ SimulationSummary write_simulation(const Scenario& scenario, const SimulateOptio
   if (opt.output_dir.empty()) throw std::invalid_argument("no output folder given");
   const auto t0 = std::chrono::steady_clock::now();
   const Simulator sim(scenario, opt.seed);
-  const fs::path out(opt.output_dir);
+  const io::DatasetTree tree{opt.output_dir};
   const std::string seq = opt.sequence;
-  for (const char* d : {"label_02", "calib", "poses", "detection/sim_Car", "detection/sim_Pedestrian",
-                        "detection/sim_Cyclist"})
-    fs::create_directories(out / d);
-  const fs::path clouds = out / "velodyne" / seq;
+  const std::string file = io::sequence_file_name(seq, io::SequenceFile::Text);
+  for (const std::string& d : {tree.labels(), tree.calib(), tree.poses()}) fs::create_directories(d);
+  for (int k = 0; k < kNumCategories; ++k) fs::create_directories(tree.detections("sim", static_cast<Category>(k)));
+  const fs::path clouds = tree.velodyne(seq);
   if (opt.write_clouds) fs::create_directories(clouds);
 
   SimulationSummary sum;
@@ -66,13 +69,11 @@ SimulationSummary write_simulation(const Scenario& scenario, const SimulateOptio
     poses[f] = {fr.time, fr.ego};
   }
   sum.labels = labels.size();
-  io::write_kitti_tracking((out / "label_02" / (seq + ".txt")).string(), labels);
-  for (int k = 0; k < kNumCategories; ++k) {
-    const std::string dir = std::string("detection/sim_") + to_string(static_cast<Category>(k));
-    io::write_kitti_detections((out / dir / (seq + ".txt")).string(), dets[static_cast<std::size_t>(k)]);
-  }
-  io::write_kitti_calib((out / "calib" / (seq + ".txt")).string(), make_calib(scenario.camera));
-  io::write_poses((out / "poses" / (seq + ".txt")).string(), poses);
+  io::write_kitti_tracking(tree.labels() + "/" + file, labels);
+  for (int k = 0; k < kNumCategories; ++k)
+    io::write_kitti_detections(tree.detections("sim", static_cast<Category>(k)) + "/" + file, dets[static_cast<std::size_t>(k)]);
+  io::write_kitti_calib(tree.calib() + "/" + file, make_calib(scenario.camera));
+  io::write_poses(tree.poses() + "/" + file, poses);
   sum.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   nlohmann::json m;
@@ -102,7 +103,7 @@ SimulationSummary write_simulation(const Scenario& scenario, const SimulateOptio
                            {"type", to_string(scenario.actors[i].type)}});
   m["simulation_seconds"] = sum.seconds;
   // Written last: a manifest means the folder is complete.
-  io::write_file_atomic((out / "manifest.json").string(), m.dump(2) + "\n");
+  io::write_file_atomic(tree.root + "/manifest.json", m.dump(2) + "\n");
   return sum;
 }
 

@@ -11,6 +11,25 @@
 
 namespace mot3d::io {
 
+/// "<prefix>_<Class>" (det_Car, pointrcnn_Pedestrian): a detection folder of one class.
+inline std::string class_folder_name(const std::string& prefix, Category c) { return prefix + "_" + to_string(c); }
+
+/// The folders of a KITTI-style tree under `root`, as `mot3d simulate` writes it and every
+/// command reads it: label_02/, calib/, poses/, velodyne/SSSS/, detection/<prefix>_<Class>/.
+struct DatasetTree {
+  std::string root;
+  std::string labels() const { return root + "/label_02"; }
+  std::string calib() const { return root + "/calib"; }
+  std::string poses() const { return root + "/poses"; }
+  std::string detections() const { return root + "/detection"; }
+  /// detection/<prefix>_<Class>, the per-class folder class_folder() finds.
+  std::string detections(const std::string& prefix, Category c) const {
+    return detections() + "/" + class_folder_name(prefix, c);
+  }
+  /// velodyne/SSSS: one sequence's clouds, NNNNNN.bin.
+  std::string velodyne(const std::string& sequence) const { return root + "/velodyne/" + sequence; }
+};
+
 /// The folder of class `c` in a KITTI-style folder: DIR/<prefix>_<Class> (e.g. pointrcnn_Car,
 /// twc_Pedestrian) when exactly one such sub-folder exists, else DIR itself (SSSS.txt files
 /// holding every class). Throws std::invalid_argument when several sub-folders end in `_<Class>`.
