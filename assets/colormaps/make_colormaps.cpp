@@ -38,6 +38,13 @@ int main(int argc, char** argv) {
           c[0] = v.r, c[1] = v.g, c[2] = v.b;
         });
   write(dir, "gray", "Linear ramp from black to white.", [](int i, int* c) { c[0] = c[1] = c[2] = i; });
+  // The default for points: grey on a dark background, a map no track colouring uses.
+  write(dir, "greys", "Ramp from (88, 88, 96) to (238, 238, 238): points, visible on a dark background.",
+        [](int i, int* c) {
+          const double t = i / 255.0;
+          c[0] = c[1] = static_cast<int>(std::lround(88 + 150 * t));
+          c[2] = static_cast<int>(std::lround(96 + 142 * t));
+        });
   write(dir, "rainbow", "HSV hue 240 deg (blue) to 0 deg (red), full saturation and value.",
         [](int i, int* c) {
           const double h = 4.0 * (1.0 - i / 255.0);  // hue in sextants, 4 = blue

@@ -9,7 +9,7 @@ dpi: auto               # set (e.g. 300): every *_px size is in points (1/72 in)
 points:
   show: true
   color_by: height      # height | intensity | range | solid
-  colormap: viridis     # viridis | rainbow | gray | glasbey (assets/colormaps/*.csv)
+  colormap: greys       # greys (no track colouring uses it) | viridis | rainbow | gray | glasbey
   height_min_m: -0.3    # colour range, height above the ground
   height_max_m: 2.5
   intensity_max: auto   # auto: 1 or 255, guessed from the first cloud
@@ -25,12 +25,14 @@ points:
 tracks:
   show: true
   which: all            # all live tracklets | reported (only what the tracker outputs)
-  color_by: confidence  # confidence (through the colormap, with a colour bar) | id
+  color_by: confidence  # confidence (colormap + colour bar) | identity (stable per track) | class
   colormap: viridis
   line_width_px: 2.5
   low_dash_m: 0.5       # low-confidence tracklets are dashed with this dash length
   heading: true         # line from the box centre through its front face
-  labels: high          # none | high | all: "ID category confidence" above the box
+  labels: high          # none | high | all; placed beside the box, never on another label
+  label_fields: [id, class, confidence]  # any of id, class, confidence, speed, in this order
+  label_short: false    # "12 Ped 0.93", no units: for small panels (figures use it)
   label_font_px: 13
   trail_frames: 30      # past positions drawn behind each track (0 = none)
   trail_width_px: 1.5
@@ -69,6 +71,7 @@ ego:
   height_m: 1.5
   offset_x_m: -1.2      # car centre relative to the sensor origin
   color: [235, 235, 240]
+  opacity: 1.0          # roof fill; < 1 costs a translucency pass per view every frame
 
 bev:                    # bird's-eye view, orthographic, ego forward pointing up
   half_height_m: 35

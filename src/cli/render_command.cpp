@@ -26,7 +26,8 @@ namespace {
 
 struct RenderOptions {
   viewer::RenderJob job;
-  std::string format = "kitti", view, size = "1280x720", frames;
+  std::string format = "kitti", view, color_by, size = "1280x720", frames;
+  std::vector<std::string> tracks;  // PATH, or NAME=PATH each
   bool no_frames = false, quiet = false, no_overlap = false;
   bool pdf = false, svg = false, eps = false, points_vector = false, points_raster = false, text_as_paths = false;
   std::optional<double> dpi;
@@ -139,10 +140,34 @@ void run_nuscenes(RenderOptions& o) {
               << "\n";
 }
 
+// --tracks PATH, or NAME=PATH twice or more (side by side).
+void set_tracks(RenderOptions& o) {
+  if (o.tracks.size() == 1) {
+    const auto eq = o.tracks[0].find('=');
+    o.job.sources.tracks = eq == std::string::npos ? o.tracks[0] : o.tracks[0].substr(eq + 1);
+    return;
+  }
+  for (const std::string& t : o.tracks) {
+    const auto eq = t.find('=');
+    std::string name = eq == std::string::npos ? std::filesystem::path(t).filename().string() : t.substr(0, eq);
+    const std::string path = eq == std::string::npos ? t : t.substr(eq + 1);
+    if (name.empty() || path.empty()) throw std::invalid_argument("--tracks: expected NAME=PATH, got '" + t.substr(0, 80) + "'");
+    for (const auto& [n, p] : o.job.result_sets)
+      if (n == name) throw std::invalid_argument("--tracks: the name '" + name + "' is given twice");
+    o.job.result_sets.emplace_back(name, path);
+  }
+}
+
 void run(RenderOptions& o) {
+  set_tracks(o);
   check_format_options(o);
   parse_size(o.size, o.job.width, o.job.height);
   if (!o.view.empty()) o.job.view = viewer::view_mode_from_string(o.view);
+  if (!o.color_by.empty()) {
+    const auto c = parse_name(viewer::track_coloring_names(), o.color_by);
+    if (!c) throw std::invalid_argument("--color-by must be " + joined_names(viewer::track_coloring_names()) + ", not '" + o.color_by + "'");
+    o.job.color_by = *c;
+  }
   if (!o.frames.empty()) io::parse_frame_range(o.frames, o.job.sources.first_frame, o.job.sources.last_frame);
   o.job.write_frames = !o.no_frames;
   if (o.pdf) o.job.vector_formats.insert(viewer::VectorFormat::Pdf);
@@ -211,8 +236,9 @@ void add_render_command(CLI::App& app) {
                                            "truth to PNG frames, an MP4 and figures (headless)");
   auto& j = o->job;
   cmd->add_option("--points", j.sources.points, "Point clouds: DIR/SSSS/*.bin (KITTI) or DIR/*.{pcd,bin,pcd.bin,ply}");
-  cmd->add_option("--tracks", j.sources.tracks,
-                  "Tracker state export SSSS.jsonl (mot3d track --export-states) or KITTI result file, or a folder");
+  cmd->add_option("--tracks", o->tracks,
+                  "Tracker state export SSSS.jsonl (mot3d track --export-states) or KITTI result file, or a folder; "
+                  "give it twice or more as NAME=PATH to draw the result sets side by side");
   cmd->add_option("--detections", j.sources.detections, "Detections (AB3DMOT format): file, DIR/SSSS.txt or DIR/*_Class/");
   cmd->add_option("--gt", j.sources.ground_truth, "Ground truth: KITTI label file or label_02 folder");
   cmd->add_option("--format", o->format, "Input format: kitti or nuscenes")->capture_default_str();
@@ -230,6 +256,9 @@ void add_render_command(CLI::App& app) {
       ->required();
   cmd->add_option("--video", j.video, "Also write an H.264 MP4 here (encoded with FFmpeg's libraries)");
   cmd->add_option("--view", o->view, "bev, chase or both (default: the style's, both)");
+  cmd->add_option("--color-by", o->color_by,
+                  "Track colours: confidence (with a colour bar), identity (a stable colour per track) or class "
+                  "(default: the style's, confidence)");
   cmd->add_option("--size", o->size, "Image size WIDTHxHEIGHT in pixels, up to 16384 per side")->capture_default_str();
   cmd->add_option("--style", j.style_file, "YAML style file (see examples/style/default.yaml)");
   cmd->add_option("--frames", o->frames, "Frame range A:B (inclusive; A: or :B open), or one frame A");

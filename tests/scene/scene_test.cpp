@@ -108,11 +108,57 @@ TEST(Scene, WhichTracksAndTheirColours) {
   s.tracks.which = TrackSelection::Reported;
   ASSERT_EQ(shown_tracks(in, s).size(), 1u);
   EXPECT_EQ(shown_tracks(in, s)[0]->id, 4);
-  EXPECT_EQ(track_color(in.tracks[0], true, s), Colormap::get("viridis").at(1.0));
-  EXPECT_EQ(track_color(in.tracks[0], false, s), id_color(4)) << "no confidence known: ID colour";
+  const IdentityColors ids;
+  EXPECT_EQ(track_color(in.tracks[0], true, s, ids), Colormap::get("viridis").at(1.0));
+  EXPECT_EQ(track_color(in.tracks[0], false, s, ids), id_color(4)) << "no confidence known: ID colour";
   s.tracks.color_by = TrackColoring::Id;
-  EXPECT_EQ(track_color(in.tracks[1], true, s), id_color(5));
+  EXPECT_EQ(track_color(in.tracks[1], true, s, ids), id_color(5));
+  s.tracks.color_by = TrackColoring::Class;
+  EXPECT_EQ(track_color(in.tracks[1], true, s, ids), class_color(Category::Car));
 }
+
+// CIE76 against published CIELAB values of sRGB primaries (D65).
+TEST(Colormap, DeltaEMatchesCielab) {
+  EXPECT_NEAR(delta_e({0, 0, 0}, {255, 255, 255}), 100.0, 0.01);
+  EXPECT_NEAR(delta_e({255, 0, 0}, {0, 0, 0}), std::sqrt(53.24 * 53.24 + 80.09 * 80.09 + 67.20 * 67.20), 0.1);
+  EXPECT_NEAR(delta_e({0, 255, 0}, {255, 255, 255}), std::sqrt(12.28 * 12.28 + 86.18 * 86.18 + 83.18 * 83.18), 0.2);
+  EXPECT_DOUBLE_EQ(delta_e({10, 20, 30}, {10, 20, 30}), 0.0);
+}
+
+// Tracks alive together, born over the frames with IDs that collide modulo the palette:
+// up to 60 of them differ by at least IdentityColors::kMinDeltaE (150: at least 15), each
+// keeps its colour in every frame, and a second run over the same frames gives the same
+// colours.
+double worst_identity_delta_e(std::size_t n_alive, std::map<std::int64_t, Rgb>* colours) {
+  IdentityColors book;
+  std::map<std::int64_t, Rgb> first;
+  std::vector<std::int64_t> alive;
+  for (int f = 0; f < 60; ++f) {
+    for (int k = 0; k < 5 && alive.size() < n_alive; ++k)
+      alive.push_back(1 + 256 * static_cast<std::int64_t>(k) + 7 * f);  // id % 256 repeats
+    book.update(f, alive, {{255, 140, 0}, {160, 160, 160}, {18, 18, 24}});
+    for (std::int64_t id : alive) {
+      const auto [it, fresh] = first.emplace(id, book.of(id));
+      EXPECT_EQ(it->second, book.of(id)) << "id " << id << " changed colour at frame " << f;
+    }
+  }
+  double worst = 1e9;
+  for (std::size_t i = 0; i < alive.size(); ++i)
+    for (std::size_t j = i + 1; j < alive.size(); ++j) worst = std::min(worst, delta_e(book.of(alive[i]), book.of(alive[j])));
+  if (colours) *colours = first;
+  return worst;
+}
+
+TEST(Colormap, IdentityColoursStaySeparatedStableAndRepeatable) {
+  std::map<std::int64_t, Rgb> a, b;
+  EXPECT_GE(worst_identity_delta_e(60, &a), IdentityColors::kMinDeltaE) << "two tracks alive together look alike";
+  EXPECT_GE(worst_identity_delta_e(150, &b), 15.0);
+  EXPECT_EQ(b.size(), 150u);
+  std::map<std::int64_t, Rgb> again;
+  worst_identity_delta_e(150, &again);
+  EXPECT_EQ(b, again) << "the same frames give the same colours";
+}
+
 
 TEST(Scene, PointsInsideABoxTakeItsColour) {
   Style s = bare_style();
@@ -216,15 +262,16 @@ TEST(Scene, ViewsAndHud) {
   EXPECT_TRUE(det_legend);
   ASSERT_TRUE(d.color_bar.has_value());
   EXPECT_EQ(d.color_bar->view, 1u);
-  // Labels only for the two high-confidence tracklets by default, one per kind of view;
-  // in BEV beside the box on the image-top side (ego forward, +y here), not on it.
-  EXPECT_EQ(std::count_if(d.scene.labels.begin(), d.scene.labels.end(),
-                          [](const Label& l) { return l.perspective_only; }), 2);
-  const auto bev = std::find_if(d.scene.labels.begin(), d.scene.labels.end(),
-                                [](const Label& l) { return l.bev_only && l.text.rfind("1 Car", 0) == 0; });
-  ASSERT_NE(bev, d.scene.labels.end());
-  EXPECT_NEAR(bev->position.x(), 5.0, 1e-9);
-  EXPECT_NEAR(bev->position.y(), 2.0 + 0.6, 1e-9);
+  // Labels only for the two high-confidence tracklets by default, one each, about their
+  // box (LabelLayout places it beside the box in every view), keyed by the track ID.
+  std::vector<const Label*> tracks;
+  for (const Label& l : d.scene.labels)
+    if (l.box) tracks.push_back(&l);
+  ASSERT_EQ(tracks.size(), 2u);
+  EXPECT_EQ(tracks[0]->text.rfind("1 Car", 0), 0u) << tracks[0]->text;
+  EXPECT_EQ(tracks[0]->key, 1);
+  EXPECT_NEAR(tracks[0]->box->x, 5.0, 1e-9);
+  EXPECT_GT(tracks[0]->priority, 1000.0) << "high confidence first";
 }
 
 TEST(Scene, TallFramesScaleSizesUp) {

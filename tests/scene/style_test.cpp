@@ -22,7 +22,7 @@ void expect_error(const std::string& yaml, std::size_t line, const std::string& 
 TEST(Style, EmptyFileKeepsDefaults) {
   const Style s = parse_style("", "empty.yaml");
   EXPECT_EQ(s.view, ViewMode::Both);
-  EXPECT_EQ(s.points.colormap, "viridis");
+  EXPECT_EQ(s.points.colormap, "greys") << "points in a map that no track colouring uses";
   EXPECT_FALSE(s.ground_z_m.has_value());
   EXPECT_EQ(s.prediction.sigmas, (std::vector<double>{1, 2, 3}));
 }

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <regex>
+
 #include <filesystem>
 
 namespace mot3d::test {
@@ -62,9 +64,10 @@ TEST_F(Figures, QualitativeExampleBuildsPdfAndPng) {
   bool clean = false;
   const std::string text = pdf_text(stem + ".pdf", &clean);
   EXPECT_TRUE(clean) << "poppler complained about " << stem << ".pdf";
-  for (const char* s : {"(a) t = 3.0 s", "(b) t = 4.5 s", "(c) t = 6.0 s", "(d) chase view", "ground truth", "Car",
-                        "confidence"})
+  for (const char* s : {"(a) t = 3.0 s", "(b) t = 4.5 s", "(c) t = 6.0 s", "(d) chase view", "ground truth", "confidence"})
     EXPECT_NE(text.find(s), std::string::npos) << "missing '" << s << "' in:\n" << text;
+  // Track labels in their short form for paper-size panels: "12 Ped 0.93".
+  EXPECT_TRUE(std::regex_search(text, std::regex("[0-9]+ (Car|Ped|Cyc) [01]\\.[0-9][0-9]"))) << text;
   // 17.8 cm x 5.4 cm at 300 DPI.
   const std::string png = slurp(stem + ".png");
   ASSERT_GT(png.size(), 24u);

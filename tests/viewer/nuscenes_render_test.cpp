@@ -13,6 +13,7 @@
 #include "mot3d/io/nuscenes_frames.hpp"
 #include "mot3d/io/nuscenes_submission.hpp"
 #include "mot3d/scene/colormap.hpp"
+#include "mot3d/scene/style.hpp"
 #include "mot3d/io/nuscenes_sequence.hpp"
 #include "mot3d/scene/sequence.hpp"
 
@@ -308,8 +309,19 @@ TEST(NuScenesRenderCli, SyntheticBasicCaseFramesAndBoxesWhereTheyBelong) {
     for (const auto& b : *sub.find(db.samples[static_cast<std::size_t>(smp)].token)) ids.emplace(b.tracking_id, static_cast<std::int64_t>(ids.size()) + 1);
   const int W = 720, H = 720;
   const double px_per_m = H / 80.0;
+  // The colours the renderer gives them: identity colours fed frame by frame, kept clear of
+  // the default ground-truth, detection and background colours.
+  const viewer::Style defaults;
+  viewer::IdentityColors identities;
   std::string previous;
   for (std::size_t f = 0; f < scene.samples.size(); ++f) {
+    {
+      std::vector<std::int64_t> shown;
+      for (const auto& b : *sub.find(db.samples[static_cast<std::size_t>(scene.samples[f])].token))
+        shown.push_back(ids.at(b.tracking_id));
+      identities.update(static_cast<std::int64_t>(f), shown,
+                        {defaults.ground_truth.color, defaults.detections.color, defaults.background});
+    }
     char name[48];
     std::snprintf(name, sizeof name, "/frames/%06zu.png", f);
     const std::string rgb = decode_png_rgb(out + "/" + scene.name + name);
@@ -346,7 +358,7 @@ TEST(NuScenesRenderCli, SyntheticBasicCaseFramesAndBoxesWhereTheyBelong) {
       const Box3D b = ns::to_ego(ns::to_box3d(sb.translation, sb.size, sb.rotation), kf);
       if (!in_view(b)) continue;
       ++trk;
-      trk_found += edge_has(b, viewer::id_color(ids.at(sb.tracking_id)));
+      trk_found += edge_has(b, identities.of(ids.at(sb.tracking_id)));
     }
     // Boxes drawn later can cover an edge; nearly all must show.
     EXPECT_GE(gt, 5) << name;

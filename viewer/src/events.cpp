@@ -182,32 +182,12 @@ int draw_event_marks(FrameDrawing& d, const FrameInput& in, const std::vector<Ev
       if (t.id == m.track_ids[i]) return t.box;
     return i < m.trace_boxes.size() ? m.trace_boxes[i] : std::nullopt;
   };
-  // BEV labels go below the box in the image (the track's own label sits above it); one
-  // that would land on an earlier one moves a line further down.
-  Eigen::Vector2d up(1, 0);
-  double line_m = 1.5;  // one text line in metres
-  if (!d.views.empty()) {
-    up = d.views[0].camera.view_up.head<2>().normalized();
-    const double px_per_m = d.height * (d.views[0].viewport.y1 - d.views[0].viewport.y0) /
-                            (2 * d.views[0].camera.parallel_scale_m);
-    line_m = 1.25 * style.font_px * k / px_per_m;
-  }
-  std::vector<Eigen::Vector2d> placed;
+  // Placed by LabelLayout beside the marked box; event labels go before track labels.
   auto label = [&](const Box3D& b, const std::string& text, Rgb c) {
-    const double r = 0.5 * std::max(b.l, b.w) + style.halo_m + line_m;
-    Eigen::Vector2d p = Eigen::Vector2d(b.x, b.y) - up * r;
-    for (bool moved = true; moved;) {
-      moved = false;
-      for (const auto& q : placed)
-        if (std::abs((p - q).dot(up)) < 0.9 * line_m && (p - q).norm() < 6 * line_m) {
-          p -= up * line_m;
-          moved = true;
-        }
-    }
-    placed.push_back(p);
-    d.scene.labels.push_back({{p.x(), p.y(), b.z}, text, c, static_cast<int>(std::lround(style.font_px * k)), true, false});
-    d.scene.labels.push_back({{b.x, b.y, b.z + 0.5 * b.h + 1.2}, text, c, static_cast<int>(std::lround(style.font_px * k)),
-                              false, true});
+    Label l{{b.x, b.y, b.z + 0.5 * b.h + 1.2}, text, c, static_cast<int>(std::lround(style.font_px * k))};
+    l.box = b;
+    l.priority = 1e6;
+    d.scene.labels.push_back(std::move(l));
   };
   int drawn = 0;
   std::vector<std::pair<std::string, Rgb>> summary;  // HUD lines, top right of the first view

@@ -2,6 +2,8 @@
 // that frame (trails and camera framing from the frames before it), plots from eval JSON.
 #include "mot3d/viewer/figure.hpp"
 
+#include "mot3d/scene/label_layout.hpp"
+
 #include "mot3d/io/errors.hpp"
 #include "mot3d/media/encode.hpp"
 #include "mot3d/viewer/plots.hpp"
@@ -28,6 +30,7 @@ Style panel_style(const io::FigureSpec& spec, const io::FigureDataset& ds, const
   // Sizes in points, scaled as a whole so that track labels come out at the page's font
   // size: a style made for a 1280x720 frame keeps its proportions in a 5 cm panel.
   s.dpi = spec.dpi * spec.font_pt / s.tracks.label_font_px;
+  s.tracks.label_short = true;  // "12 Ped 0.93": panels at paper size have little room
   const auto& c = p.camera;
   if (c.half_height_m) s.bev.half_height_m = *c.half_height_m;
   if (c.ahead_m) s.bev.ahead_m = *c.ahead_m;
@@ -70,6 +73,8 @@ FrameDrawing render_frame_panel(const io::FigureSpec& spec, const io::FigurePane
   const double ground_z = style.ground_z_m.value_or(estimate_ground_z(frames, in.points.get()));
   FrameDrawing d = build_frame(in, trails, rig.framing(), ground_z, style, w, h);
   d.hud.clear();  // frame counters and legends: the figure has its own letters and legend
+  d.hidden_count_hud.reset();
+  LabelLayout().layout(d);  // beside their boxes, inside the panel, never on each other
   return d;
 }
 

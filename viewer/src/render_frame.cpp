@@ -1,5 +1,6 @@
 #include "mot3d/viewer/render_frame.hpp"
 
+#include "mot3d/scene/label_layout.hpp"
 #include "mot3d/viewer/renderer.hpp"
 
 #include <stdexcept>
@@ -15,7 +16,9 @@ Image render_frame_rgb(const FrameInput& in, const Style& style, int width, int 
   rig.update(in.ego, in.time, style.camera);
   const double ground_z = style.ground_z_m.value_or(estimate_ground_z({in}, in.points.get()));
   Renderer renderer(width, height);
-  return renderer.render(build_frame(in, trails, rig.framing(), ground_z, style, width, height));
+  FrameDrawing d = build_frame(in, trails, rig.framing(), ground_z, style, width, height);
+  LabelLayout().layout(d);
+  return renderer.render(d);
 }
 
 }  // namespace mot3d::viewer

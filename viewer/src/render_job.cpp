@@ -5,6 +5,7 @@
 
 #include "mot3d/media/encode.hpp"
 #include "mot3d/scene/events.hpp"
+#include "mot3d/scene/label_layout.hpp"
 #include "mot3d/media/frame_sink.hpp"
 #include "mot3d/viewer/renderer.hpp"
 
@@ -27,6 +28,7 @@ Style job_style(const RenderJob& job) {
     throw std::invalid_argument("--size must be between 16x16 and 16384x16384 pixels");
   Style style = job.style_file.empty() ? Style{} : load_style(job.style_file);
   if (job.view) style.view = *job.view;
+  if (job.color_by) style.tracks.color_by = *job.color_by;
   if (job.dpi) style.dpi = job.dpi;
   if (job.camera_smoothing_s) style.camera.smoothing_s = *job.camera_smoothing_s;
   return style;
@@ -43,9 +45,11 @@ double median_of(std::vector<double> v) {
 // vector output, timing.
 class FrameDrawer {
  public:
-  FrameDrawer(const RenderJob& job, const Style& style, double fps, double ground_z)
-      : job_(job), style_(style), ground_z_(ground_z), renderer_(job.width, job.height),
-        trails_(style.tracks.trail_frames) {
+  /// `titles`: one panel per result set side by side (empty: one frame over the window).
+  FrameDrawer(const RenderJob& job, const Style& style, double fps, double ground_z,
+              std::vector<std::string> titles = {})
+      : job_(job), style_(style), ground_z_(ground_z), renderer_(job.width, job.height), titles_(std::move(titles)) {
+    for (std::size_t i = 0; i < std::max<std::size_t>(1, titles_.size()); ++i) panels_.emplace_back(style);
     // With a DPI the PDF page gets its printed size: W x H pixels are W x 72 / dpi points.
     vector_ = job.vector;
     if (style.dpi && vector_.pdf.page_width_points <= 0) {
@@ -73,23 +77,42 @@ class FrameDrawer {
     sink_ = std::make_unique<FrameSink>(frames_dir_, style.encode.png_compression, video_.get(), overlap);
   }
 
-  /// Every frame in order, drawn or not: trails and camera follow all of them.
-  void advance(const FrameInput& in) {
-    trails_.update(in, style_);
-    rig_.update(in.ego, in.time, style_.camera);
+  /// Every frame in order, drawn or not: trails and camera follow all of them. One input
+  /// per panel.
+  void advance(const std::vector<FrameInput*>& in) {
+    for (std::size_t p = 0; p < panels_.size(); ++p) {
+      panels_[p].trails.update(*in[p], style_);
+      panels_[p].rig.update(in[p]->ego, in[p]->time, style_.camera);
+    }
   }
+  void advance(FrameInput& in) { advance(std::vector<FrameInput*>{&in}); }
 
-  void draw(FrameInput& in, const std::vector<EventMark>* marks, std::chrono::steady_clock::time_point t0) {
+  void draw(const std::vector<FrameInput*>& in, const std::vector<EventMark>* marks,
+            std::chrono::steady_clock::time_point t0) {
     if (job_.stop && job_.stop->load()) throw std::runtime_error(job_.output_dir + ": interrupted");
-    FrameDrawing drawing = build_frame(in, trails_, rig_.framing(), ground_z_, style_, job_.width, job_.height);
-    if (marks) draw_event_marks(drawing, in, *marks, ground_z_);
-    if (in.points) ++stats_.frames_with_points;
-    in.points.reset();  // keep memory flat over long sequences
-    renderer_.draw(drawing);
-    if (!frames_dir_.empty() || video_) sink_->push(in.frame, renderer_.read_back());
+    if (titles_.empty()) {
+      FrameDrawing drawing = panel(0, *in[0], job_.width, job_.height, marks);
+      renderer_.draw(drawing);
+    } else {
+      // Side by side: the same frame, cloud and camera, one result set per panel, titled.
+      Page page;
+      page.width = job_.width;
+      page.height = job_.height;
+      page.background = style_.background;
+      const int n = static_cast<int>(panels_.size());
+      for (int p = 0; p < n; ++p) {
+        FrameDrawing d = panel(static_cast<std::size_t>(p), *in[static_cast<std::size_t>(p)], job_.width / n,
+                               job_.height, nullptr, titles_[static_cast<std::size_t>(p)]);
+        page.frames.push_back({std::move(d), Viewport{static_cast<double>(p) / n, 0, static_cast<double>(p + 1) / n, 1}});
+      }
+      renderer_.draw(page);
+    }
+    if (in[0]->points) ++stats_.frames_with_points;
+    for (FrameInput* f : in) f->points.reset();  // keep memory flat over long sequences
+    if (!frames_dir_.empty() || video_) sink_->push(in[0]->frame, renderer_.read_back());
     for (VectorFormat f : job_.vector_formats)  // after the read-back: exporting renders again
-      renderer_.export_vector(job_.output_dir + "/" + (extension(f) + 1) + "/" + frame_file_name(in.frame, extension(f)),
-                              f, vector_);
+      renderer_.export_vector(
+          job_.output_dir + "/" + (extension(f) + 1) + "/" + frame_file_name(in[0]->frame, extension(f)), f, vector_);
     stats_.frame_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     ++stats_.frames;
   }
@@ -102,6 +125,10 @@ class FrameDrawer {
     if (video_) video_->close();
     stats_.median_frame_ms = median_of(stats_.frame_ms);
     return stats_;
+  }
+
+  void draw(FrameInput& in, const std::vector<EventMark>* marks, std::chrono::steady_clock::time_point t0) {
+    draw(std::vector<FrameInput*>{&in}, marks, t0);
   }
 
   Renderer& renderer() { return renderer_; }
@@ -118,8 +145,40 @@ class FrameDrawer {
   RenderStats stats_;
   std::unique_ptr<VideoWriter> video_;
   std::unique_ptr<FrameSink> sink_;
-  TrailBook trails_;
-  CameraRig rig_;
+  // What each panel's earlier frames leave: trails, identity colours, the camera, and where
+  // each label was (so that a video does not flicker).
+  struct PanelState {
+    explicit PanelState(const Style& style) : trails(style.tracks.trail_frames) {}
+    TrailBook trails;
+    CameraRig rig;
+    LabelLayout labels;
+  };
+
+  FrameDrawing panel(std::size_t p, const FrameInput& in, int width, int height, const std::vector<EventMark>* marks,
+                     const std::string& title = {}) {
+    PanelState& s = panels_[p];
+    FrameDrawing d = build_frame(in, s.trails, s.rig.framing(), ground_z_, style_, width, height);
+    if (marks) draw_event_marks(d, in, *marks, ground_z_);
+    if (!title.empty()) {
+      // The result set's name, centred at the bottom of its first view (the HUD holds the top).
+      HudText t;
+      t.text = title;
+      t.font_px = static_cast<int>(std::lround((style_.hud.font_px + 4) * std::max(1.0, height / 720.0)));
+      t.color = style_.hud.color;
+      t.bold = true;
+      const double vw = width * (d.views[0].viewport.x1 - d.views[0].viewport.x0);
+      const double vh = height * (d.views[0].viewport.y1 - d.views[0].viewport.y0);
+      const auto [w, h] = text_extent_px(title, t.font_px, true);
+      t.x = std::max(0.0, 0.5 - 0.5 * w / vw);
+      t.y = std::max(0.0, 1.0 - (h + 8) / vh);
+      d.hud.push_back(t);
+    }
+    s.labels.layout(d);
+    return d;
+  }
+
+  std::vector<std::string> titles_;
+  std::vector<PanelState> panels_;
 };
 
 RenderStats render_loaded(const RenderJob& job, const Style& style, const io::Sequence& seq, const RenderProgress& progress) {
@@ -181,10 +240,60 @@ RenderStats render_loaded(const RenderJob& job, const Style& style, const io::Se
   return stats;
 }
 
+// Two or more result sets side by side: one panel each, the same frames, cloud and camera.
+RenderStats render_compare(const RenderJob& job, Style style, const RenderProgress& progress) {
+  if (!job.trace.empty() || !job.only_kinds.empty() || !job.failures.empty())
+    throw std::invalid_argument("--trace, --only-failures and failure marks take one --tracks, not several");
+  if (style.view == ViewMode::Both) style.view = ViewMode::Bev;  // panels side by side: one view each
+  std::vector<io::Sequence> seqs;
+  std::vector<std::string> titles;
+  for (const auto& [name, path] : job.result_sets) {
+    io::SequenceSources src = job.sources;
+    src.tracks = path;
+    seqs.push_back(io::open_sequence(src));
+    titles.push_back(name);
+  }
+  std::vector<std::vector<FrameInput>> frames;
+  for (const auto& q : seqs) frames.push_back(scene_inputs(q));
+  for (std::size_t k = 1; k < seqs.size(); ++k) {
+    const auto span = [&](std::size_t i) {
+      return frames[i].empty() ? std::string("none")
+                               : std::to_string(frames[i].front().frame) + "-" + std::to_string(frames[i].back().frame);
+    };
+    if (frames[k].size() != frames[0].size() || seqs[k].begin != seqs[0].begin ||
+        (!frames[k].empty() && frames[k].front().frame != frames[0].front().frame))
+      throw std::runtime_error("--tracks " + titles[0] + " (frames " + span(0) + ") and " + titles[k] + " (frames " +
+                               span(k) + ") cover different frames; give --gt or --points, which fix the frames, or --frames");
+    if (seqs[k].name != seqs[0].name)
+      throw std::runtime_error("--tracks " + titles[0] + " and " + titles[k] + " are of different sequences (" +
+                               seqs[0].name + ", " + seqs[k].name + "): give --sequence");
+  }
+  const io::Sequence& seq = seqs[0];
+  const std::size_t first = seq.begin;
+  if (first >= frames[0].size()) throw std::runtime_error("nothing to render");
+  std::shared_ptr<const pointcloud::PointCloud> cloud = load_frame_points(seq, frames[0][first], style.points);
+  const double ground_z = style.ground_z_m.value_or(estimate_ground_z(frames[0], cloud.get()));
+  FrameDrawer drawer(job, style, job.fps.value_or(seq.fps), ground_z, titles);
+  const int total = static_cast<int>(frames[0].size() - first);
+  for (std::size_t i = 0; i < frames[0].size(); ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    std::vector<FrameInput*> in;
+    for (auto& f : frames) in.push_back(&f[i]);
+    drawer.advance(in);
+    if (i < first) continue;
+    if (i != first) cloud = load_frame_points(seq, frames[0][i], style.points);  // read once, drawn in every panel
+    for (FrameInput* f : in) f->points = cloud;
+    drawer.draw(in, nullptr, t0);
+    if (progress) progress(drawer.frames(), total);
+  }
+  return drawer.finish();
+}
+
 }  // namespace
 
 RenderStats run_render(const RenderJob& job, const RenderProgress& progress) {
   const Style style = job_style(job);
+  if (job.result_sets.size() >= 2) return render_compare(job, style, progress);
   return render_loaded(job, style, io::open_sequence(job.sources), progress);
 }
 

@@ -2,6 +2,8 @@
 // as plain geometry. Paint order is the order layers are added below.
 #include "mot3d/scene/scene.hpp"
 
+#include "mot3d/scene/label_layout.hpp"
+
 #include "mot3d/angles.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -225,13 +227,18 @@ std::vector<const TrackReport*> shown_tracks(const FrameInput& in, const Style& 
   return out;
 }
 
-Rgb track_color(const TrackReport& t, bool have_confidence, const Style& style) {
+Rgb track_color(const TrackReport& t, bool have_confidence, const Style& style, const IdentityColors& identities) {
   if (style.tracks.color_by == TrackColoring::Confidence && have_confidence)
     return Colormap::get(style.tracks.colormap).at(t.confidence);
-  return id_color(t.id);
+  if (style.tracks.color_by == TrackColoring::Class) return class_color(t.category);
+  return identities.of(t.id);
 }
 
 void TrailBook::update(const FrameInput& in, const Style& style) {
+  std::vector<std::int64_t> ids;
+  for (const TrackReport* t : shown_tracks(in, style)) ids.push_back(t->id);
+  // Identity colours keep clear of the fixed styles and of the background.
+  identities_.update(in.frame, ids, {style.ground_truth.color, style.detections.color, style.background});
   for (const TrackReport* t : shown_tracks(in, style)) {
     auto& e = trails_[t->id];
     e.xy.emplace_back(t->box.x, t->box.y);
@@ -345,6 +352,35 @@ namespace {
 
 // The builders of build_frame, one per layer of the picture. Each appends to the drawing;
 // `ShownTracks` carries the tracks drawn this frame and their colours to all of them.
+// A track's label from style.tracks.label_fields; the short form for small panels
+// ("12 Ped 0.93"). A name given by the input (nuScenes tracking_id) replaces id and class.
+std::string label_text(const TrackReport& t, const FrameInput& in, const Style& style) {
+  const bool brief = style.tracks.label_short;
+  std::string out;
+  auto part = [&](const std::string& x) { out += (out.empty() ? "" : " ") + x; };
+  std::string name;
+  if (in.track_names)
+    if (const auto n = in.track_names->find(t.id); n != in.track_names->end()) name = n->second;
+  for (LabelField f : style.tracks.label_fields) {
+    switch (f) {
+      case LabelField::Id:
+        if (name.empty()) part(std::to_string(t.id));
+        break;
+      case LabelField::Class:
+        if (name.empty()) part(std::string(to_string(t.category)).substr(0, brief ? 3 : std::string::npos));
+        break;
+      case LabelField::Confidence:
+        if (in.tracks_have_confidence) part(fixed(t.confidence, 2));
+        break;
+      case LabelField::Speed:
+        if (in.tracks_have_prediction) part(fixed(t.v(), 1) + (brief ? "" : " m/s"));
+        break;
+    }
+    if (f == LabelField::Id && !name.empty()) part(name);
+  }
+  return out;
+}
+
 struct ShownTracks {
   std::vector<const TrackReport*> tracks;
   std::vector<Rgb> colors;
@@ -368,7 +404,9 @@ void add_grid(DrawList& out, const FrameInput& in, const EgoPose& framing, doubl
         add_circle(grid, ego_xy, r, ground_z, style.grid.ring_color);
         if (style.grid.ring_labels) {
           const Eigen::Vector2d p = ego_xy + diag * r;
-          out.labels.push_back({{p.x(), p.y(), ground_z}, fixed(r, 0) + " m", style.grid.ring_color, 11, true, false});
+          Label l{{p.x(), p.y(), ground_z}, fixed(r, 0) + " m", style.grid.ring_color, 11, true, false};
+          l.priority = -1e6;  // the first to go when tracks need the room
+          out.labels.push_back(std::move(l));
         }
       }
     }
@@ -435,12 +473,11 @@ void add_predictions(DrawList& out, const FrameInput& in, const ShownTracks& sho
 }
 
 // Boxes: high-confidence solid, low-confidence dashed; heading line on the top face; labels.
-void add_track_boxes(DrawList& out, const FrameInput& in, ShownTracks& shown, const EgoPose& framing, const Style& style) {
+void add_track_boxes(DrawList& out, const FrameInput& in, ShownTracks& shown, const Style& style) {
   const auto& tracks = shown.tracks;
   const auto& colors = shown.colors;
   int& high = shown.high;
   int& low = shown.low;
-  const Eigen::Vector2d bev_up = style.bev.rotate_with_ego ? ego_forward(framing) : Eigen::Vector2d(1, 0);
   if (!tracks.empty()) {
     Layer box = make_layer(Layer::Kind::Lines, style.tracks.line_width_px);
     for (std::size_t i = 0; i < tracks.size(); ++i) {
@@ -454,18 +491,15 @@ void add_track_boxes(DrawList& out, const FrameInput& in, ShownTracks& shown, co
         box.add_segment(top, top + f * (0.5 * t.box.l + std::min(1.0, 0.25 * t.box.l)), colors[i]);
       }
       if (style.tracks.labels == LabelSelection::All || (style.tracks.labels == LabelSelection::High && is_high)) {
-        std::string text;
-        if (in.track_names)
-          if (const auto n = in.track_names->find(t.id); n != in.track_names->end()) text = n->second;
-        if (text.empty()) text = std::to_string(t.id) + " " + to_string(t.category);
-        if (in.tracks_have_confidence) text += " " + fixed(t.confidence, 2);
-        // Above the roof in perspective; beside the box (towards the image top) in BEV,
-        // where "above" would put the text on the box itself.
-        out.labels.push_back({{t.box.x, t.box.y, t.box.z + 0.5 * t.box.h + 0.4}, text, colors[i],
-                              style.tracks.label_font_px, false, true});
-        const Eigen::Vector2d c = Eigen::Vector2d(t.box.x, t.box.y) + bev_up * (0.5 * std::max(t.box.l, t.box.w) + 0.6);
-        out.labels.push_back({{c.x(), c.y(), t.box.z + 0.5 * t.box.h}, text, colors[i], style.tracks.label_font_px,
-                              true, false});
+        // Placed beside the box in each view by LabelLayout; what matters most keeps its
+        // label when there is no room for all: high confidence, then confidence, nearness.
+        Label l{{t.box.x, t.box.y, t.box.z + 0.5 * t.box.h + 0.4}, label_text(t, in, style), colors[i],
+                style.tracks.label_font_px};
+        l.box = t.box;
+        l.key = t.id;
+        const double dist = std::hypot(t.box.x - in.ego.x, t.box.y - in.ego.y);
+        l.priority = (is_high ? 1000.0 : 0.0) + 100.0 * t.confidence - 0.1 * dist;
+        out.labels.push_back(std::move(l));
       }
     }
     out.layers.push_back(std::move(box));
@@ -482,7 +516,9 @@ void add_ego(DrawList& out, const FrameInput& in, double ground_z, const Style& 
     e.x = c.x(), e.y = c.y(), e.z = ground_z + 0.5 * style.ego.height_m;
     e.l = style.ego.length_m, e.w = style.ego.width_m, e.h = style.ego.height_m, e.yaw = in.ego.yaw;
     const auto k = box_corners(e);
-    Layer fill = make_layer(Layer::Kind::Triangles, 1.0f, 0.85f);
+    // Opaque by default: the colour is already mixed with the background, and one
+    // translucent object sends every view through VTK's translucency pass each frame.
+    Layer fill = make_layer(Layer::Kind::Triangles, 1.0f, static_cast<float>(style.ego.opacity));
     const Rgb body = mix(style.ego.color, style.background, 0.55);
     fill.add_triangle(k[4], k[5], k[6], body);
     fill.add_triangle(k[4], k[6], k[7], body);
@@ -512,20 +548,41 @@ void add_hud(FrameDrawing& d, const FrameInput& in, const ShownTracks& shown, co
     if (in.sequence_has_detections) parts.push_back("detections: " + std::to_string(in.detections.size()));
     if (in.sequence_has_ground_truth) parts.push_back("ground truth: " + std::to_string(in.ground_truth.size()));
     if (in.points) parts.push_back("points: " + std::to_string(in.points->size()));
-    std::string counts;
-    for (const auto& p : parts) counts += (counts.empty() ? "" : "   ") + p;
+    // Wrapped to the first view's width (at the size the fonts will have after
+    // scale_to_resolution), so that the HUD never runs over the view's edge.
+    const double k = style.dpi ? *style.dpi / 72.0 : std::max(1.0, d.height / 720.0);
+    const double room = d.views.empty() ? d.width : 0.97 * d.width * (d.views[0].viewport.x1 - d.views[0].viewport.x0);
+    const int scaled = static_cast<int>(std::lround(fs * k));
+    std::string counts, line;
+    for (const auto& p : parts) {
+      const std::string longer = line.empty() ? p : line + "   " + p;
+      if (!line.empty() && text_extent_px(longer, scaled, true).first > room) {
+        counts += (counts.empty() ? "" : "\n") + line;
+        line = p;
+      } else {
+        line = longer;
+      }
+    }
+    if (!line.empty()) counts += (counts.empty() ? "" : "\n") + line;
+    d.hidden_count_hud = d.hud.size();
     d.hud.push_back({std::string(head) + "\n" + counts, 0.015, 0.015, style.hud.color, fs, 0, false, true});
     for (std::size_t v = 0; v < d.views.size(); ++v)
       d.hud.push_back({d.views[v].bird_eye ? "bird's-eye view" : "chase view", 0.985, 0.015, style.hud.color,
                        fs - 2, v, true, false});
     if (style.hud.legend) {
-      double y = 0.985 - 0.035 * 5;
+      double y = 0, step = 0.035;
       auto line = [&](const std::string& s, Rgb c) {
         d.hud.push_back({s, 0.015, y, c, fs - 3, 0, false, false});
-        y += 0.035;
+        y += step;
       };
-      const Rgb mid = Colormap::get(style.tracks.colormap).at(0.75);
+      const bool by_confidence = style.tracks.color_by == TrackColoring::Confidence && in.tracks_have_confidence;
+      const Rgb mid = by_confidence ? Colormap::get(style.tracks.colormap).at(0.75) : style.hud.color;
       std::vector<std::pair<std::string, Rgb>> items;
+      if (in.sequence_has_tracks && style.tracks.show && style.tracks.color_by == TrackColoring::Class)
+        for (Category c : {Category::Car, Category::Pedestrian, Category::Cyclist})
+          items.push_back({std::string("____  ") + to_string(c), class_color(c)});
+      if (in.sequence_has_tracks && style.tracks.show && !by_confidence && style.tracks.color_by != TrackColoring::Class)
+        items.push_back({"colour = track identity", style.hud.color});
       if (in.sequence_has_tracks && style.tracks.show) {
         items.push_back({"____  high-confidence tracklet (solid)", mid});
         if (in.tracks_have_confidence) items.push_back({"_ _ _  low-confidence tracklet (dashed)", mid});
@@ -538,7 +595,10 @@ void add_hud(FrameDrawing& d, const FrameInput& in, const ShownTracks& shown, co
       if (in.sequence_has_detections && style.detections.show) items.push_back({"____  detections", style.detections.color});
       if (in.sequence_has_ground_truth && style.ground_truth.show)
         items.push_back({"____  ground truth", style.ground_truth.color});
-      y = 0.985 - 0.035 * items.size();
+      // One line apart at the size the fonts will have (never closer than 3.5 % of the view).
+      const double view_h = d.views.empty() ? d.height : d.height * (d.views[0].viewport.y1 - d.views[0].viewport.y0);
+      step = std::max(0.035, (text_extent_px("Ag", static_cast<int>(std::lround((fs - 3) * k))).second + 1) / view_h);
+      y = 0.985 - step * items.size();
       for (const auto& [text, c] : items) line(text, c);
     }
     if (style.hud.color_bar && style.tracks.color_by == TrackColoring::Confidence && in.tracks_have_confidence &&
@@ -568,7 +628,7 @@ FrameDrawing build_frame(const FrameInput& in, const TrailBook& trails, const Eg
   shown.tracks = shown_tracks(in, style);
   std::vector<BoxTint> tints;
   for (const TrackReport* t : shown.tracks) {
-    shown.colors.push_back(track_color(*t, in.tracks_have_confidence, style));
+    shown.colors.push_back(track_color(*t, in.tracks_have_confidence, style, trails.identities()));
     tints.push_back({t->box, shown.colors.back()});
   }
   add_grid(d.scene, in, framing, ground_z, style);
@@ -579,7 +639,7 @@ FrameDrawing build_frame(const FrameInput& in, const TrailBook& trails, const Eg
   add_trails(d.scene, shown, trails, zf, style);
   add_inputs(d.scene, in, style);
   add_predictions(d.scene, in, shown, zf, style);
-  add_track_boxes(d.scene, in, shown, framing, style);
+  add_track_boxes(d.scene, in, shown, style);
   add_ego(d.scene, in, ground_z, style);
   add_hud(d, in, shown, style);
   scale_to_resolution(d, style.dpi);

@@ -21,6 +21,20 @@ const NameTable<ViewMode>& view_mode_names() {
   return t;
 }
 
+const NameTable<TrackColoring>& track_coloring_names() {
+  static const NameTable<TrackColoring> t{{"confidence", TrackColoring::Confidence},
+                                          {"identity", TrackColoring::Id},
+                                          {"id", TrackColoring::Id},
+                                          {"class", TrackColoring::Class}};
+  return t;
+}
+
+const NameTable<LabelField>& label_field_names() {
+  static const NameTable<LabelField> t{{"id", LabelField::Id}, {"class", LabelField::Class},
+                                       {"confidence", LabelField::Confidence}, {"speed", LabelField::Speed}};
+  return t;
+}
+
 ViewMode view_mode_from_string(const std::string& s) {
   if (const auto v = parse_name(view_mode_names(), s)) return *v;
   throw std::invalid_argument("view must be " + joined_names(view_mode_names()) + ", not '" + s + "'");
@@ -91,13 +105,19 @@ void read_style(const YAML::Node& root, const YamlReader& r, Style& s) {
     {"tracks", [&](auto& n, auto& p) { r.section(n, p, {
       {"show", [&](auto& v, auto& k) { T.show = r.boolean(v, k); }},
       {"which", [&](auto& v, auto& k) { T.which = r.choice<TrackSelection>(v, k, {{"all", TrackSelection::All}, {"reported", TrackSelection::Reported}}); }},
-      {"color_by", [&](auto& v, auto& k) { T.color_by = r.choice<TrackColoring>(v, k, {{"confidence", TrackColoring::Confidence}, {"id", TrackColoring::Id}}); }},
+      {"color_by", [&](auto& v, auto& k) { T.color_by = r.choice<TrackColoring>(v, k, track_coloring_names()); }},
       {"colormap", [&](auto& v, auto& k) { T.colormap = colormap(v, k); }},
       {"line_width_px", [&](auto& v, auto& k) { T.line_width_px = size(r, v, k); }},
       {"low_dash_m", [&](auto& v, auto& k) { T.low_dash_m = r.number(v, k, 0, 10); }},
       {"heading", [&](auto& v, auto& k) { T.heading = r.boolean(v, k); }},
       {"labels", [&](auto& v, auto& k) { T.labels = r.choice<LabelSelection>(v, k, {{"none", LabelSelection::None}, {"high", LabelSelection::High}, {"all", LabelSelection::All}}); }},
       {"label_font_px", [&](auto& v, auto& k) { T.label_font_px = r.integer(v, k, 4, 200); }},
+      {"label_short", [&](auto& v, auto& k) { T.label_short = r.boolean(v, k); }},
+      {"label_fields", [&](auto& v, auto& k) {
+         if (!v.IsSequence() || v.size() == 0 || v.size() > 4) r.fail(v, k, "expected a list of 1 to 4 of " + joined_names(label_field_names()));
+         T.label_fields.clear();
+         for (std::size_t i = 0; i < v.size(); ++i) T.label_fields.push_back(r.choice<LabelField>(v[i], k, label_field_names()));
+       }},
       {"trail_frames", [&](auto& v, auto& k) { T.trail_frames = r.integer(v, k, 0, 100000); }},
       {"trail_width_px", [&](auto& v, auto& k) { T.trail_width_px = size(r, v, k); }}}); }},
     {"prediction", [&](auto& n, auto& p) { r.section(n, p, {
@@ -127,7 +147,8 @@ void read_style(const YAML::Node& root, const YamlReader& r, Style& s) {
       {"width_m", [&](auto& v, auto& k) { E.width_m = r.number(v, k, 0, 100); }},
       {"height_m", [&](auto& v, auto& k) { E.height_m = r.number(v, k, 0, 100); }},
       {"offset_x_m", [&](auto& v, auto& k) { E.offset_x_m = r.number(v, k, -100, 100); }},
-      {"color", [&](auto& v, auto& k) { E.color = color(r, v, k); }}}); }},
+      {"color", [&](auto& v, auto& k) { E.color = color(r, v, k); }},
+      {"opacity", [&](auto& v, auto& k) { E.opacity = r.number(v, k, 0, 1); }}}); }},
     {"bev", [&](auto& n, auto& p) { r.section(n, p, {
       {"half_height_m", [&](auto& v, auto& k) { s.bev.half_height_m = r.number(v, k, 0.1, 1e5); }},
       {"ahead_m", [&](auto& v, auto& k) { s.bev.ahead_m = r.number(v, k, -1e5, 1e5); }},

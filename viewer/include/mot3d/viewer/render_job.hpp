@@ -13,16 +13,22 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace mot3d::viewer {
 
 struct RenderJob {
   io::SequenceSources sources;
+  /// Two or more named result sets (state exports or KITTI result files) drawn side by side
+  /// in one frame, each in its own panel with the same cloud and camera; sources.tracks is
+  /// not used then.
+  std::vector<std::pair<std::string, std::string>> result_sets;
   std::string output_dir;        ///< frames go to OUTPUT/frames/NNNNNN.png
   std::string video;             ///< MP4 path, empty = none
   std::string style_file;        ///< YAML, empty = defaults
   std::optional<ViewMode> view;  ///< overrides the style
+  std::optional<TrackColoring> color_by;  ///< overrides the style's tracks.color_by
   std::optional<double> dpi;     ///< overrides the style's dpi (sizes in points)
   /// Overrides the style's camera.smoothing_s (seconds; 0: every frame framed exactly at
   /// its ego pose, as the nuScenes render does for its 2 Hz samples).

@@ -5,7 +5,10 @@
 #include "mot3d/scene/image.hpp"
 
 #include <array>
+#include "mot3d/types.hpp"
+
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -29,8 +32,41 @@ class Colormap {
   std::array<Rgb, 256> lut_;
 };
 
-/// Stable colour of a track ID, the same in every frame and every run (Glasbey palette,
-/// maximally distinct neighbours).
+/// The palette entry of a track ID: Glasbey (maximally distinct neighbours), dark entries
+/// lightened for dark backgrounds; IDs wrap every 256.
 Rgb id_color(std::int64_t id);
+
+/// CIE76 colour difference of two sRGB colours in CIELAB (D65): about 2.3 is just
+/// noticeable, 20 and more reads as a different colour at a glance.
+double delta_e(Rgb a, Rgb b);
+
+/// Identity colours of one sequence. An ID keeps the colour it gets when first seen for the
+/// whole sequence (the same in every run: the assignment depends only on the frames).
+/// A new ID takes its palette entry id_color(id) unless that is closer than
+/// kMinDeltaE to the colour of an ID alive (seen in the last `alive_frames` frames) or to
+/// one of the `reserved` colours (ground truth, detections, background); then it takes
+/// the palette entry farthest from all of those. Measured (tests/scene): up to 60 tracks
+/// alive together differ by at least kMinDeltaE, 150 by at least 15.
+class IdentityColors {
+ public:
+  static constexpr double kMinDeltaE = 20;
+  explicit IdentityColors(int alive_frames = 30) : alive_frames_(alive_frames < 1 ? 1 : alive_frames) {}
+  /// The IDs shown at `frame`; frames in increasing order.
+  void update(std::int64_t frame, const std::vector<std::int64_t>& ids, const std::vector<Rgb>& reserved = {});
+  /// The colour given to `id`; an ID never seen: id_color(id).
+  Rgb of(std::int64_t id) const;
+
+ private:
+  int alive_frames_;
+  struct Entry {
+    std::size_t index = 0;  ///< palette entry: id_color(index)
+    std::int64_t last_frame = 0;
+  };
+  std::map<std::int64_t, Entry> ids_;  // one entry per ID of the sequence
+};
+
+/// Colour-blind-safe class colours (Okabe & Ito): Car sky blue, Pedestrian vermillion,
+/// Cyclist bluish green, other classes reddish purple.
+Rgb class_color(Category c);
 
 }  // namespace mot3d::viewer

@@ -5,10 +5,13 @@
 
 #include "mot3d/scene/colormap.hpp"
 #include "mot3d/scene/image.hpp"
+#include "mot3d/types.hpp"
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace mot3d::viewer {
@@ -28,14 +31,23 @@ struct Layer {
   void add_triangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c, Rgb color);
 };
 
-/// Text anchored at a point of the scene (track labels, ring distances).
+/// Text about a point or a box of the scene (track labels, ring distances, event marks).
+/// LabelLayout places it beside its box in each view; without a layout the renderer draws
+/// it centred above `position`.
 struct Label {
+  Label() = default;
+  Label(const Eigen::Vector3d& at, std::string t, Rgb c, int font, bool bev = false, bool perspective = false)
+      : position(at), text(std::move(t)), color(c), font_px(font), bev_only(bev), perspective_only(perspective) {}
+
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   std::string text;
   Rgb color;
   int font_px = 12;
   bool bev_only = false;          ///< hidden in perspective views
   bool perspective_only = false;  ///< hidden in bird's-eye views
+  std::optional<Box3D> box;       ///< what it labels: placed around the box's outline
+  double priority = 0;            ///< higher first when there is not room for all
+  std::int64_t key = -1;          ///< the same thing in every frame (track ID), for stable places; -1: none
 };
 
 struct DrawList {
@@ -91,6 +103,9 @@ struct FrameDrawing {
   std::vector<View> views;
   std::vector<HudText> hud;
   std::optional<ColorBar> color_bar;
+  /// The HUD text to which LabelLayout adds a line saying how many labels it left out
+  /// (room for it is kept until then; reset once written).
+  std::optional<std::size_t> hidden_count_hud;
 };
 
 }  // namespace mot3d::viewer

@@ -30,16 +30,20 @@ struct FrameInput : io::SequenceFrame {
 
 /// Tracks shown under a style (all live tracklets, or only reported ones).
 std::vector<const TrackReport*> shown_tracks(const FrameInput& in, const Style& style);
-/// Colour of a track: confidence through the colormap, or its ID colour.
-Rgb track_color(const TrackReport& t, bool have_confidence, const Style& style);
+/// Colour of a track under style.tracks.color_by: confidence through the colormap (its ID
+/// colour when the input has no confidence), its identity colour from `identities`, or its
+/// class colour.
+Rgb track_color(const TrackReport& t, bool have_confidence, const Style& style, const IdentityColors& identities);
 
-/// Past ground positions per track ID, for trails; fed frame by frame in order.
+/// What a sequence's earlier frames leave for the next one, fed frame by frame in order:
+/// past ground positions per track ID (trails) and each ID's identity colour.
 class TrailBook {
  public:
   explicit TrailBook(int max_frames) : max_frames_(max_frames) {}
   void update(const FrameInput& in, const Style& style);
   /// Oldest first; empty when the ID has no history.
   const std::deque<Eigen::Vector2d>& trail(std::int64_t id) const;
+  const IdentityColors& identities() const { return identities_; }
 
  private:
   struct Entry {
@@ -48,6 +52,7 @@ class TrailBook {
   };
   int max_frames_;
   std::map<std::int64_t, Entry> trails_;
+  IdentityColors identities_;
 };
 
 /// Camera framing that follows the ego smoothly (first-order filter on position and

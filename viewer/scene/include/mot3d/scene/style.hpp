@@ -14,19 +14,25 @@ namespace mot3d::viewer {
 
 enum class ViewMode { Bev, Chase, Both };
 enum class PointColoring { Height, Intensity, Range, Solid };
-enum class TrackColoring { Confidence, Id };
+enum class TrackColoring { Confidence, Id, Class };
 enum class TrackSelection { All, Reported };
 enum class CameraFollow { Fixed, Smooth };
 enum class LabelSelection { None, High, All };
+enum class LabelField { Id, Class, Confidence, Speed };
 
 /// bev, chase, both
 const NameTable<ViewMode>& view_mode_names();
+/// confidence, identity (also "id"), class
+const NameTable<TrackColoring>& track_coloring_names();
+/// id, class, confidence, speed
+const NameTable<LabelField>& label_field_names();
 ViewMode view_mode_from_string(const std::string& s);
 
 struct PointStyle {
   bool show = true;
   PointColoring color_by = PointColoring::Height;
-  std::string colormap = "viridis";
+  /// Greys: no track colouring uses it, so a colour on a point means "inside that track".
+  std::string colormap = "greys";
   double height_min_m = -0.3;   ///< colour range of height above the ground plane
   double height_max_m = 2.5;
   std::optional<double> intensity_max;  ///< unset: 1 or 255, guessed once per sequence
@@ -48,7 +54,9 @@ struct TrackStyle {
   float line_width_px = 2.5f;
   double low_dash_m = 0.5;     ///< low-confidence outlines dashed with this dash length (0 = solid)
   bool heading = true;          ///< a line from the centre through the front face
-  LabelSelection labels = LabelSelection::High;  ///< "ID category confidence" above these boxes
+  LabelSelection labels = LabelSelection::High;  ///< labelled tracks, placed beside their boxes
+  std::vector<LabelField> label_fields{LabelField::Id, LabelField::Class, LabelField::Confidence};  ///< in this order
+  bool label_short = false;     ///< class in 3 letters, no units: for small panels
   int label_font_px = 13;
   int trail_frames = 30;        ///< past positions drawn (0 = no trail)
   float trail_width_px = 1.5f;
@@ -84,6 +92,9 @@ struct EgoStyle {
   double length_m = 4.5, width_m = 1.9, height_m = 1.5;
   double offset_x_m = -1.2;     ///< car centre relative to the sensor origin, along x
   Rgb color{235, 235, 240};
+  /// Of the roof fill. Below 1 the frame goes through VTK's order-independent translucency
+  /// pass in every view (about 35 ms more per real 1280x720 frame here: bench/render_speed.sh).
+  double opacity = 1.0;
 };
 
 struct BevStyle {

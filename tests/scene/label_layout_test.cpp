@@ -1,0 +1,156 @@
+// The label layout, without VTK: in crowded frames at every size, from a 4K still to a
+// 4-panel paper figure, no two labels overlap and none covers the HUD, the legend, the
+// colour bar or its view's edge; labels keep their place from frame to frame.
+#include "dense_scene.hpp"
+
+#include "mot3d/scene/label_layout.hpp"
+#include "mot3d/scene/scene.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace mot3d::viewer {
+namespace {
+
+struct Size {
+  int width, height;
+  std::optional<double> dpi;
+  const char* name;
+};
+
+// Every text of the laid-out drawing, per view, against every other and the view's edge.
+void expect_no_overlap(const FrameDrawing& d, const std::string& what) {
+  for (std::size_t v = 0; v < d.views.size(); ++v) {
+    const double vw = d.width * (d.views[v].viewport.x1 - d.views[v].viewport.x0);
+    const double vh = d.height * (d.views[v].viewport.y1 - d.views[v].viewport.y0);
+    const std::vector<PixelRect> r = hud_rects(d, v, vw, vh);
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      EXPECT_TRUE(r[i].inside({0, 0, vw, vh})) << what << " view " << v << ": text " << i << " [" << r[i].x0 << ", "
+                                               << r[i].y0 << ", " << r[i].x1 << ", " << r[i].y1 << "] leaves the view";
+      for (std::size_t j = i + 1; j < r.size(); ++j)
+        EXPECT_FALSE(r[i].intersects(r[j])) << what << " view " << v << ": texts " << i << " and " << j << " overlap";
+    }
+  }
+}
+
+TEST(LabelLayout, DenseFramesAtEverySizeHaveNoOverlap) {
+  const FrameInput in = test::dense_frame(160);
+  const Size sizes[] = {{3840, 2160, std::nullopt, "4K"},
+                        {1280, 720, std::nullopt, "720p"},
+                        {640, 360, std::nullopt, "small"},
+                        // One panel of a 4-panel figure 17.8 x 5.4 cm at 300 dpi, labels at 7 pt
+                        // as `mot3d figure` makes them (figure.cpp: panel_style).
+                        {486, 560, 300.0 * 7 / 13, "paper panel"}};
+  for (const Size& s : sizes)
+    for (ViewMode mode : {ViewMode::Both, ViewMode::Bev, ViewMode::Chase}) {
+      Style style = test::dense_style();
+      style.view = mode;
+      style.dpi = s.dpi;
+      style.tracks.label_short = s.dpi.has_value();
+      TrailBook trails(style.tracks.trail_frames);
+      trails.update(in, style);
+      FrameDrawing d = build_frame(in, trails, in.ego, -1.65, style, s.width, s.height);
+      if (s.dpi) d.hud.clear(), d.hidden_count_hud.reset();  // a figure panel: the page has the legend
+      ASSERT_FALSE(d.scene.labels.empty());
+      const LayoutStats st = LabelLayout().layout(d);
+      const std::string what = std::string(s.name) + "/" + name_in(view_mode_names(), mode);
+      EXPECT_TRUE(d.scene.labels.empty()) << what << ": every label placed or dropped";
+      EXPECT_GE(st.placed, 8) << what;
+      expect_no_overlap(d, what);
+      if (st.hidden > 0 && !s.dpi)
+        EXPECT_NE(d.hud.front().text.find(std::to_string(st.hidden) + " label"), std::string::npos)
+            << what << ": the HUD says how many are hidden: " << d.hud.front().text;
+    }
+}
+
+// Without a layout the renderer would draw every label at its anchor: the dense frame's
+// labels do overlap there (the test above would fail without LabelLayout).
+TEST(LabelLayout, TheDenseFrameDoesCrowdItsAnchors) {
+  const FrameInput in = test::dense_frame(160);
+  Style style = test::dense_style();
+  style.view = ViewMode::Bev;
+  TrailBook trails(0);
+  FrameDrawing d = build_frame(in, trails, in.ego, -1.65, style, 1280, 720);
+  std::vector<PixelRect> at;
+  int overlaps = 0;
+  for (const Label& l : d.scene.labels) {
+    const auto p = project_to_view(d.views[0].camera, l.position, 1280, 720);
+    ASSERT_TRUE(p);
+    const auto [w, h] = text_extent_px(l.text, l.font_px);
+    const PixelRect r{p->x() - 0.5 * w, p->y() - h, p->x() + 0.5 * w, p->y()};
+    for (const auto& o : at) overlaps += r.intersects(o);
+    at.push_back(r);
+  }
+  EXPECT_GT(overlaps, 20);
+}
+
+TEST(LabelLayout, HighConfidenceLabelsGoFirstWhenThereIsNoRoom) {
+  const FrameInput in = test::dense_frame(160);
+  Style style = test::dense_style();
+  style.view = ViewMode::Bev;
+  TrailBook trails(0);
+  FrameDrawing d = build_frame(in, trails, in.ego, -1.65, style, 640, 360);
+  const LayoutStats st = LabelLayout().layout(d);
+  ASSERT_GT(st.hidden, 0) << "a 640x360 view cannot hold 160 labels";
+  int high_placed = 0, low_placed = 0;
+  for (const HudText& h : d.hud)
+    for (const TrackReport& t : in.tracks)
+      if (h.text.rfind(std::to_string(t.id) + " ", 0) == 0) (t.high_confidence ? high_placed : low_placed)++;
+  EXPECT_GT(high_placed, low_placed);
+}
+
+TEST(LabelLayout, LabelsKeepTheirPlaceFromFrameToFrame) {
+  FrameInput in = test::dense_frame(40);
+  Style style = test::dense_style();
+  style.view = ViewMode::Bev;
+  TrailBook trails(0);
+  LabelLayout layout;
+  auto places = [&](const FrameInput& f) {
+    FrameDrawing d = build_frame(f, trails, f.ego, -1.65, style, 1280, 720);
+    layout.layout(d);
+    std::map<std::string, std::pair<double, double>> out;  // label text -> offset from its track
+    for (const HudText& h : d.hud)
+      for (const TrackReport& t : f.tracks)
+        if (h.text.rfind(std::to_string(t.id) + " ", 0) == 0) {
+          const auto c = project_to_view(d.views[0].camera, {t.box.x, t.box.y, t.box.z}, 1280, 720);
+          out[std::to_string(t.id)] = {h.x * 1280 - c->x(), h.y * 720 - c->y()};
+        }
+    return out;
+  };
+  const auto a = places(in);
+  for (auto& t : in.tracks) t.box.x += 0.2;  // everything moves a little
+  in.frame += 1;
+  const auto b = places(in);
+  int kept = 0;
+  for (const auto& [id, off] : a)
+    if (b.count(id) && std::abs(b.at(id).first - off.first) < 1.5 && std::abs(b.at(id).second - off.second) < 1.5) ++kept;
+  EXPECT_GE(kept, static_cast<int>(0.9 * a.size())) << "labels jump between frames";
+}
+
+TEST(LabelLayout, ProjectionMatchesTheBirdsEyeCamera) {
+  Camera c;
+  c.orthographic = true;
+  c.position = {10, 5, 200};
+  c.focal_point = {10, 5, 0};
+  c.view_up = {1, 0, 0};
+  c.parallel_scale_m = 20;
+  EXPECT_TRUE(project_to_view(c, {10, 5, 0}, 400, 200)->isApprox(Eigen::Vector2d(200, 100)));
+  // 20 m ahead (+x) is the top edge; 10 m to the left (+y) is 50 px left of the centre.
+  EXPECT_TRUE(project_to_view(c, {30, 5, 0}, 400, 200)->isApprox(Eigen::Vector2d(200, 0)));
+  EXPECT_TRUE(project_to_view(c, {10, 15, 0}, 400, 200)->isApprox(Eigen::Vector2d(150, 100)));
+  c.orthographic = false;
+  EXPECT_FALSE(project_to_view(c, {10, 5, 300}, 400, 200)) << "behind the camera";
+}
+
+TEST(LabelLayout, TextExtentCoversTheGlyphs) {
+  const auto [w, h] = text_extent_px("12 Car 0.93", 20);
+  // Helvetica: "12 Car 0.93" is 5225 units of 1000 wide; 20 px font, 2 px padding each side.
+  EXPECT_NEAR(w, std::ceil(5225 * 20 / 1000.0) + 4, 1e-9);
+  EXPECT_GE(h, 25);
+  EXPECT_GT(text_extent_px("WWW", 20).first, text_extent_px("iii", 20).first);
+  EXPECT_EQ(text_extent_px("a\nbb", 10).second, text_extent_px("x\ny", 10).second);
+}
+
+}  // namespace
+}  // namespace mot3d::viewer

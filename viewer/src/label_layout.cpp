@@ -1,0 +1,180 @@
+#include "mot3d/scene/label_layout.hpp"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numeric>
+
+namespace mot3d::viewer {
+
+namespace {
+
+// Helvetica's advance widths (Arial has the same), per 1000 units of the em, for ' '..'~'.
+constexpr std::array<int, 95> kAdvance = {
+    278, 278, 355, 556, 556, 889, 667, 191, 333, 333, 389, 584, 278, 333, 278, 278,   // ' ' .. '/'
+    556, 556, 556, 556, 556, 556, 556, 556, 556, 556, 278, 278, 584, 584, 584, 556,   // '0' .. '?'
+    1015, 667, 667, 722, 722, 667, 611, 778, 722, 278, 500, 667, 556, 833, 722, 778,  // '@' .. 'O'
+    667, 778, 722, 667, 611, 722, 667, 944, 667, 667, 611, 278, 278, 278, 469, 556,   // 'P' .. '_'
+    333, 556, 556, 500, 556, 556, 278, 556, 556, 222, 222, 500, 222, 833, 556, 556,   // '`' .. 'o'
+    556, 556, 333, 500, 278, 556, 500, 722, 500, 500, 500, 334, 260, 334, 584};       // 'p' .. '~'
+
+constexpr double kLineSpacing = 1.25;  // HUD lines are this many font sizes apart (renderer.cpp)
+constexpr double kPadPx = 2;           // around every label: the backdrop and FreeType's rounding
+constexpr double kGapPx = 3;           // between a label and its box
+
+}  // namespace
+
+std::pair<double, double> text_extent_px(const std::string& text, int font_px, bool bold) {
+  double widest = 0, line = 0;
+  int lines = 1;
+  for (unsigned char c : text) {
+    if (c == '\n') {
+      widest = std::max(widest, line);
+      line = 0;
+      ++lines;
+      continue;
+    }
+    // Other bytes (UTF-8) count as the widest glyph: never narrower than drawn.
+    line += (c >= 32 && c < 127) ? kAdvance[c - 32] : 1015;
+  }
+  widest = std::max(widest, line);
+  const double w = std::ceil(widest * font_px / 1000.0 * (bold ? 1.08 : 1.0)) + 2 * kPadPx;
+  const double h = std::ceil(lines * kLineSpacing * font_px) + kPadPx;
+  return {w, h};
+}
+
+std::optional<Eigen::Vector2d> project_to_view(const Camera& c, const Eigen::Vector3d& p, double width,
+                                               double height) {
+  // VTK's camera: a right-handed view frame looking from `position` at `focal_point`, with
+  // `view_up` made orthogonal to the direction of view.
+  const Eigen::Vector3d forward = (c.focal_point - c.position).normalized();
+  const Eigen::Vector3d right = forward.cross(c.view_up).normalized();
+  const Eigen::Vector3d up = right.cross(forward);
+  const Eigen::Vector3d q = p - c.position;
+  const double x = q.dot(right), y = q.dot(up), depth = q.dot(forward);
+  const double aspect = width / height;
+  double nx, ny;
+  if (c.orthographic) {
+    nx = x / (c.parallel_scale_m * aspect);
+    ny = y / c.parallel_scale_m;
+  } else {
+    if (depth < c.near_m) return std::nullopt;
+    const double t = std::tan(0.5 * c.view_angle_deg * M_PI / 180.0);
+    nx = x / (depth * t * aspect);
+    ny = y / (depth * t);
+  }
+  return Eigen::Vector2d(0.5 * (nx + 1) * width, 0.5 * (1 - ny) * height);
+}
+
+std::vector<PixelRect> hud_rects(const FrameDrawing& d, std::size_t view, double width, double height) {
+  std::vector<PixelRect> out;
+  for (std::size_t i = 0; i < d.hud.size(); ++i) {
+    const HudText& h = d.hud[i];
+    if (h.view != view) continue;
+    std::string text = h.text;
+    if (d.hidden_count_hud == i) text += "\n0000 labels hidden";  // room for the count
+    const auto [w, hh] = text_extent_px(text, h.font_px, h.bold);
+    // The padding of text_extent_px lies around the glyphs: before the origin and after the end.
+    const double x = h.x * width, y = h.y * height - 0.5 * kPadPx;
+    if (h.align_right) out.push_back({x - w + kPadPx, y, x + kPadPx, y + hh});
+    else out.push_back({x - kPadPx, y, x - kPadPx + w, y + hh});
+  }
+  if (d.color_bar && d.color_bar->view == view) {
+    // renderer.cpp: the bar at (0.9, 0.25) of the view, 0.09 wide and 0.5 high, its tick
+    // labels beside it and its title above.
+    out.push_back({0.86 * width, 0.18 * height, width, 0.80 * height});
+  }
+  return out;
+}
+
+LayoutStats LabelLayout::layout(FrameDrawing& d) {
+  LayoutStats stats;
+  std::vector<HudText> placed_text;
+  for (std::size_t v = 0; v < d.views.size(); ++v) {
+    const View& view = d.views[v];
+    const double vw = d.width * (view.viewport.x1 - view.viewport.x0);
+    const double vh = d.height * (view.viewport.y1 - view.viewport.y0);
+    if (vw < 1 || vh < 1) continue;
+    const PixelRect frame{0, 0, vw, vh};
+    std::vector<PixelRect> taken = hud_rects(d, v, vw, vh);
+
+    // Highest priority first; ties in the order the scene gave them.
+    std::vector<std::size_t> order;
+    for (std::size_t i = 0; i < d.scene.labels.size(); ++i) {
+      const Label& l = d.scene.labels[i];
+      if ((l.bev_only && !view.bird_eye) || (l.perspective_only && view.bird_eye)) continue;
+      order.push_back(i);
+    }
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return d.scene.labels[a].priority > d.scene.labels[b].priority; });
+
+    for (std::size_t i : order) {
+      const Label& l = d.scene.labels[i];
+      // The outline it labels: the box's 8 corners projected, or its anchor point.
+      std::optional<PixelRect> around;
+      auto add = [&](const Eigen::Vector3d& p) {
+        const auto s = project_to_view(view.camera, p, vw, vh);
+        if (!s) return;
+        if (!around) around = PixelRect{s->x(), s->y(), s->x(), s->y()};
+        around->x0 = std::min(around->x0, s->x()), around->x1 = std::max(around->x1, s->x());
+        around->y0 = std::min(around->y0, s->y()), around->y1 = std::max(around->y1, s->y());
+      };
+      if (l.box) {
+        const double c = std::cos(l.box->yaw), s = std::sin(l.box->yaw);
+        for (int k = 0; k < 8; ++k) {
+          const double u = (k & 1 ? 0.5 : -0.5) * l.box->l, w = (k & 2 ? 0.5 : -0.5) * l.box->w;
+          const double z = (k & 4 ? 0.5 : -0.5) * l.box->h;
+          add({l.box->x + c * u - s * w, l.box->y + s * u + c * w, l.box->z + z});
+        }
+      } else {
+        add(l.position);
+      }
+      if (!around || !around->intersects({-vw, -vh, 2 * vw, 2 * vh})) continue;  // not in this view at all
+      const auto [w, h] = text_extent_px(l.text, l.font_px);
+      const PixelRect& r = *around;
+      const double cx = 0.5 * (r.x0 + r.x1), cy = 0.5 * (r.y0 + r.y1);
+      // Above, below, right, left, then the four corners.
+      const std::array<Eigen::Vector2d, 8> at = {
+          Eigen::Vector2d(cx - 0.5 * w, r.y0 - kGapPx - h), Eigen::Vector2d(cx - 0.5 * w, r.y1 + kGapPx),
+          Eigen::Vector2d(r.x1 + kGapPx, cy - 0.5 * h),      Eigen::Vector2d(r.x0 - kGapPx - w, cy - 0.5 * h),
+          Eigen::Vector2d(r.x1 + kGapPx, r.y0 - kGapPx - h), Eigen::Vector2d(r.x0 - kGapPx - w, r.y0 - kGapPx - h),
+          Eigen::Vector2d(r.x1 + kGapPx, r.y1 + kGapPx),     Eigen::Vector2d(r.x0 - kGapPx - w, r.y1 + kGapPx)};
+      std::array<int, 8> tries;
+      std::iota(tries.begin(), tries.end(), 0);
+      const auto memory = l.key >= 0 ? last_.find({v, l.key}) : last_.end();
+      if (memory != last_.end()) std::rotate(tries.begin(), tries.begin() + memory->second, tries.begin() + memory->second + 1);
+      bool done = false;
+      for (int k : tries) {
+        const PixelRect cand{at[k].x(), at[k].y(), at[k].x() + w, at[k].y() + h};
+        if (!cand.inside(frame)) continue;
+        if (std::any_of(taken.begin(), taken.end(), [&](const PixelRect& t) { return t.intersects(cand); })) continue;
+        taken.push_back(cand);
+        if (l.key >= 0) last_[{v, l.key}] = k;
+        // Drawn as HUD text, top-left at the rectangle's corner inside the padding.
+        HudText t;
+        t.text = l.text;
+        t.x = (cand.x0 + kPadPx) / vw;
+        t.y = (cand.y0 + 0.5 * kPadPx) / vh;
+        t.color = l.color;
+        t.font_px = l.font_px;
+        t.view = v;
+        placed_text.push_back(t);
+        ++stats.placed;
+        done = true;
+        break;
+      }
+      if (!done) ++stats.hidden;
+    }
+  }
+  d.scene.labels.clear();
+  if (d.hidden_count_hud && *d.hidden_count_hud < d.hud.size() && stats.hidden > 0)
+    d.hud[*d.hidden_count_hud].text +=
+        "\n" + std::to_string(stats.hidden) + (stats.hidden == 1 ? " label hidden" : " labels hidden");
+  d.hidden_count_hud.reset();  // written: no more room to keep for it
+  d.hud.insert(d.hud.end(), placed_text.begin(), placed_text.end());
+  return stats;
+}
+
+}  // namespace mot3d::viewer
