@@ -3,6 +3,7 @@
 // the 22 real LiDAR frames of ../shared.
 #include "media_util.hpp"
 #include "run_binary.hpp"
+#include "shared_data.hpp"
 #include "tiny_dataset.hpp"
 
 #include <gtest/gtest.h>
@@ -46,6 +47,57 @@ TEST(RenderCli, TinyDatasetToFramesVideoAndFigures) {
   EXPECT_EQ(v.frame_rate_num, 2 * v.frame_rate_den) << v.frame_rate_num << "/" << v.frame_rate_den;
   const std::string rgb = decode_png_rgb(out + "/frames/000001.png");
   ASSERT_EQ(rgb.size(), 320u * 180u * 3u);
+  fs::remove_all(d);
+}
+
+// Two result sets side by side: one cloud, one camera, a titled panel each; the PDF says
+// whose panel is whose, and a set that covers other frames is refused by name.
+TEST(RenderCli, ResultSetsSideBySide) {
+  const std::string d = write_tiny_dataset("cli_render_sbs");
+  fs::create_directories(d + "/base");
+  std::ofstream(d + "/base/0000.txt") << "0 7 Car 0 0 0 1 1 2 2 1.5 1.8 4.0 0 1.65 10 0 0.8\n"
+                                   "2 7 Car 0 0 0 1 1 2 2 1.5 1.8 4.0 0 1.65 12 0 0.7\n";
+  const std::string out = d + "/out";
+  const auto r = render("--points '" + d + "/velodyne' --tracks ours='" + d + "/states' --tracks baseline='" + d +
+                        "/base' --gt '" + d + "/label_02' --calib '" + d + "/calib' --output '" + out +
+                        "' --size 640x240 --pdf");
+  ASSERT_EQ(r.rc, 0) << r.log;
+  EXPECT_EQ(count_files(out + "/frames", ".png"), 3);
+  EXPECT_EQ(decode_png_rgb(out + "/frames/000001.png").size(), 640u * 240u * 3u);
+  const std::string text = run_capture("pdftotext '" + out + "/pdf/000002.pdf' - 2>/dev/null");
+  EXPECT_NE(text.find("ours"), std::string::npos) << text;
+  EXPECT_NE(text.find("baseline"), std::string::npos) << text;
+  // Without --gt or --points the two sets cover different frames (0-2 and 0).
+  fs::create_directories(d + "/short");
+  std::ofstream(d + "/short/0000.txt") << "0 7 Car 0 0 0 1 1 2 2 1.5 1.8 4.0 0 1.65 10 0 0.8\n";
+  const auto bad = render("--tracks a='" + d + "/states' --tracks b='" + d + "/short' --output '" + d + "/bad'");
+  EXPECT_EQ(bad.rc, 1);
+  EXPECT_NE(bad.log.find("--tracks a (frames 0-2) and b (frames 0-0) cover different frames"), std::string::npos) << bad.log;
+  EXPECT_FALSE(fs::exists(d + "/bad/frames")) << "nothing written";
+  const auto twice = render("--tracks a='" + d + "/states' --tracks a='" + d + "/base' --output '" + d + "/bad'");
+  EXPECT_NE(twice.log.find("the name 'a' is given twice"), std::string::npos) << twice.log;
+  fs::remove_all(d);
+}
+
+// The figure docs/render.md shows: mot3d's and AB3DMOT's KITTI train results on the same
+// frames, with the ground truth (no clouds in ../shared: boxes only).
+TEST(RenderCli, Mot3dAndAb3dmotSideBySideOnKittiTrain) {
+  MOT3D_REQUIRE_SHARED("reference/kitti_train/tracks/ab3dmot/0000.txt");
+  const std::string d = temp_dir("cli_render_kitti_sbs");
+  const std::string kitti = shared_path("data/kitti");
+  ASSERT_EQ(run_mot3d("track --detections '" + kitti + "/detection' --calib '" + kitti + "/calib' --sequences 0000 --output '" +
+                          d + "/ours' --quiet",
+                      d + "/track.log"),
+            0)
+      << slurp(d + "/track.log");
+  const auto r = render("--tracks mot3d='" + d + "/ours' --tracks AB3DMOT='" +
+                        shared_path("reference/kitti_train/tracks/ab3dmot") + "' --gt '" + kitti + "/label_02' --calib '" +
+                        kitti + "/calib' --sequence 0000 --frames 100:102 --color-by identity --output '" + d + "/r' --pdf");
+  ASSERT_EQ(r.rc, 0) << r.log;
+  EXPECT_EQ(count_files(d + "/r/frames", ".png"), 3);
+  const std::string text = run_capture("pdftotext '" + d + "/r/pdf/000102.pdf' - 2>/dev/null");
+  EXPECT_NE(text.find("AB3DMOT"), std::string::npos);
+  EXPECT_NE(text.find("mot3d"), std::string::npos);
   fs::remove_all(d);
 }
 

@@ -66,6 +66,12 @@ TEST_F(Figures, QualitativeExampleBuildsPdfAndPng) {
   EXPECT_TRUE(clean) << "poppler complained about " << stem << ".pdf";
   for (const char* s : {"(a) t = 3.0 s", "(b) t = 4.5 s", "(c) t = 6.0 s", "(d) chase view", "ground truth", "confidence"})
     EXPECT_NE(text.find(s), std::string::npos) << "missing '" << s << "' in:\n" << text;
+  // No two words on top of each other, none cut by the page (4 panels at 17.8 x 5.4 cm).
+  std::size_t words = 0;
+  const auto [overlaps, cut] = test::pdf_word_crowding(stem + ".pdf", &words);
+  EXPECT_GT(words, 40u);
+  EXPECT_EQ(overlaps, 0);
+  EXPECT_EQ(cut, 0);
   // Track labels in their short form for paper-size panels: "12 Ped 0.93".
   EXPECT_TRUE(std::regex_search(text, std::regex("[0-9]+ (Car|Ped|Cyc) [01]\\.[0-9][0-9]"))) << text;
   // 17.8 cm x 5.4 cm at 300 DPI.

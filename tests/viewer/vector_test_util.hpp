@@ -91,4 +91,42 @@ inline bool xml_well_formed(const std::string& path) {
   return run_shell("xmllint --noout '" + path + "'") == 0;
 }
 
+struct PdfWord {
+  double x0, y0, x1, y1;
+  std::string text;
+};
+
+inline std::vector<PdfWord> pdf_words(const std::string& pdf, double& page_w, double& page_h) {
+  const std::string html = run_capture("pdftotext -bbox-layout '" + pdf + "' - 2>/dev/null");
+  std::smatch m;
+  if (std::regex_search(html, m, std::regex(R"re(<page width="([0-9.]+)" height="([0-9.]+)")re")))
+    page_w = std::stod(m[1]), page_h = std::stod(m[2]);
+  std::vector<PdfWord> out;
+  const std::regex word(R"re(<word xMin="([0-9.]+)" yMin="([0-9.]+)" xMax="([0-9.]+)" yMax="([0-9.]+)">([^<]*)</word>)re");
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), word); it != std::sregex_iterator(); ++it)
+    out.push_back({std::stod((*it)[1]), std::stod((*it)[2]), std::stod((*it)[3]), std::stod((*it)[4]), (*it)[5]});
+  return out;
+}
+
+inline double overlap_of_smaller(const PdfWord& a, const PdfWord& b) {
+  const double w = std::min(a.x1, b.x1) - std::max(a.x0, b.x0), h = std::min(a.y1, b.y1) - std::max(a.y0, b.y0);
+  if (w <= 0 || h <= 0) return 0;
+  const double smaller = std::min((a.x1 - a.x0) * (a.y1 - a.y0), (b.x1 - b.x0) * (b.y1 - b.y0));
+  return smaller > 0 ? w * h / smaller : 0;
+}
+
+/// Word boxes of a PDF (pdftotext -bbox-layout): pairs that overlap by more than 15 % of the
+/// smaller box, and words outside the page.
+inline std::pair<int, int> pdf_word_crowding(const std::string& pdf, std::size_t* words = nullptr) {
+  double W = 0, H = 0;
+  const auto ws = pdf_words(pdf, W, H);
+  if (words) *words = ws.size();
+  int overlaps = 0, cut = 0;
+  for (std::size_t i = 0; i < ws.size(); ++i) {
+    if (ws[i].x0 < -0.5 || ws[i].y0 < -0.5 || ws[i].x1 > W + 0.5 || ws[i].y1 > H + 0.5) ++cut;
+    for (std::size_t j = i + 1; j < ws.size(); ++j) overlaps += overlap_of_smaller(ws[i], ws[j]) > 0.15;
+  }
+  return {overlaps, cut};
+}
+
 }  // namespace mot3d::test

@@ -74,6 +74,9 @@ FrameDrawing render_frame_panel(const io::FigureSpec& spec, const io::FigurePane
   FrameDrawing d = build_frame(in, trails, rig.framing(), ground_z, style, w, h);
   d.hud.clear();  // frame counters and legends: the figure has its own letters and legend
   d.hidden_count_hud.reset();
+  // Its tick labels would reach past the panel's edge at paper size; the page legend
+  // says what the colours mean.
+  d.color_bar.reset();
   LabelLayout().layout(d);  // beside their boxes, inside the panel, never on each other
   return d;
 }

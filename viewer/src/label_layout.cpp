@@ -97,7 +97,8 @@ LayoutStats LabelLayout::layout(FrameDrawing& d) {
     const double vw = d.width * (view.viewport.x1 - view.viewport.x0);
     const double vh = d.height * (view.viewport.y1 - view.viewport.y0);
     if (vw < 1 || vh < 1) continue;
-    const PixelRect frame{0, 0, vw, vh};
+    // A margin at the edges: FreeType's glyphs may reach a pixel beyond the text's box.
+    const PixelRect frame{kPadPx, kPadPx, vw - kPadPx, vh - kPadPx};
     std::vector<PixelRect> taken = hud_rects(d, v, vw, vh);
 
     // Highest priority first; ties in the order the scene gave them.
@@ -131,7 +132,8 @@ LayoutStats LabelLayout::layout(FrameDrawing& d) {
       } else {
         add(l.position);
       }
-      if (!around || !around->intersects({-vw, -vh, 2 * vw, 2 * vh})) continue;  // not in this view at all
+      // What lies outside the view gets no label in it.
+      if (!around || !(around->x1 >= 0 && around->x0 <= vw && around->y1 >= 0 && around->y0 <= vh)) continue;
       const auto [w, h] = text_extent_px(l.text, l.font_px);
       const PixelRect& r = *around;
       const double cx = 0.5 * (r.x0 + r.x1), cy = 0.5 * (r.y0 + r.y1);

@@ -250,6 +250,7 @@ RenderStats render_compare(const RenderJob& job, Style style, const RenderProgre
   for (const auto& [name, path] : job.result_sets) {
     io::SequenceSources src = job.sources;
     src.tracks = path;
+    if (src.sequence.empty() && !seqs.empty()) src.sequence = seqs.front().name;  // the first set's
     seqs.push_back(io::open_sequence(src));
     titles.push_back(name);
   }
