@@ -158,9 +158,34 @@ void set_tracks(RenderOptions& o) {
   }
 }
 
+// Side by side with --gt: each KITTI result set's own failures (from the results and the
+// ground truth; no trace needed), marked in its panel.
+void find_result_set_failures(RenderOptions& o) {
+  namespace fs = std::filesystem;
+  const auto& src = o.job.sources;
+  if (o.job.result_sets.size() < 2 || src.ground_truth.empty()) return;
+  for (const auto& [name, path] : o.job.result_sets) {
+    const bool kitti_file = fs::is_regular_file(path) && fs::path(path).extension() == ".txt";
+    const bool kitti_dir = fs::is_directory(path) && !io::sequences_with(path, io::SequenceFile::Text).empty();
+    std::vector<viewer::FailureMark> marks;
+    if (kitti_file || kitti_dir) {
+      debug::InspectRequest rq;
+      rq.gt_dir = fs::is_directory(src.ground_truth) ? src.ground_truth : fs::path(src.ground_truth).parent_path().string();
+      rq.results_dir = kitti_dir ? path : fs::path(path).parent_path().string();
+      rq.category = category_from_string(o.category);
+      rq.iou = o.iou;
+      if (!src.sequence.empty()) rq.sequences = {src.sequence};
+      else if (kitti_file) rq.sequences = {fs::path(path).stem().string()};
+      marks = failure_marks(debug::find_failures(rq));
+    }
+    o.job.result_set_failures.push_back(std::move(marks));
+  }
+}
+
 void run(RenderOptions& o) {
   set_tracks(o);
   check_format_options(o);
+  find_result_set_failures(o);
   parse_size(o.size, o.job.width, o.job.height);
   if (!o.view.empty()) o.job.view = viewer::view_mode_from_string(o.view);
   if (!o.color_by.empty()) {

@@ -49,13 +49,17 @@ std::map<std::string, std::vector<FrameTrace>> load_traces(const std::string& pa
 FailureReport find_failures(const InspectRequest& request) {
   if (request.category == Category::Unknown) throw std::invalid_argument("inspect: category must be Car, Pedestrian or Cyclist");
   if (!(request.iou > 0 && request.iou <= 1)) throw std::invalid_argument("inspect: IoU threshold must be in (0, 1]");
-  auto traces = load_traces(request.trace, request.sequences);
+  const bool traced = !request.trace.empty();
+  std::map<std::string, std::vector<FrameTrace>> traces;
+  if (traced) traces = load_traces(request.trace, request.sequences);
   std::vector<std::string> names = request.sequences;
-  if (names.empty())
+  if (names.empty() && traced)
     for (const auto& [name, frames] : traces) names.push_back(name);
+  if (names.empty() && !traced) names = io::sequences_with(request.results_dir, io::SequenceFile::Text);
   for (const auto& n : names)
-    if (!traces.count(n)) throw std::runtime_error(request.trace + ": no trace of sequence " + n);
-  if (names.empty()) throw std::runtime_error(request.trace + ": the trace holds no frames");
+    if (traced && !traces.count(n)) throw std::runtime_error(request.trace + ": no trace of sequence " + n);
+  if (names.empty())
+    throw std::runtime_error((traced ? request.trace + ": the trace holds no frames" : request.results_dir + ": no SSSS.txt results"));
 
   eval::KittiEvalRequest er;
   er.gt_dir = request.gt_dir;
@@ -76,11 +80,13 @@ FailureReport find_failures(const InspectRequest& request) {
   const eval::ClassResult cr = eval::evaluate_class(data, eo);
   report.score_threshold = cr.best_threshold;
   for (std::size_t i = 0; i < data.size(); ++i) {
-    const TraceIndex index(traces.at(data[i].name));
-    const TraceCheck check = check_results_against_trace(index, data[i].results, request.category);
-    if (!check.ok())
-      report.warnings.push_back(check.summary(data[i].name) +
-                                " (were the results written by the run that wrote this trace?)");
+    const TraceIndex index = traced ? TraceIndex(traces.at(data[i].name)) : TraceIndex();
+    if (traced) {
+      const TraceCheck check = check_results_against_trace(index, data[i].results, request.category);
+      if (!check.ok())
+        report.warnings.push_back(check.summary(data[i].name) +
+                                  " (were the results written by the run that wrote this trace?)");
+    }
     const auto sr = std::find_if(cr.sequences.begin(), cr.sequences.end(),
                                  [&](const eval::SequenceResult& r) { return r.name == data[i].name; });
     if (sr == cr.sequences.end()) throw std::runtime_error("evaluator returned no result for " + data[i].name);

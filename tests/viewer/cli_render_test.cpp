@@ -80,7 +80,7 @@ TEST(RenderCli, ResultSetsSideBySide) {
 }
 
 // The figure docs/render.md shows: mot3d's and AB3DMOT's KITTI train results on the same
-// frames, with the ground truth (no clouds in ../shared: boxes only).
+// frames, with the ground truth and each one's failures (no clouds in ../shared: boxes only).
 TEST(RenderCli, Mot3dAndAb3dmotSideBySideOnKittiTrain) {
   MOT3D_REQUIRE_SHARED("reference/kitti_train/tracks/ab3dmot/0000.txt");
   const std::string d = temp_dir("cli_render_kitti_sbs");
@@ -92,12 +92,15 @@ TEST(RenderCli, Mot3dAndAb3dmotSideBySideOnKittiTrain) {
       << slurp(d + "/track.log");
   const auto r = render("--tracks mot3d='" + d + "/ours' --tracks AB3DMOT='" +
                         shared_path("reference/kitti_train/tracks/ab3dmot") + "' --gt '" + kitti + "/label_02' --calib '" +
-                        kitti + "/calib' --sequence 0000 --frames 100:102 --color-by identity --output '" + d + "/r' --pdf");
+                        kitti + "/calib' --sequence 0000 --frames 104:106 --color-by identity --output '" + d + "/r' --pdf");
   ASSERT_EQ(r.rc, 0) << r.log;
   EXPECT_EQ(count_files(d + "/r/frames", ".png"), 3);
-  const std::string text = run_capture("pdftotext '" + d + "/r/pdf/000102.pdf' - 2>/dev/null");
+  const std::string text = run_capture("pdftotext '" + d + "/r/pdf/000106.pdf' - 2>/dev/null");
   EXPECT_NE(text.find("AB3DMOT"), std::string::npos);
   EXPECT_NE(text.find("mot3d"), std::string::npos);
+  // Each panel marks its own failures against the ground truth (Car, IoU 0.25): here
+  // AB3DMOT's track 167 is a false positive.
+  EXPECT_NE(text.find("false positive 167"), std::string::npos) << text;
   fs::remove_all(d);
 }
 

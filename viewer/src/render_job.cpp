@@ -87,11 +87,12 @@ class FrameDrawer {
   }
   void advance(FrameInput& in) { advance(std::vector<FrameInput*>{&in}); }
 
-  void draw(const std::vector<FrameInput*>& in, const std::vector<EventMark>* marks,
+  /// `marks`: those of panel 0 (one panel), or one entry per panel (null: none).
+  void draw(const std::vector<FrameInput*>& in, const std::vector<const std::vector<EventMark>*>& marks,
             std::chrono::steady_clock::time_point t0) {
     if (job_.stop && job_.stop->load()) throw std::runtime_error(job_.output_dir + ": interrupted");
     if (titles_.empty()) {
-      FrameDrawing drawing = panel(0, *in[0], job_.width, job_.height, marks);
+      FrameDrawing drawing = panel(0, *in[0], job_.width, job_.height, marks.empty() ? nullptr : marks[0]);
       renderer_.draw(drawing);
     } else {
       // Side by side: the same frame, cloud and camera, one result set per panel, titled.
@@ -101,8 +102,8 @@ class FrameDrawer {
       page.background = style_.background;
       const int n = static_cast<int>(panels_.size());
       for (int p = 0; p < n; ++p) {
-        FrameDrawing d = panel(static_cast<std::size_t>(p), *in[static_cast<std::size_t>(p)], job_.width / n,
-                               job_.height, nullptr, titles_[static_cast<std::size_t>(p)]);
+        const std::size_t k = static_cast<std::size_t>(p);
+        FrameDrawing d = panel(k, *in[k], job_.width / n, job_.height, k < marks.size() ? marks[k] : nullptr, titles_[k]);
         page.frames.push_back({std::move(d), Viewport{static_cast<double>(p) / n, 0, static_cast<double>(p + 1) / n, 1}});
       }
       renderer_.draw(page);
@@ -128,7 +129,7 @@ class FrameDrawer {
   }
 
   void draw(FrameInput& in, const std::vector<EventMark>* marks, std::chrono::steady_clock::time_point t0) {
-    draw(std::vector<FrameInput*>{&in}, marks, t0);
+    draw(std::vector<FrameInput*>{&in}, std::vector<const std::vector<EventMark>*>{marks}, t0);
   }
 
   Renderer& renderer() { return renderer_; }
@@ -243,7 +244,7 @@ RenderStats render_loaded(const RenderJob& job, const Style& style, const io::Se
 // Two or more result sets side by side: one panel each, the same frames, cloud and camera.
 RenderStats render_compare(const RenderJob& job, Style style, const RenderProgress& progress) {
   if (!job.trace.empty() || !job.only_kinds.empty() || !job.failures.empty())
-    throw std::invalid_argument("--trace, --only-failures and failure marks take one --tracks, not several");
+    throw std::invalid_argument("--trace and --only-failures take one --tracks, not several");
   if (style.view == ViewMode::Both) style.view = ViewMode::Bev;  // panels side by side: one view each
   std::vector<io::Sequence> seqs;
   std::vector<std::string> titles;
@@ -274,6 +275,10 @@ RenderStats render_compare(const RenderJob& job, Style style, const RenderProgre
   if (first >= frames[0].size()) throw std::runtime_error("nothing to render");
   std::shared_ptr<const pointcloud::PointCloud> cloud = load_frame_points(seq, frames[0][first], style.points);
   const double ground_z = style.ground_z_m.value_or(estimate_ground_z(frames[0], cloud.get()));
+  // Each set's failures in its own panel.
+  std::vector<EventMarks> marks(seqs.size());
+  for (std::size_t k = 0; k < seqs.size() && k < job.result_set_failures.size(); ++k)
+    add_failure_marks(marks[k], job.result_set_failures[k], seq.name);
   FrameDrawer drawer(job, style, job.fps.value_or(seq.fps), ground_z, titles);
   const int total = static_cast<int>(frames[0].size() - first);
   for (std::size_t i = 0; i < frames[0].size(); ++i) {
@@ -284,7 +289,10 @@ RenderStats render_compare(const RenderJob& job, Style style, const RenderProgre
     if (i < first) continue;
     if (i != first) cloud = load_frame_points(seq, frames[0][i], style.points);  // read once, drawn in every panel
     for (FrameInput* f : in) f->points = cloud;
-    drawer.draw(in, nullptr, t0);
+    std::vector<const std::vector<EventMark>*> at(marks.size(), nullptr);
+    for (std::size_t k = 0; k < marks.size(); ++k)
+      if (const auto m = marks[k].find(frames[0][i].frame); m != marks[k].end()) at[k] = &m->second;
+    drawer.draw(in, at, t0);
     if (progress) progress(drawer.frames(), total);
   }
   return drawer.finish();

@@ -48,7 +48,9 @@ struct FailureEvent {
 };
 
 struct InspectRequest {
-  std::string trace;                   ///< a SSSS.trace.jsonl file or a folder of them
+  /// A SSSS.trace.jsonl file or a folder of them; empty: failures from the results and the
+  /// ground truth alone (every identity error's stage is then Unknown).
+  std::string trace;
   std::string gt_dir, results_dir;     ///< KITTI label_02 and result folders
   Category category = Category::Car;
   double iou = 0.25;

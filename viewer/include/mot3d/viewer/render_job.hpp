@@ -24,6 +24,9 @@ struct RenderJob {
   /// in one frame, each in its own panel with the same cloud and camera; sources.tracks is
   /// not used then.
   std::vector<std::pair<std::string, std::string>> result_sets;
+  /// Per result set (same order; may be shorter): its failures against the ground truth,
+  /// marked in its own panel.
+  std::vector<std::vector<FailureMark>> result_set_failures;
   std::string output_dir;        ///< frames go to OUTPUT/frames/NNNNNN.png
   std::string video;             ///< MP4 path, empty = none
   std::string style_file;        ///< YAML, empty = defaults
