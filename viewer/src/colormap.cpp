@@ -48,8 +48,11 @@ Rgb id_color(std::int64_t id) {
   std::int64_t i = id % 256;
   if (i < 0) i += 256;
   Rgb c = lut[static_cast<std::size_t>(i)];
-  const int luma = (299 * c.r + 587 * c.g + 114 * c.b) / 1000;
-  if (luma < 60) c = mix(c, Rgb{255, 255, 255}, 0.45);  // keep dark entries visible on dark backgrounds
+  // Dark entries are lifted towards white until their luma reaches 110 of 255, so that boxes
+  // and labels of every identity read on the dark default background.
+  const double luma = (299.0 * c.r + 587.0 * c.g + 114.0 * c.b) / 1000.0;
+  constexpr double kMinLuma = 110;
+  if (luma < kMinLuma) c = mix(c, Rgb{255, 255, 255}, (kMinLuma - luma) / (255.0 - luma));
   return c;
 }
 

@@ -45,8 +45,8 @@ double delta_e(Rgb a, Rgb b);
 /// A new ID takes its palette entry id_color(id) unless that is closer than
 /// kMinDeltaE to the colour of an ID alive (seen in the last `alive_frames` frames) or to
 /// one of the `reserved` colours (ground truth, detections, background); then it takes
-/// the palette entry farthest from all of those. Measured (tests/scene): up to 60 tracks
-/// alive together differ by at least kMinDeltaE, 150 by at least 15.
+/// the palette entry farthest from all of those. Measured (tests/scene): up to 50 tracks
+/// alive together differ by at least kMinDeltaE, 150 by at least 14.5.
 class IdentityColors {
  public:
   static constexpr double kMinDeltaE = 20;
