@@ -173,3 +173,35 @@ TEST_F(Figures, BadSpecNamesFileAndLineAndWritesNothing) {
 
 }  // namespace
 }  // namespace mot3d::test
+
+namespace mot3d::test {
+namespace {
+
+// The side-by-side example builds from a copy of the tree in one command (it makes its own
+// data), and its PDF has all four panels, no overlapping words and none cut by the page.
+TEST(FigureExamples, SideBySideBuildsFromTheTreeInOneCommand) {
+  MOT3D_REQUIRE_POPPLER();
+  const std::string r = temp_dir("figure_sbs");
+  for (const char* f : {"examples/figures/side_by_side.sh", "examples/figures/side_by_side.yaml",
+                        "examples/figures/identity.yaml", "examples/scenarios/crosswalk.yaml"}) {
+    fs::create_directories(fs::path(r + "/" + f).parent_path());
+    fs::copy_file(std::string(MOT3D_SOURCE_DIR) + "/" + f, r + "/" + f);
+  }
+  const std::string build = fs::path(MOT3D_BINARY).parent_path().string();
+  const std::string log = r + "/sbs.log";
+  ASSERT_EQ(std::system(("bash '" + r + "/examples/figures/side_by_side.sh' '" + build + "' > '" + log + "' 2>&1").c_str()), 0)
+      << slurp(log);
+  const std::string pdf = r + "/output/figures/side_by_side.pdf";
+  const std::string text = pdf_text(pdf);
+  for (const char* t : {"(a) ground, t = 4.0 s", "(b) seed, t = 4.0 s", "(c) ground, t = 6.0 s", "(d) seed, t = 6.0 s",
+                        "colour: identity"})
+    EXPECT_NE(text.find(t), std::string::npos) << "missing '" << t << "' in:\n" << text;
+  const auto [overlaps, cut] = pdf_word_crowding(pdf);
+  EXPECT_EQ(overlaps, 0);
+  EXPECT_EQ(cut, 0);
+  fs::remove_all(r);
+}
+
+}  // namespace
+}  // namespace mot3d::test
+

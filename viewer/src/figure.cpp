@@ -84,8 +84,10 @@ FrameDrawing render_frame_panel(const io::FigureSpec& spec, const io::FigurePane
 // The legend of what frame panels show, in the colours they use, as one row of page text.
 void add_legend(Page& page, const Style& s, double y, double font_px) {
   std::vector<std::pair<std::string, Rgb>> items;
-  const Rgb mid = Colormap::get(s.tracks.colormap).at(0.75);
-  if (s.tracks.show) items.push_back({"-- tracklet (colour: confidence; dashed: low)", mid});
+  const bool by_confidence = s.tracks.color_by == TrackColoring::Confidence;
+  const Rgb mid = by_confidence ? Colormap::get(s.tracks.colormap).at(0.75) : Rgb{90, 90, 100};
+  const char* colour = by_confidence ? "confidence" : s.tracks.color_by == TrackColoring::Class ? "class" : "identity";
+  if (s.tracks.show) items.push_back({std::string("-- tracklet (colour: ") + colour + "; dashed: low)", mid});
   if (s.prediction.show) items.push_back({"( ) predicted position, 1/2/3 sigma", mid});
   if (s.ground_truth.show) items.push_back({"-- ground truth", s.ground_truth.color});
   if (s.detections.show) items.push_back({"-- detections", s.detections.color});
