@@ -33,6 +33,8 @@ if(MOT3D_WITH_VIEWER)
   # Each cloud opened once and no output read back, traced with strace (a rendered run).
   add_test(NAME lidar.run_reads_each_cloud_once COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lidar/run_reads_once.sh $<TARGET_FILE:mot3d>)
   set_tests_properties(lidar.run_reads_each_cloud_once PROPERTIES TIMEOUT 300)
+  # `mot3d render --help` answered without loading the renderer (strace).
+  add_test(NAME cli.render_help_loads_no_renderer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_help_test.sh $<TARGET_FILE:mot3d>)
   # The scene layer alone: these tests must build and pass without VTK or GL.
   mot3d_add_test_suite(scene mot3d_scene mot3d_io mot3d_core)
   # Nothing of VTK or GL is linked by the scene layer itself, and no GL at all is loaded

@@ -16,7 +16,8 @@ if(MOT3D_WITH_POINTCLOUD)
   set(_plugin_srcs visual_plugin.cpp detect_command.cpp run_command.cpp)
   set(_plugin_libs mot3d_lidar mot3d_pipeline)
   if(MOT3D_WITH_VIEWER)
-    list(APPEND _plugin_srcs render_command.cpp demo_command.cpp inspect_command.cpp plot_command.cpp figure_command.cpp)
+    list(APPEND _plugin_srcs render_command.cpp render_options.cpp demo_command.cpp inspect_command.cpp plot_command.cpp
+         figure_command.cpp)
     list(PREPEND _plugin_libs mot3d_viewer mot3d_debug)
   endif()
   add_library(mot3d_visual MODULE ${_plugin_srcs})
@@ -28,5 +29,14 @@ if(MOT3D_WITH_POINTCLOUD)
   set_target_properties(mot3d_visual PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}
                         CXX_VISIBILITY_PRESET hidden)
   add_dependencies(mot3d mot3d_visual)
+  if(MOT3D_WITH_VIEWER)
+    # `mot3d render --help` is answered here, without loading the plugin: the options need
+    # the viewer's headers (plain data), not its libraries.
+    target_sources(mot3d PRIVATE render_options.cpp)
+    target_compile_definitions(mot3d PRIVATE MOT3D_RENDER_HELP=1)
+    foreach(_lib mot3d_viewer mot3d_scene mot3d_media mot3d_pointcloud)
+      target_include_directories(mot3d PRIVATE $<TARGET_PROPERTY:${_lib},INTERFACE_INCLUDE_DIRECTORIES>)
+    endforeach()
+  endif()
   install(TARGETS mot3d_visual LIBRARY DESTINATION lib/mot3d)  # where visual_loader.cpp looks
 endif()
