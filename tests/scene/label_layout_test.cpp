@@ -51,7 +51,7 @@ TEST(LabelLayout, DenseFramesAtEverySizeHaveNoOverlap) {
       TrailBook trails(style.tracks.trail_frames);
       trails.update(in, style);
       FrameDrawing d = build_frame(in, trails, in.ego, -1.65, style, s.width, s.height);
-      if (s.dpi) d.hud.clear(), d.hidden_count_hud.reset();  // a figure panel: the page has the legend
+      if (s.dpi) d.hud.clear(), d.hidden_count_hud.reset(), d.color_bar.reset();  // a figure panel (figure.cpp)
       ASSERT_FALSE(d.scene.labels.empty());
       const LayoutStats st = LabelLayout().layout(d);
       const std::string what = std::string(s.name) + "/" + name_in(view_mode_names(), mode);

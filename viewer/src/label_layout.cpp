@@ -82,9 +82,9 @@ std::vector<PixelRect> hud_rects(const FrameDrawing& d, std::size_t view, double
     else out.push_back({x - kPadPx, y, x - kPadPx + w, y + hh});
   }
   if (d.color_bar && d.color_bar->view == view) {
-    // renderer.cpp: the bar at (0.9, 0.25) of the view, 0.09 wide and 0.5 high, its tick
+    // renderer.cpp: the bar at (x, 0.25) of the view, 0.09 wide and 0.5 high, its tick
     // labels beside it and its title above.
-    out.push_back({0.86 * width, 0.18 * height, width, 0.80 * height});
+    out.push_back({(d.color_bar->x - 0.04) * width, 0.18 * height, width, 0.80 * height});
   }
   return out;
 }

@@ -215,7 +215,7 @@ struct FrameSlot {
     bar->SetTitle(cb->title.c_str());
     set_text_style(bar->GetTitleTextProperty(), text_color, cb->font_px, true);
     set_text_style(bar->GetLabelTextProperty(), text_color, cb->font_px, false);
-    bar->GetPositionCoordinate()->SetValue(0.9, 0.25);
+    bar->GetPositionCoordinate()->SetValue(cb->x, 0.25);
     bar->SetWidth(0.09);
     bar->SetHeight(0.5);
     renderers[cb->view]->AddActor2D(bar);

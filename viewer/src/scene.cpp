@@ -608,6 +608,11 @@ void add_hud(FrameDrawing& d, const FrameInput& in, const ShownTracks& shown, co
       bar.title = "confidence";
       bar.view = d.views.size() - 1;
       bar.font_px = fs - 3;
+      // Far enough from the right edge that the title (centred over the 0.09-wide box) fits.
+      const View& bv = d.views[bar.view];
+      const double bar_vw = d.width * (bv.viewport.x1 - bv.viewport.x0);
+      const double title_px = text_extent_px(bar.title, static_cast<int>(std::lround(bar.font_px * k)), true).first;
+      bar.x = std::min(0.9, 1.0 - 0.045 - (0.5 * title_px + 4) / bar_vw);
       d.color_bar = bar;
     }
   }

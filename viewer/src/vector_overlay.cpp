@@ -154,9 +154,9 @@ bool VectorOverlay::Paint(vtkContext2D* painter) {
     }
   }
   for (const Bar& b : bars_) {
-    // Same place as the raster colour bar: x 0.9 of the view, from 0.25 to 0.75 of its height.
+    // Same place as the raster colour bar: x of the view, from 0.25 to 0.75 of its height.
     const auto& lut = Colormap::get(b.bar.colormap).table();
-    const float x0 = 0.9f * b.width, w = 0.025f * b.width, y0 = 0.25f * b.height, h = 0.5f * b.height;
+    const float x0 = static_cast<float>(b.bar.x) * b.width, w = 0.025f * b.width, y0 = 0.25f * b.height, h = 0.5f * b.height;
     const int steps = 32;
     painter->GetPen()->SetLineType(vtkPen::NO_PEN);
     for (int i = 0; i < steps; ++i) {

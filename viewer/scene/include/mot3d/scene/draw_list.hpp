@@ -94,6 +94,7 @@ struct ColorBar {
   double min = 0, max = 1;
   std::size_t view = 0;
   int font_px = 12;
+  double x = 0.9;  ///< left edge of the bar's box, fraction of the view's width (moved left in narrow views)
 };
 
 struct FrameDrawing {
