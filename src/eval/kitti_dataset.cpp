@@ -2,12 +2,12 @@
 #include "mot3d/eval.hpp"
 
 #include "mot3d/io/sequence.hpp"
+#include "mot3d/strings.hpp"
 #include "mot3d/io/errors.hpp"
 #include "mot3d/io/input_file.hpp"
 #include "mot3d/io/limits.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -16,10 +16,6 @@
 namespace mot3d::eval {
 
 namespace {
-
-bool all_digits(const std::string& s) {
-  return !s.empty() && std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); });
-}
 
 // "2" and "0002" both name sequence 0002, as the reference's "%04d" % int(name).
 std::string normalise_name(const std::string& s) {

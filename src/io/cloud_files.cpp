@@ -21,10 +21,6 @@ std::string stem_of(const std::string& path) {
   return name.substr(0, name.find('.'));
 }
 
-bool all_digits(const std::string& s) {
-  return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
-}
-
 }  // namespace
 
 PointCloudFormat point_cloud_format_from_name(const std::string& path) {

@@ -16,7 +16,6 @@
 #include "mot3d/io/state_export.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -39,28 +38,6 @@ void require_exists(const std::string& p, const char* what) {
   if (!fs::exists(p, ec)) throw std::runtime_error(std::string(what) + " not found: " + p);
 }
 
-// DIR/SSSS.<ext> for the first extension that exists, or empty.
-std::string sequence_file(const std::string& dir, const std::string& seq, std::initializer_list<const char*> exts) {
-  for (const char* e : exts) {
-    const std::string p = dir + "/" + seq + e;
-    if (fs::is_regular_file(p)) return p;
-  }
-  return {};
-}
-
-// Sequence names (file stems) in a folder with any of these extensions.
-std::vector<std::string> sequences_in(const std::string& dir, std::initializer_list<const char*> exts) {
-  std::set<std::string> out;
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(dir, ec)) {
-    if (!e.is_regular_file()) continue;
-    const std::string name = e.path().filename().string();
-    for (const char* x : exts)
-      if (ends_with(name, x)) out.insert(name.substr(0, name.size() - std::strlen(x)));
-  }
-  return {out.begin(), out.end()};
-}
-
 std::string stem_of(const std::string& path) {
   std::string name = fs::path(path).filename().string();
   for (const char* x : {".pcd.bin", ".jsonl", ".txt", ".bin", ".pcd", ".ply"})
@@ -78,16 +55,12 @@ struct Loaded {
   }
 };
 
-std::string pick_file(const std::string& src, const std::string& seq, std::initializer_list<const char*> exts,
-                      const char* what) {
-  if (!is_dir(src)) return src;
-  const std::string p = sequence_file(src, seq, exts);
-  if (p.empty()) throw std::runtime_error(std::string("no ") + what + " for sequence " + seq + " in " + src);
-  return p;
-}
-
-bool all_digits(const std::string& s) {
-  return !s.empty() && std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); });
+// A tracks argument: the sequence's state export, else its KITTI result file.
+std::string tracks_file(const std::string& src, const std::string& seq) {
+  std::error_code ec;
+  if (is_dir(src) && fs::is_regular_file(fs::path(src) / sequence_file_name(seq, SequenceFile::StateExport), ec))
+    return sequence_file_for(src, seq, SequenceFile::StateExport, "--tracks");
+  return sequence_file_for(src, seq, SequenceFile::Text, "--tracks");
 }
 
 }  // namespace
@@ -145,7 +118,8 @@ Sequence open_sequence(const SequenceSources& src) {
   std::string seq = src.sequence;
   if (seq.empty() && !src.tracks.empty())
     seq = is_dir(src.tracks) ? [&] {
-      auto s = sequences_in(src.tracks, {".jsonl", ".txt"});
+      auto s = sequences_with(src.tracks, SequenceFile::StateExport);
+      if (s.empty()) s = sequences_with(src.tracks, SequenceFile::Text);
       return s.empty() ? std::string() : s.front();
     }() : stem_of(src.tracks);
   if (seq.empty() && !src.ground_truth.empty())
@@ -175,7 +149,7 @@ Sequence open_sequence(const SequenceSources& src) {
   bool kitti_results = false;  // plain result files: no confidence, no covariance
 
   if (!src.tracks.empty()) {
-    const std::string path = pick_file(src.tracks, seq, {".jsonl", ".txt"}, "tracks");
+    const std::string path = tracks_file(src.tracks, seq);
     out.has_tracks = true;
     if (ends_with(path, ".jsonl")) {
       const auto frames = read_state_export(path);
@@ -213,7 +187,7 @@ Sequence open_sequence(const SequenceSources& src) {
     out.has_detections = export_has_dets;
   }
   if (!src.ground_truth.empty()) {
-    const std::string path = pick_file(src.ground_truth, seq, {".txt"}, "ground truth");
+    const std::string path = sequence_file_for(src.ground_truth, seq, SequenceFile::Text, "--gt");
     for (const auto& o : read_kitti_tracking(path)) {
       if (o.type == "DontCare") continue;
       L.at(o.frame).ground_truth.push_back({o.track_id, o.type, camera_to_ground(o.box)});
@@ -332,11 +306,11 @@ std::string cloud_sequence_name(const std::string& points_dir) {
 }
 
 KittiCalib read_calib_for(const std::string& file_or_dir, const std::string& sequence) {
-  return read_kitti_calib(pick_file(file_or_dir, sequence, {".txt"}, "calibration"));
+  return read_kitti_calib(sequence_file_for(file_or_dir, sequence, SequenceFile::Text, "--calib"));
 }
 
 std::map<int, StampedPose> read_poses_for(const std::string& file_or_dir, const std::string& sequence) {
-  return read_poses(pick_file(file_or_dir, sequence, {".txt"}, "poses"));
+  return read_poses(sequence_file_for(file_or_dir, sequence, SequenceFile::Text, "--poses"));
 }
 
 Eigen::Isometry3d scene_from_sensor(const Sequence& seq, const SequenceFrame& frame) {

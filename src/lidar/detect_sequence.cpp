@@ -2,6 +2,7 @@
 #include "mot3d/detect/detector.hpp"
 #include "mot3d/detect/odometry.hpp"
 #include "mot3d/io/cloud_files.hpp"
+#include "mot3d/strings.hpp"
 #include "mot3d/io/dataset_layout.hpp"
 #include "mot3d/io/output_run.hpp"
 #include "mot3d/io/sensor_frames.hpp"
@@ -21,10 +22,6 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-bool four_digits(const std::string& s) {
-  return s.size() == 4 && s.find_first_not_of("0123456789") == std::string::npos;
-}
-
 }  // namespace
 
 DetectResult detect_frames(const DetectRequest& rq, const std::function<void(DetectedFrame&&)>& on_frame) {
@@ -32,7 +29,7 @@ DetectResult detect_frames(const DetectRequest& rq, const std::function<void(Det
   if (!(rq.frame_rate > 0)) throw std::invalid_argument("frame rate must be > 0");
   DetectResult res;
   res.sequence = rq.sequence.empty() ? io::cloud_sequence_name(rq.points) : rq.sequence;
-  if (!four_digits(res.sequence)) throw std::invalid_argument("sequence name must be four digits, got '" + res.sequence + "'");
+  if (!(res.sequence.size() == 4 && all_digits(res.sequence))) throw std::invalid_argument("sequence name must be four digits, got '" + res.sequence + "'");
   const std::map<std::int64_t, std::string> files = io::list_point_cloud_frames(rq.points);
   const Eigen::Isometry3d G = io::ground_from_velodyne(rq.calib);
 

@@ -149,6 +149,13 @@ double worst_identity_delta_e(std::size_t n_alive, std::map<std::int64_t, Rgb>* 
   return worst;
 }
 
+TEST(Colormap, IdentityColoursForgetTracksLongGone) {
+  IdentityColors book;
+  for (std::int64_t f = 0; f < 2000; ++f) book.update(f, {f + 1, f + 2});  // every track lives 2 frames
+  EXPECT_LE(book.remembered(), static_cast<std::size_t>(book.forget_frames() + 3)) << "memory grows with the sequence";
+  EXPECT_EQ(book.of(2001), book.of(2001));
+}
+
 TEST(Colormap, IdentityColoursStaySeparatedStableAndRepeatable) {
   std::map<std::int64_t, Rgb> a, b;
   EXPECT_GE(worst_identity_delta_e(50, &a), IdentityColors::kMinDeltaE) << "two tracks alive together look alike";

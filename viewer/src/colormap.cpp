@@ -88,8 +88,15 @@ void IdentityColors::update(std::int64_t frame, const std::vector<std::int64_t>&
   }();
   std::vector<std::array<double, 3>> taken;
   for (const Rgb& c : reserved) taken.push_back(to_lab(c));
-  for (const auto& [id, e] : ids_)
-    if (frame - e.last_frame < alive_frames_) taken.push_back(palette[e.index]);
+  for (auto it = ids_.begin(); it != ids_.end();) {
+    // Memory bounded by the IDs of the last forget_frames(): a track unseen that long is gone.
+    if (frame - it->second.last_frame > forget_frames()) {
+      it = ids_.erase(it);
+      continue;
+    }
+    if (frame - it->second.last_frame < alive_frames_) taken.push_back(palette[it->second.index]);
+    ++it;
+  }
   auto nearest = [&](const std::array<double, 3>& c) {
     double d = 1e18;
     for (const auto& t : taken)

@@ -182,9 +182,10 @@ class FrameDrawer {
   std::vector<PanelState> panels_;
 };
 
-RenderStats render_loaded(const RenderJob& job, const Style& style, const io::Sequence& seq, const RenderProgress& progress) {
+// `seq` is taken by value: its frames move into the scene inputs (one copy of the boxes).
+RenderStats render_loaded(const RenderJob& job, const Style& style, io::Sequence seq, const RenderProgress& progress) {
   if (job.context_frames < 0) throw std::invalid_argument("--context must be >= 0 frames");
-  std::vector<FrameInput> frames = scene_inputs(seq);
+  std::vector<FrameInput> frames = scene_inputs(std::move(seq.frames));
 
   // Events to mark, and the frames to draw (all from seq.begin, or only around events).
   EventMarks marks;
@@ -256,7 +257,7 @@ RenderStats render_compare(const RenderJob& job, Style style, const RenderProgre
     titles.push_back(name);
   }
   std::vector<std::vector<FrameInput>> frames;
-  for (const auto& q : seqs) frames.push_back(scene_inputs(q));
+  for (auto& q : seqs) frames.push_back(scene_inputs(std::move(q.frames)));
   for (std::size_t k = 1; k < seqs.size(); ++k) {
     const auto span = [&](std::size_t i) {
       return frames[i].empty() ? std::string("none")

@@ -2,15 +2,16 @@
 
 namespace mot3d::viewer {
 
-std::vector<FrameInput> scene_inputs(const io::Sequence& seq) {
-  std::vector<FrameInput> out;
-  out.reserve(seq.frames.size());
-  for (const io::SequenceFrame& f : seq.frames) {
-    FrameInput in;
-    static_cast<io::SequenceFrame&>(in) = f;
-    out.push_back(std::move(in));
-  }
+std::vector<FrameInput> scene_inputs(std::vector<io::SequenceFrame>&& frames) {
+  std::vector<FrameInput> out(frames.size());
+  for (std::size_t i = 0; i < frames.size(); ++i) static_cast<io::SequenceFrame&>(out[i]) = std::move(frames[i]);
+  frames.clear();
   return out;
+}
+
+std::vector<FrameInput> scene_inputs(const io::Sequence& seq) {
+  std::vector<io::SequenceFrame> copy = seq.frames;
+  return scene_inputs(std::move(copy));
 }
 
 std::shared_ptr<const pointcloud::PointCloud> load_frame_points(const io::Sequence& seq, const io::SequenceFrame& frame,

@@ -40,8 +40,9 @@ Rgb id_color(std::int64_t id);
 /// noticeable, 20 and more reads as a different colour at a glance.
 double delta_e(Rgb a, Rgb b);
 
-/// Identity colours of one sequence. An ID keeps the colour it gets when first seen for the
-/// whole sequence (the same in every run: the assignment depends only on the frames).
+/// Identity colours of one sequence. An ID keeps the colour it gets when first seen for as
+/// long as it shows up (the same in every run: the assignment depends only on the frames);
+/// an ID unseen for forget_frames() is forgotten, so memory follows the live tracks.
 /// A new ID takes its palette entry id_color(id) unless that is closer than
 /// kMinDeltaE to the colour of an ID alive (seen in the last `alive_frames` frames) or to
 /// one of the `reserved` colours (ground truth, detections, background); then it takes
@@ -53,8 +54,10 @@ class IdentityColors {
   explicit IdentityColors(int alive_frames = 30) : alive_frames_(alive_frames < 1 ? 1 : alive_frames) {}
   /// The IDs shown at `frame`; frames in increasing order.
   void update(std::int64_t frame, const std::vector<std::int64_t>& ids, const std::vector<Rgb>& reserved = {});
-  /// The colour given to `id`; an ID never seen: id_color(id).
+  /// The colour given to `id`; an ID never seen (or forgotten): id_color(id).
   Rgb of(std::int64_t id) const;
+  std::int64_t forget_frames() const { return 10 * static_cast<std::int64_t>(alive_frames_); }
+  std::size_t remembered() const { return ids_.size(); }
 
  private:
   int alive_frames_;
@@ -62,7 +65,7 @@ class IdentityColors {
     std::size_t index = 0;  ///< palette entry: id_color(index)
     std::int64_t last_frame = 0;
   };
-  std::map<std::int64_t, Entry> ids_;  // one entry per ID of the sequence
+  std::map<std::int64_t, Entry> ids_;  // IDs seen in the last forget_frames()
 };
 
 /// Colour-blind-safe class colours (Okabe & Ito): Car sky blue, Pedestrian vermillion,

@@ -12,7 +12,9 @@
 
 namespace mot3d::viewer {
 
-/// The scene input of every frame of a sequence (clouds not read).
+/// The scene input of every frame of a sequence (clouds not read), taking the frames over.
+std::vector<FrameInput> scene_inputs(std::vector<io::SequenceFrame>&& frames);
+/// The same from a sequence kept elsewhere (its frames copied).
 std::vector<FrameInput> scene_inputs(const io::Sequence& sequence);
 
 /// Reads a frame's cloud (null when it has none), crops / downsamples it as styled and
