@@ -58,9 +58,10 @@ TEST(LabelLayout, DenseFramesAtEverySizeHaveNoOverlap) {
       EXPECT_TRUE(d.scene.labels.empty()) << what << ": every label placed or dropped";
       EXPECT_GE(st.placed, 8) << what;
       expect_no_overlap(d, what);
-      if (st.hidden > 0 && !s.dpi)
+      if (st.hidden > 0 && !s.dpi) {
         EXPECT_NE(d.hud.front().text.find(std::to_string(st.hidden) + " label"), std::string::npos)
             << what << ": the HUD says how many are hidden: " << d.hud.front().text;
+      }
     }
 }
 
@@ -83,6 +84,66 @@ TEST(LabelLayout, TheDenseFrameDoesCrowdItsAnchors) {
     at.push_back(r);
   }
   EXPECT_GT(overlaps, 20);
+}
+
+// Labels with no room beside their box are moved out and tied to it by a leader line; the
+// line runs through no text (sampled along its length, independently of the layout's own
+// clipping), starts on the edge of a placed label and is drawn in its own view only.
+TEST(LabelLayout, MovedLabelsHaveLeadersThatCrossNoText) {
+  const FrameInput in = test::dense_frame(160);
+  for (ViewMode mode : {ViewMode::Bev, ViewMode::Both}) {
+    Style style = test::dense_style();
+    style.view = mode;
+    TrailBook trails(0);
+    FrameDrawing d = build_frame(in, trails, in.ego, -1.65, style, 1280, 720);
+    const LayoutStats st = LabelLayout().layout(d);
+    const std::string what = name_in(view_mode_names(), mode);
+    ASSERT_GT(st.led, 0) << what << ": the dense frame has labels that cannot sit beside their box";
+    std::size_t segments = 0;
+    for (std::size_t v = 0; v < d.views.size(); ++v) {
+      const View& view = d.views[v];
+      const double vw = d.width * (view.viewport.x1 - view.viewport.x0);
+      const double vh = d.height * (view.viewport.y1 - view.viewport.y0);
+      const std::vector<PixelRect> texts = hud_rects(d, v, vw, vh);
+      const Layer& lines = view.leader_lines;
+      EXPECT_EQ(lines.kind, Layer::Kind::Lines);
+      segments += lines.vertex_count() / 2;
+      for (std::size_t s = 0; s + 1 < lines.vertex_count(); s += 2) {
+        const auto pa = project_to_view(view.camera, {lines.xyz[3 * s], lines.xyz[3 * s + 1], lines.xyz[3 * s + 2]}, vw, vh);
+        const auto pb =
+            project_to_view(view.camera, {lines.xyz[3 * s + 3], lines.xyz[3 * s + 4], lines.xyz[3 * s + 5]}, vw, vh);
+        ASSERT_TRUE(pa && pb);
+        EXPECT_GE((*pb - *pa).norm(), 3.0) << what << ": a leader too short to see";
+        bool starts_on_a_label = false;
+        for (const PixelRect& r : texts)
+          starts_on_a_label |= pa->x() >= r.x0 - 0.5 && pa->x() <= r.x1 + 0.5 && pa->y() >= r.y0 - 0.5 && pa->y() <= r.y1 + 0.5;
+        EXPECT_TRUE(starts_on_a_label) << what << " view " << v << ": leader " << s / 2 << " starts on no label";
+        for (int k = 1; k < 50; ++k) {
+          const Eigen::Vector2d p = *pa + (*pb - *pa) * (k / 50.0);
+          for (const PixelRect& r : texts)
+            EXPECT_FALSE(p.x() > r.x0 + 0.5 && p.x() < r.x1 - 0.5 && p.y() > r.y0 + 0.5 && p.y() < r.y1 - 0.5)
+                << what << " view " << v << ": leader " << s / 2 << " runs through a text";
+        }
+      }
+    }
+    EXPECT_EQ(segments, static_cast<std::size_t>(st.led)) << what;
+  }
+}
+
+TEST(LabelLayout, UnprojectInvertsProjectInBothCameras) {
+  Camera bev;  // orthographic, looking down
+  Camera chase;
+  chase.orthographic = false;
+  chase.position = {-12, 0, 6};
+  chase.focal_point = {10, 0, 0};
+  chase.view_up = {0, 0, 1};
+  for (const Camera& c : {bev, chase})
+    for (const Eigen::Vector3d& p : {Eigen::Vector3d(5, 3, 0.5), Eigen::Vector3d(20, -7, 1.2)}) {
+      const auto px = project_to_view(c, p, 800, 450);
+      ASSERT_TRUE(px);
+      const double depth = (p - c.position).dot((c.focal_point - c.position).normalized());
+      EXPECT_LT((unproject_from_view(c, *px, depth, 800, 450) - p).norm(), 1e-9);
+    }
 }
 
 TEST(LabelLayout, HighConfidenceLabelsGoFirstWhenThereIsNoRoom) {

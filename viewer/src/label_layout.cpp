@@ -89,17 +89,72 @@ std::vector<PixelRect> hud_rects(const FrameDrawing& d, std::size_t view, double
   return out;
 }
 
+namespace {
+
+// Does the segment a-b pass through the inside of r? (Liang-Barsky clipping.)
+bool segment_crosses(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const PixelRect& r) {
+  double t0 = 0, t1 = 1;
+  const Eigen::Vector2d d = b - a;
+  const double p[4] = {-d.x(), d.x(), -d.y(), d.y()};
+  const double q[4] = {a.x() - r.x0, r.x1 - a.x(), a.y() - r.y0, r.y1 - a.y()};
+  for (int i = 0; i < 4; ++i) {
+    if (p[i] == 0) {
+      if (q[i] <= 0) return false;  // parallel to this edge and outside (or on) it
+      continue;
+    }
+    const double t = q[i] / p[i];
+    if (p[i] < 0) t0 = std::max(t0, t);
+    else t1 = std::min(t1, t);
+    if (t0 >= t1) return false;
+  }
+  return true;
+}
+
+Eigen::Vector2d clamp_to(const Eigen::Vector2d& p, const PixelRect& r) {
+  return {std::clamp(p.x(), r.x0, r.x1), std::clamp(p.y(), r.y0, r.y1)};
+}
+
+constexpr int kDirections = 8;  // above, below, right, left, then the four corners
+constexpr int kRings = 4;       // ring 0 touches the box; rings 1.. are moved out, with a leader
+constexpr double kMinLeaderPx = 4;  // a shorter line would only be noise beside its box
+
+}  // namespace
+
+Eigen::Vector3d unproject_from_view(const Camera& c, const Eigen::Vector2d& pixel, double depth_m, double width,
+                                    double height) {
+  const Eigen::Vector3d forward = (c.focal_point - c.position).normalized();
+  const Eigen::Vector3d right = forward.cross(c.view_up).normalized();
+  const Eigen::Vector3d up = right.cross(forward);
+  const double aspect = width / height;
+  const double nx = 2 * pixel.x() / width - 1, ny = 1 - 2 * pixel.y() / height;
+  double x, y;
+  if (c.orthographic) {
+    x = nx * c.parallel_scale_m * aspect;
+    y = ny * c.parallel_scale_m;
+  } else {
+    const double t = std::tan(0.5 * c.view_angle_deg * M_PI / 180.0);
+    x = nx * depth_m * t * aspect;
+    y = ny * depth_m * t;
+  }
+  return c.position + x * right + y * up + depth_m * forward;
+}
+
 LayoutStats LabelLayout::layout(FrameDrawing& d) {
   LayoutStats stats;
   std::vector<HudText> placed_text;
   for (std::size_t v = 0; v < d.views.size(); ++v) {
-    const View& view = d.views[v];
+    View& view = d.views[v];
+    view.leader_lines = Layer{};
+    view.leader_lines.kind = Layer::Kind::Lines;
+    view.leader_lines.size_px = 1.0f;
     const double vw = d.width * (view.viewport.x1 - view.viewport.x0);
     const double vh = d.height * (view.viewport.y1 - view.viewport.y0);
     if (vw < 1 || vh < 1) continue;
     // A margin at the edges: FreeType's glyphs may reach a pixel beyond the text's box.
     const PixelRect frame{kPadPx, kPadPx, vw - kPadPx, vh - kPadPx};
     std::vector<PixelRect> taken = hud_rects(d, v, vw, vh);
+    std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> leaders;  // pixels, for the labels after
+    const Eigen::Vector3d look = (view.camera.focal_point - view.camera.position).normalized();
 
     // Highest priority first; ties in the order the scene gave them.
     std::vector<std::size_t> order;
@@ -122,7 +177,9 @@ LayoutStats LabelLayout::layout(FrameDrawing& d) {
         around->x0 = std::min(around->x0, s->x()), around->x1 = std::max(around->x1, s->x());
         around->y0 = std::min(around->y0, s->y()), around->y1 = std::max(around->y1, s->y());
       };
+      Eigen::Vector3d centre = l.position;
       if (l.box) {
+        centre = {l.box->x, l.box->y, l.box->z};
         const double c = std::cos(l.box->yaw), s = std::sin(l.box->yaw);
         for (int k = 0; k < 8; ++k) {
           const double u = (k & 1 ? 0.5 : -0.5) * l.box->l, w = (k & 2 ? 0.5 : -0.5) * l.box->w;
@@ -137,23 +194,52 @@ LayoutStats LabelLayout::layout(FrameDrawing& d) {
       const auto [w, h] = text_extent_px(l.text, l.font_px);
       const PixelRect& r = *around;
       const double cx = 0.5 * (r.x0 + r.x1), cy = 0.5 * (r.y0 + r.y1);
-      // Above, below, right, left, then the four corners.
-      const std::array<Eigen::Vector2d, 8> at = {
+      // Ring 0: above, below, right, left, then the four corners; ring k: the same places
+      // moved out by k label sizes.
+      const std::array<Eigen::Vector2d, kDirections> at = {
           Eigen::Vector2d(cx - 0.5 * w, r.y0 - kGapPx - h), Eigen::Vector2d(cx - 0.5 * w, r.y1 + kGapPx),
           Eigen::Vector2d(r.x1 + kGapPx, cy - 0.5 * h),      Eigen::Vector2d(r.x0 - kGapPx - w, cy - 0.5 * h),
           Eigen::Vector2d(r.x1 + kGapPx, r.y0 - kGapPx - h), Eigen::Vector2d(r.x0 - kGapPx - w, r.y0 - kGapPx - h),
           Eigen::Vector2d(r.x1 + kGapPx, r.y1 + kGapPx),     Eigen::Vector2d(r.x0 - kGapPx - w, r.y1 + kGapPx)};
-      std::array<int, 8> tries;
+      const std::array<Eigen::Vector2d, kDirections> out = {
+          Eigen::Vector2d(0, -1), Eigen::Vector2d(0, 1), Eigen::Vector2d(1, 0),  Eigen::Vector2d(-1, 0),
+          Eigen::Vector2d(1, -1), Eigen::Vector2d(-1, -1), Eigen::Vector2d(1, 1), Eigen::Vector2d(-1, 1)};
+      std::array<int, kDirections * kRings> tries;
       std::iota(tries.begin(), tries.end(), 0);
       const auto memory = l.key >= 0 ? last_.find({v, l.key}) : last_.end();
-      if (memory != last_.end()) std::rotate(tries.begin(), tries.begin() + memory->second, tries.begin() + memory->second + 1);
+      if (memory != last_.end() && memory->second < static_cast<int>(tries.size()))
+        std::rotate(tries.begin(), tries.begin() + memory->second, tries.begin() + memory->second + 1);
       bool done = false;
       for (int k : tries) {
-        const PixelRect cand{at[k].x(), at[k].y(), at[k].x() + w, at[k].y() + h};
+        const int ring = k / kDirections, dir = k % kDirections;
+        const Eigen::Vector2d corner =
+            at[dir] + ring * Eigen::Vector2d(out[dir].x() * (0.5 * w + kGapPx), out[dir].y() * (h + kGapPx));
+        const PixelRect cand{corner.x(), corner.y(), corner.x() + w, corner.y() + h};
         if (!cand.inside(frame)) continue;
         if (std::any_of(taken.begin(), taken.end(), [&](const PixelRect& t) { return t.intersects(cand); })) continue;
+        if (std::any_of(leaders.begin(), leaders.end(),
+                        [&](const auto& s) { return segment_crosses(s.first, s.second, cand); }))
+          continue;
+        // Moved out: a leader from the label's nearest point to the box's outline, crossing
+        // no other text.
+        std::optional<std::pair<Eigen::Vector2d, Eigen::Vector2d>> leader;
+        if (ring > 0) {
+          const Eigen::Vector2d from = clamp_to({cx, cy}, cand), to = clamp_to(from, r);
+          if ((to - from).norm() >= kMinLeaderPx) {
+            if (std::any_of(taken.begin(), taken.end(), [&](const PixelRect& t) { return segment_crosses(from, to, t); }))
+              continue;
+            leader.emplace(from, to);
+          }
+        }
         taken.push_back(cand);
         if (l.key >= 0) last_[{v, l.key}] = k;
+        if (leader) {
+          leaders.push_back(*leader);
+          const double depth = std::max((centre - view.camera.position).dot(look), view.camera.near_m);
+          view.leader_lines.add_segment(unproject_from_view(view.camera, leader->first, depth, vw, vh),
+                                        unproject_from_view(view.camera, leader->second, depth, vw, vh), l.color);
+          ++stats.led;
+        }
         // Drawn as HUD text, top-left at the rectangle's corner inside the padding.
         HudText t;
         t.text = l.text;

@@ -148,6 +148,7 @@ void configure_camera(vtkCamera* cam, const Camera& c) {
 struct FrameSlot {
   std::vector<vtkSmartPointer<vtkRenderer>> renderers;
   std::vector<std::unique_ptr<LayerActor>> layers;
+  std::vector<std::unique_ptr<LayerActor>> leaders;  // per view, in that view's renderer only
   // Per view. Labels and HUD text have pools of their own: a text actor that changes role
   // (bold HUD line -> label) kept its old look in VTK 9.1.
   std::vector<std::vector<vtkSmartPointer<vtkTextActor>>> label_pool, hud_pool;
@@ -170,6 +171,7 @@ struct FrameSlot {
   void ensure_views(std::size_t n) {
     if (renderers.size() == n) return;
     renderers.clear();
+    leaders.clear();
     label_pool.assign(n, {});
     hud_pool.assign(n, {});
     for (std::size_t i = 0; i < n; ++i) {
@@ -177,6 +179,9 @@ struct FrameSlot {
       r->AutomaticLightCreationOff();
       r->SetUseFXAA(false);
       for (auto& l : layers) r->AddActor(l->actor);
+      leaders.push_back(std::make_unique<LayerActor>());
+      leaders.back()->actor->VisibilityOff();
+      r->AddActor(leaders.back()->actor);
       renderers.push_back(r);
     }
   }
@@ -238,6 +243,8 @@ struct FrameSlot {
                      area.y0 + ah * view.viewport.y1);
       r->SetBackground(d.background.r / 255.0, d.background.g / 255.0, d.background.b / 255.0);
       configure_camera(r->GetActiveCamera(), view.camera);
+      if (view.leader_lines.vertex_count() > 0) leaders[v]->set(view.leader_lines);
+      else leaders[v]->actor->VisibilityOff();
       std::size_t used = 0, used_hud = 0;
       const Eigen::Vector3d look = (view.camera.focal_point - view.camera.position).normalized();
       for (const Label& l : d.scene.labels) {
@@ -450,14 +457,18 @@ struct Renderer::Impl {
     std::vector<std::pair<vtkRenderer*, vtkScalarBarActor*>> bars;
     for (auto& f : frames) {
       if (!is_attached(*f)) continue;
-      for (auto& r : f->renderers) {
+      for (std::size_t v = 0; v < f->renderers.size(); ++v) {
+        vtkRenderer* r = f->renderers[v];
         auto overlay = vtkSmartPointer<detail::VectorOverlay>::New();
         const int* size = r->GetSize();
         vtkMatrix4x4* m = r->GetActiveCamera()->GetCompositeProjectionTransformMatrix(r->GetTiledAspectRatio(), -1, 1);
         const double* bgd = r->GetBackground();
         const Rgb bg{static_cast<std::uint8_t>(std::lround(bgd[0] * 255)), static_cast<std::uint8_t>(std::lround(bgd[1] * 255)),
                      static_cast<std::uint8_t>(std::lround(bgd[2] * 255))};
-        for (auto& l : f->layers) {
+        std::vector<LayerActor*> drawn;
+        for (auto& l : f->layers) drawn.push_back(l.get());
+        drawn.push_back(f->leaders[v].get());
+        for (LayerActor* l : drawn) {
           if (!l->actor->GetVisibility() || (l->kind == Layer::Kind::Points && !o.points_as_vectors)) continue;
           auto* p = l->actor->GetProperty();
           overlay->add_layer(l->kind, l->coords->GetPointer(0), l->colors->GetPointer(0),
@@ -486,6 +497,11 @@ struct Renderer::Impl {
       }
       for (auto& l : f->layers)
         if (l->actor->GetVisibility() && (l->kind != Layer::Kind::Points || o.points_as_vectors)) {
+          l->actor->VisibilityOff();
+          hidden.push_back(l->actor);
+        }
+      for (auto& l : f->leaders)
+        if (l->actor->GetVisibility()) {
           l->actor->VisibilityOff();
           hidden.push_back(l->actor);
         }

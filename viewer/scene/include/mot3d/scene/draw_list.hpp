@@ -74,6 +74,9 @@ struct View {
   Camera camera;
   Viewport viewport;
   bool bird_eye = true;
+  /// Drawn in this view only: the thin leader lines from labels that LabelLayout moved
+  /// away from their boxes back to the box (metres, scene frame, at the box's depth).
+  Layer leader_lines;
 };
 
 /// Overlay text in a view, position in [0, 1] of that view, (0, 0) at the top left.

@@ -1,8 +1,10 @@
 // Label layout: every scene label of a frame is placed in screen space, per view, so that no
 // two labels overlap and none covers the HUD, the legend, the colour bar or the edge of its
 // view. Plain C++ (the cameras are projected here, as VTK projects them), so the result is
-// tested without rendering. Placed labels become HudText in their view; labels with no
-// free place are dropped, lowest priority first, and counted.
+// tested without rendering. Placed labels become HudText in their view. A label with no
+// room beside its box is moved farther out along the same directions and tied to the box
+// by a thin leader line (View::leader_lines) that crosses no other text; labels with no
+// free place at all are dropped, lowest priority first, and counted.
 #pragma once
 
 #include "mot3d/scene/draw_list.hpp"
@@ -35,12 +37,18 @@ std::pair<double, double> text_extent_px(const std::string& text, int font_px, b
 std::optional<Eigen::Vector2d> project_to_view(const Camera& camera, const Eigen::Vector3d& p, double width,
                                                double height);
 
+/// The scene point at `depth_m` along the camera's direction of view that lands on `pixel`
+/// of a `width` x `height` view: the inverse of project_to_view at that depth.
+Eigen::Vector3d unproject_from_view(const Camera& camera, const Eigen::Vector2d& pixel, double depth_m, double width,
+                                    double height);
+
 /// The pixel rectangles a HUD text, or the colour bar, covers in its view: what the
 /// renderer draws there (renderer.cpp places HUD lines 1.25 font sizes apart).
 std::vector<PixelRect> hud_rects(const FrameDrawing& d, std::size_t view, double width, double height);
 
 struct LayoutStats {
   int placed = 0;
+  int led = 0;     ///< of the placed, those moved off their box, with a leader line
   int hidden = 0;  ///< labels with no free place in a view where they apply
 };
 
