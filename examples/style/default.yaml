@@ -21,7 +21,6 @@ points:
   max_range_m: 120
   tint_in_boxes: true   # points inside a drawn track take its colour
   tint_strength: 0.85
-  visible_only: true    # each view draws only the points it can show: the same picture, faster
 
 tracks:
   show: true

@@ -5,7 +5,6 @@
 #include "mot3d/viewer/renderer.hpp"
 
 #include "mot3d/media/temporary_file.hpp"
-#include "mot3d/scene/visible_points.hpp"
 
 #include "chart.hpp"
 #include "gl_context.hpp"
@@ -29,8 +28,6 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
-#include <vtkOpenGLPolyDataMapper.h>
-#include <vtkOpenGLVertexBufferObject.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRect.h>
@@ -78,11 +75,6 @@ struct LayerActor {
     mapper->SetScalarModeToUsePointData();
     mapper->ScalarVisibilityOn();
     mapper->StaticOn();  // the input is changed by hand, never by a pipeline
-    // Vertices as given, not shifted by their own bounds: the same point then lands on the
-    // same pixel at the same depth whatever else its layer holds (VisiblePoints relies on
-    // it; metres in float are exact enough for a picture).
-    if (auto* gl = vtkOpenGLPolyDataMapper::SafeDownCast(mapper))
-      gl->SetVBOShiftScaleMethod(vtkOpenGLVertexBufferObject::DISABLE_SHIFT_SCALE);
     actor->SetMapper(mapper);
     auto* p = actor->GetProperty();
     p->LightingOff();  // exact colours: no shading, so tests can check pixel values
@@ -157,14 +149,6 @@ struct FrameSlot {
   std::vector<vtkSmartPointer<vtkRenderer>> renderers;
   std::vector<std::unique_ptr<LayerActor>> layers;
   std::vector<std::unique_ptr<LayerActor>> leaders;  // per view, in that view's renderer only
-  // Per view, in that view's renderer only: the points of the cloud layers that it can show
-  // (VisiblePoints), with their selector's buffers kept from frame to frame.
-  struct ViewPoints {
-    std::vector<std::unique_ptr<LayerActor>> actors;
-    VisiblePoints select;
-    Layer selected;
-  };
-  std::vector<ViewPoints> view_points;
   // Per view. Labels and HUD text have pools of their own: a text actor that changes role
   // (bold HUD line -> label) kept its old look in VTK 9.1.
   std::vector<std::vector<vtkSmartPointer<vtkTextActor>>> label_pool, hud_pool;
@@ -188,8 +172,6 @@ struct FrameSlot {
     if (renderers.size() == n) return;
     renderers.clear();
     leaders.clear();
-    view_points.clear();
-    view_points.resize(n);
     label_pool.assign(n, {});
     hud_pool.assign(n, {});
     for (std::size_t i = 0; i < n; ++i) {
@@ -244,35 +226,13 @@ struct FrameSlot {
     renderers[cb->view]->AddActor2D(bar);
   }
 
-  static bool per_view(const Layer& l) {
-    return l.kind == Layer::Kind::Points && l.visible_only && l.opacity >= 1.0f && l.vertex_count() > 0;
-  }
-
-  /// Fills view `v`'s point actors with what it can show of the opaque point layers.
-  void set_view_points(const FrameDrawing& d, std::size_t v, int view_width, int view_height) {
-    ViewPoints& vp = view_points[v];
-    std::size_t used = 0;
-    for (const Layer& l : d.scene.layers) {
-      if (!per_view(l)) continue;
-      vp.select.select(l, d.views[v].camera, view_width, view_height, vp.selected);
-      if (vp.selected.vertex_count() == 0) continue;
-      if (vp.actors.size() <= used) {
-        vp.actors.push_back(std::make_unique<LayerActor>());
-        renderers[v]->AddActor(vp.actors.back()->actor);
-      }
-      vp.actors[used++]->set(vp.selected);
-    }
-    for (std::size_t i = used; i < vp.actors.size(); ++i) vp.actors[i]->actor->VisibilityOff();
-  }
-
-  /// Fills the actors from `d`, its views placed inside `area` of a window `width` x `height` pixels.
-  void set(const FrameDrawing& d, const Viewport& area, int width, int height) {
+  /// Fills the actors from `d`, its views placed inside `area` of a window `height` pixels high.
+  void set(const FrameDrawing& d, const Viewport& area, int height) {
     ensure_views(d.views.size());
     // Empty layers are skipped: VTK 9.1 crashes computing the bounds of a cell-less polydata.
-    // Opaque points marked visible_only go to each view's own actors instead (set_view_points).
     std::size_t used_layers = 0;
     for (const Layer& l : d.scene.layers)
-      if (l.vertex_count() > 0 && !per_view(l)) layer_actor(used_layers++).set(l);
+      if (l.vertex_count() > 0) layer_actor(used_layers++).set(l);
     for (std::size_t i = used_layers; i < layers.size(); ++i) layers[i]->actor->VisibilityOff();
 
     const double aw = area.x1 - area.x0, ah = area.y1 - area.y0;
@@ -283,11 +243,6 @@ struct FrameSlot {
                      area.y0 + ah * view.viewport.y1);
       r->SetBackground(d.background.r / 255.0, d.background.g / 255.0, d.background.b / 255.0);
       configure_camera(r->GetActiveCamera(), view.camera);
-      // The view's size in pixels as vtkViewport::GetSize rounds it.
-      const double* vp = r->GetViewport();
-      const int view_w = static_cast<int>(vp[2] * width + 0.5) - static_cast<int>(vp[0] * width + 0.5);
-      const int view_h = static_cast<int>(vp[3] * height + 0.5) - static_cast<int>(vp[1] * height + 0.5);
-      set_view_points(d, v, view_w, view_h);
       if (view.leader_lines.vertex_count() > 0) leaders[v]->set(view.leader_lines);
       else leaders[v]->actor->VisibilityOff();
       std::size_t used = 0, used_hud = 0;
@@ -427,7 +382,7 @@ struct Renderer::Impl {
     resize(d.width, d.height);
     gl->make_current(width, height);
     FrameSlot& slot = frame_slot(0);
-    slot.set(d, {0, 0, 1, 1}, width, height);
+    slot.set(d, {0, 0, 1, 1}, height);
     std::vector<vtkRenderer*> wanted;
     for (auto& r : slot.renderers) wanted.push_back(r);
     attach(wanted);
@@ -442,7 +397,7 @@ struct Renderer::Impl {
     page_renderer->SetBackground(page.background.r / 255.0, page.background.g / 255.0, page.background.b / 255.0);
     for (std::size_t i = 0; i < page.frames.size(); ++i) {
       FrameSlot& slot = frame_slot(i);
-      slot.set(page.frames[i].drawing, page.frames[i].area, width, height);
+      slot.set(page.frames[i].drawing, page.frames[i].area, height);
       for (auto& r : slot.renderers) wanted.push_back(r);
     }
     plots->GetScene()->ClearItems();
@@ -489,11 +444,6 @@ struct Renderer::Impl {
       if (is_attached(*f))
         for (auto& l : f->layers)
           if (l->actor->GetVisibility() && l->kind == Layer::Kind::Points) total_points += static_cast<std::size_t>(l->vertices);
-    for (auto& f : frames)
-      if (is_attached(*f))
-        for (auto& vp : f->view_points)
-          for (auto& l : vp.actors)
-            if (l->actor->GetVisibility()) total_points += static_cast<std::size_t>(l->vertices);
     const std::size_t budget = std::max<std::size_t>(1, o.point_budget);
     const std::size_t step = o.points_as_vectors && total_points > budget ? (total_points + budget - 1) / budget : 1;
 
@@ -517,7 +467,6 @@ struct Renderer::Impl {
                      static_cast<std::uint8_t>(std::lround(bgd[2] * 255))};
         std::vector<LayerActor*> drawn;
         for (auto& l : f->layers) drawn.push_back(l.get());
-        for (auto& l : f->view_points[v].actors) drawn.push_back(l.get());
         drawn.push_back(f->leaders[v].get());
         for (LayerActor* l : drawn) {
           if (!l->actor->GetVisibility() || (l->kind == Layer::Kind::Points && !o.points_as_vectors)) continue;
@@ -556,13 +505,6 @@ struct Renderer::Impl {
           l->actor->VisibilityOff();
           hidden.push_back(l->actor);
         }
-      if (o.points_as_vectors)
-        for (auto& vp : f->view_points)
-          for (auto& l : vp.actors)
-            if (l->actor->GetVisibility()) {
-              l->actor->VisibilityOff();
-              hidden.push_back(l->actor);
-            }
     }
 
     vtkNew<vtkOpenGLGL2PSExporter> ex;

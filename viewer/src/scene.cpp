@@ -102,7 +102,6 @@ void add_points(DrawList& out, const pointcloud::PointCloud& cloud, const std::v
                 const Style& style, double intensity_max) {
   const auto& ps = style.points;
   Layer layer = make_layer(Layer::Kind::Points, ps.size_px);
-  layer.visible_only = ps.visible_only;
   const std::size_t n = cloud.size();
   layer.xyz.resize(3 * n);
   layer.rgb.resize(3 * n);

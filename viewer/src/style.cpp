@@ -101,8 +101,7 @@ void read_style(const YAML::Node& root, const YamlReader& r, Style& s) {
       {"min_range_m", [&](auto& v, auto& k) { P.min_range_m = r.number(v, k, 0, 1e4); }},
       {"max_range_m", [&](auto& v, auto& k) { P.max_range_m = r.number(v, k, 0, 1e4); }},
       {"tint_in_boxes", [&](auto& v, auto& k) { P.tint_in_boxes = r.boolean(v, k); }},
-      {"tint_strength", [&](auto& v, auto& k) { P.tint_strength = r.number(v, k, 0, 1); }},
-      {"visible_only", [&](auto& v, auto& k) { P.visible_only = r.boolean(v, k); }}}); }},
+      {"tint_strength", [&](auto& v, auto& k) { P.tint_strength = r.number(v, k, 0, 1); }}}); }},
     {"tracks", [&](auto& n, auto& p) { r.section(n, p, {
       {"show", [&](auto& v, auto& k) { T.show = r.boolean(v, k); }},
       {"which", [&](auto& v, auto& k) { T.which = r.choice<TrackSelection>(v, k, {{"all", TrackSelection::All}, {"reported", TrackSelection::Reported}}); }},

@@ -22,8 +22,6 @@ struct Layer {
   Kind kind = Kind::Lines;
   float size_px = 1.0f;       ///< point size or line width, pixels
   float opacity = 1.0f;
-  /// Points: each view gets only those it can show (VisiblePoints; style points.visible_only).
-  bool visible_only = false;
   std::vector<float> xyz;     ///< 1, 2 or 3 vertices per primitive, metres
   std::vector<std::uint8_t> rgb;  ///< one colour per vertex
 

@@ -44,9 +44,6 @@ struct PointStyle {
   double max_range_m = 120;
   bool tint_in_boxes = true;    ///< points inside a shown track take its colour
   double tint_strength = 0.85;  ///< 0 = no tint, 1 = the track colour
-  /// Hand each view only the points it can show (the same picture, ~2x faster in a
-  /// software GL; VisiblePoints); false draws every point in every view.
-  bool visible_only = true;
 };
 
 struct TrackStyle {
