@@ -76,6 +76,43 @@ TEST(FrameSink, WritesNumberedFramesSyncAndAsync) {
   }
 }
 
+// One encoder for many images (a video's frames): every image gives the bytes a fresh
+// encoder gives, whatever came before it (a larger, a smaller and a different image).
+TEST(Png, ReusedEncoderGivesTheBytesOfAFreshOne) {
+  PngEncoder reused(1);
+  for (const Image& img : {pattern(64, 48, 1), pattern(7, 5, 2), pattern(64, 48, 3), pattern(1, 1, 4)})
+    EXPECT_EQ(reused.encode(img), encode_png(img, 1)) << img.width << "x" << img.height;
+}
+
+// A frame's buffer comes back for the next one once it is written, sync and async, and
+// the frames written from recycled buffers hold their own pixels.
+TEST(FrameSink, WrittenFramesLendTheirBuffersToTheNext) {
+  for (bool async : {false, true}) {
+    const std::string dir = test::temp_dir(async ? "sink_spare_async" : "sink_spare_sync");
+    {
+      FrameSink sink(dir, 1, nullptr, async);
+      EXPECT_TRUE(sink.spare().rgb.empty()) << "nothing written yet";
+      sink.push(0, pattern(32, 32, 0));
+      sink.finish();
+      for (int f = 1; f < 4; ++f) {
+        Image img = sink.spare();
+        EXPECT_GE(img.rgb.capacity(), 32u * 32 * 3) << "frame " << f << (async ? " async" : " sync");
+        const Image want = pattern(32, 32, f);
+        img.width = want.width, img.height = want.height;
+        img.rgb.assign(want.rgb.begin(), want.rgb.end());
+        sink.push(f, std::move(img));
+        sink.finish();
+      }
+    }
+    for (int f = 0; f < 4; ++f) {
+      const std::string rgb = test::decode_png_rgb(dir + "/" + frame_file_name(f, ".png"));
+      const Image want = pattern(32, 32, f);
+      EXPECT_TRUE(std::equal(rgb.begin(), rgb.end(), reinterpret_cast<const char*>(want.rgb.data()))) << f;
+    }
+    fs::remove_all(dir);
+  }
+}
+
 TEST(FrameSink, WorkerErrorsReachTheCaller) {
   const std::string dir = test::temp_dir("sink_err");
   std::ofstream(dir + "/file") << "x";

@@ -12,7 +12,7 @@ std::string frame_file_name(std::int64_t frame, const char* extension) {
 }
 
 FrameSink::FrameSink(std::string frames_dir, int png_level, VideoInput video, bool async, std::size_t max_queued)
-    : dir_(std::move(frames_dir)), level_(png_level), video_(std::move(video)),
+    : dir_(std::move(frames_dir)), png_(png_level), video_(std::move(video)),
       max_queued_(std::max<std::size_t>(1, max_queued)), async_(async) {
   if (async_) worker_ = std::thread([this] { run(); });
 }
@@ -33,8 +33,21 @@ FrameSink::~FrameSink() {
 }
 
 void FrameSink::encode(std::int64_t frame, const Image& image) {
-  if (!dir_.empty()) write_png(dir_ + "/" + frame_file_name(frame, ".png"), image, level_);
+  if (!dir_.empty()) png_.write(dir_ + "/" + frame_file_name(frame, ".png"), image);
   if (video_) video_(image);
+}
+
+Image FrameSink::spare() {
+  std::lock_guard<std::mutex> lk(m_);
+  if (spares_.empty()) return {};
+  Image image = std::move(spares_.back());
+  spares_.pop_back();
+  return image;
+}
+
+void FrameSink::keep_spare(Image image) {
+  std::lock_guard<std::mutex> lk(m_);
+  if (spares_.size() <= max_queued_) spares_.push_back(std::move(image));  // enough for every frame in flight
 }
 
 void FrameSink::push(std::int64_t frame, Image image) {
@@ -42,6 +55,7 @@ void FrameSink::push(std::int64_t frame, Image image) {
     const auto t0 = std::chrono::steady_clock::now();
     encode(frame, image);
     encode_ms_.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    keep_spare(std::move(image));
     return;
   }
   std::unique_lock<std::mutex> lk(m_);
@@ -88,6 +102,7 @@ void FrameSink::run() {
       busy_ = false;
       encode_ms_.push_back(ms);
       if (err && !error_) error_ = err;
+      if (!err && spares_.size() <= max_queued_) spares_.push_back(std::move(item.second));  // before finish() returns
     }
     cv_.notify_all();
   }

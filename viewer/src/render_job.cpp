@@ -110,7 +110,11 @@ class FrameDrawer {
     }
     if (in[0]->points) ++stats_.frames_with_points;
     for (FrameInput* f : in) f->points.reset();  // keep memory flat over long sequences
-    if (!frames_dir_.empty() || video_) sink_->push(in[0]->frame, renderer_.read_back());
+    if (!frames_dir_.empty() || video_) {
+      Image image = sink_->spare();
+      renderer_.read_back(image);
+      sink_->push(in[0]->frame, std::move(image));
+    }
     for (VectorFormat f : job_.vector_formats)  // after the read-back: exporting renders again
       renderer_.export_vector(
           job_.output_dir + "/" + (extension(f) + 1) + "/" + frame_file_name(in[0]->frame, extension(f)), f, vector_);

@@ -318,6 +318,7 @@ Page single_frame_page(const FrameDrawing& drawing) {
 struct Renderer::Impl {
   std::unique_ptr<detail::GlContext> gl;
   vtkNew<vtkGenericOpenGLRenderWindow> window;
+  vtkNew<vtkUnsignedCharArray> read_back_pixels;
   vtkNew<vtkRenderer> page_renderer;  // page background and page text, under the panels
   std::vector<vtkSmartPointer<vtkTextActor>> page_text;
   // All plots, placed on the page: one full-window context actor under the frame panels,
@@ -551,11 +552,10 @@ struct Renderer::Impl {
     return false;
   }
 
-  Image read_back() {
-    vtkNew<vtkUnsignedCharArray> px;
+  void read_back(Image& img) {
+    vtkUnsignedCharArray* px = read_back_pixels;  // kept: GetPixelData reuses it when the size fits
     if (!window->GetPixelData(0, 0, width - 1, height - 1, /*front=*/0, px, /*right=*/0))
       throw std::runtime_error("reading back the rendered pixels failed");
-    Image img;
     img.width = width;
     img.height = height;
     img.rgb.resize(static_cast<std::size_t>(width) * height * 3);
@@ -563,7 +563,6 @@ struct Renderer::Impl {
     const unsigned char* src = px->GetPointer(0);
     for (int y = 0; y < height; ++y)  // GL rows are bottom-up
       std::memcpy(img.rgb.data() + y * row, src + static_cast<std::size_t>(height - 1 - y) * row, row);
-    return img;
   }
 };
 
@@ -574,7 +573,12 @@ void Renderer::draw(const Page& page) { impl_->draw(page); }
 void Renderer::export_vector(const std::string& path, VectorFormat format, const VectorOptions& options) {
   impl_->export_vector(path, format, options);
 }
-Image Renderer::read_back() { return impl_->read_back(); }
+Image Renderer::read_back() {
+  Image img;
+  impl_->read_back(img);
+  return img;
+}
+void Renderer::read_back(Image& into) { impl_->read_back(into); }
 std::string Renderer::context_description() const { return impl_->gl->description(); }
 
 }  // namespace mot3d::viewer

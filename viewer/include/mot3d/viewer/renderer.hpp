@@ -47,6 +47,8 @@ class Renderer {
   void draw(const FrameDrawing& drawing);
   /// Pixels of the last draw(), top row first.
   Image read_back();
+  /// The same into `into`, reusing its buffer (a video's frames: no allocation per frame).
+  void read_back(Image& into);
   /// draw() then read_back().
   Image render(const FrameDrawing& drawing) {
     draw(drawing);

@@ -11,6 +11,25 @@
 
 namespace mot3d::viewer {
 
+/// PNG encoding that keeps its compressor and buffers from one image to the next: a video's
+/// frames then cost no allocation, zeroing or page faults (~2.7 MB each at 1280x720).
+class PngEncoder {
+ public:
+  /// `level` is libdeflate's 0..12 (0 = stored).
+  explicit PngEncoder(int level);
+  ~PngEncoder();
+  PngEncoder(const PngEncoder&) = delete;
+  PngEncoder& operator=(const PngEncoder&) = delete;
+  /// PNG bytes of an RGB image, valid until the next call.
+  const std::string& encode(const Image& image);
+  /// Writes a PNG atomically (temporary file, then rename).
+  void write(const std::string& path, const Image& image);
+
+ private:
+  struct Buffers;
+  std::unique_ptr<Buffers> b_;
+};
+
 /// PNG bytes of an RGB image. `level` is libdeflate's 0..12 (0 = stored).
 std::string encode_png(const Image& image, int level);
 /// Writes a PNG atomically (temporary file, then rename).

@@ -34,6 +34,9 @@ class FrameSink {
 
   /// Queues a frame; blocks while max_queued frames wait. Rethrows a worker error.
   void push(std::int64_t frame, Image image);
+  /// An image that a written frame left behind (empty at first): filling it and pushing it
+  /// back reuses its memory instead of allocating and zeroing a new frame each time.
+  Image spare();
   /// Waits until everything queued is written; rethrows the worker's first error.
   void finish();
   /// Milliseconds the worker spent on each frame (PNG + video write), in order.
@@ -42,14 +45,16 @@ class FrameSink {
  private:
   void run();
   void encode(std::int64_t frame, const Image& image);
+  void keep_spare(Image image);
 
   std::string dir_;
-  int level_;
+  PngEncoder png_;  // used by one thread at a time: the worker, or push() when synchronous
   VideoInput video_;
   std::size_t max_queued_;
   mutable std::mutex m_;
   std::condition_variable cv_;
   std::deque<std::pair<std::int64_t, Image>> queue_;
+  std::vector<Image> spares_;
   std::vector<double> encode_ms_;
   bool async_;
   bool done_ = false, busy_ = false;
