@@ -20,7 +20,7 @@ struct Size {
 };
 
 // Every text of the laid-out drawing, per view, against every other and the view's edge.
-void expect_no_overlap(const FrameDrawing& d, const std::string& what) {
+void expect_no_overlap(const FrameDrawing& d, const std::string& what, double min_gap_px = 0) {
   for (std::size_t v = 0; v < d.views.size(); ++v) {
     const double vw = d.width * (d.views[v].viewport.x1 - d.views[v].viewport.x0);
     const double vh = d.height * (d.views[v].viewport.y1 - d.views[v].viewport.y0);
@@ -28,8 +28,15 @@ void expect_no_overlap(const FrameDrawing& d, const std::string& what) {
     for (std::size_t i = 0; i < r.size(); ++i) {
       EXPECT_TRUE(r[i].inside({0, 0, vw, vh})) << what << " view " << v << ": text " << i << " [" << r[i].x0 << ", "
                                                << r[i].y0 << ", " << r[i].x1 << ", " << r[i].y1 << "] leaves the view";
-      for (std::size_t j = i + 1; j < r.size(); ++j)
+      for (std::size_t j = i + 1; j < r.size(); ++j) {
         EXPECT_FALSE(r[i].intersects(r[j])) << what << " view " << v << ": texts " << i << " and " << j << " overlap";
+        // On the same line, a word space at least: else "0.63" and "2 Car" read as "0.632 Car".
+        const bool same_line = r[i].y0 < r[j].y1 && r[j].y0 < r[i].y1;
+        const double gap = std::max(r[j].x0 - r[i].x1, r[i].x0 - r[j].x1);
+        if (same_line) {
+          EXPECT_GE(gap, min_gap_px) << what << " view " << v << ": texts " << i << " and " << j << " touch";
+        }
+      }
     }
   }
 }
@@ -53,11 +60,13 @@ TEST(LabelLayout, DenseFramesAtEverySizeHaveNoOverlap) {
       FrameDrawing d = build_frame(in, trails, in.ego, -1.65, style, s.width, s.height);
       if (s.dpi) d.hud.clear(), d.hidden_count_hud.reset(), d.color_bar.reset();  // a figure panel (figure.cpp)
       ASSERT_FALSE(d.scene.labels.empty());
+      int smallest_font = 1000;
+      for (const Label& l : d.scene.labels) smallest_font = std::min(smallest_font, l.font_px);
       const LayoutStats st = LabelLayout().layout(d);
       const std::string what = std::string(s.name) + "/" + name_in(view_mode_names(), mode);
       EXPECT_TRUE(d.scene.labels.empty()) << what << ": every label placed or dropped";
       EXPECT_GE(st.placed, 8) << what;
-      expect_no_overlap(d, what);
+      expect_no_overlap(d, what, 0.3 * smallest_font - 1e-9);
       if (st.hidden > 0 && !s.dpi) {
         EXPECT_NE(d.hud.front().text.find(std::to_string(st.hidden) + " label"), std::string::npos)
             << what << ": the HUD says how many are hidden: " << d.hud.front().text;

@@ -23,6 +23,9 @@ constexpr std::array<int, 95> kAdvance = {
 constexpr double kLineSpacing = 1.25;  // HUD lines are this many font sizes apart (renderer.cpp)
 constexpr double kPadPx = 2;           // around every label: the backdrop and FreeType's rounding
 constexpr double kGapPx = 3;           // between a label and its box
+// Between two texts on the same line, in font sizes: less, and "0.63" and "2 Car" beside it
+// read as "0.632 Car" (seen in a paper-size figure).
+constexpr double kWordGap = 0.3;
 
 }  // namespace
 
@@ -216,7 +219,9 @@ LayoutStats LabelLayout::layout(FrameDrawing& d) {
             at[dir] + ring * Eigen::Vector2d(out[dir].x() * (0.5 * w + kGapPx), out[dir].y() * (h + kGapPx));
         const PixelRect cand{corner.x(), corner.y(), corner.x() + w, corner.y() + h};
         if (!cand.inside(frame)) continue;
-        if (std::any_of(taken.begin(), taken.end(), [&](const PixelRect& t) { return t.intersects(cand); })) continue;
+        const double sep = kWordGap * l.font_px;
+        const PixelRect spaced{cand.x0 - sep, cand.y0, cand.x1 + sep, cand.y1};
+        if (std::any_of(taken.begin(), taken.end(), [&](const PixelRect& t) { return t.intersects(spaced); })) continue;
         if (std::any_of(leaders.begin(), leaders.end(),
                         [&](const auto& s) { return segment_crosses(s.first, s.second, cand); }))
           continue;
