@@ -1,0 +1,86 @@
+#include "mot3d/pipeline/crossval_track.hpp"
+
+#include "mot3d/io/config_yaml.hpp"
+#include "mot3d/io/dataset_layout.hpp"
+#include "mot3d/io/input_file.hpp"
+#include "mot3d/io/limits.hpp"
+#include "mot3d/io/sequence.hpp"
+#include "mot3d/pipeline/track_sequence.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <exception>
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <thread>
+
+namespace mot3d::pipeline {
+
+std::vector<std::pair<std::size_t, std::string>> run_crossval_items(const eval::CrossvalRun& run, const Shard& shard,
+                                                                    int jobs) {
+  namespace fs = std::filesystem;
+  const auto all = eval::crossval_items(run);
+  std::vector<std::size_t> owned;
+  for (std::size_t k = 0; k < all.size(); ++k)
+    if (shard.owns(k)) owned.push_back(k);
+  // Configurations and inputs first: a bad file fails before any tracking.
+  std::map<std::size_t, TrackerConfig> configs;
+  std::map<std::size_t, SequenceInput> inputs;
+  const std::vector<Category> classes{Category::Car, Category::Pedestrian, Category::Cyclist};
+  std::optional<io::DetectionSource> source;
+  for (std::size_t k : owned) {
+    const auto& spec = run.candidates[all[k].candidate];
+    if (spec.is_results()) continue;
+    if (!configs.count(all[k].candidate)) {
+      TrackerConfig cfg = io::apply_tracker_config_yaml(kitti_preset(), spec.config_yaml, spec.label);
+      validate(cfg);
+      configs.emplace(all[k].candidate, resolved_for_frame_rate(cfg, run.frame_rate));
+    }
+    const std::size_t s = all[k].sequence;
+    if (inputs.count(s)) continue;
+    if (!source) source.emplace(run.detections, classes);
+    const std::string& name = run.setup.sequences[s];
+    inputs.emplace(s, read_sequence_input(
+                          *source, name,
+                          run.calib.empty() ? "" : io::sequence_file_for(run.calib, name, io::SequenceFile::Text, "--calib"),
+                          run.poses.empty() ? "" : io::sequence_file_for(run.poses, name, io::SequenceFile::Text, "--poses"),
+                          run.frame_rate));
+  }
+  std::vector<std::pair<std::size_t, std::string>> out(owned.size());
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr error;
+  std::mutex mu;
+  auto worker = [&] {
+    for (std::size_t i = next++; i < owned.size(); i = next++) {
+      try {
+        const std::size_t k = owned[i];
+        const auto& spec = run.candidates[all[k].candidate];
+        const std::string file = io::sequence_file_name(run.setup.sequences[all[k].sequence], io::SequenceFile::Text);
+        std::string text;
+        if (spec.is_results()) {
+          const std::string path = (fs::path(spec.results_dir) / file).string();
+          if (fs::exists(path)) text = io::read_input_file(path, io::limits::kMaxTextFileBytes);
+        } else {
+          Tracker tracker(configs.at(all[k].candidate));
+          for (const auto& o : track_sequence(tracker, inputs.at(all[k].sequence)).results)
+            text += io::format_kitti_object(o) + "\n";
+        }
+        out[i] = {k, std::move(text)};
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mu);
+        if (!error) error = std::current_exception();
+        next = owned.size();
+      }
+    }
+  };
+  const int hw = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int threads = std::max(1, std::min<int>(jobs > 0 ? jobs : hw, static_cast<int>(owned.size())));
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+  return out;
+}
+
+}  // namespace mot3d::pipeline
