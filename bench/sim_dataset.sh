@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The simulator scenes as one KITTI-layout dataset, so tracker settings can be cross-validated on
-# them with `DATA=DIR bench/crossval.sh ...` exactly as on the KITTI train split.
+# them with `mot3d crossval --data DIR ...` exactly as on the KITTI train split.
 #
 # Usage: bench/sim_dataset.sh [-b BUILD_DIR] [-n SEEDS] DIR
 #   Every examples/scenarios/*.yaml is simulated (no point clouds) with SEEDS seeds (default 5:

@@ -117,7 +117,7 @@ eval::CrossvalRun build_run(const CrossvalArgs& a) {
   };
   eval::CrossvalSetup& s = run.setup;
   s.gt_dir = in_data(a.gt, "label_02", false);
-  run.detections = in_data(a.detections, "detection", false);
+  run.detections = in_data(a.detections, "detection", true);
   run.calib = in_data(a.calib, "calib", true);
   run.poses = in_data(a.poses, "poses", true);
   run.frame_rate = a.frame_rate;

@@ -121,7 +121,7 @@ Decision decide(const AveragedDifference& averaged, const std::vector<std::strin
   std::vector<std::string> below;
   for (std::size_t c = 0; c < cells.size(); ++c)
     if (cells[c].interval.upper < 0) below.push_back(cell_names[c]);
-  const std::string mean = io::format_text("mean difference over %d cells %+.2f [%+.2f, %+.2f]", averaged.cells,
+  const std::string mean = io::format_text("mean difference over %d cell%s %+.2f [%+.2f, %+.2f]", averaged.cells, averaged.cells == 1 ? "" : "s",
                                            averaged.mean_difference, averaged.interval.lower, averaged.interval.upper);
   if (averaged.cells == 0) {
     d.reason = "no cell has a fold";

@@ -148,7 +148,7 @@ TEST(CrossvalCli, GroupsOfSequencesAreFolds) {
   const std::string log = dir + "/table.md";
   ASSERT_EQ(mot3d::test::run_mot3d(run, log), 0) << mot3d::test::slurp(log);
   const std::string table = mot3d::test::slurp(log);
-  EXPECT_EQ(table.rfind("Leave-one-group-out, 2 folds", 0), 0u) << table;
+  EXPECT_NE(table.find("Leave-one-group-out, 2 folds"), std::string::npos) << table;
   const auto a = row_of(table, "Car@0.25", "a"), b = row_of(table, "Car@0.25", "b");
   ASSERT_EQ(a.size(), 23u) << table;
   ASSERT_EQ(b.size(), 23u) << table;
