@@ -1,6 +1,7 @@
 # Default preset for KITTI-style sequences without ego poses: the seed paper's own code's rules
-# (seed.yaml) with the detector's own 2D boxes in the results, the one change that won the
-# leave-one-sequence-out cross-validation (bench/RESULTS.md). Same as --preset kitti.
+# (seed.yaml) with the changes that won the leave-one-sequence-out cross-validation
+# (bench/RESULTS.md): the detector's own 2D boxes, the associated detection's 3D box, and the
+# seed's constant-velocity filter for Car and Cyclist. Same as --preset kitti.
 preset: kitti
 solver: greedy
 termination: seed
@@ -13,7 +14,7 @@ output:
   only_associated: true
   only_high: false
   image_box: detection
-  box: filter                     # 3D box written: filter | detection (the associated detection's)
+  box: detection                  # 3D box written: filter | detection (the associated detection's)
 ablation:
   reidentification: true
   local_stage: true
@@ -21,7 +22,7 @@ ablation:
   size_affinity: true
 classes:
   Car:
-    motion: seed_ctrv
+    motion: seed_cv
     size_form: sum
     size_update: recursive
     tracklet_affinity: mean_velocity
@@ -81,7 +82,7 @@ classes:
       process_speed: 0.066962913200000002
       measurement: [0.038552749999999997, 0.037711099999999997, 0.02482115, 2.0751833]
   Cyclist:
-    motion: seed_ctrv
+    motion: seed_cv
     size_form: sum
     size_update: recursive
     tracklet_affinity: mean_velocity

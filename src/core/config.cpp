@@ -115,13 +115,17 @@ TrackerConfig seed_preset() {
 }
 
 TrackerConfig kitti_preset() {
-  // The seed code's rules, with the one change that won the leave-one-sequence-out
-  // cross-validation (higher mean in every class, more folds won than lost; bench/RESULTS.md):
-  // the detector's own 2D boxes,
-  // which the evaluator's 25 px and DontCare rules read, instead of the seed code's doubly
-  // rectified projection.
+  // The seed code's rules with the changes that won the leave-one-sequence-out cross-validation
+  // (bench/RESULTS.md, bench/CANDIDATES.md): the detector's own 2D boxes, which the evaluator's
+  // 25 px and DontCare rules read, instead of the seed code's doubly rectified projection; and
+  // (admitted by the rule over the class x IoU cells) the seed's constant-velocity filter for Car
+  // and Cyclist with the associated detection's 3D box written: PointRCNN's boxes are better
+  // placed than the filter's, which lags and smooths (Car at IoU 0.7 +14 points).
   TrackerConfig t = seed_preset();
   t.output.image_box = ImageBoxSource::Detection;
+  t.output.box = ReportedBox::Detection;
+  t.of(Category::Car).motion = MotionModelKind::SeedCv;
+  t.of(Category::Cyclist).motion = MotionModelKind::SeedCv;
   return t;
 }
 

@@ -242,14 +242,15 @@ TEST(CrossvalCli, BadArgumentsAreRefusedByName) {
 
 // The KITTI train split, IoU 0.25: every number that bench/crossval.sh gave (bench/RESULTS.md
 // before `mot3d crossval`) except the bootstrap intervals, which came from awk's generator.
+// `kitti` is the preset as it was then: `seed` with the detector's 2D boxes.
 TEST(CrossvalCli, ReproducesTheBashProtocolOnKittiTrain) {
   MOT3D_REQUIRE_SHARED("data/kitti/detection");
   MOT3D_REQUIRE_SHARED("reference/kitti_train/tracks/ab3dmot");
   const std::string dir = mot3d::test::temp_dir("crossval_cli_kitti");
   const std::string log = dir + "/log";
   ASSERT_EQ(mot3d::test::run_mot3d("crossval --data '" + mot3d::test::shared_path("data/kitti") +
-                                       "' --cells Car@0.25,Pedestrian@0.25,Cyclist@0.25 --candidate kitti=preset:kitti "
-                                       "--candidate seed=preset:seed --candidate ground=preset:ground --candidate 'ab3dmot=@" +
+                                       "' --cells Car@0.25,Pedestrian@0.25,Cyclist@0.25 --candidate "
+                                       "'kitti=preset:seed;output.image_box=detection' --candidate seed=preset:seed --candidate ground=preset:ground --candidate 'ab3dmot=@" +
                                        mot3d::test::shared_path("reference/kitti_train/tracks/ab3dmot") + "' --output '" +
                                        dir + "/r.json' --quiet",
                                    log),

@@ -2,12 +2,13 @@
 // KITTI train split: per class, sAMOTA and MOTA within 0.5 points of its `twc` rows in
 // ../shared/reference/kitti_train/metrics.json, and its output boxes reproduced (same frame,
 // 3D IoU >= 0.9, one to one) with the same identities. And the default `kitti` preset against
-// `seed` sequence by sequence (leave-one-sequence-out: nothing is fitted, every sequence is a
-// fold). Skipped without ../shared.
+// `seed` through the cross-validation rule (leave one sequence out, every class x IoU cell).
+// Skipped without ../shared.
 #include "shared_data.hpp"
 
 #include "mot3d/config.hpp"
 #include "mot3d/eval.hpp"
+#include "mot3d/eval/crossval.hpp"
 #include "mot3d/eval/iou.hpp"
 #include "mot3d/io/kitti.hpp"
 #include "mot3d/pipeline/track_sequence.hpp"
@@ -138,48 +139,36 @@ INSTANTIATE_TEST_SUITE_P(KittiTrain, SeedPreset,
                          ::testing::Values(Category::Car, Category::Pedestrian, Category::Cyclist),
                          [](const auto& info) { return std::string(to_string(info.param)); });
 
-// Held-out sAMOTA of each sequence that has counted GT of the class (bench/crossval.sh's folds).
-std::map<std::string, double> fold_samota(const ClassRun& run, Category c) {
-  std::map<std::string, double> out;
-  eval::EvalOptions o;
-  o.category = c;
-  o.iou_threshold = 0.25;
-  o.compute_hota = false;
-  for (const auto& s : run.data) {
-    const eval::ClassResult r = eval::evaluate_class({s}, o);
-    if (r.best.gt_counted > 0) out[s.name] = r.samota;
-  }
-  return out;
-}
-
-class DefaultPreset : public ::testing::TestWithParam<Category> {};
-
-// The rule a setting must pass to enter the default (docs/tracker.md): a higher mean over the
-// folds, and more folds won than lost (folds where both are equal decide nothing). Both presets
-// are tracked here, so the test follows the code.
-TEST_P(DefaultPreset, BeatsSeedAcrossHeldOutSequences) {
+// The default `kitti` against `seed` through the cross-validation rule (docs/tracker.md): over
+// the class x IoU cells, leave one sequence out, the paired sAMOTA difference averaged over the
+// cells is positive with its 95 % interval above 0, and no cell's interval lies below 0. Both
+// presets are tracked here, so the test follows the code.
+TEST(KittiTrain, DefaultPresetIsAdmittedAgainstSeed) {
   MOT3D_REQUIRE_SHARED(std::string(kRef) + "/tracks/twc_Car");
   MOT3D_REQUIRE_SHARED("data/kitti/detection");
-  const Category c = GetParam();
-  const auto ours = fold_samota(run_class(c, kitti_preset()), c);
-  const auto seed = fold_samota(run_class(c, seed_preset()), c);
-  ASSERT_EQ(ours.size(), seed.size());
-  ASSERT_GE(ours.size(), 5u);
-  double sum_ours = 0, sum_seed = 0;
-  int wins = 0, losses = 0;
-  for (const auto& [name, v] : ours) {
-    const double b = seed.at(name);
-    sum_ours += v;
-    sum_seed += b;
-    if (v > b + 1e-9) ++wins;
-    if (v < b - 1e-9) ++losses;
+  eval::CrossvalSetup setup;
+  setup.gt_dir = test::shared_path("data/kitti/label_02");
+  for (const auto& e : eval::read_seqmap(test::shared_path(std::string(kRef) + "/seqmap.train")))
+    setup.sequences.push_back(e.name);
+  setup.folds = eval::leave_one_sequence_out(setup.sequences);
+  setup.cells = eval::box_quality_cells();
+  std::vector<eval::CandidateResults> candidates{{"seed", {}}, {"kitti", {}}};
+  const TrackerConfig configs[] = {seed_preset(), kitti_preset()};
+  for (std::size_t k = 0; k < 2; ++k) {
+    candidates[k].per_sequence.resize(setup.sequences.size());
+    for (Category c : {Category::Car, Category::Pedestrian, Category::Cyclist}) {
+      const ClassRun run = run_class(c, configs[k]);
+      for (std::size_t s = 0; s < setup.sequences.size(); ++s) {
+        auto& out = candidates[k].per_sequence[s];
+        out.insert(out.end(), run.data[s].results.begin(), run.data[s].results.end());
+        std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.frame < b.frame; });
+      }
+    }
   }
-  EXPECT_GT(sum_ours, sum_seed) << "mean sAMOTA " << sum_ours / ours.size() << " vs seed " << sum_seed / seed.size();
-  EXPECT_GT(wins, losses) << wins << " folds won, " << losses << " lost of " << ours.size();
+  const auto report = eval::score_crossval(setup, eval::load_crossval_ground_truth(setup), candidates, 2);
+  const eval::CandidateReport& kitti = report.candidates[1];
+  EXPECT_TRUE(kitti.decision.admitted) << kitti.decision.reason;
+  EXPECT_EQ(report.candidates[0].cells[0].folds.size(), 9u);  // Car folds
 }
-
-INSTANTIATE_TEST_SUITE_P(KittiTrain, DefaultPreset,
-                         ::testing::Values(Category::Car, Category::Pedestrian, Category::Cyclist),
-                         [](const auto& info) { return std::string(to_string(info.param)); });
 
 }  // namespace
