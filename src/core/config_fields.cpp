@@ -72,7 +72,8 @@ const std::vector<ConfigField>& all_fields() {
        "2D box written: the detection's (coasting: the 3D box projected, clipped) or always the projection (seed code)",
        MOT3D_GLOBAL_CHOICE(output.image_box, image_box_names)},
       {"output.box", G, kNone, "",
-       "3D box written: the filter's, or the associated detection's (coasting: the filter's)",
+       "3D box written: the filter's, the associated detection's, or the two blended by the tracklet's confidence "
+       "(the filter's weight; coasting: the filter's)",
        MOT3D_GLOBAL_CHOICE(output.box, reported_box_names)},
       {"output.score", FieldScope::EveryClass, kNone, "", "sets `classes.CLASS.score` of every class",
        MOT3D_CLASS_CHOICE(score, score_names)},

@@ -69,7 +69,8 @@ const NameTable<ImageBoxSource>& image_box_names() {
 }
 
 const NameTable<ReportedBox>& reported_box_names() {
-  static const NameTable<ReportedBox> t{{"filter", ReportedBox::Filter}, {"detection", ReportedBox::Detection}};
+  static const NameTable<ReportedBox> t{{"filter", ReportedBox::Filter}, {"detection", ReportedBox::Detection},
+                                        {"blend", ReportedBox::Blend}};
   return t;
 }
 

@@ -1,6 +1,7 @@
 #include "mot3d/pipeline/nuscenes_track.hpp"
 
 #include "mot3d/io/nuscenes_frames.hpp"
+#include "mot3d/pipeline/track_sequence.hpp"
 #include "mot3d/tracker.hpp"
 
 #include <cmath>
@@ -81,9 +82,8 @@ ns::Submission track_nuscenes(const ns::Database& db, const ns::Submission& dets
         for (const TrackReport& t : r.tracks) {
           if (!t.reported) continue;
           ns::SubmissionBox b;
-          const bool use_det = config.output.box == ReportedBox::Detection && t.detection_index >= 0;
-          ns::from_box3d(use_det ? frame[static_cast<std::size_t>(t.detection_index)].box : t.box, b.translation, b.size,
-                         b.rotation);
+          const Detection* det = t.detection_index >= 0 ? &frame[static_cast<std::size_t>(t.detection_index)] : nullptr;
+          ns::from_box3d(written_box(t, det, config.output.box), b.translation, b.size, b.rotation);
           b.velocity = {(t.predicted_xy.x() - t.box.x) / config.predict_dt,
                         (t.predicted_xy.y() - t.box.y) / config.predict_dt};
           b.name = cls;

@@ -1,5 +1,6 @@
 #include "mot3d/pipeline/track_sequence.hpp"
 
+#include "mot3d/angles.hpp"
 #include "mot3d/io/errors.hpp"
 
 #include <algorithm>
@@ -28,10 +29,38 @@ void validate_sequence_input(const SequenceInput& in) {
   }
 }
 
+namespace {
+
+// The filter's box weighted by the tracklet's confidence, the detection's by the rest; the
+// detection's heading is taken modulo pi (a box and its reverse are the same box), nearest the
+// filter's.
+Box3D blended_box(const Box3D& filter, const Box3D& det, double confidence) {
+  const double w = std::clamp(confidence, 0.0, 1.0), v = 1 - w;
+  Box3D b;
+  b.x = w * filter.x + v * det.x;
+  b.y = w * filter.y + v * det.y;
+  b.z = w * filter.z + v * det.z;
+  b.l = w * filter.l + v * det.l;
+  b.w = w * filter.w + v * det.w;
+  b.h = w * filter.h + v * det.h;
+  double d = wrap_angle(det.yaw - filter.yaw);
+  if (d > kPi / 2) d -= kPi;
+  else if (d < -kPi / 2) d += kPi;
+  b.yaw = wrap_angle(filter.yaw + v * d);
+  return b;
+}
+
+}  // namespace
+
+Box3D written_box(const TrackReport& t, const Detection* det, ReportedBox which) {
+  if (!det || which == ReportedBox::Filter) return t.box;
+  if (which == ReportedBox::Detection) return det->box;
+  return blended_box(t.box, det->box, t.confidence);
+}
+
 void append_kitti_results(int frame, const FrameResult& r, const std::vector<Detection>& dets,
                           const OutputPolicy& policy, const io::KittiCalib* calib,
                           std::vector<io::KittiObject>& out) {
-  const bool detection_box = policy.box == ReportedBox::Detection;
   for (const TrackReport& t : r.tracks) {
     if (!t.reported) continue;
     const Detection* det = t.detection_index >= 0 ? &dets.at(static_cast<std::size_t>(t.detection_index)) : nullptr;
@@ -39,7 +68,7 @@ void append_kitti_results(int frame, const FrameResult& r, const std::vector<Det
     o.frame = frame;
     o.track_id = static_cast<int>(t.id);
     o.type = to_string(t.category);
-    o.box = io::ground_to_camera(detection_box && det ? det->box : t.box);
+    o.box = io::ground_to_camera(written_box(t, det, policy.box));
     o.alpha = io::observation_angle(o.box);
     if (policy.image_box == ImageBoxSource::Projection) {
       if (calib)

@@ -138,6 +138,10 @@ enum class ImageBoxSource {
 enum class ReportedBox {
   Filter,     ///< the filter's estimate (position, yaw) with the tracklet's size window
   Detection,  ///< the box of the detection associated this frame; coasting: the filter's
+  /// The filter's and the associated detection's boxes blended: the filter weighted by the
+  /// tracklet's confidence c, the detection by 1 - c (yaw across the nearer of the detection's
+  /// two headings); coasting: the filter's.
+  Blend,
 };
 
 /// Which tracklets are reported in a FrameResult / written to result files.

@@ -39,6 +39,10 @@ void validate_sequence_input(const SequenceInput& in);
 SequenceInput read_sequence_input(const io::DetectionSource& source, const std::string& name,
                                   const std::string& calib_file, const std::string& poses_file, double frame_rate);
 
+/// The 3D box written for tracklet `t` (output.box): the filter's, the associated detection's
+/// (`det`, null when coasting: then the filter's) or the two blended by the confidence.
+Box3D written_box(const TrackReport& t, const Detection* det, ReportedBox which);
+
 /// The result lines `mot3d track` writes for one frame: every reported track of `r`, in
 /// the KITTI camera frame, with the 3D box and 2D box `policy` asks for (`dets` are the
 /// frame's detections as given to Tracker::step; `calib` may be null). Appended to `out`.
