@@ -1,46 +1,18 @@
 // Scoring of a cross-validation: every (candidate, cell, fold side) evaluation, run in parallel,
 // then the summaries, paired comparisons, decisions and the `selected` rows.
 #include "mot3d/eval/crossval.hpp"
+#include "mot3d/parallel.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
 #include <functional>
-#include <mutex>
 #include <stdexcept>
-#include <thread>
 
 namespace mot3d::eval {
 
 namespace {
 
 double percent_or_zero(double v) { return std::isfinite(v) ? v * 100 : 0.0; }
-
-// Runs tasks[0..n) on `jobs` threads; the first exception is rethrown.
-void run_parallel(std::size_t n, int jobs, const std::function<void(std::size_t)>& task) {
-  std::atomic<std::size_t> next{0};
-  std::exception_ptr error;
-  std::mutex mu;
-  auto worker = [&] {
-    for (std::size_t i = next++; i < n; i = next++) {
-      try {
-        task(i);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mu);
-        if (!error) error = std::current_exception();
-        next = n;
-      }
-    }
-  };
-  const int hw = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  const int threads = std::max(1, std::min<int>(jobs > 0 ? jobs : hw, static_cast<int>(n)));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
-}
 
 // The sides of a fold that are evaluated: the held-out fold, the other folds, all sequences.
 enum class Side { Held, Train, Pooled };
@@ -165,7 +137,7 @@ CrossvalReport score_crossval(const CrossvalSetup& setup, const std::vector<Sequ
   auto slot = [&](std::size_t c, std::size_t cell, std::size_t j) -> FoldScore& {
     return scores[(c * nc + cell) * per_cell + j];
   };
-  run_parallel(scores.size(), jobs, [&](std::size_t t) {
+  parallel_for(scores.size(), jobs, [&](std::size_t t) {
     const std::size_t j = t % per_cell, cell = (t / per_cell) % nc, c = t / per_cell / nc;
     const Side side = j == 0 ? Side::Pooled : j <= nf ? Side::Held : Side::Train;
     const std::size_t k = j == 0 ? 0 : j <= nf ? j - 1 : j - 1 - nf;
@@ -240,7 +212,7 @@ CrossvalReport score_crossval(const CrossvalSetup& setup, const std::vector<Sequ
   for (std::size_t k = 0; k < nf; ++k)
     for (std::size_t s : scorer.sequences_of(Side::Held, k)) fold_of_sequence[s] = k;
   std::vector<FoldScore> pooled(nc);
-  run_parallel(nc, jobs, [&](std::size_t cell) {
+  parallel_for(nc, jobs, [&](std::size_t cell) {
     pooled[cell] = scorer.evaluate(scorer.sequences_of(Side::Pooled, 0), setup.cells[cell], first_of_class[cell] == cell,
                                    [&](std::size_t s) -> const std::vector<io::KittiObject>& {
                                      return candidates[pick[cell][fold_of_sequence[s]]].per_sequence[s];

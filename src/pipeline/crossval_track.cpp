@@ -5,15 +5,11 @@
 #include "mot3d/io/input_file.hpp"
 #include "mot3d/io/limits.hpp"
 #include "mot3d/io/sequence.hpp"
+#include "mot3d/parallel.hpp"
 #include "mot3d/pipeline/track_sequence.hpp"
 
-#include <algorithm>
-#include <atomic>
-#include <exception>
 #include <filesystem>
 #include <map>
-#include <mutex>
-#include <thread>
 
 namespace mot3d::pipeline {
 
@@ -48,38 +44,21 @@ std::vector<std::pair<std::size_t, std::string>> run_crossval_items(const eval::
                           run.frame_rate));
   }
   std::vector<std::pair<std::size_t, std::string>> out(owned.size());
-  std::atomic<std::size_t> next{0};
-  std::exception_ptr error;
-  std::mutex mu;
-  auto worker = [&] {
-    for (std::size_t i = next++; i < owned.size(); i = next++) {
-      try {
-        const std::size_t k = owned[i];
-        const auto& spec = run.candidates[all[k].candidate];
-        const std::string file = io::sequence_file_name(run.setup.sequences[all[k].sequence], io::SequenceFile::Text);
-        std::string text;
-        if (spec.is_results()) {
-          const std::string path = (fs::path(spec.results_dir) / file).string();
-          if (fs::exists(path)) text = io::read_input_file(path, io::limits::kMaxTextFileBytes);
-        } else {
-          Tracker tracker(configs.at(all[k].candidate));
-          for (const auto& o : track_sequence(tracker, inputs.at(all[k].sequence)).results)
-            text += io::format_kitti_object(o) + "\n";
-        }
-        out[i] = {k, std::move(text)};
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mu);
-        if (!error) error = std::current_exception();
-        next = owned.size();
-      }
+  parallel_for(owned.size(), jobs, [&](std::size_t i) {
+    const std::size_t k = owned[i];
+    const auto& spec = run.candidates[all[k].candidate];
+    const std::string file = io::sequence_file_name(run.setup.sequences[all[k].sequence], io::SequenceFile::Text);
+    std::string text;
+    if (spec.is_results()) {
+      const std::string path = (fs::path(spec.results_dir) / file).string();
+      if (fs::exists(path)) text = io::read_input_file(path, io::limits::kMaxTextFileBytes);
+    } else {
+      Tracker tracker(configs.at(all[k].candidate));
+      for (const auto& o : track_sequence(tracker, inputs.at(all[k].sequence)).results)
+        text += io::format_kitti_object(o) + "\n";
     }
-  };
-  const int hw = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  const int threads = std::max(1, std::min<int>(jobs > 0 ? jobs : hw, static_cast<int>(owned.size())));
-  std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
+    out[i] = {k, std::move(text)};
+  });
   return out;
 }
 
