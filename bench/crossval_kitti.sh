@@ -40,5 +40,8 @@ args=(
   --candidate "size_window_mean=$k;classes.all.size_update=window_mean"
   --candidate "coasting=$k;output.only_associated=false"
   --candidate "newborn=$k;output.skip_newborn=false"
+  --candidate "ped_giou_0.25=$k;classes.Pedestrian.position_affinity=giou;classes.Pedestrian.position_giou_scale=0.25"
+  --candidate "ped_giou_0.5=$k;classes.Pedestrian.position_affinity=giou;classes.Pedestrian.position_giou_scale=0.5"
+  --candidate "ped_giou_weight=$k;classes.Pedestrian.giou_weight=0.25"
 )
 "$bin" crossval --data "$shared/data/kitti" "${args[@]}" --jobs "${JOBS:-2}" ${report:+--output "$report"}
