@@ -278,7 +278,8 @@ TEST(ConfigYaml, RulesCheckedAfterReadingNameTheLineOfTheField) {
   EXPECT_EQ(p.of(Category::Pedestrian).position_affinity, PositionAffinity::Giou);
   EXPECT_DOUBLE_EQ(p.of(Category::Car).position_giou_scale, 13.0);
   EXPECT_EQ(kitti_preset().of(Category::Car).position_affinity, PositionAffinity::Mahalanobis);
-  EXPECT_EQ(kitti_preset().output.box, ReportedBox::Filter);
+  EXPECT_EQ(seed_preset().output.box, ReportedBox::Filter);
+  EXPECT_EQ(kitti_preset().output.box, ReportedBox::Detection);
   EXPECT_NE(expect_parse_error([] { apply_tracker_config_yaml(kitti_preset(), "output:\n  box: lidar\n", "x.yaml"); })
                 .find("x.yaml:2: key 'output.box'"),
             std::string::npos);
