@@ -43,5 +43,7 @@ args=(
   --candidate "ped_giou_0.25=$k;classes.Pedestrian.position_affinity=giou;classes.Pedestrian.position_giou_scale=0.25"
   --candidate "ped_giou_0.5=$k;classes.Pedestrian.position_affinity=giou;classes.Pedestrian.position_giou_scale=0.5"
   --candidate "ped_giou_weight=$k;classes.Pedestrian.giou_weight=0.25"
+  --candidate "car_r_half=$k;classes.Car.step.measurement=[0.04450186,0.04706002,0.01632735,0.50267848]"
+  --candidate "car_r_double=$k;classes.Car.step.measurement=[0.17800744,0.1882401,0.06530938,2.01071392]"
 )
 "$bin" crossval --data "$shared/data/kitti" "${args[@]}" --jobs "${JOBS:-2}" ${report:+--output "$report"}
