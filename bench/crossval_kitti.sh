@@ -11,7 +11,7 @@ shared=${MOT3D_SHARED:-$root/../shared}
 report=${2:-}
 [ -x "$bin" ] || { echo "crossval_kitti: $bin not found (build the mot3d target)" >&2; exit 1; }
 [ -d "$shared/data/kitti/detection" ] || { echo "skipped: no KITTI data under $shared"; exit 0; }
-before='preset:seed;output.image_box=detection'  # `kitti` before issue 27's round
+before='preset:seed;output.image_box=detection'  # `kitti` before it took the detection's box and the CV filter
 k=preset:kitti
 args=(
   --candidate kitti=$k
