@@ -2,17 +2,23 @@
 # The simulator scenes as one KITTI-layout dataset, so tracker settings can be cross-validated on
 # them with `DATA=DIR bench/crossval.sh ...` exactly as on the KITTI train split.
 #
-# Usage: bench/sim_dataset.sh [-b BUILD_DIR] [-n SEEDS] DIR
+# Usage: bench/sim_dataset.sh [-b BUILD_DIR] [-n SEEDS] [-c] [-t SECONDS] DIR
 #   Every examples/scenarios/*.yaml is simulated (no point clouds) with SEEDS seeds (default 5:
 #   the scenario's own seed and the next ones), each run one sequence: scene k (sorted by name),
 #   seed j -> sequence k*SEEDS + j (four digits). DIR gets label_02/, detection/sim_<Class>/,
 #   calib/, poses/ and scenes.txt (sequence, scenario, seed). DIR must not exist.
+#   -c also writes the point clouds (velodyne/SSSS/NNNNNN.bin); -t cuts every scenario to its
+#   first SECONDS (short datasets for tests).
 set -euo pipefail
 build=build
 seeds=5
-while getopts "b:n:" opt; do case $opt in b) build=$OPTARG ;; n) seeds=$OPTARG ;; *) exit 1 ;; esac; done
+clouds=--no-clouds
+seconds=
+while getopts "b:n:ct:" opt; do
+  case $opt in b) build=$OPTARG ;; n) seeds=$OPTARG ;; c) clouds= ;; t) seconds=$OPTARG ;; *) exit 1 ;; esac
+done
 shift $((OPTIND - 1))
-[ $# -eq 1 ] || { sed -n '2,9p' "$0" >&2; exit 1; }
+[ $# -eq 1 ] || { sed -n '2,11p' "$0" >&2; exit 1; }
 root=$(cd "$(dirname "$0")/.." && pwd)
 bin="$root/$build/mot3d"
 out=$1
@@ -24,13 +30,20 @@ mkdir -p "$work/ds"/{label_02,calib,poses,detection/sim_Car,detection/sim_Pedest
 k=0
 for scene in "$root"/examples/scenarios/*.yaml; do
   base=$(awk '$1 == "seed:" {print $2; exit}' "$scene")
+  if [ -n "$seconds" ]; then
+    sed "s/^duration_s:.*/duration_s: $seconds/" "$scene" > "$work/scene.yaml"
+    scene_file=$work/scene.yaml
+  else
+    scene_file=$scene
+  fi
   for j in $(seq 0 $((seeds - 1))); do
     seq=$(printf '%04d' $((k * seeds + j)))
     seed=$((base + j))
-    "$bin" simulate --scenario "$scene" --seed "$seed" --sequence "$seq" --no-clouds --quiet --output "$work/$seq"
+    "$bin" simulate --scenario "$scene_file" --seed "$seed" --sequence "$seq" $clouds --quiet --output "$work/$seq"
     for d in label_02 calib poses detection/sim_Car detection/sim_Pedestrian detection/sim_Cyclist; do
       cp "$work/$seq/$d/$seq.txt" "$work/ds/$d/"
     done
+    if [ -z "$clouds" ]; then mkdir -p "$work/ds/velodyne" && mv "$work/$seq/velodyne/$seq" "$work/ds/velodyne/"; fi
     printf '%s %s %s\n' "$seq" "$(basename "$scene" .yaml)" "$seed" >> "$work/ds/scenes.txt"
   done
   k=$((k + 1))

@@ -2,7 +2,7 @@
 # OSMesa or PCL: the sub-commands that read clouds or draw live in the plugin
 # libmot3d_visual.so, loaded with dlopen only when one of them runs (visual_commands.hpp).
 add_executable(mot3d main.cpp visual_loader.cpp track_command.cpp eval_command.cpp simulate_command.cpp
-               inspect_command.cpp compare_command.cpp)
+               inspect_command.cpp compare_command.cpp merge_command.cpp)
 target_include_directories(mot3d PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mot3d PRIVATE mot3d_pipeline CLI11::CLI11 nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS}
                       mot3d_warnings)

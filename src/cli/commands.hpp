@@ -10,6 +10,7 @@ void add_eval_command(CLI::App& app);
 void add_simulate_command(CLI::App& app);
 void add_inspect_command(CLI::App& app);
 void add_compare_command(CLI::App& app);
+void add_merge_command(CLI::App& app);
 // In the visual plugin only (visual_commands.hpp).
 void add_render_command(CLI::App& app);
 void add_demo_command(CLI::App& app);

@@ -1,25 +1,67 @@
 // `mot3d detect`: options -> mot3d::lidar::detect_sequence. Nothing else here.
+#include "arguments.hpp"
 #include "commands.hpp"
 #include "detect_options.hpp"
 #include "progress.hpp"
+#include "shard_part.hpp"
 
 #include "mot3d/io/sequence.hpp"
 #include "mot3d/lidar/run.hpp"
 
 #include <algorithm>
+#include <array>
+#include <filesystem>
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 namespace mot3d::cli {
 
 namespace {
 
 struct DetectOptions {
-  std::string points, output, calib, sequence, config, preset = "hdl64";
+  std::string points, output, calib, sequence, config, preset = "hdl64", sequences, shard;
   bool quiet = false;
 };
 
-void run(const DetectOptions& o) {
+// --sequences: every listed SSSS/ folder of --points into one output (det_<Class>/SSSS.txt
+// each), staged as one run; with --shard, this part's sequences into a part folder.
+void run_dataset(const DetectOptions& o, const CLI::App& cmd) {
+  if (!o.sequence.empty()) throw std::invalid_argument("--sequence and --sequences exclude each other");
+  const std::vector<std::string> all = o.sequences == "all" ? io::cloud_sequences(o.points) : split_list(o.sequences);
+  if (all.empty()) throw std::invalid_argument("--sequences: no sequence given");
+  std::optional<ShardPart> part;
+  std::optional<io::OutputRun> whole;
+  if (!o.shard.empty()) part.emplace("detect", o.shard, o.output);
+  else whole.emplace(o.output);
+  const std::vector<std::string> todo = part ? part->items(all) : all;
+  const std::string staging = part ? part->staging() : whole->staging();
+  lidar::DetectRequest rq;
+  rq.detector = detect_file_config(o.config, o.preset).detector;
+  Progress bar("mot3d detect", static_cast<int>(todo.size()), o.quiet);
+  int frames = 0, done = 0;
+  std::array<std::size_t, kNumCategories> detections{};
+  for (const auto& name : todo) {
+    rq.points = (std::filesystem::path(o.points) / name).string();
+    rq.sequence = name;
+    if (!o.calib.empty()) rq.calib = io::read_calib_for(o.calib, name);
+    const auto r = lidar::detect_sequence(rq, staging);
+    frames += r.frames;
+    for (std::size_t c = 0; c < detections.size(); ++c) detections[c] += r.detections[c];
+    bar.update(++done, name);
+  }
+  if (part) part->commit(cmd, {"--quiet"});
+  else whole->commit();
+  if (o.quiet) return;
+  const std::string which = part ? " part " + part->shard().text() : "";
+  std::printf("mot3d detect%s: %zu sequences, %d frames, Car %zu / Pedestrian %zu / Cyclist %zu detections -> "
+              "%s/det_<Class>/\n",
+              which.c_str(), todo.size(), frames, detections[0], detections[1], detections[2], o.output.c_str());
+}
+
+void run(const DetectOptions& o, const CLI::App& cmd) {
+  if (!o.sequences.empty()) return run_dataset(o, cmd);
+  if (!o.shard.empty()) throw std::invalid_argument("--shard splits a list of sequences: give --sequences LIST or all");
   lidar::DetectRequest rq;
   rq.points = o.points;
   rq.sequence = o.sequence.empty() ? io::cloud_sequence_name(o.points) : o.sequence;
@@ -52,8 +94,11 @@ void add_detect_command(CLI::App& app) {
   cmd->add_option("--config", o->config, "Detector YAML (examples/config/detect_hdl64.yaml)");
   cmd->add_option("--preset", o->preset, "hdl64 or vlp32 (16/32 beams); a --config file's preset wins")
       ->capture_default_str();
+  cmd->add_option("--sequences", o->sequences,
+                  "Comma-separated sequences, or all: --points holds SSSS/ cloud folders (KITTI velodyne/)");
+  add_shard_option(cmd, o->shard);
   cmd->add_flag("--quiet", o->quiet, "No progress bar or summary");
-  cmd->callback([o] { run(*o); });
+  cmd->callback([o, cmd] { run(*o, *cmd); });
 }
 
 }  // namespace mot3d::cli

@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
   add_simulate_command(app);
   add_inspect_command(app);
   add_compare_command(app);
+  add_merge_command(app);
   // Listed in --help; they never run here (wants_visual sends them to the plugin).
   for (const auto& c : kVisualCommands) app.add_subcommand(c.name, c.description);
   return run_app(app, argc, argv);

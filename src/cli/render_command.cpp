@@ -4,6 +4,7 @@
 
 #include "arguments.hpp"
 #include "progress.hpp"
+#include "shard_part.hpp"
 
 #include "failure_marks.hpp"
 #include "mot3d/debug/failures.hpp"
@@ -167,7 +168,46 @@ void find_result_set_failures(RenderOptions& o) {
   }
 }
 
-void run(RenderOptions& o) {
+// --sequences: each sequence rendered as `--sequence SSSS` would be, into OUTPUT/SSSS/ (the
+// video to VIDEO-SSSS.mp4), all staged as one run; with --shard, this part's sequences into a
+// part folder.
+void run_dataset(RenderOptions& o, const CLI::App& cmd) {
+  namespace fs = std::filesystem;
+  if (!o.job.sources.sequence.empty()) throw std::invalid_argument("--sequence and --sequences exclude each other");
+  if (o.sheet) throw std::invalid_argument("--sheet draws one frame of one sequence: use --sequence, not --sequences");
+  const std::vector<std::string> all =
+      o.sequences == "all" ? io::cloud_sequences(o.job.sources.points) : split_list(o.sequences);
+  if (all.empty()) throw std::invalid_argument("--sequences: no sequence given");
+  std::optional<ShardPart> part;
+  io::OutputRuns runs;
+  if (!o.shard.empty()) part.emplace("render", o.shard, o.job.output_dir);
+  else runs.for_folder(o.job.output_dir);
+  const std::vector<std::string> todo = part ? part->items(all) : all;
+  const std::string staging = part ? part->staging() : runs.for_folder(o.job.output_dir)->staging();
+  if (o.only_failures) o.job.only_kinds = parse_kinds(o.failure_kinds);
+  const std::string video = o.job.video.empty() ? "" : part ? part->staged(o.job.video, "--video") : runs.stage_file(o.job.video);
+  int frames = 0;
+  for (const auto& name : todo) {
+    RenderOptions one = o;
+    one.job.sources.sequence = name;
+    find_ground_truth_failures(one);
+    one.job.output_dir = (fs::path(staging) / name).string();
+    one.job.video = viewer::nuscenes_video_path(video, name, all.size());
+    std::unique_ptr<Progress> bar;
+    const auto stats = viewer::run_render(one.job, [&](int done, int total) {
+      if (!bar) bar = std::make_unique<Progress>("render " + name, total, o.quiet);
+      bar->update(done);
+    });
+    frames += stats.frames;
+  }
+  if (part) part->commit(cmd, {"--quiet", "--video"});
+  else runs.commit_all();
+  if (!o.quiet)
+    std::cerr << "mot3d render" << (part ? " part " + part->shard().text() : "") << ": " << todo.size()
+              << " sequences, " << frames << " frames -> " << o.job.output_dir << "/SSSS/\n";
+}
+
+void run(RenderOptions& o, const CLI::App& cmd) {
   set_tracks(o);
   check_format_options(o);
   find_result_set_failures(o);
@@ -192,7 +232,13 @@ void run(RenderOptions& o) {
   if ((o.only_failures || o.sheet) && o.job.trace.empty())
     throw std::invalid_argument(o.only_failures ? "--only-failures needs --trace" : "--sheet needs --trace");
   o.job.context_frames = o.context.value_or(3);
-  if (o.format == "nuscenes") return run_nuscenes(o);
+  if (o.format == "nuscenes") {
+    if (!o.shard.empty() || !o.sequences.empty())
+      throw std::invalid_argument("--sequences and --shard are options of --format kitti (use --scenes)");
+    return run_nuscenes(o);
+  }
+  if (!o.sequences.empty()) return run_dataset(o, cmd);
+  if (!o.shard.empty()) throw std::invalid_argument("--shard splits a list of sequences: give --sequences LIST or all");
   find_ground_truth_failures(o);
   // Frames, figures and the video are written into staging folders and moved into place
   // only when the whole render succeeded.
@@ -242,7 +288,8 @@ void run(RenderOptions& o) {
 
 void add_render_command(CLI::App& app) {
   auto o = std::make_shared<RenderOptions>();
-  define_render_options(app, *o)->callback([o] { run(*o); });
+  CLI::App* cmd = define_render_options(app, *o);
+  cmd->callback([o, cmd] { run(*o, *cmd); });
 }
 
 

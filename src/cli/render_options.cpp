@@ -21,6 +21,12 @@ CLI::App* define_render_options(CLI::App& app, RenderOptions& opt) {
                   "nuScenes: folder of <scene>.jsonl (mot3d track --format nuscenes --export-states): tracklets "
                   "with confidence and covariance");
   cmd->add_option("--sequence", j.sources.sequence, "Sequence SSSS (default: the first found)");
+  cmd->add_option("--sequences", o->sequences,
+                  "Comma-separated sequences, or all (the SSSS/ folders of --points): each into OUTPUT/SSSS/, "
+                  "videos as VIDEO-SSSS.mp4");
+  cmd->add_option("--shard", o->shard,
+                  "With --sequences: do part I of N of the list into --output as a part folder; `mot3d merge` "
+                  "combines the N parts (docs/cluster.md)");
   cmd->add_option("--calib", j.sources.calib, "KITTI calib file or folder (moves velodyne points to the camera frame)");
   cmd->add_option("--poses", j.sources.poses, "Ego poses file or folder (frame time_s x y z yaw): world frame view");
   cmd->add_option("--output", j.output_dir,

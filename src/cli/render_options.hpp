@@ -27,6 +27,8 @@ struct RenderOptions {
   bool only_failures = false;
   std::optional<int> sheet, context;
   std::vector<viewer::FailureMark> failures;
+  // Several KITTI sequences, each into OUTPUT/SSSS/, and the part of them a shard does.
+  std::string sequences, shard;
   // nuScenes (--results is the tracking submission there).
   std::string dataroot, version, scenes, states;
 };

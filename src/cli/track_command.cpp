@@ -3,8 +3,10 @@
 #include "arguments.hpp"
 #include "commands.hpp"
 #include "progress.hpp"
+#include "shard_part.hpp"
 
 #include "mot3d/io/config_yaml.hpp"
+#include "mot3d/io/dataset_layout.hpp"
 #include "mot3d/io/nuscenes_db.hpp"
 #include "mot3d/io/nuscenes_submission.hpp"
 #include "mot3d/io/output_run.hpp"
@@ -25,7 +27,7 @@ namespace {
 struct TrackOptions {
   std::string format = "kitti";
   std::string detections, output, calib, poses, config, preset, category = "all";
-  std::string sequences, solver, termination, score, export_states, trace;
+  std::string sequences, solver, termination, score, export_states, trace, shard;
   std::vector<std::string> overrides;
   bool no_reid = false, global_only = false, cv_only = false, no_size = false, quiet = false;
   double frame_rate = 10.0;
@@ -95,7 +97,7 @@ int run_track_nuscenes(const TrackOptions& o, bool preset_given) {
   return 0;
 }
 
-int run_track(const TrackOptions& o) {
+int run_track(const TrackOptions& o, const CLI::App& cmd) {
   if (o.format != "kitti") throw std::invalid_argument("--format: 'kitti' or 'nuscenes'");
   pipeline::KittiTrackJob job;
   job.detections = o.detections;
@@ -110,14 +112,29 @@ int run_track(const TrackOptions& o) {
   job.jobs = o.jobs;
   if (!(o.frame_rate > 0)) throw std::invalid_argument("--frame-rate must be > 0");
   job.config = build_config(o);
+  // A shard tracks its items of the list one run would track, into its part folder.
+  std::optional<ShardPart> part;
+  if (!o.shard.empty()) {
+    part.emplace("track", o.shard, o.output);
+    const std::vector<std::string> all =
+        job.sequences.empty() ? io::DetectionSource(job.detections, job.classes).sequences() : job.sequences;
+    if (all.empty()) throw std::invalid_argument(job.detections + ": no SSSS.txt detection files found");
+    job.sequences = part->items(all);
+    job.output = part->staging();
+    job.export_states = part->staged(o.export_states, "--export-states");
+    job.trace = part->staged(o.trace, "--trace");
+  }
   std::optional<Progress> bar;
-  const auto s = pipeline::track_kitti_dataset(job, [&](int done, int total, const std::string& name) {
+  const auto progress = [&](int done, int total, const std::string& name) {
     if (!bar) bar.emplace("mot3d track", total, o.quiet);
     bar->update(done, name);
-  });
+  };
+  const auto s = job.sequences.empty() && part ? pipeline::TrackSummary{} : pipeline::track_kitti_dataset(job, progress);
+  if (part) part->commit(cmd, {"--export-states", "--trace", "--jobs", "--quiet"});
   const std::string used = o.config.empty() ? "preset " + o.preset : o.config;
-  std::printf("mot3d track: %zu sequences, %ld frames, %ld tracks, %.2f s, %.0f frames/s, %s -> %s\n", s.sequences,
-              s.frames, s.tracks, s.seconds, s.seconds > 0 ? s.frames / s.seconds : 0.0, used.c_str(),
+  const std::string which = part ? " part " + part->shard().text() : "";
+  std::printf("mot3d track%s: %zu sequences, %ld frames, %ld tracks, %.2f s, %.0f frames/s, %s -> %s\n", which.c_str(),
+              s.sequences, s.frames, s.tracks, s.seconds, s.seconds > 0 ? s.frames / s.seconds : 0.0, used.c_str(),
               o.output.c_str());
   return 0;
 }
@@ -169,12 +186,16 @@ void add_track_command(CLI::App& app) {
   cmd->add_option("--export-states", o->export_states, "Folder for per-frame tracker states (SSSS.jsonl)");
   cmd->add_option("--trace", o->trace, "Folder for per-frame association traces (SSSS.trace.jsonl)");
   cmd->add_option("--jobs", o->jobs, "Sequences tracked in parallel (default: cores)");
+  add_shard_option(cmd, o->shard);
   cmd->add_flag("--quiet", o->quiet, "No progress bar");
-  cmd->callback([o, preset_opt] {
-    if (o->format == "nuscenes") return void(run_track_nuscenes(*o, preset_opt->count() > 0));
+  cmd->callback([o, preset_opt, cmd] {
+    if (o->format == "nuscenes") {
+      if (!o->shard.empty()) throw std::invalid_argument("--shard: not available with --format nuscenes (KITTI sequences only)");
+      return void(run_track_nuscenes(*o, preset_opt->count() > 0));
+    }
     TrackOptions co = *o;
     if (preset_opt->count() == 0) co.preset = default_preset_name(/*with_ego_poses=*/!o->poses.empty());
-    run_track(co);
+    run_track(co, *cmd);
   });
 }
 

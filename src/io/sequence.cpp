@@ -305,6 +305,18 @@ std::string cloud_sequence_name(const std::string& points_dir) {
   return name.size() == 4 && all_digits(name) ? name : "0000";
 }
 
+std::vector<std::string> cloud_sequences(const std::string& points_root) {
+  if (!fs::is_directory(points_root)) throw std::runtime_error(points_root + ": not a folder of SSSS/ cloud folders");
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(points_root)) {
+    const std::string name = e.path().filename().string();
+    if (e.is_directory() && name.size() == 4 && all_digits(name)) out.push_back(name);
+  }
+  if (out.empty()) throw std::runtime_error(points_root + ": no SSSS/ cloud folders (four-digit names) in it");
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 KittiCalib read_calib_for(const std::string& file_or_dir, const std::string& sequence) {
   return read_kitti_calib(sequence_file_for(file_or_dir, sequence, SequenceFile::Text, "--calib"));
 }

@@ -95,6 +95,9 @@ std::vector<std::string> sequences_with(const std::string& dir, SequenceFile kin
 /// The sequence name of a bare folder of clouds (`mot3d detect`, `mot3d run`): the folder's
 /// name when it is four digits (KITTI velodyne/SSSS), else "0000".
 std::string cloud_sequence_name(const std::string& points_dir);
+/// The sequences of a folder of cloud folders (KITTI velodyne/: SSSS/*.bin): its four-digit
+/// sub-folders, sorted. Throws std::runtime_error naming `points_root` when there are none.
+std::vector<std::string> cloud_sequences(const std::string& points_root);
 /// A calibration argument that is a file, or a folder holding SSSS.txt.
 KittiCalib read_calib_for(const std::string& file_or_dir, const std::string& sequence);
 /// A poses argument that is a file, or a folder holding SSSS.txt.

@@ -1,0 +1,86 @@
+// `--shard I/N` on the commands that work through a list of sequences: which items of the
+// ordered list this process does, and its part folder (the command's --output), written
+// through one io::OutputRun and committed with the manifest last (mot3d/io/shard_part.hpp).
+// Every output of a shard lies inside its part folder, so that `mot3d merge` can put the
+// parts together into what one run writes.
+#pragma once
+
+#include "mot3d/io/output_run.hpp"
+#include "mot3d/io/shard_part.hpp"
+#include "mot3d/shard.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace mot3d::cli {
+
+/// Adds `--shard I/N` to `cmd`, bound to `text`.
+inline CLI::Option* add_shard_option(CLI::App* cmd, std::string& text) {
+  return cmd->add_option("--shard", text,
+                         "Do part I of N of the sequence list (0 <= I < N) into --output as a part folder; "
+                         "`mot3d merge` combines the N parts (docs/cluster.md)");
+}
+
+class ShardPart {
+ public:
+  /// Parses `shard_text`, creates and locks the part folder `output`.
+  ShardPart(std::string command, const std::string& shard_text, const std::string& output)
+      : command_(std::move(command)), shard_(parse_shard(shard_text, "--shard")), run_(output) {}
+
+  const Shard& shard() const { return shard_; }
+  const std::string& staging() const { return run_.staging(); }
+
+  /// The items of the whole ordered list that this part does (recorded for the manifest).
+  std::vector<std::string> items(const std::vector<std::string>& all) {
+    items_ = all;
+    return items_of_shard(all, shard_);
+  }
+
+  /// Where to write `path`, an output that must lie inside the part folder (empty stays
+  /// empty). Its place in the part is part of the fingerprint.
+  std::string staged(const std::string& path, const std::string& option) {
+    if (path.empty()) return path;
+    namespace fs = std::filesystem;
+    const fs::path rel = fs::weakly_canonical(fs::absolute(path)).lexically_relative(fs::weakly_canonical(fs::absolute(run_.folder())));
+    if (rel.empty() || *rel.begin() == ".." || rel == ".")
+      throw std::invalid_argument(option + ": with --shard every output goes inside the part folder --output '" +
+                                  run_.folder() + "' (got '" + path + "')");
+    placed_.emplace_back(option, rel.generic_string());
+    return (fs::path(run_.staging()) / rel).string();
+  }
+
+  /// Fingerprints every option given on `cmd` but those in `skip` (the outputs and what
+  /// does not change them), lists the staged files and commits the part.
+  void commit(const CLI::App& cmd, const std::set<std::string>& skip) {
+    std::vector<std::pair<std::string, std::string>> options = placed_;
+    for (const CLI::Option* opt : cmd.get_options()) {
+      const std::string name = opt->get_name();
+      if (opt->count() == 0 || skip.count(name) || name == "--shard" || name == "--output") continue;
+      std::string value;
+      for (const auto& r : opt->results()) value += r + '\x1f';
+      options.emplace_back(name, value);
+    }
+    io::PartManifest m;
+    m.command = command_;
+    m.shard = shard_;
+    m.items = items_;
+    m.part_items = items_of_shard(items_, shard_);
+    m.fingerprint = io::options_fingerprint(options);
+    io::commit_part(run_, std::move(m));
+  }
+
+ private:
+  std::string command_;
+  Shard shard_;
+  io::OutputRun run_;
+  std::vector<std::string> items_;
+  std::vector<std::pair<std::string, std::string>> placed_;
+};
+
+}  // namespace mot3d::cli
