@@ -20,7 +20,7 @@ done
 shift $((OPTIND - 1))
 [ $# -eq 1 ] || { sed -n '2,11p' "$0" >&2; exit 1; }
 root=$(cd "$(dirname "$0")/.." && pwd)
-bin="$root/$build/mot3d"
+case $build in /*) bin=$build/mot3d ;; *) bin=$root/$build/mot3d ;; esac
 out=$1
 [ -x "$bin" ] || { echo "sim_dataset: $bin not found (build the mot3d target)" >&2; exit 1; }
 [ ! -e "$out" ] || { echo "sim_dataset: $out exists" >&2; exit 1; }

@@ -35,6 +35,10 @@ if(MOT3D_WITH_VIEWER)
   set_tests_properties(lidar.run_reads_each_cloud_once PROPERTIES TIMEOUT 300)
   # `mot3d render --help` answered without loading the renderer (strace).
   add_test(NAME cli.render_help_loads_no_renderer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_help_test.sh $<TARGET_FILE:mot3d>)
+  # --shard I/N parts of track, detect and render merged into one run's files; bad merges refused.
+  add_test(NAME cli.shard_merge COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/shard_merge_test.sh $<TARGET_FILE:mot3d>
+           ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.shard_merge PROPERTIES TIMEOUT 300)
   # The scene layer alone: these tests must build and pass without VTK or GL.
   mot3d_add_test_suite(scene mot3d_scene mot3d_io mot3d_core)
   # Nothing of VTK or GL is linked by the scene layer itself, and no GL at all is loaded
