@@ -39,6 +39,13 @@ if(MOT3D_WITH_VIEWER)
   add_test(NAME cli.shard_merge COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/shard_merge_test.sh $<TARGET_FILE:mot3d>
            ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.shard_merge PROPERTIES TIMEOUT 300)
+  # examples/slurm/ on a real one-node Slurm (scripts/slurm-local.sh); skipped (77) without
+  # slurm-wlm and munge. One cluster at a time: they share the machine's two cores.
+  foreach(_slurm examples crossval_sweep)
+    add_test(NAME slurm.${_slurm} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/${_slurm}_test.sh $<TARGET_FILE:mot3d>
+             ${PROJECT_SOURCE_DIR})
+    set_tests_properties(slurm.${_slurm} PROPERTIES TIMEOUT 400 SKIP_RETURN_CODE 77 RESOURCE_LOCK slurm)
+  endforeach()
   # The scene layer alone: these tests must build and pass without VTK or GL.
   mot3d_add_test_suite(scene mot3d_scene mot3d_io mot3d_core)
   # Nothing of VTK or GL is linked by the scene layer itself, and no GL at all is loaded
