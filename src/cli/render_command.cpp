@@ -3,6 +3,7 @@
 #include "render_options.hpp"
 
 #include "arguments.hpp"
+#include "child_process.hpp"
 #include "progress.hpp"
 #include "shard_part.hpp"
 
@@ -14,9 +15,6 @@
 #include "mot3d/viewer/nuscenes_render.hpp"
 #include "mot3d/viewer/render_job.hpp"
 
-#include <cerrno>
-#include <csignal>
-#include <cstring>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -24,11 +22,6 @@
 #include <sstream>
 #include <utility>
 #include <vector>
-
-#include <pthread.h>
-#include <sys/prctl.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace mot3d::cli {
 
@@ -176,56 +169,6 @@ void find_result_set_failures(RenderOptions& o) {
   }
 }
 
-// One sequence drawn in a child process of its own, so that it is drawn exactly as
-// `--sequence SSSS` alone draws it: VTK keeps text-rendering state from one render to the next
-// within a process, which made a sequence's view titles differ by a few pixels depending on
-// the sequences drawn before it (and so on how a --shard split the list). The parent has not
-// touched VTK or GL. Returns the frames drawn; the child's error comes back as the parent's.
-int render_in_child(const viewer::RenderJob& job, const std::string& name, bool quiet) {
-  int fds[2];
-  if (::pipe(fds) != 0) throw std::runtime_error(std::string("cannot create a pipe: ") + std::strerror(errno));
-  std::fflush(nullptr);
-  const pid_t pid = ::fork();
-  if (pid < 0) throw std::runtime_error(std::string("cannot start a process for sequence ") + name + ": " + std::strerror(errno));
-  if (pid == 0) {
-    ::close(fds[0]);
-    ::prctl(PR_SET_PDEATHSIG, SIGTERM);  // ends with the parent (its cleanup removes the staging)
-    sigset_t all;
-    sigfillset(&all);
-    pthread_sigmask(SIG_UNBLOCK, &all, nullptr);  // the parent's signal thread is not here
-    std::string reply;
-    try {
-      std::unique_ptr<Progress> bar;
-      const auto stats = viewer::run_render(job, [&](int done, int total) {
-        if (!bar) bar = std::make_unique<Progress>("render " + name, total, quiet);
-        bar->update(done);
-      });
-      reply = "ok " + std::to_string(stats.frames);
-    } catch (const std::exception& e) {
-      reply = std::string("error ") + e.what();
-    }
-    [[maybe_unused]] const auto n = ::write(fds[1], reply.data(), reply.size());
-    std::fflush(nullptr);
-    std::_Exit(0);
-  }
-  ::close(fds[1]);
-  std::string reply;
-  char buf[4096];
-  for (ssize_t n; (n = ::read(fds[0], buf, sizeof buf)) != 0;) {
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) break;
-    reply.append(buf, static_cast<std::size_t>(n));
-  }
-  ::close(fds[0]);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  if (reply.rfind("ok ", 0) == 0) return std::stoi(reply.substr(3));
-  if (reply.rfind("error ", 0) == 0) throw std::runtime_error(reply.substr(6));
-  throw std::runtime_error("sequence " + name + ": the rendering process ended without a result" +
-                           (WIFSIGNALED(status) ? " (signal " + std::to_string(WTERMSIG(status)) + ")" : ""));
-}
-
 // --sequences: each sequence rendered as `--sequence SSSS` would be, into OUTPUT/SSSS/ (the
 // video to VIDEO-SSSS.mp4), all staged as one run; with --shard, this part's sequences into a
 // part folder.
@@ -251,7 +194,17 @@ void run_dataset(RenderOptions& o, const CLI::App& cmd) {
     find_ground_truth_failures(one);
     one.job.output_dir = (fs::path(staging) / name).string();
     one.job.video = viewer::nuscenes_video_path(video, name, all.size());
-    frames += render_in_child(one.job, name, o.quiet);
+    // In a process of its own (child_process.hpp): drawn as `--sequence SSSS` alone draws it.
+    frames += std::stoi(run_in_child(
+        [&] {
+          std::unique_ptr<Progress> bar;
+          const auto stats = viewer::run_render(one.job, [&](int done, int total) {
+            if (!bar) bar = std::make_unique<Progress>("render " + name, total, o.quiet);
+            bar->update(done);
+          });
+          return std::to_string(stats.frames);
+        },
+        "sequence " + name));
   }
   if (part) part->commit(cmd, {"--quiet", "--video"});
   else runs.commit_all();

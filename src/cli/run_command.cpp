@@ -1,19 +1,25 @@
 // `mot3d run`: options -> mot3d::lidar::run_sequence, with the renderer as its frame sink
 // (frames drawn from memory as they are tracked). Prints the progress and the summary.
+#include "arguments.hpp"
+#include "child_process.hpp"
 #include "commands.hpp"
 #include "detect_options.hpp"
 #include "progress.hpp"
+#include "shard_part.hpp"
 
 #include "mot3d/io/config_yaml.hpp"
 #include "mot3d/io/output_run.hpp"
 #include "mot3d/lidar/run.hpp"
 
 #ifdef MOT3D_HAVE_VIEWER
+#include "mot3d/viewer/nuscenes_render.hpp"
 #include "mot3d/viewer/render_job.hpp"
 #endif
 
 #include <cstdio>
+#include <filesystem>
 #include <memory>
+#include <optional>
 
 namespace mot3d::cli {
 
@@ -21,6 +27,9 @@ namespace {
 
 struct RunOptions {
   std::string points, output, video, calib, poses, sequence, config, preset = "hdl64", tracker_config;
+  std::string sequences, shard;
+  // Set for one sequence of --sequences: frames to OUTPUT/render/SSSS, the video to this path.
+  std::string render_subdir = "render", staged_video;
   double frame_rate = 10;
   bool no_render = false, quiet = false;
 };
@@ -33,8 +42,10 @@ class RenderSink : public lidar::RunSink {
   RenderSink(const RunOptions& o, io::OutputRuns& video_runs) : o_(o), video_runs_(video_runs) {}
   void begin(const io::Sequence& sequence, const std::string& staging) override {
     viewer::RenderJob job;
-    job.output_dir = staging + "/render";
-    job.video = o_.video.empty() ? staging + "/video.mp4" : video_runs_.stage_file(o_.video);
+    job.output_dir = staging + "/" + o_.render_subdir;
+    job.video = !o_.staged_video.empty() ? o_.staged_video
+                : o_.video.empty()       ? staging + "/video.mp4"
+                                         : video_runs_.stage_file(o_.video);
     job.fps = o_.frame_rate;
     stream_ = std::make_unique<viewer::FrameStream>(job, sequence);
   }
@@ -50,7 +61,7 @@ class RenderSink : public lidar::RunSink {
 };
 #endif
 
-void run(const RunOptions& o) {
+lidar::RunSummary run_one(const RunOptions& o, std::string* render_summary) {
   lidar::RunRequest rq;
   rq.points = o.points;
   rq.output = o.output;
@@ -77,6 +88,56 @@ void run(const RunOptions& o) {
 #endif
   const lidar::RunSummary s = lidar::run_sequence(rq);
   video_runs.commit_all();
+#ifdef MOT3D_HAVE_VIEWER
+  if (sink && render_summary) {
+    char line[256];
+    std::snprintf(line, sizeof line, "  render: median %.1f ms/frame (%s)\n", sink->stats().median_frame_ms,
+                  sink->stats().context.c_str());
+    *render_summary = line;
+  }
+#endif
+  return s;
+}
+
+// --sequences: each SSSS/ folder of --points run as `--sequence SSSS` would be, into one
+// output (frames to OUTPUT/render/SSSS/, videos VIDEO-SSSS.mp4), staged as one run, each in a
+// process of its own (child_process.hpp); with --shard, this part's sequences into a part folder.
+void run_dataset(const RunOptions& o, const CLI::App& cmd) {
+  if (!o.sequence.empty()) throw std::invalid_argument("--sequence and --sequences exclude each other");
+  const std::vector<std::string> all = o.sequences == "all" ? io::cloud_sequences(o.points) : split_list(o.sequences);
+  if (all.empty()) throw std::invalid_argument("--sequences: no sequence given");
+  std::optional<ShardPart> part;
+  io::OutputRuns runs;
+  if (!o.shard.empty()) part.emplace("run", o.shard, o.output);
+  const std::vector<std::string> todo = part ? part->items(all) : all;
+  const std::string staging = part ? part->staging() : runs.for_folder(o.output)->staging();
+  [[maybe_unused]] const std::string video =
+      o.video.empty() ? staging + "/video.mp4" : part ? part->staged(o.video, "--video") : runs.stage_file(o.video);
+  int frames = 0;
+  for (const auto& name : todo) {
+    RunOptions one = o;
+    one.points = (std::filesystem::path(o.points) / name).string();
+    one.sequence = name;
+    one.output = staging;
+    one.render_subdir = "render/" + name;
+#ifdef MOT3D_HAVE_VIEWER
+    one.staged_video = viewer::nuscenes_video_path(video, name, all.size());
+#endif
+    one.quiet = true;
+    frames += std::stoi(run_in_child([&] { return std::to_string(run_one(one, nullptr).frames); }, "sequence " + name));
+  }
+  if (part) part->commit(cmd, {"--quiet", "--video"});
+  else runs.commit_all();
+  if (!o.quiet)
+    std::printf("mot3d run%s: %zu sequences, %d frames -> %s (detection/ poses/ tracks/ states/ render/SSSS/)\n",
+                part ? (" part " + part->shard().text()).c_str() : "", todo.size(), frames, o.output.c_str());
+}
+
+void run(const RunOptions& o, const CLI::App& cmd) {
+  if (!o.sequences.empty()) return run_dataset(o, cmd);
+  if (!o.shard.empty()) throw std::invalid_argument("--shard splits a list of sequences: give --sequences LIST or all");
+  std::string render_summary;
+  const lidar::RunSummary s = run_one(o, &render_summary);
   if (o.quiet) return;
   const double per_frame = s.frames ? static_cast<double>(s.detections[0] + s.detections[1] + s.detections[2]) / s.frames : 0;
   std::printf("mot3d run: sequence %s, %d frames, %.1f detections/frame (Car %zu, Pedestrian %zu, Cyclist %zu), "
@@ -86,12 +147,10 @@ void run(const RunOptions& o) {
   std::printf("  median per frame: detection %.1f ms, odometry %.1f ms; whole run %.2f s\n", s.median_detect_ms,
               s.median_odometry_ms, s.seconds);
   std::string rendered;
-#ifdef MOT3D_HAVE_VIEWER
-  if (sink) {
+  if (!render_summary.empty()) {
     rendered = " render/, " + (o.video.empty() ? o.output + "/video.mp4" : o.video);
-    std::printf("  render: median %.1f ms/frame (%s)\n", sink->stats().median_frame_ms, sink->stats().context.c_str());
+    std::fputs(render_summary.c_str(), stdout);
   }
-#endif
   std::printf("  -> %s (detection/ poses/ tracks/ states/%s)\n", o.output.c_str(), rendered.c_str());
 }
 
@@ -112,8 +171,12 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--tracker-config", o->tracker_config, "Tracker YAML (default: the ground preset, as the run has ego poses)");
   cmd->add_option("--frame-rate", o->frame_rate, "Frames per second of the clouds")->capture_default_str();
   cmd->add_flag("--no-render", o->no_render, "Stop after the state export");
+  cmd->add_option("--sequences", o->sequences,
+                  "Comma-separated sequences, or all: --points holds SSSS/ cloud folders (KITTI velodyne/); frames "
+                  "to OUTPUT/render/SSSS/, videos VIDEO-SSSS.mp4");
+  add_shard_option(cmd, o->shard);
   cmd->add_flag("--quiet", o->quiet, "No progress bar or summary");
-  cmd->callback([o] { run(*o); });
+  cmd->callback([o, cmd] { run(*o, *cmd); });
 }
 
 }  // namespace mot3d::cli

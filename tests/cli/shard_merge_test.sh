@@ -2,12 +2,12 @@
 # --shard I/N and `mot3d merge` on a simulated dataset of four short sequences with clouds:
 # the merged parts of track, detect and render are byte for byte what one run writes (frames,
 # videos and state exports included), for a split into 2 and into 3 parts (3 parts of 4
-# sequences: one part holds two); merges of incomplete, duplicated or foreign parts are
+# sequences: one part holds two), and those of `run` for 2 parts; merges of incomplete, duplicated or foreign parts are
 # refused with their own message and write nothing.
 # Usage: shard_merge_test.sh MOT3D SOURCE_DIR
 set -euo pipefail
-bin=$1
-src=$2
+bin=$(realpath "$1")
+src=$(realpath "$2")
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
@@ -25,6 +25,13 @@ render=(render --points ds/velodyne --tracks one/track/states --calib ds/calib -
 "$bin" "${detect[@]}" --output one/detect
 "$bin" "${render[@]}" --output one/render --video one/render/video.mp4
 [ -f one/render/video-0002.mp4 ] || fail "render --sequences wrote no video-0002.mp4"
+run=(run --points ds/velodyne --sequences all --calib ds/calib --quiet)
+"$bin" "${run[@]}" --output one/run
+[ -f one/run/render/0003/frames/000004.png ] && [ -f one/run/video-0003.mp4 ] && [ -f one/run/tracks/0003.txt ] ||
+  fail "run --sequences did not write render/0003/, video-0003.mp4 and tracks/0003.txt"
+for i in 0 1; do "$bin" "${run[@]}" --shard "$i/2" --output "p2/run.$i"; done
+"$bin" merge --quiet --output m2/run p2/run.1 p2/run.0
+diff -r one/run m2/run > /dev/null || fail "merged run (2 parts) differs from one run"
 
 for n in 2 3; do
   for i in $(seq 0 $((n - 1))); do
@@ -70,4 +77,4 @@ for i in 0 1 2 3 4 5; do "$bin" "${track[@]}" --shard "$i/6" --output "p6/track.
 "$bin" merge --quiet --output m6 p6/track.*
 "$bin" "${track[@]}" --output one6 > /dev/null
 diff -r one6 m6 > /dev/null || fail "6 parts of 4 sequences do not merge into one run's files"
-echo "shard/merge: track, detect and render parts (2, 3 and 6 of 4 sequences) merge into one run's files; 6 bad merges refused"
+echo "shard/merge: run parts (2 of 4 sequences) and track, detect and render parts (2, 3 and 6 of 4 sequences) merge into one run's files; 6 bad merges refused"
