@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages mot3d needs, only those missing. Idempotent. slurm-wlm and munge
-# are for the Slurm tests (tests/slurm), which configure and run their own one-node cluster
-# (scripts/slurm-local.sh); the system services these packages install are left unconfigured.
+# Installs the Debian 12 packages mot3d needs, only those missing. Idempotent. slurm-wlm, slurmdbd,
+# munge and mariadb-server are for the Slurm tests (tests/slurm), which configure and run their
+# own one-node cluster with accounting (scripts/slurm-local.sh); the system services these
+# packages install are left as they are.
 set -euo pipefail
 pkgs=(build-essential cmake ccache pkg-config
       libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
       libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libsimdjson-dev
       libpcl-dev libflann-dev liblz4-dev libvtk9-dev libosmesa6-dev libdeflate-dev
       libavcodec-dev libavformat-dev libswscale-dev libavutil-dev poppler-utils libxml2-utils jq
-      libqpdf-dev fonts-urw-base35 strace slurm-wlm munge
+      libqpdf-dev fonts-urw-base35 strace slurm-wlm slurmdbd munge mariadb-server
       pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-setuptools python3-dev python3-pip)
 missing=()
 for p in "${pkgs[@]}"; do

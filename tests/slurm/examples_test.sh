@@ -2,7 +2,8 @@
 # examples/slurm/ on a real one-node Slurm (scripts/slurm-local.sh), on four simulated
 # sequences: the track+evaluate array (3 tasks) merges into the tracks and eval.json of one
 # run, byte for byte; in the render array one task is killed (kill -9 of its process), Slurm
-# reports it FAILED and the merge job never starts; the task resubmitted alone
+# reports it FAILED (sacct, or scontrol on a cluster without accounting) and the merge job
+# never starts; the task resubmitted alone
 # (sbatch --array=K) completes, and the merge after it gives one run's frames and videos. A
 # merge job with a part missing fails with the merge's message and writes nothing.
 # Skips (77) when Slurm is not installed. Usage: examples_test.sh MOT3D SOURCE_DIR
@@ -50,12 +51,12 @@ for _ in $(seq 300); do [ -s hung.pid ] && break; sleep 0.2; done
 [ -s hung.pid ] || fail "render task 1 never started"
 kill -9 "$(cat hung.pid)"
 wait_jobs "$array"
-[ "$(job_state "${array}_1")" = FAILED ] || fail "the killed task is reported $(job_state "${array}_1"), not FAILED"
+[ "$(job_state "${array}_1")" = FAILED ] || fail "the killed task is reported $(job_state "${array}_1") by $state_source, not FAILED"
 [ "$(job_state "${array}_0")" = COMPLETED ] && [ "$(job_state "${array}_2")" = COMPLETED ] || fail "render tasks 0, 2 did not complete"
 [ "$(job_state "$merge")" = PENDING ] && [ "$(job_reason "$merge")" = DependencyNeverSatisfied ] ||
   fail "merge job after a failed task: $(job_state "$merge") $(job_reason "$merge")"
 [ ! -e r/render ] || fail "something merged although a task failed"
-echo "render array: killed task 1 reported FAILED; the merge job waits (DependencyNeverSatisfied)"
+echo "render array: killed task 1 reported FAILED ($state_source); the merge job waits (DependencyNeverSatisfied)"
 scancel "$merge"
 rm hang
 # The failed task alone, then the merge after it.

@@ -18,6 +18,7 @@ start_slurm() {
   fi
   [ "$rc" -eq 0 ] || { cat "$work/slurm-start.log"; fail "scripts/slurm-local.sh start failed"; }
   export SLURM_CONF=$work/slurm/slurm.conf
+  if grep -q '^AccountingStorageType=accounting_storage/slurmdbd' "$SLURM_CONF"; then state_source=sacct; fi
 }
 # Until none of the jobs is pending or running (at most 240 s).
 wait_jobs() {
@@ -30,8 +31,21 @@ wait_jobs() {
   squeue
   fail "jobs $ids did not finish in 240 s"
 }
-# JobState of a job or an array task (JOB_TASK), from the controller's records.
-job_state() { scontrol show job "$1" | sed -n 's/.*JobState=\([A-Z_]*\).*/\1/p' | head -1; }
+# JobState of a job or an array task (JOB_TASK): from sacct when the cluster has accounting
+# (slurmdbd; the record may reach it a moment after the job ended), else from the controller.
+state_source=scontrol
+job_state() {
+  local s
+  if [ "$state_source" = sacct ]; then
+    for _ in $(seq 50); do
+      s=$(sacct -n -P -X -j "$1" --format=State 2> /dev/null | head -1 | awk '{print $1}')
+      case $s in PENDING | RUNNING | "") sleep 0.2 ;; *) break ;; esac
+    done
+    echo "$s"
+  else
+    scontrol show job "$1" | sed -n 's/.*JobState=\([A-Z_]*\).*/\1/p' | head -1
+  fi
+}
 job_reason() { scontrol show job "$1" | sed -n 's/.* Reason=\([A-Za-z_]*\).*/\1/p' | head -1; }
 # The job IDs from an example's "... array job A (N tasks), merge job M -> ..." line.
 job_ids() { sed -nE 's/.*array job ([0-9]+) .*merge job ([0-9]+).*/\1 \2/p' "$1"; }
