@@ -3,7 +3,8 @@
 # the merged parts of track, detect and render are byte for byte what one run writes (frames,
 # videos and state exports included), for a split into 2 and into 3 parts (3 parts of 4
 # sequences: one part holds two), and those of `run` for 2 parts; merges of incomplete, duplicated or foreign parts are
-# refused with their own message and write nothing.
+# refused with their own message and write nothing. A sequence drawn after another in one
+# render --sequences is drawn as it is alone.
 # Usage: shard_merge_test.sh MOT3D SOURCE_DIR
 set -euo pipefail
 bin=$(realpath "$1")
@@ -25,6 +26,16 @@ render=(render --points ds/velodyne --tracks one/track/states --calib ds/calib -
 "$bin" "${detect[@]}" --output one/detect
 "$bin" "${render[@]}" --output one/render --video one/render/video.mp4
 [ -f one/render/video-0002.mp4 ] || fail "render --sequences wrote no video-0002.mp4"
+# A sequence is drawn the same whatever was drawn before it in the same command (in one
+# process, VTK's text state changed the view titles of 0001 after 15 frames of 0003 at 640x360).
+bash "$src/bench/sim_dataset.sh" -b "$(dirname "$bin")" -n 1 -c -t 1.5 ds15 > /dev/null
+"$bin" track --detections ds15/detection --calib ds15/calib --poses ds15/poses --output order/t --export-states order/s \
+  --quiet > /dev/null
+for order in 0003,0001 0001; do
+  "$bin" render --points ds15/velodyne --tracks order/s --calib ds15/calib --poses ds15/poses --sequences "$order" \
+    --size 640x360 --output "order/$order" --quiet
+done
+diff -r order/0003,0001/0001 order/0001/0001 > /dev/null || fail "render of 0001 depends on drawing 0003 before it"
 run=(run --points ds/velodyne --sequences all --calib ds/calib --quiet)
 "$bin" "${run[@]}" --output one/run
 [ -f one/run/render/0003/frames/000004.png ] && [ -f one/run/video-0003.mp4 ] && [ -f one/run/tracks/0003.txt ] ||
