@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages mot3d needs, only those missing. Idempotent. slurm-wlm, slurmdbd,
 # munge and mariadb-server are for the Slurm tests (tests/slurm), which configure and run their
-# own one-node cluster with accounting (scripts/slurm-local.sh); the system services these
-# packages install are left as they are.
+# own one-node cluster with accounting (scripts/slurm-local.sh) and use none of the system
+# services these packages install (on a machine with systemd, Debian starts munge and MariaDB
+# after installing them; stop or disable them if you do not want them).
 set -euo pipefail
 pkgs=(build-essential cmake ccache pkg-config
       libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev

@@ -2,9 +2,9 @@
 # --shard I/N and `mot3d merge` on a simulated dataset of four short sequences with clouds:
 # the merged parts of track, detect and render are byte for byte what one run writes (frames,
 # videos and state exports included), for a split into 2 and into 3 parts (3 parts of 4
-# sequences: one part holds two), and those of `run` for 2 parts; merges of incomplete, duplicated or foreign parts are
-# refused with their own message and write nothing. A sequence drawn after another in one
-# render --sequences is drawn as it is alone.
+# sequences: one part holds two), and those of `run` for 2 parts; merges of incomplete,
+# duplicated or foreign parts are refused with their own message and write nothing. A sequence
+# drawn after another in one render --sequences is drawn as it is alone.
 # Usage: shard_merge_test.sh MOT3D SOURCE_DIR
 set -euo pipefail
 bin=$(realpath "$1")
