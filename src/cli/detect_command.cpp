@@ -13,7 +13,6 @@
 #include <filesystem>
 #include <cstdio>
 #include <memory>
-#include <optional>
 
 namespace mot3d::cli {
 
@@ -30,12 +29,9 @@ void run_dataset(const DetectOptions& o, const CLI::App& cmd) {
   if (!o.sequence.empty()) throw std::invalid_argument("--sequence and --sequences exclude each other");
   const std::vector<std::string> all = o.sequences == "all" ? io::cloud_sequences(o.points) : split_list(o.sequences);
   if (all.empty()) throw std::invalid_argument("--sequences: no sequence given");
-  std::optional<ShardPart> part;
-  std::optional<io::OutputRun> whole;
-  if (!o.shard.empty()) part.emplace("detect", o.shard, o.output);
-  else whole.emplace(o.output);
-  const std::vector<std::string> todo = part ? part->items(all) : all;
-  const std::string staging = part ? part->staging() : whole->staging();
+  ListOutput out("detect", o.shard, o.output);
+  const std::vector<std::string> todo = out.items(all);
+  const std::string staging = out.staging();
   lidar::DetectRequest rq;
   rq.detector = detect_file_config(o.config, o.preset).detector;
   Progress bar("mot3d detect", static_cast<int>(todo.size()), o.quiet);
@@ -50,13 +46,11 @@ void run_dataset(const DetectOptions& o, const CLI::App& cmd) {
     for (std::size_t c = 0; c < detections.size(); ++c) detections[c] += r.detections[c];
     bar.update(++done, name);
   }
-  if (part) part->commit(cmd, {"--quiet"});
-  else whole->commit();
+  out.commit(cmd, {"--quiet"});
   if (o.quiet) return;
-  const std::string which = part ? " part " + part->shard().text() : "";
   std::printf("mot3d detect%s: %zu sequences, %d frames, Car %zu / Pedestrian %zu / Cyclist %zu detections -> "
               "%s/det_<Class>/\n",
-              which.c_str(), todo.size(), frames, detections[0], detections[1], detections[2], o.output.c_str());
+              out.which().c_str(), todo.size(), frames, detections[0], detections[1], detections[2], o.output.c_str());
 }
 
 void run(const DetectOptions& o, const CLI::App& cmd) {

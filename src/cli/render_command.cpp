@@ -179,14 +179,11 @@ void run_dataset(RenderOptions& o, const CLI::App& cmd) {
   const std::vector<std::string> all =
       o.sequences == "all" ? io::cloud_sequences(o.job.sources.points) : split_list(o.sequences);
   if (all.empty()) throw std::invalid_argument("--sequences: no sequence given");
-  std::optional<ShardPart> part;
-  io::OutputRuns runs;
-  if (!o.shard.empty()) part.emplace("render", o.shard, o.job.output_dir);
-  else runs.for_folder(o.job.output_dir);
-  const std::vector<std::string> todo = part ? part->items(all) : all;
-  const std::string staging = part ? part->staging() : runs.for_folder(o.job.output_dir)->staging();
+  ListOutput out("render", o.shard, o.job.output_dir);
+  const std::vector<std::string> todo = out.items(all);
+  const std::string staging = out.staging();
   if (o.only_failures) o.job.only_kinds = parse_kinds(o.failure_kinds);
-  const std::string video = o.job.video.empty() ? "" : part ? part->staged(o.job.video, "--video") : runs.stage_file(o.job.video);
+  const std::string video = out.stage(o.job.video, "--video");
   int frames = 0;
   for (const auto& name : todo) {
     RenderOptions one = o;
@@ -206,10 +203,9 @@ void run_dataset(RenderOptions& o, const CLI::App& cmd) {
         },
         "sequence " + name));
   }
-  if (part) part->commit(cmd, {"--quiet", "--video"});
-  else runs.commit_all();
+  out.commit(cmd, {"--quiet", "--video"});
   if (!o.quiet)
-    std::cerr << "mot3d render" << (part ? " part " + part->shard().text() : "") << ": " << todo.size()
+    std::cerr << "mot3d render" << out.which() << ": " << todo.size()
               << " sequences, " << frames << " frames -> " << o.job.output_dir << "/SSSS/\n";
 }
 

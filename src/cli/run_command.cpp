@@ -19,7 +19,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <optional>
 
 namespace mot3d::cli {
 
@@ -106,13 +105,10 @@ void run_dataset(const RunOptions& o, const CLI::App& cmd) {
   if (!o.sequence.empty()) throw std::invalid_argument("--sequence and --sequences exclude each other");
   const std::vector<std::string> all = o.sequences == "all" ? io::cloud_sequences(o.points) : split_list(o.sequences);
   if (all.empty()) throw std::invalid_argument("--sequences: no sequence given");
-  std::optional<ShardPart> part;
-  io::OutputRuns runs;
-  if (!o.shard.empty()) part.emplace("run", o.shard, o.output);
-  const std::vector<std::string> todo = part ? part->items(all) : all;
-  const std::string staging = part ? part->staging() : runs.for_folder(o.output)->staging();
-  [[maybe_unused]] const std::string video =
-      o.video.empty() ? staging + "/video.mp4" : part ? part->staged(o.video, "--video") : runs.stage_file(o.video);
+  ListOutput out("run", o.shard, o.output);
+  const std::vector<std::string> todo = out.items(all);
+  const std::string staging = out.staging();
+  [[maybe_unused]] const std::string video = o.video.empty() ? staging + "/video.mp4" : out.stage(o.video, "--video");
   int frames = 0;
   for (const auto& name : todo) {
     RunOptions one = o;
@@ -126,11 +122,10 @@ void run_dataset(const RunOptions& o, const CLI::App& cmd) {
     one.quiet = true;
     frames += std::stoi(run_in_child([&] { return std::to_string(run_one(one, nullptr).frames); }, "sequence " + name));
   }
-  if (part) part->commit(cmd, {"--quiet", "--video"});
-  else runs.commit_all();
+  out.commit(cmd, {"--quiet", "--video"});
   if (!o.quiet)
     std::printf("mot3d run%s: %zu sequences, %d frames -> %s (detection/ poses/ tracks/ states/ render/SSSS/)\n",
-                part ? (" part " + part->shard().text()).c_str() : "", todo.size(), frames, o.output.c_str());
+                out.which().c_str(), todo.size(), frames, o.output.c_str());
 }
 
 void run(const RunOptions& o, const CLI::App& cmd) {

@@ -12,6 +12,7 @@
 #include <CLI/CLI.hpp>
 
 #include <filesystem>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -81,6 +82,40 @@ class ShardPart {
   io::OutputRun run_;
   std::vector<std::string> items_;
   std::vector<std::pair<std::string, std::string>> placed_;
+};
+
+/// Where a command over a list of sequences (`detect`, `render`, `run` with --sequences)
+/// writes: one run's output folder, staged as one io::OutputRun, or with --shard the part
+/// folder of this shard's items.
+class ListOutput {
+ public:
+  ListOutput(const std::string& command, const std::string& shard_text, const std::string& output) : output_(output) {
+    if (!shard_text.empty()) part_.emplace(command, shard_text, output);
+    else runs_.for_folder(output);
+  }
+
+  /// The items this process does: all of them, or the shard's.
+  std::vector<std::string> items(const std::vector<std::string>& all) { return part_ ? part_->items(all) : all; }
+  /// The staging folder of the output.
+  std::string staging() { return part_ ? part_->staging() : runs_.for_folder(output_)->staging(); }
+  /// Where to write a side output such as --video (empty stays empty): inside the part with
+  /// --shard, else staged beside where it goes.
+  std::string stage(const std::string& path, const std::string& option) {
+    if (path.empty()) return path;
+    return part_ ? part_->staged(path, option) : runs_.stage_file(path);
+  }
+  /// Commits the part (fingerprinting `cmd`'s options but `skip`) or the whole run.
+  void commit(const CLI::App& cmd, const std::set<std::string>& skip) {
+    if (part_) part_->commit(cmd, skip);
+    else runs_.commit_all();
+  }
+  /// " part I/N" for a shard, else "": for the summary line.
+  std::string which() const { return part_ ? " part " + part_->shard().text() : ""; }
+
+ private:
+  std::string output_;
+  std::optional<ShardPart> part_;
+  io::OutputRuns runs_;
 };
 
 }  // namespace mot3d::cli
