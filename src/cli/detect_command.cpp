@@ -26,9 +26,7 @@ struct DetectOptions {
 // --sequences: every listed SSSS/ folder of --points into one output (det_<Class>/SSSS.txt
 // each), staged as one run; with --shard, this part's sequences into a part folder.
 void run_dataset(const DetectOptions& o, const CLI::App& cmd) {
-  if (!o.sequence.empty()) throw std::invalid_argument("--sequence and --sequences exclude each other");
-  const std::vector<std::string> all = o.sequences == "all" ? io::cloud_sequences(o.points) : split_list(o.sequences);
-  if (all.empty()) throw std::invalid_argument("--sequences: no sequence given");
+  const std::vector<std::string> all = sequence_list(o.sequences, o.points, o.sequence);
   ListOutput out("detect", o.shard, o.output);
   const std::vector<std::string> todo = out.items(all);
   const std::string staging = out.staging();

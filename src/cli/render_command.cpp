@@ -174,11 +174,8 @@ void find_result_set_failures(RenderOptions& o) {
 // part folder.
 void run_dataset(RenderOptions& o, const CLI::App& cmd) {
   namespace fs = std::filesystem;
-  if (!o.job.sources.sequence.empty()) throw std::invalid_argument("--sequence and --sequences exclude each other");
   if (o.sheet) throw std::invalid_argument("--sheet draws one frame of one sequence: use --sequence, not --sequences");
-  const std::vector<std::string> all =
-      o.sequences == "all" ? io::cloud_sequences(o.job.sources.points) : split_list(o.sequences);
-  if (all.empty()) throw std::invalid_argument("--sequences: no sequence given");
+  const std::vector<std::string> all = sequence_list(o.sequences, o.job.sources.points, o.job.sources.sequence);
   ListOutput out("render", o.shard, o.job.output_dir);
   const std::vector<std::string> todo = out.items(all);
   const std::string staging = out.staging();

@@ -102,9 +102,7 @@ lidar::RunSummary run_one(const RunOptions& o, std::string* render_summary) {
 // output (frames to OUTPUT/render/SSSS/, videos VIDEO-SSSS.mp4), staged as one run, each in a
 // process of its own (child_process.hpp); with --shard, this part's sequences into a part folder.
 void run_dataset(const RunOptions& o, const CLI::App& cmd) {
-  if (!o.sequence.empty()) throw std::invalid_argument("--sequence and --sequences exclude each other");
-  const std::vector<std::string> all = o.sequences == "all" ? io::cloud_sequences(o.points) : split_list(o.sequences);
-  if (all.empty()) throw std::invalid_argument("--sequences: no sequence given");
+  const std::vector<std::string> all = sequence_list(o.sequences, o.points, o.sequence);
   ListOutput out("run", o.shard, o.output);
   const std::vector<std::string> todo = out.items(all);
   const std::string staging = out.staging();

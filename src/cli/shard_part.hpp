@@ -5,7 +5,10 @@
 // parts together into what one run writes.
 #pragma once
 
+#include "arguments.hpp"
+
 #include "mot3d/io/output_run.hpp"
+#include "mot3d/io/sequence.hpp"
 #include "mot3d/io/shard_part.hpp"
 #include "mot3d/shard.hpp"
 
@@ -83,6 +86,16 @@ class ShardPart {
   std::vector<std::string> items_;
   std::vector<std::pair<std::string, std::string>> placed_;
 };
+
+/// The value of --sequences: "all" (the SSSS/ folders of --points) or a comma list; refused
+/// together with --sequence (`sequence`, one sequence) or when it names none.
+inline std::vector<std::string> sequence_list(const std::string& sequences, const std::string& points,
+                                              const std::string& sequence) {
+  if (!sequence.empty()) throw std::invalid_argument("--sequence and --sequences exclude each other");
+  const std::vector<std::string> all = sequences == "all" ? io::cloud_sequences(points) : split_list(sequences);
+  if (all.empty()) throw std::invalid_argument("--sequences: no sequence given");
+  return all;
+}
 
 /// Where a command over a list of sequences (`detect`, `render`, `run` with --sequences)
 /// writes: one run's output folder, staged as one io::OutputRun, or with --shard the part
