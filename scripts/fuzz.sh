@@ -18,7 +18,7 @@ if [[ ${#targets[@]} -eq 0 ]]; then
 fi
 if [[ -z "${FUZZ_NO_BUILD:-}" ]]; then  # FUZZ_NO_BUILD=1: run what is already built
   CC=clang-14 CXX=clang++-14 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMOT3D_FUZZ=ON \
-    -DMOT3D_WITH_VIEWER=OFF -DMOT3D_BUILD_TESTS=OFF -DMOT3D_BUILD_BENCH=OFF > "$build.cmake.log"
+    -DMOT3D_BUILD_TESTS=OFF -DMOT3D_BUILD_BENCH=OFF > "$build.cmake.log"
   cmake --build "$build" -j"${JOBS:-2}" --target "${targets[@]/#/fuzz_}"
 fi
 bin="$PWD/$build/tests/fuzz"

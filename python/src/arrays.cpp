@@ -1,4 +1,5 @@
 #include "bindings.hpp"
+#include "mot3d/strings.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -80,7 +81,7 @@ std::vector<Category> category_names(const std::vector<std::string>& names, cons
   for (const auto& n : names) {
     const Category c = category_from_string(n);
     if (c == Category::Unknown)
-      throw py::value_error(std::string(argument) + ": unknown class '" + n + "' (Car, Pedestrian, Cyclist)");
+      throw py::value_error(std::string(argument) + ": unknown class " + quoted_value(n) + " (Car, Pedestrian, Cyclist)");
     out.push_back(c);
   }
   return out;
@@ -121,7 +122,7 @@ std::vector<Category> categories_arg(py::handle obj, const char* name, py::ssize
       const std::string s = item.cast<std::string>();
       const Category c = category_from_string(s);
       if (c == Category::Unknown && s != "Unknown" && s != "unknown")
-        throw py::value_error(std::string(name) + ": unknown class '" + s + "' (Car, Pedestrian, Cyclist, Unknown)");
+        throw py::value_error(std::string(name) + ": unknown class " + quoted_value(s) + " (Car, Pedestrian, Cyclist, Unknown)");
       out.push_back(c);
     } else if (py::isinstance<py::int_>(item) || py::hasattr(item, "__index__")) {
       from_int(py::int_(item).cast<long long>());

@@ -37,7 +37,7 @@ void bind_eval(py::module_& m) {
         if (!scenes.empty() && !split.empty()) throw std::invalid_argument("scenes and split exclude each other");
         py::gil_scoped_release unlocked;
         const io::nuscenes::Database db = io::nuscenes::load_database(dataroot, version);
-        const io::nuscenes::Submission sub = io::nuscenes::read_submission(results, io::nuscenes::SubmissionKind::Tracking);
+        const io::nuscenes::Submission sub = io::nuscenes::read_submission(results, io::nuscenes::SubmissionKind::Tracking, db);
         const std::vector<int> selected = io::nuscenes::select_scenes(db, scenes, split);
         return eval::nuscenes::tracking_result_json(eval::nuscenes::evaluate_tracking(db, sub, selected, {}, scenes.empty()));
       },

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "mot3d/types.hpp"
+#include "mot3d/strings.hpp"
 
 #include <sstream>
 #include <stdexcept>
@@ -26,7 +27,7 @@ inline std::vector<Category> categories_of(const std::string& s) {
   for (const auto& part : split_list(s)) {
     const Category c = category_from_string(part);
     if (c == Category::Unknown)
-      throw std::invalid_argument("--category: unknown class '" + part + "' (Car, Pedestrian, Cyclist or all)");
+      throw std::invalid_argument("--category: unknown class " + quoted_value(part) + " (Car, Pedestrian, Cyclist or all)");
     out.push_back(c);
   }
   if (out.empty()) throw std::invalid_argument("--category: no class given");

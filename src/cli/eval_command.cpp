@@ -33,7 +33,7 @@ void run_nuscenes(const EvalArgs& a) {
   if (!a.scenes.empty() && !a.split.empty()) throw std::invalid_argument("--scenes and --split exclude each other");
   const auto t0 = std::chrono::steady_clock::now();
   const io::nuscenes::Database db = io::nuscenes::load_database(a.dataroot, a.version);
-  const io::nuscenes::Submission sub = io::nuscenes::read_submission(a.results, io::nuscenes::SubmissionKind::Tracking);
+  const io::nuscenes::Submission sub = io::nuscenes::read_submission(a.results, io::nuscenes::SubmissionKind::Tracking, db);
   const std::vector<int> scenes = io::nuscenes::select_scenes(db, split_list(a.scenes), a.split);
   const auto t1 = std::chrono::steady_clock::now();
   const auto r = eval::nuscenes::evaluate_tracking(db, sub, scenes, {}, a.scenes.empty());

@@ -68,7 +68,7 @@ int run_track_nuscenes(const TrackOptions& o, bool preset_given) {
   }
   const auto t0 = std::chrono::steady_clock::now();
   const io::nuscenes::Database db = io::nuscenes::load_database(o.dataroot, o.version);
-  const io::nuscenes::Submission dets = io::nuscenes::read_submission(o.detections, io::nuscenes::SubmissionKind::Detection);
+  const io::nuscenes::Submission dets = io::nuscenes::read_submission(o.detections, io::nuscenes::SubmissionKind::Detection, db);
   const std::vector<int> scenes = io::nuscenes::select_scenes(db, split_list(o.scenes), o.split);
   const auto t1 = std::chrono::steady_clock::now();
   std::map<std::string, std::unique_ptr<io::StateExportWriter>> states;

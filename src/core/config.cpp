@@ -1,6 +1,7 @@
 #include "mot3d/config.hpp"
 #include "mot3d/config_fields.hpp"
 #include "mot3d/field_error.hpp"
+#include "mot3d/strings.hpp"
 
 #include <stdexcept>
 #include <variant>
@@ -145,7 +146,7 @@ TrackerConfig preset(const std::string& name) {
   if (name == "ground") return ground_preset();
   if (name == "seed") return seed_preset();
   if (name == "nuscenes") return nuscenes_preset();
-  throw std::invalid_argument("unknown preset '" + name + "' (kitti, ground, seed or nuscenes)");
+  throw std::invalid_argument("unknown preset " + quoted_value(name) + " (kitti, ground, seed or nuscenes)");
 }
 
 std::string default_preset_name(bool with_ego_poses) { return with_ego_poses ? "ground" : "kitti"; }

@@ -1,6 +1,7 @@
 #include "mot3d/detect_config.hpp"
 
 #include "mot3d/field_error.hpp"
+#include "mot3d/strings.hpp"
 
 #include <stdexcept>
 #include <utility>
@@ -29,7 +30,7 @@ DetectorConfig detector_preset_16_32() {
 DetectorConfig detector_preset(const std::string& name) {
   if (name == "hdl64" || name == "64") return detector_preset_64();
   if (name == "vlp32" || name == "vlp16" || name == "16" || name == "32") return detector_preset_16_32();
-  throw std::invalid_argument("unknown detector preset '" + name + "' (hdl64 or vlp32)");
+  throw std::invalid_argument("unknown detector preset " + quoted_value(name) + " (hdl64 or vlp32)");
 }
 
 void validate(const DetectorConfig& c) {

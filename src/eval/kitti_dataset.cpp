@@ -28,7 +28,7 @@ std::string normalise_name(const std::string& s) {
 int parse_frame_field(const std::string& f, const std::string& path, std::size_t ln, const char* what) {
   if (!all_digits(f) || f.size() > 9 || std::stol(f) > io::limits::kMaxFrame)
     throw io::ParseError(path, ln, std::string("seqmap: ") + what + " must be an integer in [0, " +
-                                       std::to_string(io::limits::kMaxFrame) + "], got '" + f.substr(0, 40) + "'");
+                                       std::to_string(io::limits::kMaxFrame) + "], got " + quoted_value(f));
   return std::stoi(f);
 }
 

@@ -1,6 +1,7 @@
 #include "nuscenes_tracks.hpp"
 
 #include "nuscenes_numpy.hpp"
+#include "mot3d/strings.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -198,7 +199,7 @@ Tracks build_tracks(const ns::Database& db, const ns::Submission& sub, const std
       if (!boxes) throw std::invalid_argument("the submission has no entry for sample " + smp.token.str() + " of scene " + scene.name);
       for (const ns::SubmissionBox& b : *boxes) {
         const int cls = class_index(b.name);
-        if (cls < 0) throw std::invalid_argument("sample " + smp.token.str() + ": '" + b.name + "' is not a tracking class");
+        if (cls < 0) throw std::invalid_argument("sample " + smp.token.str() + ": " + quoted_value(b.name) + " is not a tracking class");
         if (!keep_box(cls, b.translation, -1, kf, racks, range, pred_count)) continue;
         auto [it, fresh] = pred_id.emplace(b.tracking_id, static_cast<int>(pred_id.size()));
         (void)fresh;

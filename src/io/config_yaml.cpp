@@ -6,6 +6,7 @@
 #include "mot3d/io/yaml_reader.hpp"
 #include "mot3d/names.hpp"
 #include "text_fields.hpp"
+#include "mot3d/strings.hpp"
 
 #include <algorithm>
 #include <map>
@@ -31,7 +32,7 @@ void read_value(const YamlReader& r, const YAML::Node& v, const std::string& key
   }
   if (const auto* c = std::get_if<ChoiceRef>(&ref)) {
     const std::string s = r.text(v, key);
-    if (!c->set(c->value, s)) r.fail(v, key, "'" + s + "' is not one of " + c->names());
+    if (!c->set(c->value, s)) r.fail(v, key, quoted_value(s) + " is not one of " + c->names());
   }
 }
 

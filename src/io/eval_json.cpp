@@ -2,6 +2,7 @@
 #include "mot3d/io/eval_json.hpp"
 
 #include "mot3d/io/errors.hpp"
+#include "mot3d/strings.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -68,7 +69,7 @@ EvalResults read_eval_json(const std::string& path) {
   try {
     root = json::parse(ss.str());
   } catch (const json::parse_error& e) {
-    throw ParseError(path, 0, std::string("not valid JSON: ") + e.what());
+    throw ParseError(path, 0, "not valid JSON: " + bounded_message(e.what(), 2 * kQuotedValueMax));
   }
   const Reader r{path};
   EvalResults out;
@@ -80,7 +81,7 @@ EvalResults read_eval_json(const std::string& path) {
     const json& name = r.at(c, "class", "class");
     if (!name.is_string()) r.fail("class name is not a string");
     ec.name = name.get<std::string>();
-    const std::string w = "class " + ec.name;
+    const std::string w = "class " + quoted_value(ec.name);
     ec.samota = r.fraction(c, "sAMOTA", w);
     ec.amota = r.fraction(c, "AMOTA", w);
     ec.hota = r.fraction(c, "HOTA", w);
@@ -113,7 +114,7 @@ EvalResults read_eval_json(const std::string& path) {
       const json& sn = r.at(s, "sequence", w + " per_sequence");
       if (!sn.is_string()) r.fail(w + ": a sequence name is not a string");
       es.name = sn.get<std::string>();
-      const std::string sw = w + " sequence " + es.name;
+      const std::string sw = w + " sequence " + quoted_value(es.name);
       es.mota = r.fraction(s, "MOTA", sw);
       es.motp = r.fraction(s, "MOTP", sw);
       es.recall = r.fraction(s, "Recall", sw);

@@ -4,6 +4,7 @@
 #include "mot3d/io/input_file.hpp"
 #include "mot3d/io/limits.hpp"
 #include "mot3d/io/yaml_reader.hpp"
+#include "mot3d/strings.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -36,7 +37,7 @@ double length_in(const YamlReader& r, const YAML::Node& n, const std::string& ke
   if (unit == "cm") in = v / 2.54;
   else if (unit == "mm") in = v / 25.4;
   else if (unit == "in") in = v;
-  else r.fail(n, key, "unit must be cm, mm or in (got '" + unit + "')");
+  else r.fail(n, key, "unit must be cm, mm or in (got " + quoted_value(unit) + ")");
   if (!(in > 0 && in <= 100)) r.fail(n, key, "length must be positive and at most 100 in");
   return in;
 }
@@ -141,7 +142,7 @@ FigureSpec read_figure_spec(const std::string& path) {
         if (panel.kind == FigurePanel::Kind::Frame) {
           if (panel.dataset.empty() && spec.datasets.size() == 1) panel.dataset = spec.datasets.begin()->first;
           if (!spec.datasets.count(panel.dataset))
-            r.fail(pn, "dataset", "unknown dataset '" + panel.dataset + "' (define it under datasets:, before panels:)");
+            r.fail(pn, "dataset", "unknown dataset " + quoted_value(panel.dataset) + " (define it under datasets:, before panels:)");
         } else if (panel.results.empty()) {
           r.fail(pn, "results", "a plot panel needs results: [{label, file}]");
         }

@@ -2,6 +2,7 @@
 
 #include "mot3d/io/errors.hpp"
 #include "text_fields.hpp"
+#include "mot3d/strings.hpp"
 
 #include <cstdint>
 #include <stdexcept>
@@ -17,7 +18,7 @@ void for_each_json_line(const std::string& path, const std::string& format, int 
     try {
       j = nlohmann::json::parse(line);
     } catch (const std::exception& e) {
-      throw ParseError(path, ln, std::string("invalid JSON: ") + e.what());
+      throw ParseError(path, ln, "invalid JSON: " + bounded_message(e.what(), 2 * kQuotedValueMax));
     }
     try {
       if (!header) {
@@ -25,7 +26,7 @@ void for_each_json_line(const std::string& path, const std::string& format, int 
           throw std::runtime_error("not a " + format + " file (missing header line)");
         const nlohmann::json& v = j.contains("version") ? j.at("version") : nlohmann::json();
         if (!v.is_number_integer() || v.get<long long>() != version)
-          throw std::runtime_error(format + " version " + (v.is_null() ? std::string("(none)") : v.dump()) +
+          throw std::runtime_error(format + " version " + (v.is_null() ? std::string("(none)") : quoted_value(v.dump())) +
                                    " is not supported: this build reads version " + std::to_string(version) +
                                    " only (write the file again with this build)");
         header = true;

@@ -3,7 +3,9 @@
 #include "mot3d/io/nuscenes_db.hpp"
 
 #include "nuscenes_json.hpp"
+#include "mot3d/strings.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <limits>
@@ -50,6 +52,9 @@ struct Loader {
   std::vector<std::string> sensor_channel;
   TokenIndex sensor_idx;
   std::vector<std::pair<Token, Token>> annotation_links;  // prev, next until resolved
+  // Per instance, as instance.json gives them (unset / -1 when the field is absent).
+  std::vector<std::pair<Token, Token>> instance_ends;      // first, last annotation
+  std::vector<int> instance_count;                         // nbr_annotations
 
   std::string path(const char* table) const { return dir + "/" + table + ".json"; }
 
@@ -101,7 +106,7 @@ struct Loader {
       }
       req.check(ctx);
       if (!visibility_idx.emplace(v.token, static_cast<int>(db.visibilities.size())).second)
-        ctx.fail("duplicate visibility token " + v.token);
+        ctx.fail("duplicate visibility token " + quoted_value(v.token));
       db.visibilities.push_back(std::move(v));
     });
   }
@@ -256,14 +261,21 @@ struct Loader {
   void instances() {
     detail::for_each_record(path("instance"), [&](object& o, const RecordContext& ctx) {
       Instance in;
+      Token first, last;
+      int count = -1;
       RequiredFields req{"token", "category_token"};
       for (auto f : o) {
         const std::string_view k = f.unescaped_key();
         req.saw(k);
         if (k == "token") in.token = detail::read_token(f.value(), ctx, k);
         else if (k == "category_token") in.category_token = detail::read_token(f.value(), ctx, k);
-        else if (k == "nbr_annotations") in.nbr_annotations = static_cast<int>(detail::read_integer(f.value(), ctx, k, 0, 1 << 24));
+        else if (k == "nbr_annotations") count = static_cast<int>(detail::read_integer(f.value(), ctx, k, 0, 1 << 24));
+        else if (k == "first_annotation_token") first = detail::read_token(f.value(), ctx, k);
+        else if (k == "last_annotation_token") last = detail::read_token(f.value(), ctx, k);
       }
+      in.nbr_annotations = std::max(count, 0);
+      instance_ends.emplace_back(first, last);
+      instance_count.push_back(count);
       req.check(ctx);
       in.category = lookup(category_idx, in.category_token);
       if (in.category < 0) ctx.fail("'category_token' " + in.category_token.str() + " is not in category.json");
@@ -324,7 +336,7 @@ struct Loader {
       a.category = db.instances[static_cast<std::size_t>(a.instance)].category;
       if (!visibility.empty()) {
         const auto it = visibility_idx.find(visibility);
-        if (it == visibility_idx.end()) ctx.fail("'visibility_token' \"" + visibility + "\" is not in visibility.json");
+        if (it == visibility_idx.end()) ctx.fail("'visibility_token' " + quoted_value(visibility) + " is not in visibility.json");
         a.visibility = it->second;
       }
       const int i = static_cast<int>(db.annotations.size());
@@ -345,32 +357,109 @@ struct Loader {
     annotation_links = {};
   }
 
-  // Scene order: first_sample_token -> next -> ... -> last_sample_token.
+  // Each instance's annotations form one chain: prev and next agree both ways, stay within
+  // the instance and its scene, move forward in time, do not loop, and match the instance's
+  // first/last_annotation_token and nbr_annotations where instance.json gives them.
+  void annotation_chains() {
+    const std::string p = path("sample_annotation");
+    auto name = [&](int i) { return "sample_annotation " + db.annotations[static_cast<std::size_t>(i)].token.str(); };
+    const auto& A = db.annotations;
+    for (std::size_t i = 0; i < A.size(); ++i) {
+      const Annotation& a = A[i];
+      if (a.next < 0) continue;
+      const Annotation& n = A[static_cast<std::size_t>(a.next)];
+      if (n.prev != static_cast<int>(i))
+        throw ParseError(p, 0, name(static_cast<int>(i)) + ": its 'next' " + n.token.str() + " has 'prev' " +
+                                   (n.prev < 0 ? std::string("\"\"") : A[static_cast<std::size_t>(n.prev)].token.str()));
+      if (n.instance != a.instance)
+        throw ParseError(p, 0, name(static_cast<int>(i)) + ": its 'next' " + n.token.str() + " is of another instance");
+      const Sample& s = db.samples[static_cast<std::size_t>(a.sample)];
+      const Sample& t = db.samples[static_cast<std::size_t>(n.sample)];
+      if (t.scene != s.scene || t.timestamp_us <= s.timestamp_us)
+        throw ParseError(p, 0, name(static_cast<int>(i)) + ": its 'next' " + n.token.str() +
+                                   " is not in a later sample of the same scene");
+    }
+    for (std::size_t i = 0; i < A.size(); ++i)
+      if (A[i].prev >= 0 && A[static_cast<std::size_t>(A[i].prev)].next != static_cast<int>(i))
+        throw ParseError(p, 0, name(static_cast<int>(i)) + ": its 'prev' " + A[static_cast<std::size_t>(A[i].prev)].token.str() +
+                                   " does not name it as 'next'");
+    // Links agree both ways and time increases along them, so no chain loops; count and
+    // ends per instance.
+    std::vector<int> count(db.instances.size(), 0), heads(db.instances.size(), 0);
+    std::vector<int> first(db.instances.size(), -1), last(db.instances.size(), -1);
+    for (std::size_t i = 0; i < A.size(); ++i) {
+      const auto in = static_cast<std::size_t>(A[i].instance);
+      ++count[in];
+      if (A[i].prev < 0) ++heads[in], first[in] = static_cast<int>(i);
+      if (A[i].next < 0) last[in] = static_cast<int>(i);
+    }
+    const std::string ip = path("instance");
+    for (std::size_t k = 0; k < db.instances.size(); ++k) {
+      const std::string who = "instance " + db.instances[k].token.str();
+      if (heads[k] > 1)
+        throw ParseError(ip, 0, who + ": its annotations form " + std::to_string(heads[k]) + " chains, not one");
+      if (instance_count[k] >= 0 && instance_count[k] != count[k])
+        throw ParseError(ip, 0, who + ": nbr_annotations is " + std::to_string(instance_count[k]) + " but " +
+                                    std::to_string(count[k]) + " annotations name it");
+      const auto& [want_first, want_last] = instance_ends[k];
+      auto token_of = [&](int i) { return i < 0 ? Token{} : A[static_cast<std::size_t>(i)].token; };
+      if (want_first.set && want_first != token_of(first[k]))
+        throw ParseError(ip, 0, who + ": first_annotation_token " + want_first.str() + " is not the first of its chain");
+      if (want_last.set && want_last != token_of(last[k]))
+        throw ParseError(ip, 0, who + ": last_annotation_token " + want_last.str() + " is not the last of its chain");
+    }
+    instance_ends = {};
+    instance_count = {};
+  }
+
+  // Scene order: first_sample_token -> next -> ... -> last_sample_token. The whole chain is
+  // checked: 'prev' and 'next' agree both ways, the first sample has no 'prev' and the last no
+  // 'next', no sample is visited twice, nbr_samples is the chain's length, and every sample
+  // of sample.json lies on its own scene's chain.
   void scene_chains() {
     const std::string p = path("scene");
+    std::vector<char> on_chain(db.samples.size(), 0);
     for (Scene& s : db.scenes) {
+      const std::string who = "scene " + quoted_value(s.name);
       int cur = db.sample_index(s.first_sample);
-      if (cur < 0) throw ParseError(p, 0, "scene " + s.name + ": first sample " + s.first_sample.str() + " does not exist");
+      if (cur < 0) throw ParseError(p, 0, who + ": first sample " + s.first_sample.str() + " does not exist");
+      if (db.samples[static_cast<std::size_t>(cur)].prev.set)
+        throw ParseError(p, 0, who + ": first sample " + s.first_sample.str() + " has a 'prev' (" +
+                                   db.samples[static_cast<std::size_t>(cur)].prev.str() + ")");
       for (;;) {
         const Sample& smp = db.samples[static_cast<std::size_t>(cur)];
         if (&db.scenes[static_cast<std::size_t>(smp.scene)] != &s)
-          throw ParseError(p, 0, "scene " + s.name + ": sample " + smp.token.str() + " belongs to another scene");
-        if (s.samples.size() > db.samples.size())
-          throw ParseError(p, 0, "scene " + s.name + ": the sample chain loops");
+          throw ParseError(p, 0, who + ": sample " + smp.token.str() + " belongs to another scene");
+        if (on_chain[static_cast<std::size_t>(cur)])
+          throw ParseError(p, 0, who + ": the sample chain loops back to " + smp.token.str());
+        on_chain[static_cast<std::size_t>(cur)] = 1;
         s.samples.push_back(cur);
-        if (smp.token == s.last_sample) break;
+        if (smp.token == s.last_sample) {
+          if (smp.next.set)
+            throw ParseError(p, 0, who + ": last sample " + smp.token.str() + " has a 'next' (" + smp.next.str() + ")");
+          break;
+        }
         if (!smp.next.set)
-          throw ParseError(p, 0, "scene " + s.name + ": sample chain ends before last_sample_token " + s.last_sample.str());
+          throw ParseError(p, 0, who + ": sample chain ends before last_sample_token " + s.last_sample.str());
         const int nxt = db.sample_index(smp.next);
-        if (nxt < 0) throw ParseError(p, 0, "scene " + s.name + ": 'next' sample " + smp.next.str() + " does not exist");
-        if (db.samples[static_cast<std::size_t>(nxt)].timestamp_us <= smp.timestamp_us)
-          throw ParseError(p, 0, "scene " + s.name + ": sample " + smp.next.str() + " is not later than its 'prev'");
+        if (nxt < 0) throw ParseError(p, 0, who + ": 'next' sample " + smp.next.str() + " does not exist");
+        const Sample& after = db.samples[static_cast<std::size_t>(nxt)];
+        if (after.prev != smp.token)
+          throw ParseError(p, 0, who + ": sample " + after.token.str() + " follows " + smp.token.str() + " but its 'prev' is " +
+                                     (after.prev.set ? after.prev.str() : std::string("\"\"")));
+        if (after.timestamp_us <= smp.timestamp_us)
+          throw ParseError(p, 0, who + ": sample " + smp.next.str() + " is not later than its 'prev'");
         cur = nxt;
       }
       if (static_cast<int>(s.samples.size()) != s.nbr_samples)
-        throw ParseError(p, 0, "scene " + s.name + ": nbr_samples is " + std::to_string(s.nbr_samples) + " but the chain has " +
+        throw ParseError(p, 0, who + ": nbr_samples is " + std::to_string(s.nbr_samples) + " but the chain has " +
                                    std::to_string(s.samples.size()) + " samples");
     }
+    for (std::size_t i = 0; i < db.samples.size(); ++i)
+      if (!on_chain[i])
+        throw ParseError(path("sample"), 0, "sample " + db.samples[i].token.str() + " of scene " +
+                                                quoted_value(db.scenes[static_cast<std::size_t>(db.samples[i].scene)].name) +
+                                                " is not on the scene's chain from first_sample_token to last_sample_token");
   }
 };
 
@@ -433,7 +522,7 @@ Database load_database(const std::string& dataroot, const std::string& version) 
   Database db;
   db.dataroot = dataroot;
   db.version = version;
-  Loader l{dir, db, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}};
+  Loader l{dir, db, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}};
   l.categories();
   l.attributes();
   l.visibilities();
@@ -445,6 +534,7 @@ Database load_database(const std::string& dataroot, const std::string& version) 
   l.instances();
   l.annotations();
   l.scene_chains();
+  l.annotation_chains();
   return db;
 }
 
@@ -452,7 +542,7 @@ std::vector<int> scenes_by_name(const Database& db, const std::vector<std::strin
   std::vector<int> out;
   for (const auto& n : names) {
     const int i = db.scene_index_by_name(n);
-    if (i < 0) throw std::invalid_argument("scene '" + n + "' is not in " + db.dataroot + "/" + db.version + "/scene.json");
+    if (i < 0) throw std::invalid_argument("scene " + quoted_value(n) + " is not in " + db.dataroot + "/" + db.version + "/scene.json");
     out.push_back(i);
   }
   return out;
@@ -484,7 +574,7 @@ std::vector<std::string> read_split(const std::string& dataroot, const std::stri
       found = true;
       for (auto e : f.value().get_array()) out.emplace_back(std::string_view(e.get_string()));
     }
-    if (!found) throw ParseError(p, 0, "no split named '" + name + "'");
+    if (!found) throw ParseError(p, 0, "no split named " + quoted_value(name));
   } catch (const simdjson::simdjson_error& e) {
     throw ParseError(p, 0, std::string("malformed split file: ") + e.what());
   }

@@ -1,4 +1,5 @@
 #include "nuscenes_json.hpp"
+#include "mot3d/strings.hpp"
 
 #include <algorithm>
 #include <array>
@@ -12,31 +13,25 @@ void RecordContext::fail(const std::string& message) const {
   throw ParseError(path, line, (label.empty() ? "record " + std::to_string(index) : label) + ": " + message);
 }
 
-namespace {
-
-std::string quoted(std::string_view field) { return "'" + std::string(field) + "'"; }
-
-}  // namespace
-
 Token read_token(value v, const RecordContext& ctx, std::string_view field) {
   std::string_view s;
-  if (v.get_string().get(s)) ctx.fail(quoted(field) + " must be a string");
+  if (v.get_string().get(s)) ctx.fail(quoted_value(field) + " must be a string");
   Token t;
-  if (!parse_token(s, t)) ctx.fail(quoted(field) + " is not a token (32 hex digits or \"\"): \"" + std::string(s) + "\"");
+  if (!parse_token(s, t)) ctx.fail(quoted_value(field) + " is not a token (32 hex digits or \"\"): " + quoted_value(s));
   return t;
 }
 
 std::string read_string(value v, const RecordContext& ctx, std::string_view field) {
   std::string_view s;
-  if (v.get_string().get(s)) ctx.fail(quoted(field) + " must be a string");
+  if (v.get_string().get(s)) ctx.fail(quoted_value(field) + " must be a string");
   return std::string(s);
 }
 
 double read_number(value v, const RecordContext& ctx, std::string_view field, double lo, double hi) {
   double d = 0;
-  if (v.get_double().get(d)) ctx.fail(quoted(field) + " must be a number");
+  if (v.get_double().get(d)) ctx.fail(quoted_value(field) + " must be a number");
   if (!std::isfinite(d) || d < lo || d > hi)
-    ctx.fail(quoted(field) + " = " + std::to_string(d) + " is outside [" + std::to_string(lo) + ", " +
+    ctx.fail(quoted_value(field) + " = " + std::to_string(d) + " is outside [" + std::to_string(lo) + ", " +
              std::to_string(hi) + "]");
   return d;
 }
@@ -44,32 +39,32 @@ double read_number(value v, const RecordContext& ctx, std::string_view field, do
 std::int64_t read_integer(value v, const RecordContext& ctx, std::string_view field, std::int64_t lo,
                           std::int64_t hi) {
   std::int64_t i = 0;
-  if (v.get_int64().get(i)) ctx.fail(quoted(field) + " must be an integer");
+  if (v.get_int64().get(i)) ctx.fail(quoted_value(field) + " must be an integer");
   if (i < lo || i > hi)
-    ctx.fail(quoted(field) + " = " + std::to_string(i) + " is outside [" + std::to_string(lo) + ", " +
+    ctx.fail(quoted_value(field) + " = " + std::to_string(i) + " is outside [" + std::to_string(lo) + ", " +
              std::to_string(hi) + "]");
   return i;
 }
 
 bool read_bool(value v, const RecordContext& ctx, std::string_view field) {
   bool b = false;
-  if (v.get_bool().get(b)) ctx.fail(quoted(field) + " must be true or false");
+  if (v.get_bool().get(b)) ctx.fail(quoted_value(field) + " must be true or false");
   return b;
 }
 
 template <std::size_t N>
 std::array<double, N> read_numbers(value v, const RecordContext& ctx, std::string_view field, double lo, double hi) {
   simdjson::ondemand::array arr;
-  if (v.get_array().get(arr)) ctx.fail(quoted(field) + " must be an array of " + std::to_string(N) + " numbers");
+  if (v.get_array().get(arr)) ctx.fail(quoted_value(field) + " must be an array of " + std::to_string(N) + " numbers");
   std::array<double, N> out{};
   std::size_t n = 0;
   for (auto element : arr) {
     value e;
-    if (element.get(e)) ctx.fail(quoted(field) + ": malformed array");
-    if (n >= N) ctx.fail(quoted(field) + " must have " + std::to_string(N) + " numbers, has more");
+    if (element.get(e)) ctx.fail(quoted_value(field) + ": malformed array");
+    if (n >= N) ctx.fail(quoted_value(field) + " must have " + std::to_string(N) + " numbers, has more");
     out[n++] = read_number(e, ctx, field, lo, hi);
   }
-  if (n != N) ctx.fail(quoted(field) + " must have " + std::to_string(N) + " numbers, has " + std::to_string(n));
+  if (n != N) ctx.fail(quoted_value(field) + " must have " + std::to_string(N) + " numbers, has " + std::to_string(n));
   return out;
 }
 template std::array<double, 2> read_numbers<2>(value, const RecordContext&, std::string_view, double, double);
@@ -79,14 +74,14 @@ template std::array<double, 4> read_numbers<4>(value, const RecordContext&, std:
 Quat read_quaternion(value v, const RecordContext& ctx, std::string_view field) {
   const Quat q = read_numbers<4>(v, ctx, field, -1.01, 1.01);
   const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-  if (std::abs(norm - 1.0) > 1e-2) ctx.fail(quoted(field) + " is not a unit quaternion (norm " + std::to_string(norm) + ")");
+  if (std::abs(norm - 1.0) > 1e-2) ctx.fail(quoted_value(field) + " is not a unit quaternion (norm " + std::to_string(norm) + ")");
   return q;
 }
 
 Vec3 read_size(value v, const RecordContext& ctx, std::string_view field) {
   const Vec3 s = read_numbers<3>(v, ctx, field, 0.0, 100.0);
   for (double x : s)
-    if (!(x > 0)) ctx.fail(quoted(field) + " must be positive (width, length, height in metres)");
+    if (!(x > 0)) ctx.fail(quoted_value(field) + " must be positive (width, length, height in metres)");
   return s;
 }
 
@@ -97,7 +92,7 @@ void RequiredFields::saw(std::string_view key) {
 
 void RequiredFields::check(const RecordContext& ctx) const {
   for (std::size_t i = 0; i < names_.size(); ++i)
-    if (!seen_[i]) ctx.fail("missing field '" + std::string(names_[i]) + "'");
+    if (!seen_[i]) ctx.fail("missing field " + quoted_value(names_[i]));
 }
 
 std::size_t line_of(std::string_view text, std::size_t offset) {

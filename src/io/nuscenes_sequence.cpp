@@ -5,6 +5,7 @@
 
 #include "mot3d/angles.hpp"
 #include "mot3d/io/nuscenes_frames.hpp"
+#include "mot3d/strings.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -72,11 +73,11 @@ void add_states(const NuScenesSceneSources& src, const ns::Scene& scene, TrackNa
   const std::string prefix = scene.name + "/";
   for (const ExportedFrame& e : *src.states) {
     if (e.sequence.compare(0, prefix.size(), prefix) != 0)
-      throw std::runtime_error(src.states_path + ": sequence '" + e.sequence + "' is not of scene " + scene.name +
+      throw std::runtime_error(src.states_path + ": sequence " + quoted_value(e.sequence) + " is not of scene " + scene.name +
                                " (expected '" + prefix + "<class>')");
     const std::string cls = e.sequence.substr(prefix.size());
     if (!is_tracking_class(cls))
-      throw std::runtime_error(src.states_path + ": sequence '" + e.sequence + "': '" + cls + "' is not a tracking class");
+      throw std::runtime_error(src.states_path + ": sequence " + quoted_value(e.sequence) + ": " + quoted_value(cls) + " is not a tracking class");
     if (e.result.frame < 0 || e.result.frame >= static_cast<std::int64_t>(frames.size()))
       throw std::runtime_error(src.states_path + ": frame " + std::to_string(e.result.frame) + " of " + e.sequence +
                                " is beyond the scene's " + std::to_string(frames.size()) + " samples");

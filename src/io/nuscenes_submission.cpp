@@ -2,6 +2,7 @@
 
 #include "mot3d/io/atomic_file.hpp"
 #include "nuscenes_json.hpp"
+#include "mot3d/strings.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -72,7 +73,7 @@ SubmissionBox read_box(simdjson::ondemand::object obj, const RecordContext& ctx,
     } else if ((det && k == "detection_name") || (!det && k == "tracking_name")) {
       b.name = detail::read_string(v, ctx, k);
       if (!in_list(det ? detection_classes() : tracking_classes(), b.name))
-        ctx.fail(std::string(k) + " \"" + b.name + "\" is not a nuScenes " + (det ? "detection" : "tracking") + " class");
+        ctx.fail(std::string(k) + " " + quoted_value(b.name) + " is not a nuScenes " + (det ? "detection" : "tracking") + " class");
     } else if ((det && k == "detection_score") || (!det && k == "tracking_score")) {
       b.score = detail::read_number(v, ctx, k, -1e300, 1e300);
     } else if (!det && k == "tracking_id") {
@@ -81,7 +82,7 @@ SubmissionBox read_box(simdjson::ondemand::object obj, const RecordContext& ctx,
       else b.tracking_id = detail::read_string(v, ctx, k);
     } else if (det && k == "attribute_name") {
       b.attribute_name = detail::read_string(v, ctx, k);
-      if (!in_list(attribute_names(), b.attribute_name)) ctx.fail("attribute_name \"" + b.attribute_name + "\" is unknown");
+      if (!in_list(attribute_names(), b.attribute_name)) ctx.fail("attribute_name " + quoted_value(b.attribute_name) + " is unknown");
     }
   }
   req.check(ctx);
@@ -205,7 +206,7 @@ Submission read_submission(const std::string& path, SubmissionKind kind, int max
           where(doc);
           Token token;
           if (!parse_token(key, token) || !token.set)
-            throw ParseError(path, ctx.line, "results key \"" + std::string(key) + "\" is not a sample token");
+            throw ParseError(path, ctx.line, "results key " + quoted_value(key) + " is not a sample token");
           std::vector<SubmissionBox> boxes;
           ctx.index = 0;
           for (auto e : s.value().get_array()) {
@@ -252,7 +253,7 @@ std::string tracking_submission_json(const Submission& sub) {
     out += ":[";
     for (std::size_t b = 0; b < boxes.size(); ++b) {
       const SubmissionBox& x = boxes[b];
-      if (!in_list(tracking_classes(), x.name)) throw std::invalid_argument("'" + x.name + "' is not a tracking class");
+      if (!in_list(tracking_classes(), x.name)) throw std::invalid_argument(quoted_value(x.name) + " is not a tracking class");
       if (!std::isfinite(x.score)) throw std::invalid_argument("track " + x.tracking_id + ": score is not finite");
       auto [it, fresh] = class_of_id.emplace(x.tracking_id, &x.name);
       if (!fresh && *it->second != x.name)
@@ -284,6 +285,22 @@ std::string tracking_submission_json(const Submission& sub) {
 
 void write_tracking_submission(const std::string& path, const Submission& sub) {
   write_file_atomic(path, tracking_submission_json(sub));
+}
+
+Submission read_submission(const std::string& path, SubmissionKind kind, const Database& db) {
+  Submission sub = read_submission(path, kind);
+  std::size_t missing = 0;
+  const Token* first = nullptr;
+  for (const Token& t : sub.samples)
+    if (db.sample_index(t) < 0) {
+      ++missing;
+      if (!first) first = &t;
+    }
+  if (first)
+    throw ParseError(path, 0, "sample " + first->str() + " is not in " + db.dataroot + "/" + db.version + " (" +
+                                  std::to_string(missing) + " of the " + std::to_string(sub.samples.size()) +
+                                  " samples of the submission are not)");
+  return sub;
 }
 
 std::vector<int> submission_sample_indices(const Database& db, const Submission& submission) {

@@ -94,7 +94,7 @@ void parse_frame_range(const std::string& text, std::optional<std::int64_t>& fir
     if (s.empty()) return std::nullopt;
     if (!all_digits(s) || s.size() > 9 || std::stoll(s) > limits::kMaxFrame)
       throw std::invalid_argument("--frames: expected A:B with frame numbers in [0, " +
-                                  std::to_string(limits::kMaxFrame) + "], got '" + text + "'");
+                                  std::to_string(limits::kMaxFrame) + "], got " + quoted_value(text));
     return std::stoll(s);
   };
   const auto colon = text.find(':');
@@ -163,7 +163,7 @@ Sequence open_sequence(const SequenceSources& src) {
         L.times[f.result.frame] = f.result.time;
         export_has_dets = true;
       }
-      if (L.frames.empty()) throw std::runtime_error(path + ": no frames of sequence '" + want + "'");
+      if (L.frames.empty()) throw std::runtime_error(path + ": no frames of sequence " + quoted_value(want));
     } else {
       for (const auto& o : read_kitti_tracking(path)) {
         if (o.type == "DontCare") continue;

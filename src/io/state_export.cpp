@@ -3,6 +3,7 @@
 #include "mot3d/io/errors.hpp"
 #include "mot3d/names.hpp"
 #include "json_lines.hpp"
+#include "mot3d/strings.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -104,14 +105,14 @@ std::vector<ExportedFrame> read_state_export(const std::string& path) {
       t.speed = o.at("speed").get<double>();
       const std::string motion = o.at("motion").get<std::string>();
       const auto model = parse_name(motion_model_names(), motion);
-      if (!model) throw std::runtime_error("unknown motion model '" + motion + "'");
+      if (!model) throw std::runtime_error("unknown motion model " + quoted_value(motion));
       t.motion = *model;
       const auto& s = o.at("state");
       t.state.resize(static_cast<Eigen::Index>(s.size()));
       for (std::size_t i = 0; i < s.size(); ++i) t.state(static_cast<Eigen::Index>(i)) = s[i].get<double>();
       const auto& c = o.at("cov");
       const auto n = t.state.size();
-      if (n != state_size(t.motion)) throw std::runtime_error("state size does not match motion model '" + motion + "'");
+      if (n != state_size(t.motion)) throw std::runtime_error("state size does not match motion model " + quoted_value(motion));
       if (static_cast<Eigen::Index>(c.size()) != n * n) throw std::runtime_error("cov size != state size squared");
       t.covariance.resize(n, n);
       for (Eigen::Index r = 0; r < n; ++r)

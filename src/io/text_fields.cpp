@@ -2,6 +2,7 @@
 
 #include "mot3d/io/input_file.hpp"
 #include "mot3d/io/limits.hpp"
+#include "mot3d/strings.hpp"
 
 #include <cerrno>
 #include <cmath>
@@ -14,11 +15,6 @@
 namespace mot3d::io::detail {
 
 namespace {
-
-std::string shown(std::string_view f) {
-  // Long garbage fields are cut in messages so that one line cannot flood the terminal.
-  return f.size() <= 40 ? std::string(f) : std::string(f.substr(0, 40)) + "...";
-}
 
 std::string number_text(double v) {
   char buf[64];
@@ -61,9 +57,9 @@ double to_double(std::string_view f, const std::string& path, std::size_t line, 
   errno = 0;
   const double v = std::strtod(s.c_str(), &end);
   if (s.empty() || end != s.c_str() + s.size())
-    throw ParseError(path, line, std::string("field '") + what + "' is not a number: '" + shown(s) + "'");
+    throw ParseError(path, line, std::string("field '") + what + "' is not a number: " + quoted_value(s));
   if (!std::isfinite(v))
-    throw ParseError(path, line, std::string("field '") + what + "' is not finite: '" + shown(s) + "'");
+    throw ParseError(path, line, std::string("field '") + what + "' is not finite: " + quoted_value(s));
   return v;
 }
 
@@ -73,7 +69,7 @@ long to_long(std::string_view f, const std::string& path, std::size_t line, cons
   errno = 0;
   const long v = std::strtol(s.c_str(), &end, 10);
   if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE)
-    throw ParseError(path, line, std::string("field '") + what + "' is not an integer: '" + s + "'");
+    throw ParseError(path, line, std::string("field '") + what + "' is not an integer: " + quoted_value(s));
   return v;
 }
 
@@ -82,7 +78,7 @@ double to_double_in(std::string_view f, const std::string& path, std::size_t lin
                     double hi) {
   const double v = to_double(f, path, line, what);
   if (v < lo || v > hi)
-    throw ParseError(path, line, std::string("field '") + what + "' = " + shown(f) + " is outside [" +
+    throw ParseError(path, line, std::string("field '") + what + "' = " + quoted_value(f) + " is outside [" +
                                      number_text(lo) + ", " + number_text(hi) + "]");
   return v;
 }
@@ -95,9 +91,9 @@ std::int64_t to_int_in(std::string_view f, const std::string& path, std::size_t 
   if (b != e && *b == '+') ++b;
   const auto r = std::from_chars(b, e, v);
   if (f.empty() || r.ptr != e || (r.ec != std::errc() && r.ec != std::errc::result_out_of_range))
-    throw ParseError(path, line, std::string("field '") + what + "' is not an integer: '" + shown(f) + "'");
+    throw ParseError(path, line, std::string("field '") + what + "' is not an integer: " + quoted_value(f));
   if (r.ec == std::errc::result_out_of_range || v < lo || v > hi)
-    throw ParseError(path, line, std::string("field '") + what + "' = " + shown(f) + " is outside [" +
+    throw ParseError(path, line, std::string("field '") + what + "' = " + quoted_value(f) + " is outside [" +
                                      std::to_string(lo) + ", " + std::to_string(hi) + "]");
   return v;
 }

@@ -3,6 +3,7 @@
 #include "mot3d/io/errors.hpp"
 #include "mot3d/names.hpp"
 #include "json_lines.hpp"
+#include "mot3d/strings.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -26,7 +27,7 @@ std::vector<TraceLabel> labels_from(const json& j) {
   for (const auto& l : j) {
     const std::string s = l.get<std::string>();
     const auto label = trace_label_from_string(s);
-    if (!label) throw std::runtime_error("label '" + s + "' is neither t<tracklet id> nor d<detection index>");
+    if (!label) throw std::runtime_error("label " + quoted_value(s) + " is neither t<tracklet id> nor d<detection index>");
     out.push_back(*label);
   }
   return out;
@@ -50,7 +51,7 @@ TraceMatrix matrix_from(const json& j) {
   for (const auto& e : j.at("entries")) {
     const std::string name = e.at(5).get<std::string>();
     const auto block = parse_name(trace_block_names(), name);
-    if (!block) throw std::runtime_error("unknown block '" + name + "' (" + joined_names(trace_block_names()) + ")");
+    if (!block) throw std::runtime_error("unknown block " + quoted_value(name) + " (" + joined_names(trace_block_names()) + ")");
     TraceEntry te{detail::int32_of(e.at(0)), detail::int32_of(e.at(1)), e.at(2).get<double>(), e.at(3).get<double>(),
                   e.at(4).get<double>(), *block};
     if (te.row < 0 || te.row >= rows || te.col < 0 || te.col >= cols)
@@ -68,7 +69,7 @@ json vector_json(const Eigen::VectorXd& v) { return std::vector<double>(v.data()
 
 TraceEvent trace_event_from_string(const std::string& s) {
   if (const auto e = parse_name(trace_event_names(), s)) return *e;
-  throw std::invalid_argument("unknown trace event '" + s + "' (" + joined_names(trace_event_names()) + ")");
+  throw std::invalid_argument("unknown trace event " + quoted_value(s) + " (" + joined_names(trace_event_names()) + ")");
 }
 
 std::string trace_line(const std::string& sequence, const FrameTrace& t) {

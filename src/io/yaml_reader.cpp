@@ -1,4 +1,5 @@
 #include "mot3d/io/yaml_reader.hpp"
+#include "mot3d/strings.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -34,7 +35,7 @@ YamlReader::YamlReader(const std::string& text, std::string name) : name_(std::m
 }
 
 void YamlReader::fail(const YAML::Node& n, const std::string& key, const std::string& message) const {
-  throw ParseError(name_, line_of(n), key.empty() ? message : "key '" + key + "': " + message);
+  throw ParseError(name_, line_of(n), key.empty() ? message : "key " + quoted_value(key) + ": " + message);
 }
 
 void YamlReader::fail_file(const std::string& message) const { throw ParseError(name_, 0, message); }
@@ -58,7 +59,7 @@ void YamlReader::fail_field(const std::vector<std::string>& keys, const std::str
       found = child.IsDefined() && !child.IsNull();
       if (found) n.reset(child);
     }
-    if (found) throw ParseError(name_, line_of(n), "key '" + dotted + "': " + message);
+    if (found) throw ParseError(name_, line_of(n), "key " + quoted_value(dotted) + ": " + message);
   }
   throw ParseError(name_, 0, message);
 }
@@ -70,9 +71,9 @@ double YamlReader::number(const YAML::Node& n, const std::string& key, NumberRan
   char* end = nullptr;
   const double v = std::strtod(s.c_str(), &end);
   if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(v))
-    fail(n, key, "expected a number, not '" + s + "'");
+    fail(n, key, "expected a number, not " + quoted_value(s));
   if (v < range.lo || v > range.hi || (range.lo_open && v <= range.lo))
-    fail(n, key, "value " + s + " out of range " + format_range(range));
+    fail(n, key, "value " + quoted_value(s) + " out of range " + format_range(range));
   return v;
 }
 
@@ -112,7 +113,7 @@ void YamlReader::section(const YAML::Node& n, const std::string& path, const std
     if (it == fields.end()) {
       std::string known;
       for (const auto& field : fields) known += (known.empty() ? "" : ", ") + field.first;
-      throw ParseError(name_, line_of(kv.first), "unknown key '" + full + "' (known: " + known + ")");
+      throw ParseError(name_, line_of(kv.first), "unknown key " + quoted_value(full) + " (known: " + known + ")");
     }
     it->second(kv.second, full);
   }
@@ -164,7 +165,7 @@ void YamlMap::finish() const {
     if (asked_.count(k)) continue;
     std::string known;
     for (const auto& a : asked_) known += (known.empty() ? "" : ", ") + a;
-    throw ParseError(r_.name(), line_of(kv.first), "unknown key '" + key(k) + "' (known: " + known + ")");
+    throw ParseError(r_.name(), line_of(kv.first), "unknown key " + quoted_value(key(k)) + " (known: " + known + ")");
   }
 }
 

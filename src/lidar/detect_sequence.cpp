@@ -29,7 +29,7 @@ DetectResult detect_frames(const DetectRequest& rq, const std::function<void(Det
   if (!(rq.frame_rate > 0)) throw std::invalid_argument("frame rate must be > 0");
   DetectResult res;
   res.sequence = rq.sequence.empty() ? io::cloud_sequence_name(rq.points) : rq.sequence;
-  if (!(res.sequence.size() == 4 && all_digits(res.sequence))) throw std::invalid_argument("sequence name must be four digits, got '" + res.sequence + "'");
+  if (!(res.sequence.size() == 4 && all_digits(res.sequence))) throw std::invalid_argument("sequence name must be four digits, got " + quoted_value(res.sequence));
   const std::map<std::int64_t, std::string> files = io::list_point_cloud_frames(rq.points);
   const Eigen::Isometry3d G = io::ground_from_velodyne(rq.calib);
 

@@ -7,6 +7,7 @@
 #include "mot3d/pipeline/track_dataset.hpp"
 #include "mot3d/sim/scenario_yaml.hpp"
 #include "mot3d/sim/writer.hpp"
+#include "mot3d/strings.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -34,7 +35,7 @@ std::string seconds(double s) {
 
 std::uint64_t parse_seed(const std::string& s) {
   if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos || s.size() > 19)
-    throw std::invalid_argument("--seed: must be a non-negative integer, got '" + s + "'");
+    throw std::invalid_argument("--seed: must be a non-negative integer, got " + quoted_value(s));
   return std::stoull(s);
 }
 

@@ -2,6 +2,7 @@
 
 #include "mot3d/io/nuscenes_frames.hpp"
 #include "mot3d/tracker.hpp"
+#include "mot3d/strings.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -14,7 +15,7 @@ Category parameter_class(const std::string& c) {
   if (c == "car" || c == "truck" || c == "bus" || c == "trailer") return Category::Car;
   if (c == "pedestrian") return Category::Pedestrian;
   if (c == "bicycle" || c == "motorcycle") return Category::Cyclist;
-  throw std::invalid_argument("'" + c + "' is not a nuScenes tracking class");
+  throw std::invalid_argument(quoted_value(c) + " is not a nuScenes tracking class");
 }
 
 TrackerConfig nuscenes_tracking_config(TrackerConfig base) {

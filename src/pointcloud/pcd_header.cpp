@@ -2,6 +2,7 @@
 
 #include "mot3d/io/errors.hpp"
 #include "mot3d/io/limits.hpp"
+#include "mot3d/strings.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -50,7 +51,7 @@ std::uint64_t unsigned_value(const std::string& w, std::uint64_t max, const std:
   std::uint64_t v = 0;
   const auto r = std::from_chars(w.data(), w.data() + w.size(), v);
   if (w.empty() || r.ptr != w.data() + w.size() || r.ec != std::errc())
-    throw ParseError(path, ln, key + ": '" + w.substr(0, 40) + "' is not a non-negative integer");
+    throw ParseError(path, ln, key + ": " + quoted_value(w) + " is not a non-negative integer");
   if (v > max) throw ParseError(path, ln, key + ": " + w + " is more than " + std::to_string(max));
   return v;
 }
@@ -130,7 +131,7 @@ PcdLayout check_pcd_header(const std::string& bytes, std::uint64_t file_size, co
       fields_line = ln;
       for (const auto& f : fields)
         if (f.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") != std::string::npos)
-          throw ParseError(path, ln, "FIELDS: name '" + f.substr(0, 40) + "' is not [A-Za-z0-9_]+");
+          throw ParseError(path, ln, "FIELDS: name " + quoted_value(f) + " is not [A-Za-z0-9_]+");
     } else if (key == "SIZE") {
       sizes = rest;
     } else if (key == "TYPE") {
@@ -154,7 +155,7 @@ PcdLayout check_pcd_header(const std::string& bytes, std::uint64_t file_size, co
       out.data = rest[0];
       have_data = true;
     } else {
-      throw ParseError(path, ln, "not a PCD header line: unknown keyword '" + key.substr(0, 40) + "'");
+      throw ParseError(path, ln, "not a PCD header line: unknown keyword " + quoted_value(key));
     }
   }
   out.data_offset = pos;
@@ -182,11 +183,11 @@ PcdLayout check_pcd_header(const std::string& bytes, std::uint64_t file_size, co
     const bool ok = (t == "F" && (size == 4 || size == 8)) ||
                     ((t == "I" || t == "U") && (size == 1 || size == 2 || size == 4));
     if (!ok)
-      throw ParseError(path, fields_line, "field '" + fields[i].substr(0, 40) + "': SIZE " + sizes[i] +
+      throw ParseError(path, fields_line, "field " + quoted_value(fields[i]) + ": SIZE " + sizes[i] +
                                               " does not match TYPE " + t.substr(0, 8) +
                                               " (F: 4 or 8 bytes, I/U: 1, 2 or 4)");
     const std::uint64_t count = counts.empty() ? 1 : unsigned_value(counts[i], kMaxCount, path, fields_line, "COUNT");
-    if (count == 0) throw ParseError(path, fields_line, "field '" + fields[i].substr(0, 40) + "': COUNT 0");
+    if (count == 0) throw ParseError(path, fields_line, "field " + quoted_value(fields[i]) + ": COUNT 0");
     out.point_step += size * count;
     out.values_per_point += count;
   }

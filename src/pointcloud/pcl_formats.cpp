@@ -9,6 +9,7 @@
 #include "mot3d/pointcloud/pointcloud.hpp"
 #include "pcd_header.hpp"
 #include "ply_header.hpp"
+#include "mot3d/strings.hpp"
 
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/console/print.h>
@@ -80,9 +81,9 @@ std::size_t scalar_size(std::uint8_t type) {
 // A field we read must be one known scalar lying inside the point record.
 void check_field(const pcl::PCLPointField& f, const pcl::PCLPointCloud2& blob, const std::string& path) {
   const std::size_t size = scalar_size(f.datatype);
-  if (size == 0) throw ParseError(path, 0, "field '" + f.name + "' has an unsupported type");
+  if (size == 0) throw ParseError(path, 0, "field " + quoted_value(f.name) + " has an unsupported type");
   if (static_cast<std::size_t>(f.offset) + size > blob.point_step)
-    throw ParseError(path, 0, "field '" + f.name + "' lies outside the point record (offset " +
+    throw ParseError(path, 0, "field " + quoted_value(f.name) + " lies outside the point record (offset " +
                                   std::to_string(f.offset) + ", point step " + std::to_string(blob.point_step) + ")");
 }
 

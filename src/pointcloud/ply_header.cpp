@@ -2,6 +2,7 @@
 
 #include "mot3d/io/errors.hpp"
 #include "mot3d/io/limits.hpp"
+#include "mot3d/strings.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -77,13 +78,13 @@ void check_ply_header(const std::string& bytes, std::uint64_t file_size, const s
       // PCL stores one fixed-size record per point: a list in the vertex element, whose length
       // may vary per vertex, trips an assertion inside PCL (found by fuzzing).
       if (list && element == "vertex")
-        throw ParseError(path, ln, "list property '" + w[4].substr(0, 40) + "' in element vertex: point clouds need scalar vertex properties");
+        throw ParseError(path, ln, "list property " + quoted_value(w[4]) + " in element vertex: point clouds need scalar vertex properties");
       const std::string& t = list ? w[2] : w[1];
       if (type_size(t) == 0 || (list && type_size(w[3]) == 0))
-        throw ParseError(path, ln, "unknown property type '" + (type_size(t) == 0 ? t : w[3]).substr(0, 40) + "'");
+        throw ParseError(path, ln, "unknown property type " + quoted_value(type_size(t) == 0 ? t : w[3]));
       elements.back().second += ascii ? 1 : type_size(t);  // a list holds at least its count
     } else {
-      throw ParseError(path, ln, "not a PLY header line: unknown keyword '" + w[0].substr(0, 40) + "'");
+      throw ParseError(path, ln, "not a PLY header line: unknown keyword " + quoted_value(w[0]));
     }
   }
   if (!have_format) throw ParseError(path, 0, "PLY header has no format line");

@@ -7,6 +7,7 @@
 #include "mot3d/io/kitti.hpp"
 #include "mot3d/io/poses.hpp"
 #include "mot3d/io/text_format.hpp"
+#include "mot3d/strings.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -27,7 +28,7 @@ std::string frame_name(int frame) { return io::format_text("%06d", frame); }
 
 void check_sequence(const std::string& s) {
   if (s.size() != 4 || s.find_first_not_of("0123456789") != std::string::npos)
-    throw std::invalid_argument("sequence name must be four digits, got '" + s + "'");
+    throw std::invalid_argument("sequence name must be four digits, got " + quoted_value(s));
 }
 
 }  // namespace

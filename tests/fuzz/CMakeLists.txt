@@ -2,14 +2,19 @@
 file(GLOB _fuzz_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)
 foreach(_src ${_fuzz_srcs})
   get_filename_component(_name ${_src} NAME_WE)
+  if(_name STREQUAL "fuzz_style" AND NOT TARGET mot3d_scene)
+    continue()  # the style reader belongs to the viewer's scene layer
+  endif()
   add_executable(${_name} ${_src})
   target_include_directories(${_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${_name} PRIVATE mot3d_pointcloud mot3d_io mot3d_core)
   target_link_options(${_name} PRIVATE -fsanitize=fuzzer)
-  # Only the two targets that need them pull in the evaluator and the simulator.
+  # Only the targets that need them pull in the evaluator, the simulator and the scene layer.
   if(_name STREQUAL "fuzz_seqmap")
     target_link_libraries(${_name} PRIVATE mot3d_eval)
   elseif(_name STREQUAL "fuzz_scenario_yaml")
     target_link_libraries(${_name} PRIVATE mot3d_sim)
+  elseif(_name STREQUAL "fuzz_style")
+    target_link_libraries(${_name} PRIVATE mot3d_scene)
   endif()
 endforeach()

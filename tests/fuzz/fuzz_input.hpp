@@ -18,6 +18,10 @@ inline std::string text(const std::uint8_t* data, std::size_t size) {
   return std::string(reinterpret_cast<const char*>(data), size);
 }
 
+inline void write_file(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
 /// Writes the input to one file per process (named with `extension`) and returns its path.
 inline std::string as_file(const std::uint8_t* data, std::size_t size, const std::string& extension) {
   static const std::string dir = [] {

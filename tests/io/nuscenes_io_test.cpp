@@ -14,6 +14,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <tuple>
 
 namespace ns = mot3d::io::nuscenes;
 
@@ -162,10 +163,75 @@ TEST(NuScenesDb, MalformedTablesNameFileLineAndRecord) {
             anns + ":30: record 2: 'rotation' is not a unit quaternion (norm 0.629640)");
   EXPECT_NE(with("\n]\n", "\n"), "(no ParseError)");  // truncated file
   EXPECT_EQ(with("\"token\": \"" + tok(11, 0) + "\"", "\"token\": \"xyz\""),
-            anns + ":30: record 2: 'token' is not a token (32 hex digits or \"\"): \"xyz\"");
+            anns + ":30: record 2: 'token' is not a token (32 hex digits or \"\"): 'xyz'");
   write(anns, good);
   EXPECT_NO_THROW(ns::load_database(root, "v1.0-tiny"));
   EXPECT_THROW(ns::load_database(root, "v1.0-none"), std::runtime_error);
+}
+
+// The links of the whole database are checked where it is loaded, so that every command
+// gets the check: sample chains both ways, scene ends, counts, annotation chains.
+TEST(NuScenesDb, InconsistentLinksAreRefusedNamingTheRecords) {
+  const std::string root = tiny_db("nslinks");
+  const std::string v = root + "/v1.0-tiny/";
+  auto text_of = [](const std::string& path) {
+    std::ifstream in(path);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  // Each case edits tables (file, from, to), loads, and gives the error; the tables are
+  // then restored.
+  using Edit = std::tuple<std::string, std::string, std::string>;
+  auto with = [&](const std::vector<Edit>& edits) {
+    std::map<std::string, std::string> saved;
+    for (const auto& [file, from, to] : edits) {
+      if (!saved.count(file)) saved[file] = text_of(v + file);
+      std::string t = text_of(v + file);
+      const auto at = t.find(from);
+      EXPECT_NE(at, std::string::npos) << from;
+      if (at != std::string::npos) t.replace(at, from.size(), to);
+      write(v + file, t);
+    }
+    const std::string e = read_error([&] { ns::load_database(root, "v1.0-tiny"); });
+    for (const auto& [file, text] : saved) write(v + file, text);
+    return e;
+  };
+  auto sample = [](int i, int prev, int next) {
+    return "\"token\":\"" + tok(7, i) + "\",\"timestamp\":" + std::to_string(1000000 + 500000 * i) + ",\"prev\":\"" +
+           (prev < 0 ? "" : tok(7, prev)) + "\",\"next\":\"" + (next < 0 ? "" : tok(7, next)) + "\"";
+  };
+  // A 'prev' that disagrees with the chain of 'next' links.
+  EXPECT_EQ(with({{"sample.json", sample(1, 0, 2), sample(1, 2, 2)}}),
+            v + "scene.json:0: scene 'scene-a': sample " + tok(7, 1) + " follows " + tok(7, 0) + " but its 'prev' is " + tok(7, 2));
+  // The first sample has a 'prev', the last one a 'next'.
+  EXPECT_EQ(with({{"sample.json", sample(0, -1, 1), sample(0, 4, 1)}}),
+            v + "scene.json:0: scene 'scene-a': first sample " + tok(7, 0) + " has a 'prev' (" + tok(7, 4) + ")");
+  EXPECT_EQ(with({{"sample.json", sample(2, 1, -1), sample(2, 1, 3)}}),
+            v + "scene.json:0: scene 'scene-a': last sample " + tok(7, 2) + " has a 'next' (" + tok(7, 3) + ")");
+  // A sample of scene-a that its chain (first -> ... -> last) never reaches.
+  EXPECT_EQ(with({{"sample.json", sample(1, 0, 2), sample(1, 0, -1)},
+                  {"scene.json", "\"nbr_samples\":3", "\"nbr_samples\":2"},
+                  {"scene.json", "\"last_sample_token\":\"" + tok(7, 2), "\"last_sample_token\":\"" + tok(7, 1)}}),
+            v + "sample.json:0: sample " + tok(7, 2) +
+                " of scene 'scene-a' is not on the scene's chain from first_sample_token to last_sample_token");
+  // Annotations: a 'next' whose 'prev' does not point back; a wrong count; a wrong end.
+  EXPECT_EQ(with({{"sample_annotation.json", "\"prev\": \"" + tok(11, 0) + "\"", "\"prev\": \"\""}}),
+            v + "sample_annotation.json:0: sample_annotation " + tok(11, 0) + ": its 'next' " + tok(11, 1) + " has 'prev' \"\"");
+  EXPECT_EQ(with({{"instance.json", "\"nbr_annotations\":2", "\"nbr_annotations\":3"}}),
+            v + "instance.json:0: instance " + tok(10, 0) + ": nbr_annotations is 3 but 2 annotations name it");
+  EXPECT_EQ(with({{"instance.json", "\"last_annotation_token\":\"" + tok(11, 1), "\"last_annotation_token\":\"" + tok(11, 0)}}),
+            v + "instance.json:0: instance " + tok(10, 0) + ": last_annotation_token " + tok(11, 0) +
+                " is not the last of its chain");
+  EXPECT_NO_THROW(ns::load_database(root, "v1.0-tiny"));
+}
+
+// A value echoed in a message is cut: one bad field of megabytes gives a short message.
+TEST(NuScenesDb, LongBadValuesAreCutInMessages) {
+  const std::string root = tiny_db("nslong");
+  const std::string cats = root + "/v1.0-tiny/category.json";
+  write(cats, "[{\"token\":\"" + std::string(1 << 20, 'z') + "\",\"name\":\"vehicle.car\"}]");
+  const std::string e = read_error([&] { ns::load_database(root, "v1.0-tiny"); });
+  EXPECT_EQ(e, cats + ":1: record 0: 'token' is not a token (32 hex digits or \"\"): '" + std::string(80, 'z') +
+                   "...' (1048576 characters)");
 }
 
 TEST(NuScenesSubmission, TrackingRoundTripAndWriterChecks) {
@@ -218,7 +284,7 @@ TEST(NuScenesSubmission, ReaderRejectsWhatTheDevkitRejects) {
   };
   EXPECT_EQ(err(box("car", key, "0.5")), "(no ParseError)");
   EXPECT_EQ(err(box("barrier", key, "0.5")),
-            p + ":3: sample " + key + ": box 0: tracking_name \"barrier\" is not a nuScenes tracking class");
+            p + ":3: sample " + key + ": box 0: tracking_name 'barrier' is not a nuScenes tracking class");
   EXPECT_EQ(err(box("car", tok(7, 1), "0.5")), p + ":3: sample " + key + ": box 0: 'sample_token' differs from its key in 'results'");
   EXPECT_EQ(err(box("car", key, "\"high\"")), p + ":3: sample " + key + ": box 0: 'tracking_score' must be a number");
   EXPECT_EQ(err(box("car", key, "1") + ",\n" + box("car", key, "1") + ",\n" + box("car", key, "1")),

@@ -4,6 +4,7 @@
 #include "mot3d/io/nuscenes_frames.hpp"
 #include "mot3d/pipeline/nuscenes_track.hpp"
 #include "run_binary.hpp"
+#include "nuscenes_tiny_db.hpp"
 #include "nuscenes_tokens.hpp"
 #include "shared_data.hpp"
 
@@ -172,8 +173,39 @@ TEST(NuScenesCli, TrackThenEvalAndMalformedInput) {
   EXPECT_NE(mot3d::test::run_mot3d("eval --format nuscenes --dataroot '" + ref + "' --version v1.0-synthetic --results " + tmp +
                                    "/bad.json --json " + tmp + "/bad_m.json", tmp + "/bad.txt"),
             0);
-  EXPECT_NE(mot3d::test::slurp(tmp + "/bad.txt").find(tmp + "/bad.json:2: results key \"abc\" is not a sample token"),
+  EXPECT_NE(mot3d::test::slurp(tmp + "/bad.txt").find(tmp + "/bad.json:2: results key 'abc' is not a sample token"),
             std::string::npos)
       << mot3d::test::slurp(tmp + "/bad.txt");
   EXPECT_FALSE(std::filesystem::exists(tmp + "/bad_m.json"));
+}
+
+// A detection submission naming a sample the database does not have is refused by `track`
+// as by `eval` and `render` (one check, in the submission reader for a database).
+TEST(NuScenesCli, TrackRefusesDetectionsOfSamplesNotInTheDatabase) {
+  const std::string root = mot3d::test::write_tiny_nuscenes_db("nsforeign");
+  const std::string box = "{\"sample_token\":\"%s\",\"translation\":[12,21.5,0.8],\"size\":[1.9,4.5,1.6],"
+                          "\"rotation\":[1,0,0,0],\"velocity\":[0,0],\"detection_name\":\"car\","
+                          "\"detection_score\":0.9,\"attribute_name\":\"\"}";
+  auto entry = [&](const std::string& t) {
+    std::string b = box;
+    b.replace(b.find("%s"), 2, t);
+    return "\"" + t + "\":[" + b + "]";
+  };
+  std::string results;
+  for (int i = 0; i < 5; ++i) results += entry(mot3d::test::token_text(7, i)) + ",";
+  const std::string good = "{\"meta\":{\"use_lidar\":true},\"results\":{" + results.substr(0, results.size() - 1) + "}}";
+  const std::string foreign = "{\"meta\":{\"use_lidar\":true},\"results\":{" + results +
+                              entry(mot3d::test::token_text(7, 99)) + "}}";
+  std::ofstream(root + "/good.json") << good;
+  std::ofstream(root + "/foreign.json") << foreign;
+  const std::string args = "track --format nuscenes --dataroot '" + root + "' --version v1.0-tiny --quiet --detections '" + root;
+  ASSERT_EQ(mot3d::test::run_mot3d(args + "/good.json' --output '" + root + "/good_out.json'", root + "/good.txt"), 0)
+      << mot3d::test::slurp(root + "/good.txt");
+  EXPECT_EQ(mot3d::test::run_mot3d(args + "/foreign.json' --output '" + root + "/out.json'", root + "/err.txt"), 1);
+  EXPECT_NE(mot3d::test::slurp(root + "/err.txt")
+                .find("mot3d: error: " + root + "/foreign.json:0: sample " + mot3d::test::token_text(7, 99) + " is not in " +
+                      root + "/v1.0-tiny (1 of the 6 samples of the submission are not)"),
+            std::string::npos)
+      << mot3d::test::slurp(root + "/err.txt");
+  EXPECT_FALSE(std::filesystem::exists(root + "/out.json"));
 }

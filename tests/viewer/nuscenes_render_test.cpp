@@ -252,8 +252,8 @@ TEST(NuScenesRenderCli, BadInputIsOneMessageAndLeavesNothing) {
   }
   auto r = render_nuscenes(base + "--results '" + root + "/unknown.json'");
   EXPECT_EQ(r.rc, 1) << r.log;
-  EXPECT_NE(r.log.find("mot3d: error: " + root + "/unknown.json: submission sample " + token_text(7, 99) +
-                       " is not in the database"),
+  EXPECT_NE(r.log.find("mot3d: error: " + root + "/unknown.json:0: sample " + token_text(7, 99) + " is not in " + root +
+                       "/v1.0-tiny (1 of the 6 samples of the submission are not)"),
             std::string::npos)
       << r.log;
   EXPECT_FALSE(fs::exists(out));

@@ -1,6 +1,7 @@
 #include "mot3d/scene/colormap.hpp"
 
 #include "colormap_data.hpp"
+#include "mot3d/strings.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -26,7 +27,7 @@ const Colormap& Colormap::get(const std::string& name) {
   if (it == maps.end()) {
     std::string known;
     for (const auto& [n, _] : maps) known += (known.empty() ? "" : ", ") + n;
-    throw std::invalid_argument("unknown colormap '" + name + "' (known: " + known + ")");
+    throw std::invalid_argument("unknown colormap " + quoted_value(name) + " (known: " + known + ")");
   }
   return it->second;
 }

@@ -8,6 +8,7 @@
 #include "mot3d/media/encode.hpp"
 #include "mot3d/viewer/plots.hpp"
 #include "mot3d/scene/sequence.hpp"
+#include "mot3d/strings.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -61,7 +62,7 @@ FrameDrawing render_frame_panel(const io::FigureSpec& spec, const io::FigurePane
   for (std::size_t i = 0; i < frames.size(); ++i)
     if (frames[i].frame == p.frame) at = i;
   if (at == frames.size())
-    throw std::runtime_error(spec.path + ": dataset '" + p.dataset + "' has no frame " + std::to_string(p.frame));
+    throw std::runtime_error(spec.path + ": dataset " + quoted_value(p.dataset) + " has no frame " + std::to_string(p.frame));
   TrailBook trails(style.tracks.trail_frames);
   CameraRig rig;
   for (std::size_t i = 0; i <= at; ++i) {

@@ -29,12 +29,7 @@ NuScenesRenderStats run_nuscenes_render(const NuScenesRenderJob& job, const Rend
   if (!job.states.empty() && !fs::is_directory(job.states))
     throw std::runtime_error(job.states + ": --states must be a folder of <scene>.jsonl state exports");
   const ns::Database db = ns::load_database(job.dataroot, job.version);
-  const ns::Submission results = ns::read_submission(job.results, ns::SubmissionKind::Tracking);
-  try {
-    ns::submission_sample_indices(db, results);
-  } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(job.results + ": " + e.what() + " " + job.dataroot + "/" + job.version);
-  }
+  const ns::Submission results = ns::read_submission(job.results, ns::SubmissionKind::Tracking, db);
   const std::vector<int> scenes = ns::select_scenes(db, job.scenes, "");
   if (scenes.empty()) throw std::runtime_error(job.dataroot + "/" + job.version + ": the database has no scene");
 

@@ -1,5 +1,6 @@
 // Plot data from evaluator reports. Pure C++: chart.cpp turns a Plot into VTK.
 #include "mot3d/viewer/plots.hpp"
+#include "mot3d/strings.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -17,7 +18,7 @@ Rgb palette_color(std::size_t i) {
 MetricPlot metric_plot_from_string(const std::string& s) {
   for (MetricPlot p : kAllMetricPlots)
     if (s == to_string(p)) return p;
-  throw std::invalid_argument("plot must be recall, alpha, sequences or scores, not '" + s + "'");
+  throw std::invalid_argument("plot must be recall, alpha, sequences or scores, not " + quoted_value(s));
 }
 
 const char* to_string(MetricPlot p) {
@@ -34,7 +35,7 @@ namespace {
 
 const io::EvalClass& class_of(const ResultSet& s, const std::string& name) {
   const io::EvalClass* c = s.results.find(name);
-  if (!c) throw std::invalid_argument(s.results.path + ": no class '" + name + "' in the report");
+  if (!c) throw std::invalid_argument(s.results.path + ": no class " + quoted_value(name) + " in the report");
   return *c;
 }
 
@@ -55,7 +56,7 @@ double sequence_metric(const io::EvalSequence& s, const std::string& m) {
   if (m == "MOTA") return s.mota;
   if (m == "MOTP") return s.motp;
   if (m == "Recall") return s.recall;
-  throw std::invalid_argument("per-sequence metric must be HOTA, DetA, AssA, MOTA, MOTP or Recall, not '" + m + "'");
+  throw std::invalid_argument("per-sequence metric must be HOTA, DetA, AssA, MOTA, MOTP or Recall, not " + quoted_value(m));
 }
 
 std::string band_label(double lo) {

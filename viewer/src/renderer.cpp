@@ -9,6 +9,7 @@
 #include "chart.hpp"
 #include "gl_context.hpp"
 #include "vector_overlay.hpp"
+#include "mot3d/strings.hpp"
 
 #include <vtkActor.h>
 #include <vtkActor2DCollection.h>
@@ -287,7 +288,7 @@ VectorFormat vector_format_from_string(const std::string& s) {
   if (s == "pdf") return VectorFormat::Pdf;
   if (s == "svg") return VectorFormat::Svg;
   if (s == "eps") return VectorFormat::Eps;
-  throw std::invalid_argument("vector format must be pdf, svg or eps, not '" + s + "'");
+  throw std::invalid_argument("vector format must be pdf, svg or eps, not " + quoted_value(s));
 }
 
 const char* extension(VectorFormat f) {

@@ -9,6 +9,7 @@
 
 #include "mot3d/io/input_file.hpp"
 #include "mot3d/io/limits.hpp"
+#include "mot3d/strings.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -37,7 +38,7 @@ const NameTable<LabelField>& label_field_names() {
 
 ViewMode view_mode_from_string(const std::string& s) {
   if (const auto v = parse_name(view_mode_names(), s)) return *v;
-  throw std::invalid_argument("view must be " + joined_names(view_mode_names()) + ", not '" + s + "'");
+  throw std::invalid_argument("view must be " + joined_names(view_mode_names()) + ", not " + quoted_value(s));
 }
 
 namespace {

@@ -3,6 +3,7 @@
 #include "mot3d/media/encode.hpp"
 
 #include "ffmpeg_log.hpp"
+#include "mot3d/strings.hpp"
 
 extern "C" {
 #include <libavcodec/avcodec.h>
@@ -100,11 +101,11 @@ VideoWriter::VideoWriter(std::string path, int width, int height, const VideoOpt
   const AVRational rate = av_d2q(o.fps, 100000);
 
   const AVCodec* codec = avcodec_find_encoder_by_name(o.codec.c_str());
-  if (!codec) fail("encoder '" + o.codec + "' is not in this libavcodec (Debian's has libx264)", 0);
-  if (codec->type != AVMEDIA_TYPE_VIDEO) fail("'" + o.codec + "' is not a video encoder", 0);
+  if (!codec) fail("encoder " + quoted_value(o.codec) + " is not in this libavcodec (Debian's has libx264)", 0);
+  if (codec->type != AVMEDIA_TYPE_VIDEO) fail(quoted_value(o.codec) + " is not a video encoder", 0);
   bool yuv420 = !codec->pix_fmts;
   for (const AVPixelFormat* f = codec->pix_fmts; f && *f != AV_PIX_FMT_NONE; ++f) yuv420 |= *f == AV_PIX_FMT_YUV420P;
-  if (!yuv420) fail("encoder '" + o.codec + "' cannot encode yuv420p", 0);
+  if (!yuv420) fail("encoder " + quoted_value(o.codec) + " cannot encode yuv420p", 0);
 
   int rc = avformat_alloc_output_context2(&e.format, nullptr, "mp4", temp_.path().c_str());
   if (rc < 0) fail("cannot set up the MP4 muxer", rc);
@@ -128,8 +129,8 @@ VideoWriter::VideoWriter(std::string path, int width, int height, const VideoOpt
   const std::string unused_key = unused ? unused->key : "";
   av_dict_free(&codec_opts);
   if (rc < 0)
-    fail("cannot open encoder " + o.codec + " (preset '" + o.preset + "', crf " + std::to_string(o.crf) + ")", rc);
-  if (!unused_key.empty()) fail("encoder " + o.codec + " has no option '" + unused_key + "'", 0);
+    fail("cannot open encoder " + quoted_value(o.codec) + " (preset " + quoted_value(o.preset) + ", crf " + std::to_string(o.crf) + ")", rc);
+  if (!unused_key.empty()) fail("encoder " + quoted_value(o.codec) + " has no option " + quoted_value(unused_key), 0);
 
   e.stream = avformat_new_stream(e.format, nullptr);
   if (!e.stream) fail("out of memory", AVERROR(ENOMEM));

@@ -54,6 +54,11 @@ struct Submission {
 /// scores). Throws ParseError("path:line: message") naming the sample and box.
 Submission read_submission(const std::string& path, SubmissionKind kind, int max_boxes_per_sample = 500);
 
+/// read_submission for a database: also every key must be a sample of `db`, else ParseError
+/// "path:0: sample T is not in DATAROOT/VERSION (K of the N samples of the submission are
+/// not)". `mot3d track`, `eval` and `render` read nuScenes submissions through this.
+Submission read_submission(const std::string& path, SubmissionKind kind, const Database& db);
+
 /// Index into db.samples of every key of `submission`, in key order. Throws
 /// std::invalid_argument "submission sample T is not in the database" for the first key
 /// that is not a sample of `db`.
