@@ -26,7 +26,7 @@ void for_each_json_line(const std::string& path, const std::string& format, int 
           throw std::runtime_error("not a " + format + " file (missing header line)");
         const nlohmann::json& v = j.contains("version") ? j.at("version") : nlohmann::json();
         if (!v.is_number_integer() || v.get<long long>() != version)
-          throw std::runtime_error(format + " version " + (v.is_null() ? std::string("(none)") : quoted_value(v.dump())) +
+          throw std::runtime_error(format + " version " + (v.is_null() ? std::string("(none)") : v.is_number() ? v.dump() : quoted_value(v.dump())) +
                                    " is not supported: this build reads version " + std::to_string(version) +
                                    " only (write the file again with this build)");
         header = true;
@@ -42,18 +42,23 @@ void for_each_json_line(const std::string& path, const std::string& format, int 
   if (!header) throw ParseError(path, 0, "empty file (no " + format + " header)");
 }
 
-std::int64_t int_of(const nlohmann::json& j, std::int64_t lo, std::int64_t hi) {
+std::int64_t int_of(const nlohmann::json& j, std::int64_t lo, std::int64_t hi, const char* what) {
+  const std::string name = what ? "'" + std::string(what) + "' " : std::string();
+  const auto out_of_range = [&](const std::string& v) {
+    return std::runtime_error(what ? name + "= " + v + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]"
+                                   : "integer " + v + " out of range");
+  };
   std::int64_t v = 0;
   if (j.is_number_unsigned()) {
     const auto u = j.get<std::uint64_t>();
-    if (u > static_cast<std::uint64_t>(hi)) throw std::runtime_error("integer " + std::to_string(u) + " out of range");
+    if (u > static_cast<std::uint64_t>(hi)) throw out_of_range(std::to_string(u));
     v = static_cast<std::int64_t>(u);
   } else if (j.is_number_integer()) {
     v = j.get<std::int64_t>();
   } else {
-    throw std::runtime_error("expected an integer, got " + std::string(j.type_name()));
+    throw std::runtime_error(name + "expected an integer, got " + std::string(j.type_name()));
   }
-  if (v < lo || v > hi) throw std::runtime_error("integer " + std::to_string(v) + " out of range");
+  if (v < lo || v > hi) throw out_of_range(std::to_string(v));
   return v;
 }
 

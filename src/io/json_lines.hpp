@@ -20,7 +20,8 @@ void for_each_json_line(const std::string& path, const std::string& format, int 
                         const std::function<void(const nlohmann::json&)>& fn);
 
 /// An integer in [lo, hi]; a float, string or out-of-range value throws (no narrowing cast).
-std::int64_t int_of(const nlohmann::json& j, std::int64_t lo, std::int64_t hi);
+/// An integer in [lo, hi]; `what` names it in the message ("'frame' = -1 is outside [0, 1000000]").
+std::int64_t int_of(const nlohmann::json& j, std::int64_t lo, std::int64_t hi, const char* what = nullptr);
 inline int int32_of(const nlohmann::json& j) { return static_cast<int>(int_of(j, -2147483647 - 1, 2147483647)); }
 std::vector<std::int64_t> ints_of(const nlohmann::json& j);
 

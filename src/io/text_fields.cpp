@@ -78,7 +78,7 @@ double to_double_in(std::string_view f, const std::string& path, std::size_t lin
                     double hi) {
   const double v = to_double(f, path, line, what);
   if (v < lo || v > hi)
-    throw ParseError(path, line, std::string("field '") + what + "' = " + quoted_value(f) + " is outside [" +
+    throw ParseError(path, line, std::string("field '") + what + "' = " + bounded_message(f, kQuotedValueMax) + " is outside [" +
                                      number_text(lo) + ", " + number_text(hi) + "]");
   return v;
 }
@@ -93,7 +93,7 @@ std::int64_t to_int_in(std::string_view f, const std::string& path, std::size_t 
   if (f.empty() || r.ptr != e || (r.ec != std::errc() && r.ec != std::errc::result_out_of_range))
     throw ParseError(path, line, std::string("field '") + what + "' is not an integer: " + quoted_value(f));
   if (r.ec == std::errc::result_out_of_range || v < lo || v > hi)
-    throw ParseError(path, line, std::string("field '") + what + "' = " + quoted_value(f) + " is outside [" +
+    throw ParseError(path, line, std::string("field '") + what + "' = " + bounded_message(f, kQuotedValueMax) + " is outside [" +
                                      std::to_string(lo) + ", " + std::to_string(hi) + "]");
   return v;
 }

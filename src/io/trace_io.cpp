@@ -3,10 +3,12 @@
 #include "mot3d/io/errors.hpp"
 #include "mot3d/names.hpp"
 #include "json_lines.hpp"
+#include "mot3d/io/limits.hpp"
 #include "mot3d/strings.hpp"
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdint>
 #include <stdexcept>
 
@@ -22,12 +24,21 @@ json labels_json(const std::vector<TraceLabel>& labels) {
   return out;
 }
 
+// Only finite numbers are written; a reader of the trace may rely on that.
+double finite(const json& j, const char* what) {
+  const double v = j.get<double>();
+  if (!std::isfinite(v)) throw std::runtime_error(std::string("'") + what + "' is not finite");
+  return v;
+}
+
 std::vector<TraceLabel> labels_from(const json& j) {
   std::vector<TraceLabel> out;
   for (const auto& l : j) {
     const std::string s = l.get<std::string>();
     const auto label = trace_label_from_string(s);
     if (!label) throw std::runtime_error("label " + quoted_value(s) + " is neither t<tracklet id> nor d<detection index>");
+    if (label->value > (label->kind == TraceLabel::Kind::Tracklet ? limits::kMaxTrackId : INT32_MAX))
+      throw std::runtime_error("label " + quoted_value(s) + ": number out of range");
     out.push_back(*label);
   }
   return out;
@@ -52,14 +63,18 @@ TraceMatrix matrix_from(const json& j) {
     const std::string name = e.at(5).get<std::string>();
     const auto block = parse_name(trace_block_names(), name);
     if (!block) throw std::runtime_error("unknown block " + quoted_value(name) + " (" + joined_names(trace_block_names()) + ")");
-    TraceEntry te{detail::int32_of(e.at(0)), detail::int32_of(e.at(1)), e.at(2).get<double>(), e.at(3).get<double>(),
-                  e.at(4).get<double>(), *block};
+    TraceEntry te{detail::int32_of(e.at(0)), detail::int32_of(e.at(1)), finite(e.at(2), "entry position"),
+                  finite(e.at(3), "entry size"), finite(e.at(4), "entry cost"), *block};
     if (te.row < 0 || te.row >= rows || te.col < 0 || te.col >= cols)
       throw std::runtime_error("entry (" + std::to_string(te.row) + ", " + std::to_string(te.col) + ") outside the matrix");
     m.entries.push_back(te);
   }
-  for (const auto& a : j.at("assignment")) m.assignment.emplace_back(detail::int32_of(a.at(0)), detail::int32_of(a.at(1)));
-  m.gated_out = detail::int32_of(j.at("gated_out"));
+  for (const auto& a : j.at("assignment")) {
+    const int r = static_cast<int>(detail::int_of(a.at(0), 0, rows - 1, "assignment row"));
+    const int c = static_cast<int>(detail::int_of(a.at(1), 0, cols - 1, "assignment column"));
+    m.assignment.emplace_back(r, c);
+  }
+  m.gated_out = static_cast<int>(detail::int_of(j.at("gated_out"), 0, INT32_MAX, "gated_out"));
   return m;
 }
 
@@ -117,14 +132,14 @@ std::vector<TracedFrame> read_trace(const std::string& path) {
     TracedFrame f;
     f.sequence = j.at("sequence").get<std::string>();
     FrameTrace& t = f.trace;
-    t.frame = detail::int_of(j.at("frame"), INT64_MIN, INT64_MAX);
-    t.time = j.at("time").get<double>();
+    t.frame = detail::int_of(j.at("frame"), 0, limits::kMaxFrame, "frame");
+    t.time = finite(j.at("time"), "time");
     for (const auto& k : j.at("tracklets")) {
       TraceTracklet tt;
-      tt.id = detail::int_of(k.at("id"), INT64_MIN, INT64_MAX);
+      tt.id = detail::int_of(k.at("id"), 0, limits::kMaxTrackId, "id");
       tt.category = category_from_string(k.at("category").get<std::string>());
       tt.high = k.at("high").get<bool>();
-      tt.confidence = k.at("confidence").get<double>();
+      tt.confidence = finite(k.at("confidence"), "confidence");
       tt.predicted_box = detail::box_from_json(k.at("box"));
       const auto s = k.at("state").get<std::vector<double>>();
       tt.state = Eigen::Map<const Eigen::VectorXd>(s.data(), static_cast<Eigen::Index>(s.size()));
@@ -145,11 +160,11 @@ std::vector<TracedFrame> read_trace(const std::string& path) {
       TraceDecision td;
       td.event = trace_event_from_string(d.at("event").get<std::string>());
       td.category = category_from_string(d.at("category").get<std::string>());
-      td.track_id = detail::int_of(d.at("track"), INT64_MIN, INT64_MAX);
-      td.other_id = detail::int_of(d.at("other"), INT64_MIN, INT64_MAX);
-      td.detection = detail::int32_of(d.at("det"));
-      td.position = d.at("position").get<double>();
-      td.size = d.at("size").get<double>();
+      td.track_id = detail::int_of(d.at("track"), 0, limits::kMaxTrackId, "track");
+      td.other_id = detail::int_of(d.at("other"), -1, limits::kMaxTrackId, "other");
+      td.detection = static_cast<int>(detail::int_of(d.at("det"), -1, INT32_MAX, "det"));
+      td.position = finite(d.at("position"), "position");
+      td.size = finite(d.at("size"), "size");
       t.decisions.push_back(td);
     }
     out.push_back(std::move(f));

@@ -73,7 +73,7 @@ double YamlReader::number(const YAML::Node& n, const std::string& key, NumberRan
   if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(v))
     fail(n, key, "expected a number, not " + quoted_value(s));
   if (v < range.lo || v > range.hi || (range.lo_open && v <= range.lo))
-    fail(n, key, "value " + quoted_value(s) + " out of range " + format_range(range));
+    fail(n, key, "value " + bounded_message(s, kQuotedValueMax) + " out of range " + format_range(range));
   return v;
 }
 

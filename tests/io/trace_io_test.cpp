@@ -130,3 +130,39 @@ TEST(TraceIo, TypedLabelsAndBlocksAreWrittenByName) {
                 .rfind("blk.jsonl:2: unknown block 'L'", 0),
             0u);
 }
+
+// Frame numbers, IDs and indices are bounded where they are read: negative frames, IDs or
+// detection indices and assignments outside their matrix are refused, naming line and field.
+TEST(TraceIo, FieldsOutsideTheirBoundsAreRefused) {
+  const std::string dir = mot3d::test::temp_dir("tracebounds");
+  const std::string head = "{\"format\":\"mot3d-trace\",\"version\":2}\n";
+  const std::string empty_matrix = "{\"rows\":[],\"cols\":[],\"entries\":[],\"assignment\":[],\"gated_out\":0}";
+  auto frame = [&](const std::string& frame_no, const std::string& local, const std::string& decisions,
+                   const std::string& tracklets = "[]") {
+    return head + "{\"sequence\":\"0000\",\"frame\":" + frame_no + ",\"time\":0.1,\"tracklets\":" + tracklets +
+           ",\"decisions\":" + decisions + ",\"categories\":[{\"category\":\"Car\",\"local\":" + local +
+           ",\"global\":" + empty_matrix + "}]}\n";
+  };
+  const std::string one_by_one = "{\"rows\":[\"t1\"],\"cols\":[\"d0\"],\"entries\":[[0,0,0,0,0.5,\"local\"]],\"assignment\":[[0,0]],"
+                                 "\"gated_out\":0}";
+  const std::string birth = "[{\"event\":\"birth\",\"category\":\"Car\",\"track\":1,\"other\":-1,\"det\":0,\"position\":0,\"size\":0}]";
+  EXPECT_EQ(trace_error(dir, "ok.jsonl", frame("3", one_by_one, birth)), "no error");
+  EXPECT_EQ(trace_error(dir, "frame.jsonl", frame("-3", one_by_one, birth)),
+            "frame.jsonl:2: 'frame' = -3 is outside [0, 1000000]");
+  EXPECT_EQ(trace_error(dir, "asg.jsonl",
+                        frame("3", "{\"rows\":[\"t1\"],\"cols\":[\"d0\"],\"entries\":[],\"assignment\":[[0,-1]],\"gated_out\":0}", birth)),
+            "asg.jsonl:2: 'assignment column' = -1 is outside [0, 0]");
+  EXPECT_EQ(trace_error(dir, "asg2.jsonl",
+                        frame("3", "{\"rows\":[\"t1\"],\"cols\":[\"d0\"],\"entries\":[],\"assignment\":[[1,0]],\"gated_out\":0}", birth)),
+            "asg2.jsonl:2: 'assignment row' = 1 is outside [0, 0]");
+  EXPECT_EQ(trace_error(dir, "gated.jsonl",
+                        frame("3", "{\"rows\":[],\"cols\":[],\"entries\":[],\"assignment\":[],\"gated_out\":-2}", birth)),
+            "gated.jsonl:2: 'gated_out' = -2 is outside [0, 2147483647]");
+  std::string bad_det = birth;
+  bad_det.replace(bad_det.find("\"det\":0"), 7, "\"det\":-5");
+  EXPECT_EQ(trace_error(dir, "det.jsonl", frame("3", one_by_one, bad_det)), "det.jsonl:2: 'det' = -5 is outside [-1, 2147483647]");
+  std::string bad_track = birth;
+  bad_track.replace(bad_track.find("\"track\":1"), 9, "\"track\":-1");
+  EXPECT_EQ(trace_error(dir, "track.jsonl", frame("3", one_by_one, bad_track)),
+            "track.jsonl:2: 'track' = -1 is outside [0, 1000000000]");
+}
