@@ -21,6 +21,9 @@ inline const char* kAppDescription =
 inline int run_app(CLI::App& app, int argc, char** argv) {
   try {
     app.parse(argc, argv);
+  } catch (const CLI::ValidationError& e) {  // a value refused by its check, e.g. a path of the wrong kind
+    std::cerr << "mot3d: error: " << bounded_message(e.what()) << "\n";
+    return 1;
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
     std::cerr << bounded_message(e.what()) << "\nRun with --help for more information.\n";

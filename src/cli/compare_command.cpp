@@ -1,6 +1,7 @@
 // `mot3d compare`: two KITTI-format result sets frame by frame (boxes only in one,
 // identity changes). Thin wrapper over mot3d::eval::compare_result_folders.
 #include "arguments.hpp"
+#include "path_checks.hpp"
 #include "commands.hpp"
 
 #include "mot3d/eval/compare.hpp"
@@ -46,8 +47,9 @@ void add_compare_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("compare", "Compare two KITTI result sets frame by frame: boxes in one only, "
                                             "identity changes (no ground truth needed)");
   cmd->add_option("A", a->a, "first result folder (SSSS.txt, or <prefix>_<Class>/SSSS.txt), or one SSSS.txt")
-      ->required();
-  cmd->add_option("B", a->b, "second result folder or file, same layouts")->required();
+      ->required()
+      ->check(kFileOrFolder);
+  cmd->add_option("B", a->b, "second result folder or file, same layouts")->required()->check(kFileOrFolder);
   cmd->add_option("--iou", a->iou, "3D IoU a box pair needs to count as the same box, in (0, 1]")
       ->capture_default_str();
   cmd->add_option("--moved-iou", a->moved_iou,

@@ -1,6 +1,7 @@
 // `mot3d demo`: the README's first command (mot3d::pipeline::run_demo does the work; the
 // viewer draws the video).
 #include "commands.hpp"
+#include "path_checks.hpp"
 
 #include "mot3d/io/dataset_layout.hpp"
 
@@ -16,7 +17,7 @@ namespace mot3d::cli {
 void add_demo_command(CLI::App& app) {
   auto opt = std::make_shared<pipeline::DemoOptions>();
   auto* cmd = app.add_subcommand("demo", "Simulate a scenario, track it, evaluate and render it");
-  cmd->add_option("--scenario", opt->scenario, "Scenario YAML (default: the embedded intersection)");
+  cmd->add_option("--scenario", opt->scenario, "Scenario YAML (default: the embedded intersection)")->check(kFile);
   cmd->add_option("--output", opt->output, "Output folder (default output/demo)");
   cmd->add_option("--seed", opt->seed, "Random seed (default: the scenario's seed)");
   cmd->callback([opt] {

@@ -1,5 +1,6 @@
 // `mot3d detect`: options -> mot3d::lidar::detect_sequence. Nothing else here.
 #include "commands.hpp"
+#include "path_checks.hpp"
 #include "detect_options.hpp"
 #include "progress.hpp"
 
@@ -45,11 +46,11 @@ void run(const DetectOptions& o) {
 void add_detect_command(CLI::App& app) {
   auto o = std::make_shared<DetectOptions>();
   auto* cmd = app.add_subcommand("detect", "Point clouds -> 3D detections (AB3DMOT format) with a classical PCL pipeline");
-  cmd->add_option("--points", o->points, "Folder of point clouds (.pcd .bin .pcd.bin .ply)")->required();
+  cmd->add_option("--points", o->points, "Folder of point clouds (.pcd .bin .pcd.bin .ply)")->required()->check(kClouds);
   cmd->add_option("--output", o->output, "Detection folder: det_<Class>/SSSS.txt")->required();
-  cmd->add_option("--calib", o->calib, "KITTI calib file or folder: write boxes in the camera frame");
+  cmd->add_option("--calib", o->calib, "KITTI calib file or folder: write boxes in the camera frame")->check(kFileOrFolder);
   cmd->add_option("--sequence", o->sequence, "Sequence name SSSS (default: the folder's name if four digits, else 0000)");
-  cmd->add_option("--config", o->config, "Detector YAML (examples/config/detect_hdl64.yaml)");
+  cmd->add_option("--config", o->config, "Detector YAML (examples/config/detect_hdl64.yaml)")->check(kFile);
   cmd->add_option("--preset", o->preset, "hdl64 or vlp32 (16/32 beams); a --config file's preset wins")
       ->capture_default_str();
   cmd->add_flag("--quiet", o->quiet, "No progress bar or summary");

@@ -1,5 +1,6 @@
 // `mot3d figure SPEC.yaml`: a multi-panel paper figure -> OUT.pdf and OUT.png.
 #include "commands.hpp"
+#include "path_checks.hpp"
 
 #include <cstdlib>
 #include <iostream>
@@ -60,7 +61,7 @@ void add_figure_command(CLI::App& app) {
   auto a = std::make_shared<FigureArgs>();
   auto* cmd = app.add_subcommand("figure", "A multi-panel paper figure from a YAML spec (rendered frames, metric "
                                            "plots, panel letters, shared legend) -> PDF and PNG");
-  cmd->add_option("spec", a->spec, "Figure spec YAML (see examples/figures/)")->required();
+  cmd->add_option("spec", a->spec, "Figure spec YAML (see examples/figures/)")->required()->check(kFile);
   cmd->add_option("--output", a->output, "Output stem: OUT.pdf and OUT.png (default: next to the spec)");
   cmd->add_option("--formats", a->formats, "Vector formats besides PNG: pdf,svg,eps")->capture_default_str();
   cmd->add_flag("--points-vector", a->points_vector, "Points as vector dots (default: rasterised into the page)");

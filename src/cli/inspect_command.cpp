@@ -1,6 +1,7 @@
 // `mot3d inspect`: failure frames of a traced run against KITTI ground truth
 // (mot3d::debug::find_failures), optionally a debugging sheet for one frame.
 #include "arguments.hpp"
+#include "path_checks.hpp"
 #include "commands.hpp"
 
 #include "mot3d/debug/failures.hpp"
@@ -76,9 +77,9 @@ void add_inspect_command(CLI::App& app) {
   auto a = std::make_shared<InspectArgs>();
   auto* cmd = app.add_subcommand("inspect", "Failure frames of a traced run (ID switches, fragments, FP, misses) "
                                             "and the association stage that caused each identity error");
-  cmd->add_option("--trace", a->trace, "SSSS.trace.jsonl file or folder (mot3d track --trace)")->required();
-  cmd->add_option("--gt", a->gt, "ground-truth folder (label_02/SSSS.txt)")->required();
-  cmd->add_option("--results", a->results, "result folder of the same run (SSSS.txt)")->required();
+  cmd->add_option("--trace", a->trace, "SSSS.trace.jsonl file or folder (mot3d track --trace)")->required()->check(kFileOrFolder);
+  cmd->add_option("--gt", a->gt, "ground-truth folder (label_02/SSSS.txt)")->required()->check(kFolder);
+  cmd->add_option("--results", a->results, "result folder of the same run (SSSS.txt)")->required()->check(kFolder);
   cmd->add_option("--category", a->category, "Car, Pedestrian or Cyclist")->capture_default_str();
   cmd->add_option("--iou", a->iou, "3D IoU threshold of a match, in (0, 1]")->capture_default_str();
   cmd->add_option("--sequences", a->sequences, "comma-separated sequences (default: those of the trace)");
@@ -88,7 +89,7 @@ void add_inspect_command(CLI::App& app) {
   cmd->add_option("--frame", a->frame, "render a debugging sheet of this frame (needs the viewer)");
   cmd->add_option("--sequence", a->sequence, "with --frame: the sequence, e.g. 0000");
   cmd->add_option("--output", a->output, "with --frame: folder for sheet_SSSS_NNNNNN.png");
-  cmd->add_option("--states", a->states, "with --frame: state export (SSSS.jsonl or its folder)");
+  cmd->add_option("--states", a->states, "with --frame: state export (SSSS.jsonl or its folder)")->check(kFileOrFolder);
   cmd->add_option("--context", a->context, "with --frame: frames before/after shown")->capture_default_str();
   cmd->callback([a] { run(*a); });
 }

@@ -1,5 +1,6 @@
 // `mot3d plot`: metric plots of `mot3d eval --json` reports -> PDF (+ SVG/EPS) and PNG.
 #include "commands.hpp"
+#include "path_checks.hpp"
 
 #include <cstdlib>
 #include <iostream>
@@ -71,7 +72,8 @@ void add_plot_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("plot", "Metric plots (PDF/SVG/EPS + PNG) of mot3d eval --json reports: curves over "
                                          "recall and alpha, per-sequence bars, score histograms");
   cmd->add_option("--results", a->results, "Eval JSON report, as LABEL=FILE or FILE (repeat to compare sets)")
-      ->required();
+      ->required()
+      ->check(labelled_path_of(io::PathKind::File));
   cmd->add_option("--output", a->output, "Output folder: recall.pdf/.png, alpha.*, sequences.*, scores.*")->required();
   cmd->add_option("--plots", a->plots, "Which plots: recall,alpha,sequences,scores")->capture_default_str();
   cmd->add_option("--class", a->class_name, "Class in the reports (car, pedestrian, cyclist)")->capture_default_str();

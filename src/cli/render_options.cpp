@@ -1,5 +1,7 @@
 #include "render_options.hpp"
 
+#include "path_checks.hpp"
+
 namespace mot3d::cli {
 
 CLI::App* define_render_options(CLI::App& app, RenderOptions& opt) {
@@ -7,22 +9,29 @@ CLI::App* define_render_options(CLI::App& app, RenderOptions& opt) {
   auto* cmd = app.add_subcommand("render", "Render point clouds, tracks, covariance ellipses, detections and ground "
                                            "truth to PNG frames, an MP4 and figures (headless)");
   auto& j = o->job;
-  cmd->add_option("--points", j.sources.points, "Point clouds: DIR/SSSS/*.bin (KITTI) or DIR/*.{pcd,bin,pcd.bin,ply}");
+  cmd->add_option("--points", j.sources.points, "Point clouds: DIR/SSSS/*.bin (KITTI) or DIR/*.{pcd,bin,pcd.bin,ply}")
+      ->check(kClouds);
   cmd->add_option("--tracks", o->tracks,
                   "Tracker state export SSSS.jsonl (mot3d track --export-states) or KITTI result file, or a folder; "
-                  "give it twice or more as NAME=PATH to draw the result sets side by side");
-  cmd->add_option("--detections", j.sources.detections, "Detections (AB3DMOT format): file, DIR/SSSS.txt or DIR/*_Class/");
-  cmd->add_option("--gt", j.sources.ground_truth, "Ground truth: KITTI label file or label_02 folder");
+                  "give it twice or more as NAME=PATH to draw the result sets side by side")
+      ->check(labelled_path_of(io::PathKind::FileOrFolder));
+  cmd->add_option("--detections", j.sources.detections, "Detections (AB3DMOT format): file, DIR/SSSS.txt or DIR/*_Class/")
+      ->check(kFileOrFolder);
+  cmd->add_option("--gt", j.sources.ground_truth, "Ground truth: KITTI label file or label_02 folder")->check(kFileOrFolder);
   cmd->add_option("--format", o->format, "Input format: kitti or nuscenes")->capture_default_str();
-  cmd->add_option("--dataroot", o->dataroot, "nuScenes: folder holding VERSION/ (and samples/LIDAR_TOP/ if present)");
+  cmd->add_option("--dataroot", o->dataroot, "nuScenes: folder holding VERSION/ (and samples/LIDAR_TOP/ if present)")
+      ->check(kFolder);
   cmd->add_option("--version", o->version, "nuScenes: database version, e.g. v1.0-mini");
   cmd->add_option("--scenes", o->scenes, "nuScenes: comma-separated scene names (default: every scene)");
   cmd->add_option("--states", o->states,
                   "nuScenes: folder of <scene>.jsonl (mot3d track --format nuscenes --export-states): tracklets "
-                  "with confidence and covariance");
+                  "with confidence and covariance")
+      ->check(kFolder);
   cmd->add_option("--sequence", j.sources.sequence, "Sequence SSSS (default: the first found)");
-  cmd->add_option("--calib", j.sources.calib, "KITTI calib file or folder (moves velodyne points to the camera frame)");
-  cmd->add_option("--poses", j.sources.poses, "Ego poses file or folder (frame time_s x y z yaw): world frame view");
+  cmd->add_option("--calib", j.sources.calib, "KITTI calib file or folder (moves velodyne points to the camera frame)")
+      ->check(kFileOrFolder);
+  cmd->add_option("--poses", j.sources.poses, "Ego poses file or folder (frame time_s x y z yaw): world frame view")
+      ->check(kFileOrFolder);
   cmd->add_option("--output", j.output_dir,
                   "Output folder: frames/NNNNNN.png, svg/, trajectories.* (nuScenes: in one sub-folder per scene)")
       ->required();
@@ -32,7 +41,7 @@ CLI::App* define_render_options(CLI::App& app, RenderOptions& opt) {
                   "Track colours: confidence (with a colour bar), identity (a stable colour per track) or class "
                   "(default: the style's, confidence)");
   cmd->add_option("--size", o->size, "Image size WIDTHxHEIGHT in pixels, up to 16384 per side")->capture_default_str();
-  cmd->add_option("--style", j.style_file, "YAML style file (see examples/style/default.yaml)");
+  cmd->add_option("--style", j.style_file, "YAML style file (see examples/style/default.yaml)")->check(kFile);
   cmd->add_option("--frames", o->frames, "Frame range A:B (inclusive; A: or :B open), or one frame A");
   cmd->add_option("--fps", j.fps, "Video frame rate (default: from the timestamps, else 10)");
   cmd->add_flag("--pdf", o->pdf, "Also write pdf/NNNNNN.pdf: every view as vector graphics (VTK GL2PS)");
@@ -51,10 +60,12 @@ CLI::App* define_render_options(CLI::App& app, RenderOptions& opt) {
   cmd->add_flag("--no-frames", o->no_frames, "Do not write PNG frames (e.g. video only)");
   cmd->add_flag("--no-overlap", o->no_overlap, "Read, render and encode on one thread (default: overlapped)");
   cmd->add_flag("--quiet", o->quiet, "No progress bar or summary");
-  cmd->add_option("--trace", j.trace, "Association trace SSSS.trace.jsonl or folder (mot3d track --trace): marks events");
+  cmd->add_option("--trace", j.trace, "Association trace SSSS.trace.jsonl or folder (mot3d track --trace): marks events")
+      ->check(kFileOrFolder);
   cmd->add_option("--results", o->results,
                   "nuScenes: the tracking submission JSON; KITTI: result folder for ground-truth failures with "
-                  "--trace and --gt (default: --tracks if KITTI)");
+                  "--trace and --gt (default: --tracks if KITTI)")
+      ->check(kFileOrFolder);
   cmd->add_option("--category", o->category, "Category for ground-truth failures")->capture_default_str();
   cmd->add_option("--iou", o->iou, "3D IoU threshold for ground-truth failures")->capture_default_str();
   cmd->add_flag("--lifecycle", j.lifecycle_marks, "Also mark terminations and births from the trace");

@@ -1,6 +1,7 @@
 // `mot3d run`: options -> mot3d::lidar::run_sequence, with the renderer as its frame sink
 // (frames drawn from memory as they are tracked). Prints the progress and the summary.
 #include "commands.hpp"
+#include "path_checks.hpp"
 #include "detect_options.hpp"
 #include "progress.hpp"
 
@@ -100,16 +101,19 @@ void run(const RunOptions& o) {
 void add_run_command(CLI::App& app) {
   auto o = std::make_shared<RunOptions>();
   auto* cmd = app.add_subcommand("run", "Point clouds -> detect -> odometry -> track -> state export -> render, one command");
-  cmd->add_option("--points", o->points, "Folder of point clouds (.pcd .bin .pcd.bin .ply)")->required();
+  cmd->add_option("--points", o->points, "Folder of point clouds (.pcd .bin .pcd.bin .ply)")->required()->check(kClouds);
   cmd->add_option("--output", o->output, "Output folder (detection/ poses/ tracks/ states/ render/ video.mp4)")->required();
   cmd->add_option("--video", o->video, "Video path (default OUTPUT/video.mp4)");
-  cmd->add_option("--calib", o->calib, "KITTI calib file or folder: results in the camera frame (default: LiDAR frame)");
-  cmd->add_option("--poses", o->poses, "Given ego poses (file or folder of SSSS.txt) instead of LiDAR odometry");
+  cmd->add_option("--calib", o->calib, "KITTI calib file or folder: results in the camera frame (default: LiDAR frame)")
+      ->check(kFileOrFolder);
+  cmd->add_option("--poses", o->poses, "Given ego poses (file or folder of SSSS.txt) instead of LiDAR odometry")
+      ->check(kFileOrFolder);
   cmd->add_option("--sequence", o->sequence, "Sequence name SSSS (default: the folder's name if four digits, else 0000)");
-  cmd->add_option("--config", o->config, "Detector and odometry YAML (examples/config/detect_hdl64.yaml)");
+  cmd->add_option("--config", o->config, "Detector and odometry YAML (examples/config/detect_hdl64.yaml)")->check(kFile);
   cmd->add_option("--preset", o->preset, "Detector preset hdl64 or vlp32; a --config file's preset wins")
       ->capture_default_str();
-  cmd->add_option("--tracker-config", o->tracker_config, "Tracker YAML (default: the ground preset, as the run has ego poses)");
+  cmd->add_option("--tracker-config", o->tracker_config, "Tracker YAML (default: the ground preset, as the run has ego poses)")
+      ->check(kFile);
   cmd->add_option("--frame-rate", o->frame_rate, "Frames per second of the clouds")->capture_default_str();
   cmd->add_flag("--no-render", o->no_render, "Stop after the state export");
   cmd->add_flag("--quiet", o->quiet, "No progress bar or summary");

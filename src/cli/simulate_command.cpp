@@ -1,5 +1,6 @@
 // `mot3d simulate`: scenario YAML -> KITTI-like dataset (src/sim does the work).
 #include "commands.hpp"
+#include "path_checks.hpp"
 
 #include "mot3d/io/output_run.hpp"
 #include "mot3d/sim/scenario_yaml.hpp"
@@ -50,7 +51,8 @@ void add_simulate_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "simulate", "Synthetic LiDAR scenario -> point clouds, ground truth, detections, poses");
   cmd->add_option("--scenario", args->scenario,
-                  "Scenario YAML (examples/scenarios/*.yaml); default: the embedded intersection");
+                  "Scenario YAML (examples/scenarios/*.yaml); default: the embedded intersection")
+      ->check(kFile);
   cmd->add_option("--output", args->output, "Output folder (KITTI-like layout)")->required();
   cmd->add_option("--seed", args->seed, "Random seed (default: the scenario's seed)")
       ->check(CLI::Validator(

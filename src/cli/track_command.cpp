@@ -2,6 +2,7 @@
 // sequence (sequences in parallel), write KITTI result files atomically.
 #include "arguments.hpp"
 #include "commands.hpp"
+#include "path_checks.hpp"
 #include "progress.hpp"
 
 #include "mot3d/io/config_yaml.hpp"
@@ -130,8 +131,9 @@ void add_track_command(CLI::App& app) {
   cmd->add_option("--format", o->format, "Input format (kitti or nuscenes)")->capture_default_str();
   cmd->add_option("--detections", o->detections,
                   "Folder with <name>_<Class>/SSSS.txt or SSSS.txt detection files; nuScenes: the detection JSON")
-      ->required();
-  cmd->add_option("--dataroot", o->dataroot, "nuScenes: folder holding VERSION/");
+      ->required()
+      ->check(kFileOrFolder);
+  cmd->add_option("--dataroot", o->dataroot, "nuScenes: folder holding VERSION/")->check(kFolder);
   cmd->add_option("--version", o->version, "nuScenes: database version, e.g. v1.0-trainval");
   cmd->add_option("--scenes", o->scenes, "nuScenes: comma-separated scene names (default: every scene)");
   cmd->add_option("--split", o->split, "nuScenes: split name from VERSION/splits.json");
@@ -139,9 +141,10 @@ void add_track_command(CLI::App& app) {
                   "nuScenes: drop detections of CLASS below SCORE (class=score; default 0.1 for every class)");
   cmd->add_option("--category", o->category, "Car, Pedestrian, Cyclist, a comma list, or all")->capture_default_str();
   cmd->add_option("--output", o->output, "Folder for SSSS.txt results; nuScenes: the tracking JSON to write")->required();
-  cmd->add_option("--calib", o->calib, "Calibration folder (SSSS.txt): 2D boxes of coasting tracks from P2");
-  cmd->add_option("--poses", o->poses, "Ego pose folder (SSSS.txt: frame time x y z yaw)");
-  cmd->add_option("--config", o->config, "YAML configuration (see examples/config)");
+  cmd->add_option("--calib", o->calib, "Calibration folder (SSSS.txt): 2D boxes of coasting tracks from P2")
+      ->check(kFileOrFolder);
+  cmd->add_option("--poses", o->poses, "Ego pose folder (SSSS.txt: frame time x y z yaw)")->check(kFileOrFolder);
+  cmd->add_option("--config", o->config, "YAML configuration (see examples/config)")->check(kFile);
   auto* preset_opt =
       cmd->add_option("--preset", o->preset, "kitti, ground, seed or nuscenes (ignored with --config); default: "
                       "kitti, ground with --poses, nuscenes for --format nuscenes");

@@ -3,6 +3,7 @@
 
 #include "mot3d/io/input_file.hpp"
 #include "mot3d/io/limits.hpp"
+#include "mot3d/io/path_kind.hpp"
 #include "mot3d/io/yaml_reader.hpp"
 #include "mot3d/strings.hpp"
 
@@ -47,6 +48,16 @@ std::string resolve(const std::string& base, const std::string& p) {
   return (fs::path(base) / p).lexically_normal().string();
 }
 
+// A path field resolved against the spec's folder and checked for its kind.
+std::string checked_path(const YamlReader& r, const YAML::Node& n, const std::string& key, const std::string& base,
+                         PathKind kind) {
+  const std::string p = resolve(base, r.text(n, key));
+  if (p.empty()) r.fail(n, key, "empty path");
+  const std::string problem = path_kind_problem(p, kind);
+  if (!problem.empty()) r.fail(n, key, problem);
+  return p;
+}
+
 }  // namespace
 
 FigureSpec read_figure_spec(const std::string& path) {
@@ -71,13 +82,17 @@ FigureSpec read_figure_spec(const std::string& path) {
       for (const auto& kv : n) {
         const std::string name = kv.first.template as<std::string>();
         FigureDataset d;
-        auto path_field = [&](std::string& out) {
-          return [&](auto& v, auto& k) { out = resolve(base, r.text(v, k)); };
+        // Each path must be of the kind it is read as, checked here so that the error
+        // points at its line (a label file given as `points:` would draw nothing).
+        auto path_field = [&](std::string& out, PathKind kind) {
+          return [&, kind](auto& v, auto& k) { out = checked_path(r, v, k, base, kind); };
         };
         r.section(kv.second, p + "." + name, {
-          {"points", path_field(d.points)}, {"tracks", path_field(d.tracks)},
-          {"detections", path_field(d.detections)}, {"gt", path_field(d.ground_truth)},
-          {"calib", path_field(d.calib)}, {"poses", path_field(d.poses)}, {"style", path_field(d.style)},
+          {"points", path_field(d.points, PathKind::Clouds)}, {"tracks", path_field(d.tracks, PathKind::FileOrFolder)},
+          {"detections", path_field(d.detections, PathKind::FileOrFolder)},
+          {"gt", path_field(d.ground_truth, PathKind::FileOrFolder)},
+          {"calib", path_field(d.calib, PathKind::FileOrFolder)}, {"poses", path_field(d.poses, PathKind::FileOrFolder)},
+          {"style", path_field(d.style, PathKind::File)},
           {"sequence", [&](auto& v, auto& k) { d.sequence = r.text(v, k); }}});
         spec.datasets[name] = d;
       }
@@ -107,7 +122,7 @@ FigureSpec read_figure_spec(const std::string& path) {
             for (const auto& e : v) {
               FigureResults res;
               r.section(e, k, {{"label", [&](auto& x, auto& kk) { res.label = r.text(x, kk); }},
-                               {"file", [&](auto& x, auto& kk) { res.file = resolve(base, r.text(x, kk)); }}});
+                               {"file", [&](auto& x, auto& kk) { res.file = checked_path(r, x, kk, base, PathKind::File); }}});
               if (res.file.empty()) r.fail(e, k, "every result needs a file");
               if (res.label.empty()) res.label = fs::path(res.file).stem().string();
               panel.results.push_back(res);

@@ -3,9 +3,12 @@
 #include "mot3d/field_error.hpp"
 
 #include "mot3d/angles.hpp"
+#include "mot3d/io/limits.hpp"
+#include "mot3d/strings.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace mot3d::sim {
@@ -107,6 +110,22 @@ void require(bool ok, const std::string& field, const std::string& what) {
   if (!ok) throw FieldError(field, what);
 }
 
+// Sizes are bounded by physics, whatever is simulated (clouds or only labels): an actor is
+// at most io::limits::kMaxBoxSize_m a side, as every box a label file may hold (the longest
+// road vehicles are < 60 m), so what the simulator writes can be read back; a static object
+// (a wall, a building) at most the sensor range bound, io::limits::kMaxSensorCoordinate_m.
+std::string metres(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
+
+void validate_size(double l, double w, double h, double max_m, const std::string& field, const std::string& who) {
+  require(l > 0 && w > 0 && h > 0, field, who + ": size must be > 0");
+  require(l <= max_m && w <= max_m && h <= max_m, field,
+          who + ": size [" + metres(l) + ", " + metres(w) + ", " + metres(h) + "] m exceeds " + metres(max_m) + " m a side");
+}
+
 void validate_motion(const Motion& m, const std::string& field, const std::string& who) {
   require(std::isfinite(m.start.x) && std::isfinite(m.start.y) && std::isfinite(m.start.yaw), field,
           who + ": start pose must be finite");
@@ -126,11 +145,11 @@ void validate(const Scenario& s) {
   require(s.num_frames() <= 100000, "duration_s", "too many frames (duration x frame rate > 100000)");
   validate_motion(s.ego, "ego", "ego");
   for (const auto& a : s.actors) {
-    require(a.l > 0 && a.w > 0 && a.h > 0, "actors", "actor " + a.name + ": size must be > 0");
+    validate_size(a.l, a.w, a.h, io::limits::kMaxBoxSize_m, "actors", "actor " + quoted_value(a.name));
     validate_motion(a.motion, "actors", "actor " + a.name);
   }
   for (const auto& o : s.statics)
-    require(o.l > 0 && o.w > 0 && o.h > 0, "static", "static " + o.name + ": size must be > 0");
+    validate_size(o.l, o.w, o.h, io::limits::kMaxSensorCoordinate_m, "static", "static " + quoted_value(o.name));
   const auto& L = s.lidar;
   require(L.beams >= 1 && L.beams <= 512, "lidar.beams", "lidar beams must be in [1, 512]");
   require(L.elevation_max >= L.elevation_min, "lidar.elevation_max_deg", "lidar elevation max < min");

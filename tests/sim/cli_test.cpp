@@ -44,6 +44,24 @@ TEST(SimulateCli, BadScenarioNamesFileAndLineAndWritesNothing) {
   fs::remove_all(dir);
 }
 
+// Sizes are bounded by physics with clouds on or off: the same refusal, naming the actor.
+TEST(SimulateCli, AbsurdActorSizeIsRefusedWithCloudsOnOrOff) {
+  const std::string dir = mot3d::test::temp_dir("cli_size");
+  std::ofstream(dir + "/huge.yaml") << "name: huge\nduration_s: 1\nactors:\n"
+                                       "  - {name: a, type: Car, size_m: [4.5, 1.8, 1.5]}\n"
+                                       "  - {name: big, type: Car, size_m: [1000000, 1.8, 1.5]}\n";
+  for (const std::string clouds : {" --no-clouds", ""}) {
+    const int rc = sh("'" MOT3D_BINARY "' simulate --scenario '" + dir + "/huge.yaml' --output '" + dir + "/out'" + clouds,
+                      dir + "/log");
+    EXPECT_EQ(rc, 1) << clouds;
+    EXPECT_NE(slurp(dir + "/log").find("key 'actors': actor 'big': size [1e+06, 1.8, 1.5] m exceeds 100 m a side"),
+              std::string::npos)
+        << clouds << ": " << slurp(dir + "/log");
+    EXPECT_FALSE(fs::exists(dir + "/out"));
+  }
+  fs::remove_all(dir);
+}
+
 TEST(DemoCli, ShortScenarioEndToEnd) {
   const std::string dir = mot3d::test::temp_dir("cli_demo");
   std::ofstream(dir + "/short.yaml")

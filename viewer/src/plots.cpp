@@ -35,8 +35,23 @@ namespace {
 
 const io::EvalClass& class_of(const ResultSet& s, const std::string& name) {
   const io::EvalClass* c = s.results.find(name);
-  if (!c) throw std::invalid_argument(s.results.path + ": no class " + quoted_value(name) + " in the report");
+  if (!c) {
+    std::string has;
+    for (const auto& k : s.results.classes) has += (has.empty() ? "" : ", ") + quoted_value(k.name);
+    throw std::invalid_argument(s.results.path + ": no class " + quoted_value(name) + " in the report (it has " + has + ")");
+  }
   return *c;
+}
+
+// Side-by-side sets are drawn on one axis: they must be of the same length, else a curve or
+// a bar would silently be missing or stand against nothing.
+void require_same_length(const ResultSet& first, std::size_t n0, const ResultSet& other, std::size_t n,
+                         const char* what) {
+  if (n != n0)
+    throw std::invalid_argument("result sets " + quoted_value(first.label) + " (" + first.results.path + ") and " +
+                                quoted_value(other.label) + " (" + other.results.path + ") differ in length: " +
+                                std::to_string(n0) + " and " + std::to_string(n) + " " + what +
+                                "; side-by-side sets must come from the same evaluation settings");
 }
 
 std::string suffix(const std::vector<ResultSet>& sets, const ResultSet& s) {
@@ -83,6 +98,9 @@ Plot make_metric_plot(MetricPlot kind, const std::vector<ResultSet>& sets, const
       for (std::size_t k = 0; k < sets.size(); ++k) {
         const auto& c = class_of(sets[k], o.class_name);
         if (c.recall_points.empty()) throw std::invalid_argument(sets[k].results.path + ": no recall_points");
+        if (k > 0)
+          require_same_length(sets[0], class_of(sets[0], o.class_name).recall_points.size(), sets[k], c.recall_points.size(),
+                              "recall points");
         std::vector<double> x, s, m, t;
         for (const auto& rp : c.recall_points) {
           x.push_back(rp.recall_point);
@@ -105,6 +123,7 @@ Plot make_metric_plot(MetricPlot kind, const std::vector<ResultSet>& sets, const
       for (std::size_t k = 0; k < sets.size(); ++k) {
         const auto& c = class_of(sets[k], o.class_name);
         if (c.alpha.empty()) throw std::invalid_argument(sets[k].results.path + ": no per-alpha HOTA");
+        if (k > 0) require_same_length(sets[0], class_of(sets[0], o.class_name).alpha.size(), sets[k], c.alpha.size(), "alpha values");
         add_curve(p, "HOTA" + suffix(sets, sets[k]), c.alpha, c.hota_alpha, 0, k);
         add_curve(p, "DetA" + suffix(sets, sets[k]), c.alpha, c.deta_alpha, 1, k);
         add_curve(p, "AssA" + suffix(sets, sets[k]), c.alpha, c.assa_alpha, 2, k);
@@ -120,12 +139,15 @@ Plot make_metric_plot(MetricPlot kind, const std::vector<ResultSet>& sets, const
       if (p.x_categories.empty()) throw std::invalid_argument(sets[0].results.path + ": no per-sequence results");
       for (std::size_t k = 0; k < sets.size(); ++k) {
         const auto& c = class_of(sets[k], o.class_name);
+        require_same_length(sets[0], p.x_categories.size(), sets[k], c.sequences.size(), "sequences");
         PlotSeries s{sets[k].label, {}, {}, palette_color(k), false};
         for (std::size_t i = 0; i < p.x_categories.size(); ++i) {
           const auto it = std::find_if(c.sequences.begin(), c.sequences.end(),
                                        [&](const io::EvalSequence& e) { return e.name == p.x_categories[i]; });
           if (it == c.sequences.end())
-            throw std::invalid_argument(sets[k].results.path + ": no sequence " + p.x_categories[i]);
+            throw std::invalid_argument("result sets " + quoted_value(sets[0].label) + " and " + quoted_value(sets[k].label) +
+                                        " hold different sequences: " + sets[k].results.path + " has no sequence " +
+                                        quoted_value(p.x_categories[i]));
           s.x.push_back(static_cast<double>(i));
           s.y.push_back(sequence_metric(*it, o.metric));
         }

@@ -1,0 +1,29 @@
+// The kind of file system entry a path argument must name (a folder, a file, a point cloud,
+// a folder of clouds), checked before anything is read, with a message that says what was
+// found instead. Every command's path options and the figure spec's dataset paths use it.
+#pragma once
+
+#include <string>
+
+namespace mot3d::io {
+
+enum class PathKind {
+  Folder,        ///< a folder
+  File,          ///< a regular file (a label, detection, calibration, results or style file)
+  FileOrFolder,  ///< a file, or a folder that holds the sequence's file (layout rules)
+  Clouds,        ///< a point cloud file (.pcd .bin .pcd.bin .ply) or a folder holding some,
+                 ///< directly or in sequence sub-folders (velodyne/SSSS/)
+};
+
+/// What is at `path`, in words: "a folder", "a regular file", "a point cloud file",
+/// "a FIFO", "nothing (no such file or folder)", ...
+std::string describe_path(const std::string& path);
+
+/// "" when `path` is of `kind`, else what is wrong, e.g. "expected a folder, found a regular
+/// file: PATH" or "expected point clouds (...), found a folder with none of them: PATH".
+std::string path_kind_problem(const std::string& path, PathKind kind);
+
+/// Throws std::invalid_argument "ARGUMENT: <path_kind_problem>" unless `path` is of `kind`.
+void require_path_kind(const std::string& path, PathKind kind, const std::string& argument);
+
+}  // namespace mot3d::io
