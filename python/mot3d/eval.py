@@ -3,7 +3,7 @@
 import json as _json
 import warnings as _warnings
 
-from ._args import categories_arg, path_arg
+from ._args import categories_arg, number_arg, path_arg
 from ._mot3d import eval as _eval
 
 
@@ -25,7 +25,7 @@ def kitti(gt, results, category="Car", iou=0.25, sequences=None, *, seqmap=None,
     if isinstance(sequences, str):
         sequences = [s for s in sequences.split(",") if s]
     report = _json.loads(_eval._kitti(
-        path_arg(gt, "gt"), path_arg(results, "results"), categories_arg(category, "category"), float(iou),
+        path_arg(gt, "gt"), path_arg(results, "results"), categories_arg(category, "category"), number_arg(iou, "iou", 0, 1, low_open=True),
         [str(s) for s in (sequences or [])], "" if seqmap is None else path_arg(seqmap, "seqmap"),
         bool(reproduce_score_drift), bool(keep_previous_matches)))
     for w in report.get("warnings", []):

@@ -6,7 +6,7 @@ read_kitti_detections with Tracker.step and write_kitti_tracking writes the same
 
 import os
 
-from ._args import categories_arg, path_arg
+from ._args import categories_arg, number_arg, path_arg
 from ._mot3d import io as _io
 
 DetectionFrame = _io.DetectionFrame
@@ -60,7 +60,8 @@ def read_kitti_detections(path, calib=None, *, sequence=None, categories="all", 
         name = str(sequence)
     name, frames, cal = _io._read_kitti_sequence(
         p, categories_arg(categories, "categories"), "" if sequence is None else name,
-        _sequence_file(calib, name, "calib"), _sequence_file(poses, name, "poses"), float(frame_rate))
+        _sequence_file(calib, name, "calib"), _sequence_file(poses, name, "poses"),
+        number_arg(frame_rate, "frame_rate", 0, 1e6, low_open=True))
     return DetectionSequence(name, frames, cal)
 
 

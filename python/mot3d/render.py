@@ -36,6 +36,8 @@ def frame(points=None, result=None, detections=None, gt=None, size=(1280, 720), 
         width, height = (int(v) for v in size)
     except (TypeError, ValueError):
         raise TypeError(f"size must be (width, height), got {size!r}") from None
+    if not (1 <= width <= 16384 and 1 <= height <= 16384):
+        raise ValueError(f"size must be (width, height) in pixels, 1 to 16384 each, got ({width}, {height})")
     if not isinstance(view, str):
         raise TypeError(f"view must be 'bev', 'chase' or 'both', got {type(view).__name__}")
     return _render.frame(points, result, detections, categories, gt, width, height, view,

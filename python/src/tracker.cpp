@@ -1,6 +1,7 @@
 // Tracker.step over numpy arrays, its frame result and the per-track reports.
 #include "bindings.hpp"
 
+#include "mot3d/io/limits.hpp"
 #include "mot3d/tracker.hpp"
 
 #include <cmath>
@@ -222,6 +223,12 @@ TrackerConfig (default: the kitti preset); it is validated (ValueError). A predi
           "step",
           [](Tracker& self, py::handle boxes, py::handle scores, py::handle categories, std::int64_t frame,
              double time, py::handle ego_pose, py::handle image_boxes, py::handle velocities) {
+            // Checked here as the readers check files: a frame outside the frame bound or a
+            // time that is not finite would otherwise reach the tracker.
+            if (frame < 0 || frame > io::limits::kMaxFrame)
+              throw py::value_error("frame must be in [0, " + std::to_string(io::limits::kMaxFrame) + "], got " +
+                                    std::to_string(frame));
+            if (!std::isfinite(time)) throw py::value_error("time must be a finite number of seconds, got " + std::to_string(time));
             PyFrameResult out;
             out.detections = detections_from_arrays(boxes, scores, categories, image_boxes, velocities);
             const std::optional<EgoPose> pose = pose_arg(ego_pose);

@@ -9,7 +9,7 @@ namespace mot3d {
 namespace {
 
 std::size_t parse_count(std::string_view digits, std::string_view argument, std::string_view text) {
-  const std::string shown = quoted_value(text, 40);
+  const std::string shown = quoted_value(text, 32);
   if (!all_digits(digits) || digits.size() > 6)
     throw std::invalid_argument(std::string(argument) + ": expected I/N with whole numbers 0 <= I < N, got " + shown);
   return std::stoul(std::string(digits));
@@ -20,7 +20,7 @@ std::size_t parse_count(std::string_view digits, std::string_view argument, std:
 Shard parse_shard(std::string_view text, std::string_view argument) {
   const auto slash = text.find('/');
   if (slash == std::string_view::npos)
-    throw std::invalid_argument(std::string(argument) + ": expected I/N (part I of N, counted from 0), got " + quoted_value(text, 40));
+    throw std::invalid_argument(std::string(argument) + ": expected I/N (part I of N, counted from 0), got " + quoted_value(text, 32));
   Shard s;
   s.index = parse_count(text.substr(0, slash), argument, text);
   s.count = parse_count(text.substr(slash + 1), argument, text);

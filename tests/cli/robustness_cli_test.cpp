@@ -59,7 +59,13 @@ TEST(RobustCli, BadInputsFailCleanlyAndLeaveNothing) {
                                   "config/bad_conversion.yaml --output OUT --quiet",
        d + "config/bad_conversion.yaml:1: "},
       {"directory as config", "track --detections " + d + "pose_gap/det --config " + d + "config --output OUT --quiet",
-       d + "config:0: not a regular file (a directory)"},
+       "mot3d: error: --config: expected a file, found a folder: '" + d + "config'"},
+      {"missing detections", "track --detections " + d + "no_such --output OUT --quiet",
+       "mot3d: error: --detections: expected a file or a folder, found nothing (no such file or folder): '" + d +
+           "no_such'"},
+      {"file as ground-truth folder", "eval --gt " + d + "seqmap/first_frame.seqmap --results " + d +
+                                          "seqmap/res --json OUT/m.json --quiet",
+       "mot3d: error: --gt: expected a folder, found a regular file: '" + d + "seqmap/first_frame.seqmap'"},
       {"seqmap first frame", "eval --gt " + d + "seqmap/gt --results " + d + "seqmap/res --seqmap " + d +
                                  "seqmap/first_frame.seqmap --json OUT/m.json --quiet",
        d + "seqmap/first_frame.seqmap:1: seqmap: first frame 000005 is not supported"},
@@ -83,6 +89,31 @@ TEST(RobustCli, BadInputsFailCleanlyAndLeaveNothing) {
     EXPECT_EQ(log.find("stoll"), std::string::npos) << log;
     EXPECT_EQ(entries(out), std::vector<std::string>{out + "/0000.txt"});
     EXPECT_EQ(slurp(out + "/0000.txt"), "previous result\n");
+  }
+}
+
+// One bad field of a megabyte gives a message of one short line: the value is cut at 80
+// characters and its length given.
+TEST(RobustCli, HugeBadValuesGiveShortMessages) {
+  const std::string dir = mot3d::test::temp_dir("robust_long");
+  const std::string huge(1 << 20, 'a');
+  std::ofstream(dir + "/long_key.yaml") << huge << ": 1\n";
+  fs::create_directories(dir + "/det");
+  std::ofstream(dir + "/det/0000.txt") << "0,2,0,0,0,0,0.9,1.5,1.8,4.0," << huge << ",1.6,10,0,0\n";
+  struct Case {
+    std::string args, message;
+  };
+  for (const Case& c :
+       {Case{"track --detections " + dir + "/det --config " + dir + "/long_key.yaml --output " + dir + "/out --quiet",
+             dir + "/long_key.yaml:1: unknown key '" + huge.substr(0, 80) + "...' (1048576 characters) (known: "},
+        Case{"track --detections " + dir + "/det --output " + dir + "/out --quiet",
+             dir + "/det/0000.txt:1: field 'x' is not a number: '" + huge.substr(0, 80) + "...' (1048576 characters)"}}) {
+    SCOPED_TRACE(c.args);
+    EXPECT_EQ(run_mot3d(c.args, dir + "/log"), 1);
+    const std::string log = slurp(dir + "/log");
+    EXPECT_NE(log.find(c.message), std::string::npos) << log.substr(0, 2000);
+    EXPECT_LT(log.size(), 2000u);
+    EXPECT_FALSE(fs::exists(dir + "/out"));
   }
 }
 

@@ -1,0 +1,69 @@
+// Paths of the wrong kind given to the visual commands: `render --points` and a figure spec's
+// dataset, as a label file, an empty folder or nothing, are refused before anything is drawn
+// (exit 1, the message says what was found), instead of an empty picture and exit 0.
+#include "run_binary.hpp"
+#include "tiny_dataset.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace fs = std::filesystem;
+using mot3d::test::run_mot3d_headless;
+
+TEST(WrongKindPaths, RenderPointsMustBeClouds) {
+  const std::string d = mot3d::test::write_tiny_dataset("kind_render");
+  fs::create_directories(d + "/empty");
+  const std::string base = "render --tracks " + d + "/states --size 64x64 --quiet --output " + d + "/out --points ";
+  struct Case {
+    std::string points, found;
+  };
+  for (const Case& c : {Case{d + "/label_02/0000.txt", "found a file that is not one by its name: '" + d + "/label_02/0000.txt'"},
+                        Case{d + "/empty", "found a folder with none of them: '" + d + "/empty'"},
+                        Case{d + "/label_02", "found a folder with none of them: '" + d + "/label_02'"},
+                        Case{d + "/none", "found nothing (no such file or folder): '" + d + "/none'"}}) {
+    SCOPED_TRACE(c.points);
+    const auto r = run_mot3d_headless(base + c.points, d + "/log");
+    EXPECT_EQ(r.rc, 1) << r.log;
+    EXPECT_NE(r.log.find("mot3d: error: --points: expected point clouds (.pcd .bin .pcd.bin .ply), as one file or a "
+                         "folder of them, " + c.found),
+              std::string::npos)
+        << r.log;
+    EXPECT_FALSE(fs::exists(d + "/out"));
+  }
+  // The clouds themselves, as a folder or as the KITTI tree's velodyne/ with SSSS/ inside.
+  for (const std::string ok : {d + "/velodyne/0000", d + "/velodyne"}) {
+    const auto r = run_mot3d_headless(base + ok, d + "/log");
+    EXPECT_EQ(r.rc, 0) << r.log;
+    fs::remove_all(d + "/out");
+  }
+  // Another option of the same command: a folder where a style file is expected.
+  const auto r = run_mot3d_headless(base + d + "/velodyne --style " + d + "/calib", d + "/log");
+  EXPECT_EQ(r.rc, 1) << r.log;
+  EXPECT_NE(r.log.find("mot3d: error: --style: expected a file, found a folder: '" + d + "/calib'"), std::string::npos) << r.log;
+}
+
+TEST(WrongKindPaths, FigureDatasetPathsAreCheckedAtTheirLine) {
+  const std::string d = mot3d::test::write_tiny_dataset("kind_figure");
+  fs::create_directories(d + "/empty");
+  auto spec = [&](const std::string& points) {
+    std::ofstream(d + "/spec.yaml") << "page: {width: 6cm, height: 4cm, dpi: 100, columns: 1}\n"
+                                       "datasets:\n"
+                                       "  sim: {points: " << points << ", tracks: states, sequence: \"0000\"}\n"
+                                       "panels:\n"
+                                       "  - {frame: 1, dataset: sim}\n";
+    return run_mot3d_headless("figure " + d + "/spec.yaml --output " + d + "/fig", d + "/log");
+  };
+  for (const std::string bad : {"label_02/0000.txt", "empty", "calib"}) {
+    SCOPED_TRACE(bad);
+    const auto r = spec(bad);
+    EXPECT_EQ(r.rc, 1) << r.log;
+    EXPECT_NE(r.log.find(d + "/spec.yaml:3: key 'datasets.sim.points': expected point clouds"), std::string::npos) << r.log;
+    EXPECT_NE(r.log.find("'" + d + "/" + bad + "'"), std::string::npos) << r.log;
+    EXPECT_FALSE(fs::exists(d + "/fig.png"));
+  }
+  const auto ok = spec("velodyne");
+  EXPECT_EQ(ok.rc, 0) << ok.log;
+  EXPECT_TRUE(fs::exists(d + "/fig.png"));
+}
