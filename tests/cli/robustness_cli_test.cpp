@@ -97,15 +97,15 @@ TEST(RobustCli, BadInputsFailCleanlyAndLeaveNothing) {
 TEST(RobustCli, HugeBadValuesGiveShortMessages) {
   const std::string dir = mot3d::test::temp_dir("robust_long");
   const std::string huge(1 << 20, 'a');
-  std::ofstream(dir + "/long_key.yaml") << huge << ": 1\n";
+  std::ofstream(dir + "/long_value.yaml") << "solver: " << huge << "\n";
   fs::create_directories(dir + "/det");
   std::ofstream(dir + "/det/0000.txt") << "0,2,0,0,0,0,0.9,1.5,1.8,4.0," << huge << ",1.6,10,0,0\n";
   struct Case {
     std::string args, message;
   };
   for (const Case& c :
-       {Case{"track --detections " + dir + "/det --config " + dir + "/long_key.yaml --output " + dir + "/out --quiet",
-             dir + "/long_key.yaml:1: unknown key '" + huge.substr(0, 80) + "...' (1048576 characters) (known: "},
+       {Case{"track --detections " + dir + "/det --config " + dir + "/long_value.yaml --output " + dir + "/out --quiet",
+             dir + "/long_value.yaml:1: key 'solver': '" + huge.substr(0, 80) + "...' (1048576 characters) is not one of"},
         Case{"track --detections " + dir + "/det --output " + dir + "/out --quiet",
              dir + "/det/0000.txt:1: field 'x' is not a number: '" + huge.substr(0, 80) + "...' (1048576 characters)"}}) {
     SCOPED_TRACE(c.args);

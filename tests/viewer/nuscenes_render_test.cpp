@@ -275,8 +275,8 @@ TEST(NuScenesRenderCli, BadInputIsOneMessageAndLeavesNothing) {
   EXPECT_EQ(r.rc, 1) << r.log;
   EXPECT_NE(r.log.find(cloud + ":0: file size 27 bytes is not a multiple of 20"), std::string::npos) << r.log;
   EXPECT_FALSE(fs::exists(out));
-  // KITTI sources are not options of this format.
-  r = render_nuscenes(base + "--results '" + results + "' --points '" + root + "'");
+  // KITTI sources are not options of this format (a cloud, so that --points is of its kind).
+  r = render_nuscenes(base + "--results '" + results + "' --points '" + cloud + "'");
   EXPECT_EQ(r.rc, 1) << r.log;
   EXPECT_NE(r.log.find("--points is not an option of --format nuscenes"), std::string::npos) << r.log;
   EXPECT_FALSE(fs::exists(out));
