@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
@@ -113,6 +114,11 @@ class RecordCutter {
  public:
   explicit RecordCutter(const std::string& path) : path_(path), in_(path, std::ios::binary) {
     if (!in_) throw std::runtime_error(path + ": cannot read file");
+    // Chunks of 1 MiB, or the whole file when it is smaller (most tables but the
+    // annotations are): a small table costs no 1 MiB buffer.
+    std::error_code ec;
+    const auto bytes = std::filesystem::file_size(path, ec);
+    buf_.resize(ec ? kChunk : static_cast<std::size_t>(std::min<std::uintmax_t>(kChunk, bytes + 1)));
   }
 
   // Next record's text into `out` (without padding); false at the closing ']'.
@@ -140,7 +146,7 @@ class RecordCutter {
         need_comma_ = false;
         continue;
       }
-      if (c != '{') fail(std::string("expected a record ('{'), found '") + static_cast<char>(c) + "'");
+      if (c != '{') fail("expected a record ('{'), found " + quoted_value(std::string(1, static_cast<char>(c))));
       if (need_comma_) fail("missing ',' between records");
       line = line_;
       out.push_back('{');
@@ -206,7 +212,8 @@ class RecordCutter {
 
   std::string path_;
   std::ifstream in_;
-  std::vector<char> buf_ = std::vector<char>(1 << 20);
+  static constexpr std::size_t kChunk = 1 << 20;
+  std::vector<char> buf_;
   std::size_t pos_ = 0, len_ = 0, line_ = 1;
   bool started_ = false, need_comma_ = false;
 };

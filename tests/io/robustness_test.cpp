@@ -250,3 +250,10 @@ TEST(OutputRun, StagesCommitsAndLocks) {
   for (const auto& e : fs::directory_iterator(dir + "/out"))
     EXPECT_EQ(e.path().filename().string().find(".mot3d-staging"), std::string::npos) << e.path();
 }
+
+// The last guard: whatever a reader puts into a ParseError, what() stays a few lines long.
+TEST(ParseErrorBound, EveryMessageIsAFewLinesLong) {
+  const mot3d::io::ParseError e("f.txt", 3, std::string(1 << 20, 'm'));
+  EXPECT_EQ(std::string(e.what()),
+            "f.txt:3: " + std::string(mot3d::io::ParseError::kMaxMessage, 'm') + "... (1048576 characters)");
+}

@@ -69,6 +69,40 @@ TEST(MetricPlots, MissingClassNamesTheFile) {
   }
 }
 
+// Side-by-side sets drawn on one axis must be of the same length: a second report with one
+// sequence more, or a shorter recall sweep or alpha grid, is an error naming both sets.
+TEST(MetricPlots, SideBySideSetsOfDifferentLengthsAreRefused) {
+  auto error = [](MetricPlot kind, const io::EvalResults& other) {
+    PlotOptions o;
+    try {
+      make_metric_plot(kind, {{"ours", report("a.json", 0)}, {"base", other}}, o);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  io::EvalResults more = report("b.json", 0);
+  more.classes[0].sequences.push_back({"0005", 0.4, 0.7, 0.6, 0.3, 0.4, 0.2, 0});
+  EXPECT_EQ(error(MetricPlot::PerSequence, more),
+            "result sets 'ours' (a.json) and 'base' (b.json) differ in length: 2 and 3 sequences; side-by-side sets must "
+            "come from the same evaluation settings");
+  io::EvalResults other = report("b.json", 0);
+  other.classes[0].sequences[1].name = "0004";
+  EXPECT_EQ(error(MetricPlot::PerSequence, other),
+            "result sets 'ours' and 'base' hold different sequences: b.json has no sequence '0003'");
+  io::EvalResults shorter = report("b.json", 0);
+  shorter.classes[0].recall_points.pop_back();
+  EXPECT_NE(error(MetricPlot::ClearVsRecall, shorter).find("differ in length: 3 and 2 recall points"), std::string::npos);
+  shorter.classes[0].alpha.pop_back();
+  shorter.classes[0].hota_alpha.pop_back();
+  shorter.classes[0].deta_alpha.pop_back();
+  shorter.classes[0].assa_alpha.pop_back();
+  EXPECT_NE(error(MetricPlot::HotaVsAlpha, shorter).find("differ in length: 3 and 2 alpha values"), std::string::npos);
+  io::EvalResults no_car = report("b.json", 0);
+  no_car.classes[0].name = "pedestrian";
+  EXPECT_EQ(error(MetricPlot::HotaVsAlpha, no_car), "b.json: no class 'car' in the report (it has 'pedestrian')");
+}
+
 TEST(MetricPlots, PaletteIsOkabeIto) {
   EXPECT_EQ(palette_color(0), (Rgb{0, 114, 178}));
   EXPECT_EQ(palette_color(1), (Rgb{230, 159, 0}));
