@@ -198,13 +198,16 @@ Sequence open_sequence(const SequenceSources& src) {
   std::map<int, StampedPose> poses;
   if (!src.poses.empty()) poses = read_poses_for(src.poses, seq);
 
+  std::string one_cloud;  // --points names one cloud file: the cloud of the one frame drawn
+  std::string cloud_dir;
   if (!src.points.empty()) {
     std::string dir = src.points;
     if (is_dir(dir + "/" + seq)) dir += "/" + seq;  // KITTI velodyne/SSSS/NNNNNN.bin
     if (is_dir(dir)) {
       out.cloud_files = list_point_cloud_frames(dir);
+      cloud_dir = dir;
     } else if (is_point_cloud_file(dir)) {
-      out.cloud_files[0] = dir;
+      one_cloud = dir;
     } else {
       throw std::runtime_error("--points: " + dir + " is neither a folder of point clouds nor a cloud file "
                                "(.pcd .bin .pcd.bin .ply)");
@@ -216,12 +219,24 @@ Sequence open_sequence(const SequenceSources& src) {
   for (const auto& [f, _] : L.frames) known.insert(f);
   for (const auto& [f, _] : out.cloud_files) known.insert(f);
   for (const auto& [f, _] : poses) known.insert(f);
+  if (known.empty() && !one_cloud.empty()) known.insert(src.first_frame.value_or(0));
   if (known.empty()) throw std::runtime_error("nothing to render: give --points, --tracks, --detections or --gt with data");
   std::int64_t lo = *known.begin(), hi = *known.rbegin();
   if (src.first_frame) lo = std::max(lo, *src.first_frame);
   if (src.last_frame) hi = std::min(hi, *src.last_frame);
   if (lo > hi) throw std::runtime_error("--frames selects no frame (the data has frames " +
                                         std::to_string(*known.begin()) + " to " + std::to_string(*known.rbegin()) + ")");
+  // Clouds were asked for: frames drawn without any would be pictures of nothing.
+  if (!one_cloud.empty()) {
+    if (hi > lo)
+      throw std::runtime_error("--points: one cloud file (" + one_cloud + ") for frames " + std::to_string(lo) + " to " +
+                               std::to_string(hi) + ": give a folder of clouds, one a frame, or --frames with one frame");
+    out.cloud_files[lo] = one_cloud;
+  } else if (!cloud_dir.empty() && out.cloud_files.lower_bound(lo) == out.cloud_files.upper_bound(hi)) {
+    throw std::runtime_error("--points: no cloud of " + cloud_dir + " is in frames " + std::to_string(lo) + " to " +
+                             std::to_string(hi) + " (its clouds are frames " + std::to_string(out.cloud_files.begin()->first) +
+                             " to " + std::to_string(out.cloud_files.rbegin()->first) + ")");
+  }
 
   // Frame rate: from the timestamps (state export first, then poses).
   std::map<std::int64_t, double> pose_times;

@@ -1,6 +1,7 @@
 // Paths of the wrong kind given to the visual commands: `render --points` and a figure spec's
-// dataset, as a label file, an empty folder or nothing, are refused before anything is drawn
-// (exit 1, the message says what was found), instead of an empty picture and exit 0.
+// dataset, as a label file, an empty folder, nothing, one cloud file for several frames or
+// clouds outside the frames drawn, are refused before anything is drawn (exit 1, the message
+// says what was found), instead of pictures without points and exit 0.
 #include "run_binary.hpp"
 #include "tiny_dataset.hpp"
 
@@ -38,6 +39,26 @@ TEST(WrongKindPaths, RenderPointsMustBeClouds) {
     EXPECT_EQ(r.rc, 0) << r.log;
     fs::remove_all(d + "/out");
   }
+  // One cloud file is the cloud of one frame: for three frames it would leave two empty.
+  const std::string one = d + "/velodyne/0000/000001.bin";
+  auto r1 = run_mot3d_headless(base + one, d + "/log");
+  EXPECT_EQ(r1.rc, 1) << r1.log;
+  EXPECT_NE(r1.log.find("mot3d: error: --points: one cloud file (" + one + ") for frames 0 to 2: give a folder of clouds, "
+                        "one a frame, or --frames with one frame"),
+            std::string::npos)
+      << r1.log;
+  r1 = run_mot3d_headless(base + one + " --frames 1", d + "/log");
+  EXPECT_EQ(r1.rc, 0) << r1.log;
+  fs::remove_all(d + "/out");
+  // A folder whose clouds all lie outside the frames drawn.
+  fs::create_directories(d + "/late");
+  fs::copy_file(one, d + "/late/000007.bin");
+  r1 = run_mot3d_headless(base + d + "/late --frames 0:2", d + "/log");
+  EXPECT_EQ(r1.rc, 1) << r1.log;
+  EXPECT_NE(r1.log.find("mot3d: error: --points: no cloud of " + d + "/late is in frames 0 to 2 (its clouds are frames 7 to 7)"),
+            std::string::npos)
+      << r1.log;
+  EXPECT_FALSE(fs::exists(d + "/out"));
   // Another option of the same command: a folder where a style file is expected.
   const auto r = run_mot3d_headless(base + d + "/velodyne --style " + d + "/calib", d + "/log");
   EXPECT_EQ(r.rc, 1) << r.log;
@@ -63,6 +84,12 @@ TEST(WrongKindPaths, FigureDatasetPathsAreCheckedAtTheirLine) {
     EXPECT_NE(r.log.find("'" + d + "/" + bad + "'"), std::string::npos) << r.log;
     EXPECT_FALSE(fs::exists(d + "/fig.png"));
   }
+  // A cloud file where the dataset's folder of clouds is expected.
+  const auto one = spec("velodyne/0000/000001.bin");
+  EXPECT_EQ(one.rc, 1) << one.log;
+  EXPECT_NE(one.log.find("--points: one cloud file (" + d + "/velodyne/0000/000001.bin) for frames 0 to 2"), std::string::npos)
+      << one.log;
+  EXPECT_FALSE(fs::exists(d + "/fig.png"));
   const auto ok = spec("velodyne");
   EXPECT_EQ(ok.rc, 0) << ok.log;
   EXPECT_TRUE(fs::exists(d + "/fig.png"));
