@@ -73,7 +73,9 @@ std::string path_kind_problem(const std::string& path, PathKind kind) {
       ok = dir || file;
       break;
   }
-  return ok ? std::string() : "expected " + expected(kind) + ", found " + describe_path(path) + ": " + shown;
+  if (ok) return std::string();
+  if (st.type() == fs::file_type::not_found) return shown + " not found (expected " + expected(kind) + ")";
+  return "expected " + expected(kind) + ", found " + describe_path(path) + ": " + shown;
 }
 
 void require_path_kind(const std::string& path, PathKind kind, const std::string& argument) {

@@ -73,7 +73,7 @@ TEST(CompareCli, TextAndJson) {
 TEST(CompareCli, ErrorsExitNonZeroWithPathAndLine) {
   const std::string dir = make_pair("comparecli_bad");
   EXPECT_EQ(run_mot3d("compare " + dir + "/missing " + dir + "/b", dir + "/log"), 1);
-  EXPECT_NE(slurp(dir + "/log").find(dir + "/missing:0: result folder or file not found"), std::string::npos)
+  EXPECT_NE(slurp(dir + "/log").find("mot3d: error: A: '" + dir + "/missing' not found (expected a file or a folder)"), std::string::npos)
       << slurp(dir + "/log");
   std::ofstream(dir + "/b/0001.txt") << car_line(0, 1, 0) << "0 2 Car 0 0 -1.57 1 2 3\n";
   EXPECT_EQ(run_mot3d("compare " + dir + "/a " + dir + "/b --json " + dir + "/out.json", dir + "/log2"), 1);

@@ -61,8 +61,7 @@ TEST(RobustCli, BadInputsFailCleanlyAndLeaveNothing) {
       {"directory as config", "track --detections " + d + "pose_gap/det --config " + d + "config --output OUT --quiet",
        "mot3d: error: --config: expected a file, found a folder: '" + d + "config'"},
       {"missing detections", "track --detections " + d + "no_such --output OUT --quiet",
-       "mot3d: error: --detections: expected a file or a folder, found nothing (no such file or folder): '" + d +
-           "no_such'"},
+       "mot3d: error: --detections: '" + d + "no_such' not found (expected a file or a folder)"},
       {"file as ground-truth folder", "eval --gt " + d + "seqmap/first_frame.seqmap --results " + d +
                                           "seqmap/res --json OUT/m.json --quiet",
        "mot3d: error: --gt: expected a folder, found a regular file: '" + d + "seqmap/first_frame.seqmap'"},

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 
 namespace mot3d::io {
@@ -69,19 +70,32 @@ TEST(EvalJson, BadReportsNameTheFileAndTheProblem) {
 
 TEST(FigureSpec, ReadsPageDatasetsAndPanels) {
   const std::string d = test::temp_dir("figure_spec");
+  // The paths must exist and be of their kind (clouds, a folder or file, result files).
+  std::filesystem::create_directories(d + "/data/velodyne/0001");
+  std::filesystem::create_directories(d + "/abs/states");
+  std::filesystem::create_directories(d + "/r");
+  write(d, "data/velodyne/0001/000000.bin", "");
+  write(d, "r/ours.json", "{}");
+  write(d, "b.json", "{}");
   const std::string p = write(d, "fig.yaml", R"(page: {width: 8.5cm, height: 60mm, dpi: 200, columns: 2}
 datasets:
-  sim: {points: data/velodyne, tracks: /abs/states, sequence: "0001"}
+  sim: {points: data/velodyne, tracks: ABS/states, sequence: "0001"}
 panels:
   - {frame: 12, view: chase, title: "t = 1.2 s", layers: [points, tracks], camera: {behind_m: 9}}
   - {plot: sequences, metric: MOTA, results: [{file: r/ours.json}, {label: base, file: b.json}]}
 )");
+  {  // an absolute path is kept as it is
+    std::ifstream in(p);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    text.replace(text.find("ABS"), 3, d + "/abs");
+    write(d, "fig.yaml", text);
+  }
   const FigureSpec s = read_figure_spec(p);
   EXPECT_NEAR(s.width_in, 8.5 / 2.54, 1e-12);
   EXPECT_NEAR(s.height_in, 60 / 25.4, 1e-12);
   EXPECT_EQ(s.dpi, 200);
   EXPECT_EQ(s.datasets.at("sim").points, d + "/data/velodyne") << "relative to the spec";
-  EXPECT_EQ(s.datasets.at("sim").tracks, "/abs/states");
+  EXPECT_EQ(s.datasets.at("sim").tracks, d + "/abs/states");
   ASSERT_EQ(s.panels.size(), 2u);
   EXPECT_EQ(s.panels[0].dataset, "sim") << "the only dataset is the default";
   EXPECT_EQ(s.panels[0].view, "chase");
@@ -102,6 +116,7 @@ TEST(FigureSpec, ErrorsNameFileLineAndKey) {
     }
     return std::string("no error");
   };
+  write(d, "a.json", "{}");  // results files must exist
   EXPECT_NE(error_of("page: {width: 10pt}\npanels: [{plot: recall, results: [{file: a.json}]}]\n").find("bad.yaml:1:"),
             std::string::npos);
   EXPECT_NE(error_of("panels:\n  - {frame: 1, dataset: nope}\n").find("unknown dataset 'nope'"), std::string::npos);

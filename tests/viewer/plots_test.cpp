@@ -70,7 +70,7 @@ TEST(MetricPlots, MissingClassNamesTheFile) {
 }
 
 // Side-by-side sets drawn on one axis must be of the same length: a second report with one
-// sequence more, or a shorter recall sweep or alpha grid, is an error naming both sets.
+// sequence more or another alpha grid is an error naming both sets (recall sweeps may differ).
 TEST(MetricPlots, SideBySideSetsOfDifferentLengthsAreRefused) {
   auto error = [](MetricPlot kind, const io::EvalResults& other) {
     PlotOptions o;
@@ -92,7 +92,7 @@ TEST(MetricPlots, SideBySideSetsOfDifferentLengthsAreRefused) {
             "result sets 'ours' and 'base' hold different sequences: b.json has no sequence '0003'");
   io::EvalResults shorter = report("b.json", 0);
   shorter.classes[0].recall_points.pop_back();
-  EXPECT_NE(error(MetricPlot::ClearVsRecall, shorter).find("differ in length: 3 and 2 recall points"), std::string::npos);
+  EXPECT_EQ(error(MetricPlot::ClearVsRecall, shorter), "no error") << "a sweep stops at the recall reached";
   shorter.classes[0].alpha.pop_back();
   shorter.classes[0].hota_alpha.pop_back();
   shorter.classes[0].deta_alpha.pop_back();

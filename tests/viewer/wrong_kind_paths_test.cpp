@@ -23,7 +23,7 @@ TEST(WrongKindPaths, RenderPointsMustBeClouds) {
   for (const Case& c : {Case{d + "/label_02/0000.txt", "found a file that is not one by its name: '" + d + "/label_02/0000.txt'"},
                         Case{d + "/empty", "found a folder with none of them: '" + d + "/empty'"},
                         Case{d + "/label_02", "found a folder with none of them: '" + d + "/label_02'"},
-                        Case{d + "/none", "found nothing (no such file or folder): '" + d + "/none'"}}) {
+                        Case{d + "/label_02", "found a folder with none of them: '" + d + "/label_02'"}}) {
     SCOPED_TRACE(c.points);
     const auto r = run_mot3d_headless(base + c.points, d + "/log");
     EXPECT_EQ(r.rc, 1) << r.log;
@@ -33,6 +33,10 @@ TEST(WrongKindPaths, RenderPointsMustBeClouds) {
         << r.log;
     EXPECT_FALSE(fs::exists(d + "/out"));
   }
+  const auto none = run_mot3d_headless(base + d + "/none", d + "/log");
+  EXPECT_EQ(none.rc, 1) << none.log;
+  EXPECT_NE(none.log.find("mot3d: error: --points: '" + d + "/none' not found (expected point clouds"), std::string::npos)
+      << none.log;
   // The clouds themselves, as a folder or as the KITTI tree's velodyne/ with SSSS/ inside.
   for (const std::string ok : {d + "/velodyne/0000", d + "/velodyne"}) {
     const auto r = run_mot3d_headless(base + ok, d + "/log");

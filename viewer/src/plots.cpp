@@ -97,10 +97,8 @@ Plot make_metric_plot(MetricPlot kind, const std::vector<ResultSet>& sets, const
       p.x_range = {{0, 1}};
       for (std::size_t k = 0; k < sets.size(); ++k) {
         const auto& c = class_of(sets[k], o.class_name);
+        // Recall sweeps differ in length by nature (they stop at the recall a tracker reaches).
         if (c.recall_points.empty()) throw std::invalid_argument(sets[k].results.path + ": no recall_points");
-        if (k > 0)
-          require_same_length(sets[0], class_of(sets[0], o.class_name).recall_points.size(), sets[k], c.recall_points.size(),
-                              "recall points");
         std::vector<double> x, s, m, t;
         for (const auto& rp : c.recall_points) {
           x.push_back(rp.recall_point);

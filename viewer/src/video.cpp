@@ -129,7 +129,7 @@ VideoWriter::VideoWriter(std::string path, int width, int height, const VideoOpt
   const std::string unused_key = unused ? unused->key : "";
   av_dict_free(&codec_opts);
   if (rc < 0)
-    fail("cannot open encoder " + quoted_value(o.codec) + " (preset " + quoted_value(o.preset) + ", crf " + std::to_string(o.crf) + ")", rc);
+    fail("cannot open encoder " + bounded_message(o.codec, kQuotedValueMax) + " (preset " + quoted_value(o.preset) + ", crf " + std::to_string(o.crf) + ")", rc);
   if (!unused_key.empty()) fail("encoder " + quoted_value(o.codec) + " has no option " + quoted_value(unused_key), 0);
 
   e.stream = avformat_new_stream(e.format, nullptr);

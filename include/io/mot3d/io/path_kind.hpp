@@ -20,7 +20,8 @@ enum class PathKind {
 std::string describe_path(const std::string& path);
 
 /// "" when `path` is of `kind`, else what is wrong, e.g. "expected a folder, found a regular
-/// file: PATH" or "expected point clouds (...), found a folder with none of them: PATH".
+/// file: 'PATH'", "expected point clouds (...), found a folder with none of them: 'PATH'" or
+/// "'PATH' not found (expected a file)".
 std::string path_kind_problem(const std::string& path, PathKind kind);
 
 /// Throws std::invalid_argument "ARGUMENT: <path_kind_problem>" unless `path` is of `kind`.
