@@ -68,7 +68,7 @@ EvalResults read_eval_json(const std::string& path) {
   json root;
   try {
     root = json::parse(ss.str());
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for a number beyond double (found by fuzzing)
     throw ParseError(path, 0, "not valid JSON: " + bounded_message(e.what(), 2 * kQuotedValueMax));
   }
   const Reader r{path};

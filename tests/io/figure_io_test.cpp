@@ -58,6 +58,9 @@ TEST(EvalJson, BadReportsNameTheFileAndTheProblem) {
     return std::string("no error");
   };
   EXPECT_NE(error_of("{not json").find("bad.json:0: not valid JSON"), std::string::npos);
+  // Found by fuzzing: a number beyond double's range was nlohmann's out_of_range, not a
+  // ParseError, and left the reader without the file's name.
+  EXPECT_NE(error_of("{\"classes\": 0.6e666}").find("bad.json:0: not valid JSON: "), std::string::npos);
   EXPECT_NE(error_of("{}").find("missing key 'classes'"), std::string::npos);
   std::string over = kReport;
   over.replace(over.find("\"sMOTA\": 0.8"), 12, "\"sMOTA\": 1.8");
