@@ -1,6 +1,7 @@
 // `mot3d eval`: KITTI 3D MOT metrics (AB3DMOT protocol) and HOTA. Thin wrapper over
 // mot3d::eval::evaluate_kitti.
 #include "arguments.hpp"
+#include "path_checks.hpp"
 #include "commands.hpp"
 
 #include "mot3d/eval.hpp"
@@ -33,7 +34,7 @@ void run_nuscenes(const EvalArgs& a) {
   if (!a.scenes.empty() && !a.split.empty()) throw std::invalid_argument("--scenes and --split exclude each other");
   const auto t0 = std::chrono::steady_clock::now();
   const io::nuscenes::Database db = io::nuscenes::load_database(a.dataroot, a.version);
-  const io::nuscenes::Submission sub = io::nuscenes::read_submission(a.results, io::nuscenes::SubmissionKind::Tracking);
+  const io::nuscenes::Submission sub = io::nuscenes::read_submission(a.results, io::nuscenes::SubmissionKind::Tracking, db);
   const std::vector<int> scenes = io::nuscenes::select_scenes(db, split_list(a.scenes), a.split);
   const auto t1 = std::chrono::steady_clock::now();
   const auto r = eval::nuscenes::evaluate_tracking(db, sub, scenes, {}, a.scenes.empty());
@@ -74,17 +75,18 @@ void add_eval_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("eval", "KITTI 3D MOT metrics (AB3DMOT protocol: sAMOTA, AMOTA, "
                                          "CLEAR MOT) and HOTA");
   cmd->add_option("--format", args->format, "dataset format (kitti or nuscenes)")->capture_default_str();
-  cmd->add_option("--gt", args->gt, "ground-truth folder (label_02/SSSS.txt; kitti)");
+  cmd->add_option("--gt", args->gt, "ground-truth folder (label_02/SSSS.txt; kitti)")->check(kFolder);
   cmd->add_option("--results", args->results, "tracker output folder (SSSS.txt), or the nuScenes tracking JSON")
-      ->required();
-  cmd->add_option("--dataroot", args->dataroot, "nuScenes: folder holding VERSION/ (and samples/)");
+      ->required()
+      ->check(kFileOrFolder);
+  cmd->add_option("--dataroot", args->dataroot, "nuScenes: folder holding VERSION/ (and samples/)")->check(kFolder);
   cmd->add_option("--version", args->version, "nuScenes: database version, e.g. v1.0-trainval");
   cmd->add_option("--scenes", args->scenes, "nuScenes: comma-separated scene names (default: every scene)");
   cmd->add_option("--split", args->split, "nuScenes: split name from VERSION/splits.json");
   cmd->add_option("--category", args->category, "Car, Pedestrian, Cyclist or all")->capture_default_str();
   cmd->add_option("--iou", args->iou, "3D IoU threshold of a match, in (0, 1]")->capture_default_str();
   auto* seqs = cmd->add_option("--sequences", args->sequences, "comma-separated sequences, e.g. 0000,0002");
-  cmd->add_option("--seqmap", args->seqmap, "KITTI seqmap file (SSSS empty FIRST LAST)")->excludes(seqs);
+  cmd->add_option("--seqmap", args->seqmap, "KITTI seqmap file (SSSS empty FIRST LAST)")->excludes(seqs)->check(kFile);
   cmd->add_option("--json", args->json, "write every metric to this JSON file (atomically)");
   cmd->add_flag("--no-drift", args->no_drift,
                 "average track scores once (the reference re-averages every pass, which drifts)");

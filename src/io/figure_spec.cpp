@@ -3,7 +3,9 @@
 
 #include "mot3d/io/input_file.hpp"
 #include "mot3d/io/limits.hpp"
+#include "mot3d/io/path_kind.hpp"
 #include "mot3d/io/yaml_reader.hpp"
+#include "mot3d/strings.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -36,7 +38,7 @@ double length_in(const YamlReader& r, const YAML::Node& n, const std::string& ke
   if (unit == "cm") in = v / 2.54;
   else if (unit == "mm") in = v / 25.4;
   else if (unit == "in") in = v;
-  else r.fail(n, key, "unit must be cm, mm or in (got '" + unit + "')");
+  else r.fail(n, key, "unit must be cm, mm or in (got " + quoted_value(unit) + ")");
   if (!(in > 0 && in <= 100)) r.fail(n, key, "length must be positive and at most 100 in");
   return in;
 }
@@ -44,6 +46,16 @@ double length_in(const YamlReader& r, const YAML::Node& n, const std::string& ke
 std::string resolve(const std::string& base, const std::string& p) {
   if (p.empty() || fs::path(p).is_absolute()) return p;
   return (fs::path(base) / p).lexically_normal().string();
+}
+
+// A path field resolved against the spec's folder and checked for its kind.
+std::string checked_path(const YamlReader& r, const YAML::Node& n, const std::string& key, const std::string& base,
+                         PathKind kind) {
+  const std::string p = resolve(base, r.text(n, key));
+  if (p.empty()) r.fail(n, key, "empty path");
+  const std::string problem = path_kind_problem(p, kind);
+  if (!problem.empty()) r.fail(n, key, problem);
+  return p;
 }
 
 }  // namespace
@@ -70,13 +82,17 @@ FigureSpec read_figure_spec(const std::string& path) {
       for (const auto& kv : n) {
         const std::string name = kv.first.template as<std::string>();
         FigureDataset d;
-        auto path_field = [&](std::string& out) {
-          return [&](auto& v, auto& k) { out = resolve(base, r.text(v, k)); };
+        // Each path must be of the kind it is read as, checked here so that the error
+        // points at its line (a label file given as `points:` would draw nothing).
+        auto path_field = [&](std::string& out, PathKind kind) {
+          return [&, kind](auto& v, auto& k) { out = checked_path(r, v, k, base, kind); };
         };
         r.section(kv.second, p + "." + name, {
-          {"points", path_field(d.points)}, {"tracks", path_field(d.tracks)},
-          {"detections", path_field(d.detections)}, {"gt", path_field(d.ground_truth)},
-          {"calib", path_field(d.calib)}, {"poses", path_field(d.poses)}, {"style", path_field(d.style)},
+          {"points", path_field(d.points, PathKind::Clouds)}, {"tracks", path_field(d.tracks, PathKind::FileOrFolder)},
+          {"detections", path_field(d.detections, PathKind::FileOrFolder)},
+          {"gt", path_field(d.ground_truth, PathKind::FileOrFolder)},
+          {"calib", path_field(d.calib, PathKind::FileOrFolder)}, {"poses", path_field(d.poses, PathKind::FileOrFolder)},
+          {"style", path_field(d.style, PathKind::File)},
           {"sequence", [&](auto& v, auto& k) { d.sequence = r.text(v, k); }}});
         spec.datasets[name] = d;
       }
@@ -106,7 +122,7 @@ FigureSpec read_figure_spec(const std::string& path) {
             for (const auto& e : v) {
               FigureResults res;
               r.section(e, k, {{"label", [&](auto& x, auto& kk) { res.label = r.text(x, kk); }},
-                               {"file", [&](auto& x, auto& kk) { res.file = resolve(base, r.text(x, kk)); }}});
+                               {"file", [&](auto& x, auto& kk) { res.file = checked_path(r, x, kk, base, PathKind::File); }}});
               if (res.file.empty()) r.fail(e, k, "every result needs a file");
               if (res.label.empty()) res.label = fs::path(res.file).stem().string();
               panel.results.push_back(res);
@@ -141,7 +157,7 @@ FigureSpec read_figure_spec(const std::string& path) {
         if (panel.kind == FigurePanel::Kind::Frame) {
           if (panel.dataset.empty() && spec.datasets.size() == 1) panel.dataset = spec.datasets.begin()->first;
           if (!spec.datasets.count(panel.dataset))
-            r.fail(pn, "dataset", "unknown dataset '" + panel.dataset + "' (define it under datasets:, before panels:)");
+            r.fail(pn, "dataset", "unknown dataset " + quoted_value(panel.dataset) + " (define it under datasets:, before panels:)");
         } else if (panel.results.empty()) {
           r.fail(pn, "results", "a plot panel needs results: [{label, file}]");
         }
