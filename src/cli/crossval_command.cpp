@@ -1,5 +1,6 @@
 // `mot3d crossval`: cross-validation of tracker candidates (eval::score_crossval over the
 // results of pipeline::run_crossval_items), whole, one shard of it, or a merge of shard parts.
+#include "path_checks.hpp"
 #include "arguments.hpp"
 #include "commands.hpp"
 
@@ -212,13 +213,14 @@ void add_crossval_command(CLI::App& app) {
   auto a = std::make_shared<CrossvalArgs>();
   auto* cmd = app.add_subcommand(
       "crossval", "Cross-validate tracker candidates: leave one sequence (or group) out, paired against a base");
-  cmd->add_option("--data", a->data, "Dataset in the KITTI layout: label_02/, detection/, optional calib/ and poses/");
-  cmd->add_option("--gt", a->gt, "Ground-truth folder (default DATA/label_02)");
-  cmd->add_option("--detections", a->detections, "Detection folder (default DATA/detection)");
-  cmd->add_option("--calib", a->calib, "Calibration folder (default DATA/calib when it exists)");
-  cmd->add_option("--poses", a->poses, "Ego pose folder (default DATA/poses when it exists)");
+  cmd->add_option("--data", a->data, "Dataset in the KITTI layout: label_02/, detection/, optional calib/ and poses/")
+      ->check(kFolder);
+  cmd->add_option("--gt", a->gt, "Ground-truth folder (default DATA/label_02)")->check(kFolder);
+  cmd->add_option("--detections", a->detections, "Detection folder (default DATA/detection)")->check(kFolder);
+  cmd->add_option("--calib", a->calib, "Calibration folder (default DATA/calib when it exists)")->check(kFolder);
+  cmd->add_option("--poses", a->poses, "Ego pose folder (default DATA/poses when it exists)")->check(kFolder);
   cmd->add_option("--sequences", a->sequences, "Comma-separated sequences (default: every ground-truth file)");
-  cmd->add_option("--groups", a->groups, "File of 'SEQUENCE GROUP' lines: leave one group out");
+  cmd->add_option("--groups", a->groups, "File of 'SEQUENCE GROUP' lines: leave one group out")->check(kFile);
   cmd->add_option("--candidate", a->candidates,
                   "LABEL=preset:NAME, [LABEL=]FILE.yaml (either with ;key=value overrides) or LABEL=@RESULTS_DIR");
   cmd->add_option("--grid", a->grids, "key=v1,v2,...: candidates of the base with every combination of the values");
@@ -232,7 +234,8 @@ void add_crossval_command(CLI::App& app) {
   cmd->add_option("--jobs", a->jobs, "Items tracked and evaluations run in parallel (default: cores)");
   cmd->add_option("--shard", a->shard, "I/N: run only this part of the (candidate x sequence) items into --output PART_DIR");
   cmd->add_option("--merge", a->merge, "Part files or folders of crossval-part-*.json to combine into the report")
-      ->expected(1, -1);
+      ->expected(1, -1)
+      ->check(kFileOrFolder);
   cmd->add_option("--output", a->output, "Report JSON file (with --shard: the folder for the part)");
   cmd->add_flag("--quiet", a->quiet, "No table on stdout");
   cmd->callback([a] { run_crossval(*a); });

@@ -1,4 +1,5 @@
 // `mot3d merge`: the part folders of a sharded run (--shard I/N) -> the files one run writes.
+#include "path_checks.hpp"
 #include "commands.hpp"
 
 #include "mot3d/io/shard_part.hpp"
@@ -32,7 +33,9 @@ void add_merge_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("merge", "Combine the part folders of a --shard I/N run (track, detect, render, run) into "
                                           "the files one run writes");
   cmd->add_option("--output", a->output, "Folder to write (what the command's --output is in one run)")->required();
-  cmd->add_option("parts", a->parts, "The N part folders (each with mot3d-part.json), in any order")->required();
+  cmd->add_option("parts", a->parts, "The N part folders (each with mot3d-part.json), in any order")
+      ->required()
+      ->check(kFolder);
   cmd->add_flag("--quiet", a->quiet, "Print nothing on success");
   cmd->callback([a] { run_merge(*a); });
 }

@@ -65,6 +65,11 @@ TEST(RobustCli, BadInputsFailCleanlyAndLeaveNothing) {
       {"file as ground-truth folder", "eval --gt " + d + "seqmap/first_frame.seqmap --results " + d +
                                           "seqmap/res --json OUT/m.json --quiet",
        "mot3d: error: --gt: expected a folder, found a regular file: '" + d + "seqmap/first_frame.seqmap'"},
+      {"file as crossval ground truth", "crossval --gt " + d + "seqmap/first_frame.seqmap --detections " + d +
+                                            "seqmap/res --candidate a=preset:kitti --output OUT/r.json --quiet",
+       "mot3d: error: --gt: expected a folder, found a regular file: '" + d + "seqmap/first_frame.seqmap'"},
+      {"file as a part to merge", "merge --output OUT/merged " + d + "seqmap/first_frame.seqmap",
+       "mot3d: error: parts: expected a folder, found a regular file: '" + d + "seqmap/first_frame.seqmap'"},
       {"seqmap first frame", "eval --gt " + d + "seqmap/gt --results " + d + "seqmap/res --seqmap " + d +
                                  "seqmap/first_frame.seqmap --json OUT/m.json --quiet",
        d + "seqmap/first_frame.seqmap:1: seqmap: first frame 000005 is not supported"},
