@@ -236,7 +236,7 @@ TEST(CrossvalCli, BadArgumentsAreRefusedByName) {
   refused(base + "--grid classes.Car.beta=2", "--grid: the base 'a' is a result folder");
   refused(base + "--shard 3/2 --output '" + dir + "/p'", "--shard");
   refused(base + "--candidate t=preset:kitti", "--detections is required");
-  refused("crossval --merge '" + dir + "/nothing' --output x.json", "no such part file or folder");
+  refused("crossval --merge '" + dir + "/nothing' --output x.json", "--merge: '" + dir + "/nothing' not found");
   fs::remove_all(dir);
 }
 
