@@ -9,6 +9,7 @@
 #include "mot3d/io/config_yaml.hpp"
 #include "mot3d/io/sequence.hpp"
 #include "mot3d/pipeline/crossval_track.hpp"
+#include "mot3d/strings.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -53,9 +54,9 @@ eval::CrossvalCandidateSpec candidate_of(const std::string& text) {
     spec = text.substr(eq + 1);
   }
   if (!spec.empty() && spec[0] == '@') {
-    if (c.label.empty()) throw std::invalid_argument("--candidate '" + text + "': a result folder needs a label (LABEL=@DIR)");
+    if (c.label.empty()) throw std::invalid_argument("--candidate " + quoted_value(text) + ": a result folder needs a label (LABEL=@DIR)");
     c.results_dir = absolute(spec.substr(1));
-    if (!fs::is_directory(c.results_dir)) throw std::invalid_argument("--candidate '" + text + "': no such folder");
+    if (!fs::is_directory(c.results_dir)) throw std::invalid_argument("--candidate " + quoted_value(text) + ": no such folder");
     return c;
   }
   const auto parts = split_on(spec, ';');
@@ -69,7 +70,7 @@ eval::CrossvalCandidateSpec candidate_of(const std::string& text) {
   }
   for (std::size_t i = 1; i < parts.size(); ++i) io::apply_override(cfg, parts[i]);
   validate(cfg);
-  if (c.label.empty()) throw std::invalid_argument("--candidate '" + text + "': empty label");
+  if (c.label.empty()) throw std::invalid_argument("--candidate " + quoted_value(text) + ": empty label");
   c.config_yaml = io::tracker_config_to_yaml(cfg);
   return c;
 }
@@ -79,12 +80,12 @@ eval::CrossvalCandidateSpec candidate_of(const std::string& text) {
 std::vector<eval::CrossvalCandidateSpec> grid_candidates(const eval::CrossvalCandidateSpec& base,
                                                          const std::vector<std::string>& grids) {
   if (grids.empty()) return {};
-  if (base.is_results()) throw std::invalid_argument("--grid: the base '" + base.label + "' is a result folder");
+  if (base.is_results()) throw std::invalid_argument("--grid: the base " + quoted_value(base.label) + " is a result folder");
   std::vector<std::pair<std::string, std::vector<std::string>>> axes;
   for (const auto& g : grids) {
     const auto eq = g.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == g.size())
-      throw std::invalid_argument("--grid '" + g + "': expected key=v1,v2,...");
+      throw std::invalid_argument("--grid " + quoted_value(g) + ": expected key=v1,v2,...");
     axes.emplace_back(g.substr(0, eq), split_list(g.substr(eq + 1)));
   }
   std::vector<eval::CrossvalCandidateSpec> out;
@@ -144,7 +145,7 @@ eval::CrossvalRun build_run(const CrossvalArgs& a) {
   if (!a.base.empty()) {
     const auto it = std::find_if(run.candidates.begin(), run.candidates.end(),
                                  [&](const auto& c) { return c.label == a.base; });
-    if (it == run.candidates.end()) throw std::invalid_argument("--base '" + a.base + "': no candidate has that label");
+    if (it == run.candidates.end()) throw std::invalid_argument("--base " + quoted_value(a.base) + ": no candidate has that label");
     s.base = static_cast<std::size_t>(it - run.candidates.begin());
   }
   for (auto& c : grid_candidates(run.candidates[s.base], a.grids)) run.candidates.push_back(std::move(c));

@@ -14,6 +14,7 @@
 #include "mot3d/io/output_run.hpp"
 #include "mot3d/viewer/nuscenes_render.hpp"
 #include "mot3d/viewer/render_job.hpp"
+#include "mot3d/strings.hpp"
 
 #include <filesystem>
 #include <memory>
@@ -34,7 +35,7 @@ std::set<viewer::MarkKind> parse_kinds(const std::string& list) {
   for (std::string k; std::getline(ss, k, ',');) {
     const auto kind = parse_name(viewer::mark_kind_names(), k, /*dashes_as_underscores=*/true);
     if (!kind)
-      throw std::invalid_argument("--failure-kinds: unknown kind '" + k + "' (" + joined_names(viewer::mark_kind_names()) + ")");
+      throw std::invalid_argument("--failure-kinds: unknown kind " + quoted_value(k) + " (" + joined_names(viewer::mark_kind_names()) + ")");
     out.insert(*kind);
   }
   return out;
@@ -74,7 +75,7 @@ void parse_size(const std::string& s, int& w, int& h) {
     h = std::stoi(s.substr(x + 1), &b);
     if (a != x || b != s.size() - x - 1) throw std::invalid_argument("");
   } catch (const std::exception&) {
-    throw std::invalid_argument("--size: expected WIDTHxHEIGHT in pixels, e.g. 1280x720, got '" + s + "'");
+    throw std::invalid_argument("--size: expected WIDTHxHEIGHT in pixels, e.g. 1280x720, got " + quoted_value(s));
   }
 }
 
@@ -138,9 +139,9 @@ void set_tracks(RenderOptions& o) {
     const auto eq = t.find('=');
     std::string name = eq == std::string::npos ? std::filesystem::path(t).filename().string() : t.substr(0, eq);
     const std::string path = eq == std::string::npos ? t : t.substr(eq + 1);
-    if (name.empty() || path.empty()) throw std::invalid_argument("--tracks: expected NAME=PATH, got '" + t.substr(0, 80) + "'");
+    if (name.empty() || path.empty()) throw std::invalid_argument("--tracks: expected NAME=PATH, got " + quoted_value(t));
     for (const auto& [n, p] : o.job.result_sets)
-      if (n == name) throw std::invalid_argument("--tracks: the name '" + name + "' is given twice");
+      if (n == name) throw std::invalid_argument("--tracks: the name " + quoted_value(name) + " is given twice");
     o.job.result_sets.emplace_back(name, path);
   }
 }
@@ -207,16 +208,18 @@ void run_dataset(RenderOptions& o, const CLI::App& cmd) {
 }
 
 void run(RenderOptions& o, const CLI::App& cmd) {
-  set_tracks(o);
-  check_format_options(o);
-  find_result_set_failures(o);
+  // The values of options first, so that a bad one is refused before any file is read.
   parse_size(o.size, o.job.width, o.job.height);
   if (!o.view.empty()) o.job.view = viewer::view_mode_from_string(o.view);
   if (!o.color_by.empty()) {
     const auto c = parse_name(viewer::track_coloring_names(), o.color_by);
-    if (!c) throw std::invalid_argument("--color-by must be " + joined_names(viewer::track_coloring_names()) + ", not '" + o.color_by + "'");
+    if (!c) throw std::invalid_argument("--color-by must be " + joined_names(viewer::track_coloring_names()) + ", not " + quoted_value(o.color_by));
     o.job.color_by = *c;
   }
+  parse_kinds(o.failure_kinds);
+  set_tracks(o);
+  check_format_options(o);
+  find_result_set_failures(o);
   if (!o.frames.empty()) io::parse_frame_range(o.frames, o.job.sources.first_frame, o.job.sources.last_frame);
   o.job.write_frames = !o.no_frames;
   if (o.pdf) o.job.vector_formats.insert(viewer::VectorFormat::Pdf);

@@ -11,6 +11,7 @@
 #include "mot3d/io/sequence.hpp"
 #include "mot3d/io/shard_part.hpp"
 #include "mot3d/shard.hpp"
+#include "mot3d/strings.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -53,8 +54,8 @@ class ShardPart {
     namespace fs = std::filesystem;
     const fs::path rel = fs::weakly_canonical(fs::absolute(path)).lexically_relative(fs::weakly_canonical(fs::absolute(run_.folder())));
     if (rel.empty() || *rel.begin() == ".." || rel == ".")
-      throw std::invalid_argument(option + ": with --shard every output goes inside the part folder --output '" +
-                                  run_.folder() + "' (got '" + path + "')");
+      throw std::invalid_argument(option + ": with --shard every output goes inside the part folder --output " +
+                                  quoted_value(run_.folder()) + " (got " + quoted_value(path) + ")");
     placed_.emplace_back(option, rel.generic_string());
     return (fs::path(run_.staging()) / rel).string();
   }

@@ -5,6 +5,7 @@
 #include "mot3d/io/output_run.hpp"
 #include "mot3d/sim/scenario_yaml.hpp"
 #include "mot3d/sim/writer.hpp"
+#include "mot3d/strings.hpp"
 
 #include <cstdio>
 #include <iostream>
@@ -59,7 +60,7 @@ void add_simulate_command(CLI::App& app) {
           [](std::string& v) {
             return v.find_first_not_of("0123456789") == std::string::npos && !v.empty()
                        ? std::string()
-                       : "must be a non-negative integer, got '" + v + "'";
+                       : "must be a non-negative integer, got " + mot3d::quoted_value(v);
           },
           "UINT"))
       ->each([args](const std::string&) { args->seed_given = true; });

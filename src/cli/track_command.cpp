@@ -14,8 +14,10 @@
 #include "mot3d/io/state_export.hpp"
 #include "mot3d/pipeline/nuscenes_track.hpp"
 #include "mot3d/pipeline/track_dataset.hpp"
+#include "mot3d/strings.hpp"
 
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -64,10 +66,16 @@ int run_track_nuscenes(const TrackOptions& o, bool preset_given) {
   opt.config = build_config(co, &base);
   for (const auto& kv : o.score_floors) {
     const auto eq = kv.find('=');
-    if (eq == std::string::npos) throw std::invalid_argument("--score-floor: expected class=score, got '" + kv + "'");
+    if (eq == std::string::npos) throw std::invalid_argument("--score-floor: expected class=score, got " + quoted_value(kv));
     const std::string cls = kv.substr(0, eq);
     pipeline::parameter_class(cls);  // throws for an unknown class
-    opt.score_floor[cls] = std::stod(kv.substr(eq + 1));
+    const std::string value = kv.substr(eq + 1);
+    char* end = nullptr;
+    const double score = std::strtod(value.c_str(), &end);
+    // nuScenes detection scores are fractions.
+    if (value.empty() || *end != '\0' || !(score >= 0.0 && score <= 1.0))
+      throw std::invalid_argument("--score-floor " + cls + ": expected a score in [0, 1], got " + quoted_value(value));
+    opt.score_floor[cls] = score;
   }
   const auto t0 = std::chrono::steady_clock::now();
   const io::nuscenes::Database db = io::nuscenes::load_database(o.dataroot, o.version);
@@ -100,6 +108,10 @@ int run_track_nuscenes(const TrackOptions& o, bool preset_given) {
 
 int run_track(const TrackOptions& o, const CLI::App& cmd) {
   if (o.format != "kitti") throw std::invalid_argument("--format: 'kitti' or 'nuscenes'");
+  for (const auto& [given, name] : {std::pair{!o.dataroot.empty(), "--dataroot"}, std::pair{!o.version.empty(), "--version"},
+                                    std::pair{!o.scenes.empty(), "--scenes"}, std::pair{!o.split.empty(), "--split"},
+                                    std::pair{!o.score_floors.empty(), "--score-floor"}})
+    if (given) throw std::invalid_argument(std::string(name) + " is an option of --format nuscenes only");
   pipeline::KittiTrackJob job;
   job.detections = o.detections;
   job.classes = categories_of(o.category);

@@ -3,6 +3,7 @@
 #include "mot3d/io/atomic_file.hpp"
 #include "mot3d/io/errors.hpp"
 #include "mot3d/io/output_run.hpp"
+#include "mot3d/strings.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -23,7 +24,7 @@ namespace {
 
 constexpr int kManifestVersion = 1;
 
-std::string shown(const std::string& folder) { return "'" + folder + "'"; }
+std::string shown(const std::string& folder) { return quoted_value(folder); }
 
 std::vector<std::string> files_under(const std::string& root) {
   std::vector<std::string> out;
@@ -123,7 +124,7 @@ PartManifest read_part_manifest(const std::string& folder) {
   if (m.part_items != items_of_shard(m.items, m.shard))
     throw ParseError(path, 1, "'part_items' are not the items of shard " + m.shard.text());
   for (const auto& f : m.files)
-    if (!safe_relative(f) || f == kPartManifestName) throw ParseError(path, 1, "bad file name '" + f + "'");
+    if (!safe_relative(f) || f == kPartManifestName) throw ParseError(path, 1, "bad file name " + quoted_value(f));
   return m;
 }
 

@@ -121,6 +121,40 @@ TEST(RobustCli, HugeBadValuesGiveShortMessages) {
   }
 }
 
+// A bad command-line value is quoted cut at 80 characters with its length, by the option that
+// rejects it, not only by the final guard on the whole message.
+TEST(RobustCli, HugeBadArgumentsAreQuotedCut) {
+  const std::string dir = mot3d::test::temp_dir("robust_long_arg");
+  const std::string huge(100000, 'b');  // under the kernel's 128 KiB limit for one argument
+  const std::string cut = "'" + huge.substr(0, 80) + "...' (100000 characters)";
+  fs::create_directories(dir + "/det");
+  std::ofstream(dir + "/det/0000.txt") << "0,2,0,0,0,0,0.9,1.5,1.8,4.0,1,1.6,10,0,0\n";
+  const std::vector<std::string> args = {
+      "track --format nuscenes --dataroot " + dir + " --version v1.0-mini --detections " + dir +
+          "/det --output " + dir + "/out --score-floor " + huge,
+      "track --format nuscenes --dataroot " + dir + " --version v1.0-mini --detections " + dir +
+          "/det --output " + dir + "/out --score-floor car=" + huge,
+      "simulate --output " + dir + "/out --seed " + huge,
+      "render --tracks " + dir + "/det --output " + dir + "/out --size " + huge,
+      "render --tracks " + dir + "/det --output " + dir + "/out --color-by " + huge,
+      "render --tracks " + dir + "/det --output " + dir + "/out --failure-kinds " + huge,
+      "crossval --gt " + dir + "/det --output " + dir + "/out --candidate a=preset:kitti --base " + huge,
+  };
+  for (const std::string& a : args) {
+    SCOPED_TRACE(a.substr(0, 120));
+    EXPECT_NE(run_mot3d(a, dir + "/log"), 0);
+    const std::string log = slurp(dir + "/log");
+    EXPECT_NE(log.find(cut), std::string::npos) << log.substr(0, 2000);
+    EXPECT_LT(log.size(), 1000u);
+    EXPECT_FALSE(fs::exists(dir + "/out"));
+  }
+  // An option of the other format is refused, not ignored.
+  EXPECT_EQ(run_mot3d("track --detections " + dir + "/det --output " + dir + "/out --score-floor car=0.5", dir + "/log"), 1);
+  EXPECT_NE(slurp(dir + "/log").find("--score-floor is an option of --format nuscenes only"), std::string::npos)
+      << slurp(dir + "/log");
+  EXPECT_FALSE(fs::exists(dir + "/out"));
+}
+
 TEST(RobustCli, AFarLegalFrameWithAStateExportStaysSmall) {
   const std::string dir = mot3d::test::temp_dir("robust_far");
   ASSERT_EQ(run_mot3d("track --detections " + kData + "frame_far/det --output " + dir + "/out --export-states " +
