@@ -63,6 +63,13 @@ std::string generate() {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(0, 1);
   {
+    Table t(v / "log.json");
+    t.begin();
+    field(t.out, "token", token(6, 0));
+    field(t.out, "location", "boston-seaport", true);
+    t.end();
+  }
+  {
     Table t(v / "category.json");
     for (int c = 0; c < 23; ++c) {
       t.begin();

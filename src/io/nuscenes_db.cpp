@@ -44,7 +44,7 @@ void add_unique(TokenIndex& index, const Token& t, int i, const RecordContext& c
 struct Loader {
   std::string dir;
   Database& db;
-  TokenIndex scene_idx, category_idx, attribute_idx, instance_idx, calib_idx, keyframe_by_pose;
+  TokenIndex log_idx, scene_idx, category_idx, attribute_idx, instance_idx, calib_idx, keyframe_by_pose;
   std::unordered_map<std::string, int> visibility_idx;
   std::vector<int> calib_sensor;               // calibrated_sensor -> sensor
   std::vector<Vec3> calib_t;
@@ -149,10 +149,26 @@ struct Loader {
     });
   }
 
+  // Only the tokens: a scene's log must exist, as in the devkit's schema.
+  void logs() {
+    int n = 0;
+    detail::for_each_record(path("log"), [&](object& o, const RecordContext& ctx) {
+      Token t;
+      RequiredFields req{"token"};
+      for (auto f : o) {
+        const std::string_view k = f.unescaped_key();
+        req.saw(k);
+        if (k == "token") t = detail::read_token(f.value(), ctx, k);
+      }
+      req.check(ctx);
+      add_unique(log_idx, t, n++, ctx, "log");
+    });
+  }
+
   void scenes() {
     detail::for_each_record(path("scene"), [&](object& o, const RecordContext& ctx) {
       Scene s;
-      RequiredFields req{"token", "name", "first_sample_token", "last_sample_token", "nbr_samples"};
+      RequiredFields req{"token", "log_token", "name", "first_sample_token", "last_sample_token", "nbr_samples"};
       for (auto f : o) {
         const std::string_view k = f.unescaped_key();
         req.saw(k);
@@ -165,6 +181,7 @@ struct Loader {
         else if (k == "nbr_samples") s.nbr_samples = static_cast<int>(detail::read_integer(f.value(), ctx, k, 1, 100000));
       }
       req.check(ctx);
+      if (lookup(log_idx, s.log_token) < 0) ctx.fail("'log_token' " + s.log_token.str() + " is not in log.json");
       add_unique(scene_idx, s.token, static_cast<int>(db.scenes.size()), ctx, "scene");
       db.scenes.push_back(std::move(s));
     });
@@ -213,10 +230,11 @@ struct Loader {
       req.check(ctx);
       const int c = lookup(calib_idx, calib);
       if (c < 0) ctx.fail("'calibrated_sensor_token' " + calib.str() + " is not in calibrated_sensor.json");
-      if (!key || sensor_channel[static_cast<std::size_t>(calib_sensor[static_cast<std::size_t>(c)])] != "LIDAR_TOP")
-        return;
+      // Every record, sweep or keyframe, belongs to a sample; sweeps are not read further.
       kf.sample = lookup(db.sample_by_token, kf.sample_token);
       if (kf.sample < 0) ctx.fail("'sample_token' " + kf.sample_token.str() + " is not in sample.json");
+      if (!key || sensor_channel[static_cast<std::size_t>(calib_sensor[static_cast<std::size_t>(c)])] != "LIDAR_TOP")
+        return;
       Sample& s = db.samples[static_cast<std::size_t>(kf.sample)];
       if (s.lidar_top >= 0) ctx.fail("sample " + s.token.str() + " has a second LIDAR_TOP keyframe");
       kf.sensor_translation = calib_t[static_cast<std::size_t>(c)];
@@ -522,11 +540,12 @@ Database load_database(const std::string& dataroot, const std::string& version) 
   Database db;
   db.dataroot = dataroot;
   db.version = version;
-  Loader l{dir, db, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}};
+  Loader l{dir, db, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}};
   l.categories();
   l.attributes();
   l.visibilities();
   l.sensors();
+  l.logs();
   l.scenes();
   l.samples();
   l.sample_data();

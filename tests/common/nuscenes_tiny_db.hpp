@@ -45,6 +45,7 @@ inline std::string write_tiny_nuscenes_db(const std::string& name) {
             "\",\"translation\":[0.9,0,1.8],\"rotation\":[1,0,0,0],\"camera_intrinsic\":[]},"
             "{\"token\":\"" + tok(4, 1) + "\",\"sensor_token\":\"" + tok(3, 1) +
             "\",\"translation\":[1.5,0,1.5],\"rotation\":[0.5,-0.5,0.5,-0.5],\"camera_intrinsic\":[[1,0,0],[0,1,0],[0,0,1]]}]");
+  write(v + "/log.json", "[{\"token\":\"" + tok(6, 0) + "\",\"logfile\":\"n000-tiny\",\"vehicle\":\"n000\",\"date_captured\":\"2018-08-01\",\"location\":\"boston-seaport\"}]");
   write(v + "/scene.json",
         "[{\"token\":\"" + tok(5, 0) + "\",\"log_token\":\"" + tok(6, 0) + "\",\"nbr_samples\":3,\"first_sample_token\":\"" +
             tok(7, 0) + "\",\"last_sample_token\":\"" + tok(7, 2) + "\",\"name\":\"scene-a\",\"description\":\"x\"},"

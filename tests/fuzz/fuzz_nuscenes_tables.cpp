@@ -1,5 +1,5 @@
-// libFuzzer target: the nuScenes tables (nuscenes::load_database). The input is the eleven
-// tables the loader reads, in its order, separated by lines "@@"; missing ones are empty.
+// libFuzzer target: the nuScenes tables (nuscenes::load_database). The input is the twelve
+// tables the loader reads, separated by lines "@@" (log last); missing ones are empty.
 #include "fuzz_input.hpp"
 #include "mot3d/io/nuscenes_db.hpp"
 
@@ -7,7 +7,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const char* tables[] = {"category", "attribute", "visibility", "sensor", "calibrated_sensor", "scene",
-                                 "sample", "sample_data", "ego_pose", "instance", "sample_annotation"};
+                                 "sample", "sample_data", "ego_pose", "instance", "sample_annotation", "log"};
   static const std::string root = mot3d::fuzz::as_file(nullptr, 0, ".nuscenes");
   static const std::string dir = [] {
     std::filesystem::remove(root);

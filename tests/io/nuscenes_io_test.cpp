@@ -221,7 +221,20 @@ TEST(NuScenesDb, InconsistentLinksAreRefusedNamingTheRecords) {
   EXPECT_EQ(with({{"instance.json", "\"last_annotation_token\":\"" + tok(11, 1), "\"last_annotation_token\":\"" + tok(11, 0)}}),
             v + "instance.json:0: instance " + tok(10, 0) + ": last_annotation_token " + tok(11, 0) +
                 " is not the last of its chain");
+  // A scene's log, and the sample of a sweep (not a keyframe), must exist too.
+  EXPECT_EQ(with({{"log.json", tok(6, 0), tok(6, 1)}}),
+            v + "scene.json:1: record 0: 'log_token' " + tok(6, 0) + " is not in log.json");
+  EXPECT_EQ(with({{"sample_data.json", "\"token\":\"" + tok(8, 1) + "\",\"sample_token\":\"" + tok(7, 3),
+                   "\"token\":\"" + tok(8, 1) + "\",\"sample_token\":\"" + tok(7, 9)}}),
+            v + "sample_data.json:2: record 1: 'sample_token' " + tok(7, 9) + " is not in sample.json");
   EXPECT_NO_THROW(ns::load_database(root, "v1.0-tiny"));
+  std::filesystem::remove(v + "log.json");
+  try {
+    ns::load_database(root, "v1.0-tiny");
+    ADD_FAILURE() << "a database without log.json loaded";
+  } catch (const std::exception& e) {
+    EXPECT_EQ(std::string(e.what()), v + "log.json: cannot read file");
+  }
 }
 
 // A value echoed in a message is cut: one bad field of megabytes gives a short message.
