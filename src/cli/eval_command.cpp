@@ -1,16 +1,21 @@
 // `mot3d eval`: KITTI 3D MOT metrics (AB3DMOT protocol) and HOTA. Thin wrapper over
-// mot3d::eval::evaluate_kitti.
+// mot3d::eval::evaluate_kitti, and over evaluate_kitti_each for --each-sequence (which alone
+// can be split with --shard).
 #include "arguments.hpp"
 #include "path_checks.hpp"
 #include "commands.hpp"
+#include "shard_part.hpp"
 
 #include "mot3d/eval.hpp"
 #include "mot3d/eval/nuscenes.hpp"
 #include "mot3d/io/atomic_file.hpp"
+#include "mot3d/io/eval_sequence_table.hpp"
 #include "mot3d/io/nuscenes_db.hpp"
 #include "mot3d/io/nuscenes_submission.hpp"
 
 #include <chrono>
+#include <filesystem>
+#include <optional>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -22,7 +27,7 @@ namespace {
 
 struct EvalArgs {
   std::string format = "kitti", gt, results, category = "Car", sequences, seqmap, json, markdown;
-  std::string dataroot, version, scenes, split;
+  std::string dataroot, version, scenes, split, each_sequence, shard;
   bool markdown_header = false;
   double iou = 0.25;
   bool no_drift = false, continuity = false, quiet = false, no_per_sequence = false;
@@ -46,8 +51,51 @@ void run_nuscenes(const EvalArgs& a) {
   }
 }
 
-void run(const EvalArgs& a) {
-  if (a.format == "nuscenes") return run_nuscenes(a);
+// --each-sequence DIR: every sequence (or with --shard, this part's) on its own, into DIR.
+void run_each_sequence(const EvalArgs& a, const eval::KittiEvalRequest& req, const CLI::App& cmd) {
+  const std::vector<std::string> all = eval::kitti_sequence_names(req);
+  std::optional<ShardPart> part;
+  std::optional<io::OutputRun> whole;
+  std::vector<std::string> mine = all;
+  if (!a.shard.empty()) {
+    part.emplace("eval", a.shard, a.each_sequence);
+    mine = part->items(all);
+  } else {
+    whole.emplace(a.each_sequence);
+  }
+  const std::string staging = part ? part->staging() : whole->staging();
+  const std::vector<eval::EvalReport> reports = eval::evaluate_kitti_each(req, mine);
+  for (std::size_t i = 0; i < mine.size(); ++i) {
+    for (const auto& w : reports[i].warnings) std::cerr << "mot3d eval: warning: " << w << "\n";
+    io::write_file_atomic((std::filesystem::path(staging) / io::eval_sequence_file_name(mine[i])).string(),
+                          eval::report_to_json(reports[i]));
+  }
+  // A part holds only its reports: the table over every sequence is written by `mot3d merge`.
+  const std::string table = a.quiet ? "" : io::eval_sequence_table(staging, mine);
+  if (part) {
+    part->commit(cmd, {"--each-sequence", "--quiet"});
+  } else {
+    io::write_eval_sequence_table(*whole, mine);
+    whole->commit();
+  }
+  if (a.quiet) return;
+  std::cout << table;
+  std::printf("mot3d eval%s: %zu of %zu sequences, each on its own -> %s\n", part ? (" part " + part->shard().text()).c_str() : "",
+              mine.size(), all.size(), a.each_sequence.c_str());
+}
+
+// Only per-sequence metrics can be split: the pooled ones are not sums over sequences.
+constexpr const char* kShardNeedsEachSequence =
+    "--shard needs --each-sequence DIR: the pooled metrics cannot be merged from parts (the recall-point and "
+    "best-MOTA score thresholds are chosen from the track scores of every sequence at once); evaluate the merged "
+    "tracks in one process, or each sequence on its own with --each-sequence";
+
+void run(const EvalArgs& a, const CLI::App& cmd) {
+  if (!a.shard.empty() && a.each_sequence.empty()) throw std::invalid_argument(kShardNeedsEachSequence);
+  if (a.format == "nuscenes") {
+    if (!a.each_sequence.empty()) throw std::invalid_argument("--each-sequence: not available with --format nuscenes");
+    return run_nuscenes(a);
+  }
   if (a.format != "kitti") throw std::runtime_error("--format: 'kitti' or 'nuscenes'");
   if (a.gt.empty()) throw std::invalid_argument("--gt is required with --format kitti");
   eval::KittiEvalRequest req;
@@ -59,6 +107,7 @@ void run(const EvalArgs& a) {
   req.reproduce_score_drift = !a.no_drift;
   req.keep_previous_matches = a.continuity;
   req.categories = categories_of(a.category);
+  if (!a.each_sequence.empty()) return run_each_sequence(a, req, cmd);
   const eval::EvalReport rep = eval::evaluate_kitti(req);
   for (const auto& w : rep.warnings) std::cerr << "mot3d eval: warning: " << w << "\n";
   if (!a.json.empty()) eval::write_report_json(a.json, rep);
@@ -87,17 +136,24 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--iou", args->iou, "3D IoU threshold of a match, in (0, 1]")->capture_default_str();
   auto* seqs = cmd->add_option("--sequences", args->sequences, "comma-separated sequences, e.g. 0000,0002");
   cmd->add_option("--seqmap", args->seqmap, "KITTI seqmap file (SSSS empty FIRST LAST)")->excludes(seqs)->check(kFile);
-  cmd->add_option("--json", args->json, "write every metric to this JSON file (atomically)");
+  auto* json = cmd->add_option("--json", args->json, "write every metric to this JSON file (atomically)");
   cmd->add_flag("--no-drift", args->no_drift,
                 "average track scores once (the reference re-averages every pass, which drifts)");
   cmd->add_flag("--keep-previous-matches", args->continuity,
                 "CLEAR MOT continuity: keep last frame's GT/track pairs while they pass the IoU threshold "
                 "(the reference does not)");
-  cmd->add_flag("--no-per-sequence", args->no_per_sequence, "omit the per-sequence table");
+  auto* no_per_sequence = cmd->add_flag("--no-per-sequence", args->no_per_sequence, "omit the per-sequence table");
   cmd->add_flag("--quiet", args->quiet, "print nothing (use with --json)");
-  cmd->add_option("--markdown", args->markdown, "print only markdown table rows labelled LABEL (values in %)");
+  auto* markdown = cmd->add_option("--markdown", args->markdown, "print only markdown table rows labelled LABEL (values in %)");
   cmd->add_flag("--markdown-header", args->markdown_header, "with --markdown: print the table header first");
-  cmd->callback([args] { run(*args); });
+  cmd->add_option("--each-sequence", args->each_sequence,
+                  "evaluate every sequence on its own (its own recall points and best-MOTA threshold) into this "
+                  "folder: SSSS.json each, and the table sequences.txt")
+      ->excludes(json)
+      ->excludes(markdown)
+      ->excludes(no_per_sequence);
+  add_shard_option(cmd, args->shard, "--each-sequence");
+  cmd->callback([args, cmd] { run(*args, *cmd); });
 }
 
 }  // namespace mot3d::cli

@@ -2,6 +2,8 @@
 #include "path_checks.hpp"
 #include "commands.hpp"
 
+#include "mot3d/io/eval_sequence_table.hpp"
+#include "mot3d/io/output_run.hpp"
 #include "mot3d/io/shard_part.hpp"
 
 #include <cstdio>
@@ -18,7 +20,10 @@ struct MergeArgs {
 };
 
 void run_merge(const MergeArgs& a) {
-  const auto parts = io::merge_part_files(a.parts, a.output);
+  // eval's table over every sequence is in no part: it is built from the merged reports.
+  const auto parts = io::merge_part_files(a.parts, a.output, [](io::OutputRun& run, const std::vector<io::PartManifest>& ps) {
+    if (ps.front().command == "eval") io::write_eval_sequence_table(run, ps.front().items);
+  });
   if (a.quiet) return;
   std::size_t files = 0;
   for (const auto& p : parts) files += p.files.size();
@@ -30,7 +35,7 @@ void run_merge(const MergeArgs& a) {
 
 void add_merge_command(CLI::App& app) {
   auto a = std::make_shared<MergeArgs>();
-  auto* cmd = app.add_subcommand("merge", "Combine the part folders of a --shard I/N run (track, detect, render, run) into "
+  auto* cmd = app.add_subcommand("merge", "Combine the part folders of a --shard I/N run (track, detect, render, run, eval --each-sequence) into "
                                           "the files one run writes");
   cmd->add_option("--output", a->output, "Folder to write (what the command's --output is in one run)")->required();
   cmd->add_option("parts", a->parts, "The N part folders (each with mot3d-part.json), in any order")

@@ -24,11 +24,11 @@
 
 namespace mot3d::cli {
 
-/// Adds `--shard I/N` to `cmd`, bound to `text`.
-inline CLI::Option* add_shard_option(CLI::App* cmd, std::string& text) {
+/// Adds `--shard I/N` to `cmd`, bound to `text`; the part folder is the option `into`.
+inline CLI::Option* add_shard_option(CLI::App* cmd, std::string& text, const std::string& into = "--output") {
   return cmd->add_option("--shard", text,
-                         "Do part I of N of the sequence list (0 <= I < N) into --output as a part folder; "
-                         "`mot3d merge` combines the N parts (docs/cluster.md)");
+                         "Do part I of N of the sequence list (0 <= I < N) into " + into +
+                             " as a part folder; `mot3d merge` combines the N parts (docs/cluster.md)");
 }
 
 class ShardPart {

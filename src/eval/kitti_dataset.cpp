@@ -64,22 +64,31 @@ std::vector<SeqmapEntry> read_seqmap(const std::string& path) {
   return out;
 }
 
-std::vector<SequenceData> load_kitti_sequences(const KittiEvalRequest& req, std::vector<std::string>* warnings) {
+namespace {
+
+// The request's ordered sequence list: the seqmap's entries, or the named / found sequences
+// (frame ranges filled in from their GT when read).
+std::vector<SeqmapEntry> request_entries(const KittiEvalRequest& req, bool* from_seqmap) {
   namespace fs = std::filesystem;
   if (!fs::is_directory(req.gt_dir)) throw io::ParseError(req.gt_dir, 0, "ground-truth folder not found");
   if (!fs::is_directory(req.results_dir)) throw io::ParseError(req.results_dir, 0, "results folder not found");
   std::vector<SeqmapEntry> entries;
-  bool from_seqmap = false;
-  if (!req.seqmap.empty()) {
+  *from_seqmap = !req.seqmap.empty();
+  if (*from_seqmap) {
     if (!req.sequences.empty()) throw std::invalid_argument("give either a sequence list or a seqmap, not both");
     entries = read_seqmap(req.seqmap);
-    from_seqmap = true;
   } else {
     std::vector<std::string> names = req.sequences;
     if (names.empty()) names = io::list_sequences(req.gt_dir);
     if (names.empty()) throw io::ParseError(req.gt_dir, 0, "no SSSS.txt ground-truth files");
     for (const auto& n : names) entries.push_back({normalise_name(n), 0, 0});
   }
+  return entries;
+}
+
+std::vector<SequenceData> load_entries(const KittiEvalRequest& req, const std::vector<SeqmapEntry>& entries,
+                                       bool from_seqmap, std::vector<std::string>* warnings) {
+  namespace fs = std::filesystem;
   std::vector<SequenceData> out;
   for (const auto& e : entries) {
     SequenceData s;
@@ -120,10 +129,8 @@ std::vector<SequenceData> load_kitti_sequences(const KittiEvalRequest& req, std:
   return out;
 }
 
-EvalReport evaluate_kitti(const KittiEvalRequest& req) {
-  EvalReport rep;
+EvalReport evaluate_loaded(const KittiEvalRequest& req, const std::vector<SequenceData>& data, EvalReport rep) {
   rep.iou_threshold = req.iou_threshold;
-  const auto data = load_kitti_sequences(req, &rep.warnings);
   for (const auto& s : data) rep.sequences.push_back(s.name);
   for (Category c : req.categories) {
     EvalOptions opt;
@@ -137,6 +144,41 @@ EvalReport evaluate_kitti(const KittiEvalRequest& req) {
   }
   if (rep.classes.size() > 1) rep.overall = overall_row(rep.classes);
   return rep;
+}
+
+}  // namespace
+
+std::vector<SequenceData> load_kitti_sequences(const KittiEvalRequest& req, std::vector<std::string>* warnings) {
+  bool from_seqmap = false;
+  const std::vector<SeqmapEntry> entries = request_entries(req, &from_seqmap);
+  return load_entries(req, entries, from_seqmap, warnings);
+}
+
+std::vector<std::string> kitti_sequence_names(const KittiEvalRequest& req) {
+  bool from_seqmap = false;
+  std::vector<std::string> out;
+  for (const auto& e : request_entries(req, &from_seqmap)) out.push_back(e.name);
+  return out;
+}
+
+std::vector<EvalReport> evaluate_kitti_each(const KittiEvalRequest& req, const std::vector<std::string>& names) {
+  bool from_seqmap = false;
+  const std::vector<SeqmapEntry> entries = request_entries(req, &from_seqmap);
+  std::vector<EvalReport> out;
+  for (const auto& name : names) {
+    const auto e = std::find_if(entries.begin(), entries.end(), [&](const SeqmapEntry& x) { return x.name == name; });
+    if (e == entries.end()) throw std::invalid_argument("sequence '" + name + "' is not in the evaluated list");
+    EvalReport rep;
+    const auto data = load_entries(req, {*e}, from_seqmap, &rep.warnings);
+    out.push_back(evaluate_loaded(req, data, std::move(rep)));
+  }
+  return out;
+}
+
+EvalReport evaluate_kitti(const KittiEvalRequest& req) {
+  EvalReport rep;
+  const auto data = load_kitti_sequences(req, &rep.warnings);
+  return evaluate_loaded(req, data, std::move(rep));
 }
 
 }  // namespace mot3d::eval

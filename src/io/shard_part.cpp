@@ -162,7 +162,8 @@ void check_parts(const std::vector<std::string>& folders, const std::vector<Part
                                 std::to_string(a.shard.count) + ")");
 }
 
-std::vector<PartManifest> merge_part_files(const std::vector<std::string>& folders, const std::string& output) {
+std::vector<PartManifest> merge_part_files(const std::vector<std::string>& folders, const std::string& output,
+                                           const MergeFinish& finish) {
   std::vector<PartManifest> parts;
   for (const auto& f : folders) parts.push_back(read_part_manifest(f));
   check_parts(folders, parts);
@@ -184,9 +185,10 @@ std::vector<PartManifest> merge_part_files(const std::vector<std::string>& folde
     fs::create_directories(to.parent_path());
     fs::copy_file(from, to);
   }
-  run.commit();
   std::vector<PartManifest> ordered(parts.size());
   for (auto& p : parts) ordered[p.shard.index] = std::move(p);
+  if (finish) finish(run, ordered);
+  run.commit();
   return ordered;
 }
 

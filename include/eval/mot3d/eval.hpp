@@ -176,6 +176,13 @@ struct EvalReport {
 /// Without a seqmap, a sequence's frame count N is max GT frame + 1 (read like a seqmap
 /// entry, so frames 0..N are evaluated).
 EvalReport evaluate_kitti(const KittiEvalRequest& request);
+/// The ordered sequence names the request evaluates (the seqmap's, the listed ones, or every
+/// GT file), without reading the label and result files.
+std::vector<std::string> kitti_sequence_names(const KittiEvalRequest& request);
+/// Evaluates each of `names` (names of kitti_sequence_names, in any order) on its own, as
+/// evaluate_kitti would evaluate a request of that one sequence (with the seqmap's frame range):
+/// its own recall points and best-MOTA threshold. One report per name, in the order given.
+std::vector<EvalReport> evaluate_kitti_each(const KittiEvalRequest& request, const std::vector<std::string>& names);
 /// The sequences as evaluate_kitti reads them (for callers that evaluate several
 /// classes or thresholds on the same data).
 std::vector<SequenceData> load_kitti_sequences(const KittiEvalRequest& request,

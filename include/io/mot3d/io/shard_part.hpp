@@ -7,6 +7,7 @@
 
 #include "mot3d/shard.hpp"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -18,7 +19,7 @@ class OutputRun;
 inline constexpr const char* kPartManifestName = "mot3d-part.json";
 
 struct PartManifest {
-  std::string command;                  ///< "track", "detect", "render", "run"
+  std::string command;                  ///< "track", "detect", "render", "run", "eval"
   Shard shard;
   std::vector<std::string> items;       ///< the whole job's ordered work list (sequences)
   std::vector<std::string> part_items;  ///< this part's items: items_of_shard(items, shard)
@@ -43,10 +44,15 @@ PartManifest read_part_manifest(const std::string& part_folder);
 /// std::invalid_argument with one message naming the folders concerned.
 void check_parts(const std::vector<std::string>& folders, const std::vector<PartManifest>& parts);
 
+/// Writes the files of a merged output that no part holds (e.g. a table over every item),
+/// into `run` before it is committed; `parts` are the checked manifests in shard order.
+using MergeFinish = std::function<void(OutputRun& run, const std::vector<PartManifest>& parts)>;
+
 /// Reads and checks the parts (read_part_manifest, check_parts), then copies every part's
-/// files into `output` through one io::OutputRun: nothing under a final name unless every
-/// file of every part was copied. A file that two parts hold is refused. Returns the checked
-/// manifests in shard order.
-std::vector<PartManifest> merge_part_files(const std::vector<std::string>& folders, const std::string& output);
+/// files into `output` through one io::OutputRun, calls `finish` (when given) and commits:
+/// nothing under a final name unless every file of every part was copied. A file that two
+/// parts hold is refused. Returns the checked manifests in shard order.
+std::vector<PartManifest> merge_part_files(const std::vector<std::string>& folders, const std::string& output,
+                                           const MergeFinish& finish = {});
 
 }  // namespace mot3d::io
