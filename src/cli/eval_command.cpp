@@ -15,7 +15,6 @@
 
 #include <chrono>
 #include <filesystem>
-#include <optional>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -54,16 +53,9 @@ void run_nuscenes(const EvalArgs& a) {
 // --each-sequence DIR: every sequence (or with --shard, this part's) on its own, into DIR.
 void run_each_sequence(const EvalArgs& a, const eval::KittiEvalRequest& req, const CLI::App& cmd) {
   const std::vector<std::string> all = eval::kitti_sequence_names(req);
-  std::optional<ShardPart> part;
-  std::optional<io::OutputRun> whole;
-  std::vector<std::string> mine = all;
-  if (!a.shard.empty()) {
-    part.emplace("eval", a.shard, a.each_sequence);
-    mine = part->items(all);
-  } else {
-    whole.emplace(a.each_sequence);
-  }
-  const std::string staging = part ? part->staging() : whole->staging();
+  ListOutput out("eval", a.shard, a.each_sequence);
+  const std::vector<std::string> mine = out.items(all);
+  const std::string staging = out.staging();
   const std::vector<eval::EvalReport> reports = eval::evaluate_kitti_each(req, mine);
   for (std::size_t i = 0; i < mine.size(); ++i) {
     for (const auto& w : reports[i].warnings) std::cerr << "mot3d eval: warning: " << w << "\n";
@@ -71,17 +63,13 @@ void run_each_sequence(const EvalArgs& a, const eval::KittiEvalRequest& req, con
                           eval::report_to_json(reports[i]));
   }
   // A part holds only its reports: the table over every sequence is written by `mot3d merge`.
-  const std::string table = a.quiet ? "" : io::eval_sequence_table(staging, mine);
-  if (part) {
-    part->commit(cmd, {"--each-sequence", "--quiet"});
-  } else {
-    io::write_eval_sequence_table(*whole, mine);
-    whole->commit();
-  }
+  const std::string table = a.quiet || mine.empty() ? "" : io::eval_sequence_table(staging, mine);
+  if (a.shard.empty()) io::write_eval_sequence_table(staging, mine);
+  out.commit(cmd, {"--each-sequence", "--quiet"});
   if (a.quiet) return;
   std::cout << table;
-  std::printf("mot3d eval%s: %zu of %zu sequences, each on its own -> %s\n", part ? (" part " + part->shard().text()).c_str() : "",
-              mine.size(), all.size(), a.each_sequence.c_str());
+  std::printf("mot3d eval%s: %zu of %zu sequences, each on its own -> %s\n", out.which().c_str(), mine.size(), all.size(),
+              a.each_sequence.c_str());
 }
 
 // Only per-sequence metrics can be split: the pooled ones are not sums over sequences.

@@ -22,7 +22,7 @@ struct MergeArgs {
 void run_merge(const MergeArgs& a) {
   // eval's table over every sequence is in no part: it is built from the merged reports.
   const auto parts = io::merge_part_files(a.parts, a.output, [](io::OutputRun& run, const std::vector<io::PartManifest>& ps) {
-    if (ps.front().command == "eval") io::write_eval_sequence_table(run, ps.front().items);
+    if (ps.front().command == "eval") io::write_eval_sequence_table(run.staging(), ps.front().items);
   });
   if (a.quiet) return;
   std::size_t files = 0;

@@ -3,7 +3,6 @@
 #include "mot3d/io/atomic_file.hpp"
 #include "mot3d/io/errors.hpp"
 #include "mot3d/io/eval_json.hpp"
-#include "mot3d/io/output_run.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -50,8 +49,8 @@ std::string eval_sequence_table(const std::string& folder, const std::vector<std
   return out;
 }
 
-void write_eval_sequence_table(OutputRun& run, const std::vector<std::string>& sequences) {
-  write_file_atomic(run.path(kEvalSequenceTableName), eval_sequence_table(run.staging(), sequences));
+void write_eval_sequence_table(const std::string& folder, const std::vector<std::string>& sequences) {
+  write_file_atomic((std::filesystem::path(folder) / kEvalSequenceTableName).string(), eval_sequence_table(folder, sequences));
 }
 
 }  // namespace mot3d::io

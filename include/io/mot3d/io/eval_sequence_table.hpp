@@ -9,8 +9,6 @@
 
 namespace mot3d::io {
 
-class OutputRun;
-
 /// File name of the table inside the folder.
 inline constexpr const char* kEvalSequenceTableName = "sequences.txt";
 
@@ -23,7 +21,7 @@ std::string eval_sequence_file_name(const std::string& sequence);
 /// report, or one that is not of that one sequence.
 std::string eval_sequence_table(const std::string& folder, const std::vector<std::string>& sequences);
 
-/// Writes the table of the reports already staged in `run` into it (run.path(kEvalSequenceTableName)).
-void write_eval_sequence_table(OutputRun& run, const std::vector<std::string>& sequences);
+/// Writes eval_sequence_table(folder, sequences) into folder/sequences.txt (atomically).
+void write_eval_sequence_table(const std::string& folder, const std::vector<std::string>& sequences);
 
 }  // namespace mot3d::io
