@@ -68,8 +68,8 @@ void run_each_sequence(const EvalArgs& a, const eval::KittiEvalRequest& req, con
   out.commit(cmd, {"--each-sequence", "--quiet"});
   if (a.quiet) return;
   std::cout << table;
-  std::printf("mot3d eval%s: %zu of %zu sequences, each on its own -> %s\n", out.which().c_str(), mine.size(), all.size(),
-              a.each_sequence.c_str());
+  std::printf("mot3d eval%s: %zu of %zu sequences, each on its own -> %s\n", out.which().c_str(), mine.size(),
+              all.size(), a.each_sequence.c_str());
 }
 
 // Only per-sequence metrics can be split: the pooled ones are not sums over sequences.
@@ -132,7 +132,8 @@ void add_eval_command(CLI::App& app) {
                 "(the reference does not)");
   auto* no_per_sequence = cmd->add_flag("--no-per-sequence", args->no_per_sequence, "omit the per-sequence table");
   cmd->add_flag("--quiet", args->quiet, "print nothing (use with --json)");
-  auto* markdown = cmd->add_option("--markdown", args->markdown, "print only markdown table rows labelled LABEL (values in %)");
+  auto* markdown =
+      cmd->add_option("--markdown", args->markdown, "print only markdown table rows labelled LABEL (values in %)");
   cmd->add_flag("--markdown-header", args->markdown_header, "with --markdown: print the table header first");
   cmd->add_option("--each-sequence", args->each_sequence,
                   "evaluate every sequence on its own (its own recall points and best-MOTA threshold) into this "

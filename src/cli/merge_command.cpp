@@ -21,9 +21,10 @@ struct MergeArgs {
 
 void run_merge(const MergeArgs& a) {
   // eval's table over every sequence is in no part: it is built from the merged reports.
-  const auto parts = io::merge_part_files(a.parts, a.output, [](io::OutputRun& run, const std::vector<io::PartManifest>& ps) {
+  const auto finish = [](io::OutputRun& run, const std::vector<io::PartManifest>& ps) {
     if (ps.front().command == "eval") io::write_eval_sequence_table(run.staging(), ps.front().items);
-  });
+  };
+  const auto parts = io::merge_part_files(a.parts, a.output, finish);
   if (a.quiet) return;
   std::size_t files = 0;
   for (const auto& p : parts) files += p.files.size();
@@ -35,9 +36,11 @@ void run_merge(const MergeArgs& a) {
 
 void add_merge_command(CLI::App& app) {
   auto a = std::make_shared<MergeArgs>();
-  auto* cmd = app.add_subcommand("merge", "Combine the part folders of a --shard I/N run (track, detect, render, run, eval --each-sequence) into "
-                                          "the files one run writes");
-  cmd->add_option("--output", a->output, "Folder to write (what the command's --output is in one run)")->required();
+  auto* cmd = app.add_subcommand("merge", "Combine the part folders of a --shard I/N run (track, detect, render, run, "
+                                          "eval --each-sequence) into the files one run writes");
+  cmd->add_option("--output", a->output,
+                  "Folder to write (what the command's --output, eval's --each-sequence, is in one run)")
+      ->required();
   cmd->add_option("parts", a->parts, "The N part folders (each with mot3d-part.json), in any order")
       ->required()
       ->check(kFolder);

@@ -28,8 +28,8 @@ std::string eval_sequence_table(const std::string& folder, const std::vector<std
       "# mot3d eval --each-sequence: every sequence evaluated on its own (its own recall points and best-MOTA "
       "threshold)\n";
   char header[160];
-  std::snprintf(header, sizeof header, "%-10s %-10s %8s %8s %8s %8s %8s %8s %8s %8s %6s\n", "sequence", "class", "sAMOTA",
-                "AMOTA", "MOTA", "MOTP", "HOTA", "DetA", "AssA", "Recall", "IDS");
+  std::snprintf(header, sizeof header, "%-10s %-10s %8s %8s %8s %8s %8s %8s %8s %8s %6s\n", "sequence", "class",
+                "sAMOTA", "AMOTA", "MOTA", "MOTP", "HOTA", "DetA", "AssA", "Recall", "IDS");
   out += header;
   for (const auto& name : sequences) {
     const std::string path = (std::filesystem::path(folder) / eval_sequence_file_name(name)).string();
@@ -50,7 +50,8 @@ std::string eval_sequence_table(const std::string& folder, const std::vector<std
 }
 
 void write_eval_sequence_table(const std::string& folder, const std::vector<std::string>& sequences) {
-  write_file_atomic((std::filesystem::path(folder) / kEvalSequenceTableName).string(), eval_sequence_table(folder, sequences));
+  write_file_atomic((std::filesystem::path(folder) / kEvalSequenceTableName).string(),
+                    eval_sequence_table(folder, sequences));
 }
 
 }  // namespace mot3d::io
