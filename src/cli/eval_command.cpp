@@ -14,8 +14,8 @@
 #include "mot3d/io/nuscenes_submission.hpp"
 
 #include <chrono>
-#include <filesystem>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
