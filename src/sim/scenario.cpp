@@ -77,8 +77,24 @@ const NameTable<ActorType>& actor_type_names() {
 }
 
 const NameTable<Shape>& shape_names() {
-  static const NameTable<Shape> t{{"box", Shape::Box}, {"car", Shape::Car}, {"truck", Shape::Truck}};
+  static const NameTable<Shape> t{{"box", Shape::Box},   {"car", Shape::Car},   {"truck", Shape::Truck},
+                                  {"van", Shape::Van},   {"tree", Shape::Tree}, {"sign", Shape::Sign},
+                                  {"shelter", Shape::Shelter}};
   return t;
+}
+
+ShapeLimits shape_limits(Shape shape) {
+  const double any = io::limits::kMaxSensorCoordinate_m;
+  switch (shape) {
+    case Shape::Box: return {any, any, any};
+    case Shape::Car: return {8, 3, 3};          // the largest SUVs and pick-ups
+    case Shape::Truck: return {io::limits::kMaxBoxSize_m, 3.5, 5};  // road legal width and height
+    case Shape::Van: return {8, 3, 3.5};
+    case Shape::Tree: return {20, 20, 40};      // crown diameter, height
+    case Shape::Sign: return {1, 4, 8};         // plate thickness, width, height with post
+    case Shape::Shelter: return {20, 5, 5};
+  }
+  return {any, any, any};
 }
 
 const char* to_string(ActorType t) { return name_in(actor_type_names(), t); }
@@ -126,6 +142,13 @@ void validate_size(double l, double w, double h, double max_m, const std::string
           who + ": size [" + metres(l) + ", " + metres(w) + ", " + metres(h) + "] m exceeds " + metres(max_m) + " m a side");
 }
 
+void validate_shape_size(Shape shape, double l, double w, double h, const std::string& field, const std::string& who) {
+  const ShapeLimits m = shape_limits(shape);
+  require(l <= m.l_m && w <= m.w_m && h <= m.h_m, field,
+          who + ": a " + name_in(shape_names(), shape) + " of [" + metres(l) + ", " + metres(w) + ", " + metres(h) +
+              "] m exceeds [" + metres(m.l_m) + ", " + metres(m.w_m) + ", " + metres(m.h_m) + "] m");
+}
+
 void validate_motion(const Motion& m, const std::string& field, const std::string& who) {
   require(std::isfinite(m.start.x) && std::isfinite(m.start.y) && std::isfinite(m.start.yaw), field,
           who + ": start pose must be finite");
@@ -146,10 +169,13 @@ void validate(const Scenario& s) {
   validate_motion(s.ego, "ego", "ego");
   for (const auto& a : s.actors) {
     validate_size(a.l, a.w, a.h, io::limits::kMaxBoxSize_m, "actors", "actor " + quoted_value(a.name));
+    validate_shape_size(a.shape, a.l, a.w, a.h, "actors", "actor " + quoted_value(a.name));
     validate_motion(a.motion, "actors", "actor " + a.name);
   }
-  for (const auto& o : s.statics)
+  for (const auto& o : s.statics) {
     validate_size(o.l, o.w, o.h, io::limits::kMaxSensorCoordinate_m, "static", "static " + quoted_value(o.name));
+    validate_shape_size(o.shape, o.l, o.w, o.h, "static", "static " + quoted_value(o.name));
+  }
   const auto& L = s.lidar;
   require(L.beams >= 1 && L.beams <= 512, "lidar.beams", "lidar beams must be in [1, 512]");
   require(L.elevation_max >= L.elevation_min, "lidar.elevation_max_deg", "lidar elevation max < min");

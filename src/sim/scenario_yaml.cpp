@@ -11,6 +11,7 @@
 #include "mot3d/io/limits.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -78,6 +79,39 @@ Eigen::Vector3d typical(ActorType t) {
   return {1, 1, 1};
 }
 
+// repeat: {count, offset_m: [dx, dy], delay_s}: copies shifted in space (and, for actors,
+// in time): parked rows, rows of poles or trees, groups of people.
+struct Repeat {
+  int count = 1;
+  double dx = 0, dy = 0, delay = 0;
+};
+
+Repeat read_repeat(YamlMap& m, bool with_delay) {
+  Repeat rep;
+  m.mapping("repeat", [&](YamlMap& r) {
+    rep.count = r.integer("count", 1, 1, 1000);
+    if (r.has("offset_m")) {
+      const auto v = r.numbers("offset_m", 2, kAny);
+      rep.dx = v[0];
+      rep.dy = v[1];
+    }
+    if (with_delay) rep.delay = r.number("delay_s", 0, kNonNeg);
+  });
+  return rep;
+}
+
+// A size too large for its shape (but not for every object), reported at the item's size_m line.
+void check_shape_size(YamlMap& m, Shape shape, const Eigen::Vector3d& size) {
+  const ShapeLimits lim = shape_limits(shape);
+  if (size.maxCoeff() > io::limits::kMaxBoxSize_m) return;  // absurd for any object: sim::validate's message
+  if (size.x() <= lim.l_m && size.y() <= lim.w_m && size.z() <= lim.h_m) return;
+  char b[160];
+  std::snprintf(b, sizeof b, "[%g, %g, %g] m is too large for a %s (at most [%g, %g, %g] m)", size.x(), size.y(),
+                size.z(), name_in(shape_names(), shape), lim.l_m, lim.w_m, lim.h_m);
+  if (m.has("size_m")) m.fail("size_m", b);
+  m.fail_here(b);
+}
+
 void read_actors(YamlMap& top, Scenario& s) {
   const auto list = top.get("actors");
   if (!list.IsSequence()) top.fail("actors", "expected a list");
@@ -98,28 +132,18 @@ void read_actors(YamlMap& top, Scenario& s) {
     a.l = size.x();
     a.w = size.y();
     a.h = size.z();
+    check_shape_size(m, a.shape, size);
     a.reflectivity = m.number("reflectivity", a.type == ActorType::Pedestrian ? 0.4 : 0.6, kUnit);
     read_motion(m, a.motion);
-    // repeat: {count, offset_m: [dx, dy], delay_s}: copies shifted in space and time.
-    int count = 1;
-    double dx = 0, dy = 0, delay = 0;
-    m.mapping("repeat", [&](YamlMap& r) {
-      count = r.integer("count", 1, 1, 1000);
-      if (r.has("offset_m")) {
-        const auto v = r.numbers("offset_m", 2, kAny);
-        dx = v[0];
-        dy = v[1];
-      }
-      delay = r.number("delay_s", 0, kNonNeg);
-    });
+    const Repeat rep = read_repeat(m, true);
     m.finish();
-    for (int i = 0; i < count; ++i) {
+    for (int i = 0; i < rep.count; ++i) {
       Actor c = a;
-      if (count > 1) c.name += "_" + std::to_string(i);
-      c.motion.start.x += i * dx;
-      c.motion.start.y += i * dy;
-      c.motion.spawn_time += i * delay;
-      if (std::isfinite(c.motion.despawn_time)) c.motion.despawn_time += i * delay;
+      if (rep.count > 1) c.name += "_" + std::to_string(i);
+      c.motion.start.x += i * rep.dx;
+      c.motion.start.y += i * rep.dy;
+      c.motion.spawn_time += i * rep.delay;
+      if (std::isfinite(c.motion.despawn_time)) c.motion.despawn_time += i * rep.delay;
       s.actors.push_back(c);
     }
   }
@@ -136,13 +160,21 @@ void read_statics(YamlMap& top, Scenario& s) {
     o.pose = read_pose(m);
     if (!m.has("size_m")) m.fail_here("missing key 'size_m' ([l, w, h])");
     const auto v = m.numbers("size_m", 3, kPos);
+    check_shape_size(m, o.shape, {v[0], v[1], v[2]});
     o.l = v[0];
     o.w = v[1];
     o.h = v[2];
     o.base_z = m.number("base_z_m", 0, kNonNeg);
     o.reflectivity = m.number("reflectivity", o.reflectivity, kUnit);
-    s.statics.push_back(o);
+    const Repeat rep = read_repeat(m, false);
     m.finish();
+    for (int k = 0; k < rep.count; ++k) {
+      StaticObject c = o;
+      if (rep.count > 1) c.name += "_" + std::to_string(k);
+      c.pose.x += k * rep.dx;
+      c.pose.y += k * rep.dy;
+      s.statics.push_back(c);
+    }
   }
 }
 

@@ -2,6 +2,8 @@
 // (wheels, bonnet below the cabin) at almost no cost.
 #include "mot3d/sim/raycast.hpp"
 
+#include <algorithm>
+
 namespace mot3d::sim {
 
 namespace {
@@ -36,6 +38,32 @@ std::vector<Part> make_parts(Shape shape, double l, double w, double h) {
               frac(l, w, h, 0.55, 0.66, 0.88, 1, 0, 0.15),
               frac(l, w, h, 0.82, 0.93, 0, 0.12, 0, 0.15),
               frac(l, w, h, 0.82, 0.93, 0.88, 1, 0, 0.15)};
+    case Shape::Van:
+      return {frac(l, w, h, 0, 1, 0, 1, 0.15, 1),            // body, cab included
+              frac(l, w, h, 0.08, 0.22, 0, 0.1, 0, 0.15),    // wheels
+              frac(l, w, h, 0.08, 0.22, 0.9, 1, 0, 0.15),
+              frac(l, w, h, 0.75, 0.89, 0, 0.1, 0, 0.15),
+              frac(l, w, h, 0.75, 0.89, 0.9, 1, 0, 0.15)};
+    case Shape::Tree: {
+      // Trunk of at most 0.4 m under a crown that starts at 35 % of the height; the crown
+      // is two crossed boxes, so that its outline is rounder than one box.
+      const double tx = std::min(0.4, 0.3 * l) / l, ty = std::min(0.4, 0.3 * w) / w;
+      return {frac(l, w, h, 0.5 - tx / 2, 0.5 + tx / 2, 0.5 - ty / 2, 0.5 + ty / 2, 0, 0.4),
+              frac(l, w, h, 0, 1, 0.15, 0.85, 0.35, 0.95),
+              frac(l, w, h, 0.15, 0.85, 0, 1, 0.45, 1)};
+    }
+    case Shape::Sign: {
+      // A post of at most 0.1 m under a plate that fills the top quarter (l: thickness).
+      const double py = std::min(0.1, 0.5 * w) / w;
+      return {frac(l, w, h, 0, 1, 0.5 - py / 2, 0.5 + py / 2, 0, 0.75), frac(l, w, h, 0, 1, 0, 1, 0.75, 1)};
+    }
+    case Shape::Shelter:
+      // Open towards +y (the kerb): roof, back wall and two side panels that stop 10 cm
+      // above the ground (glass panels on posts).
+      return {frac(l, w, h, 0, 1, 0, 1, 0.93, 1),
+              frac(l, w, h, 0, 1, 0, 0.06, 0.05, 0.93),
+              frac(l, w, h, 0, 0.03, 0.06, 0.7, 0.05, 0.93),
+              frac(l, w, h, 0.97, 1, 0.06, 0.7, 0.05, 0.93)};
   }
   return {frac(l, w, h, 0, 1, 0, 1, 0, 1)};
 }

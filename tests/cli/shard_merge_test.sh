@@ -14,7 +14,8 @@ trap 'rm -rf "$work"' EXIT
 cd "$work"
 fail() { echo "FAIL: $*"; exit 1; }
 # The dataset: bench/sim_dataset.sh with clouds, every scenario cut to 0.5 s (5 frames).
-bash "$src/bench/sim_dataset.sh" -b "$(dirname "$bin")" -n 1 -c -t 0.5 ds > /dev/null
+four_scenes=crosswalk,intersection,occlusion,street_drive  # the scenes these checks were written for
+bash "$src/bench/sim_dataset.sh" -b "$(dirname "$bin")" -s "$four_scenes" -n 1 -c -t 0.5 ds > /dev/null
 ls ds/velodyne/0003 > /dev/null || fail "the dataset has no sequence 0003"
 
 track=(track --detections ds/detection --calib ds/calib --poses ds/poses --quiet)
@@ -28,7 +29,7 @@ render=(render --points ds/velodyne --tracks one/track/states --calib ds/calib -
 [ -f one/render/video-0002.mp4 ] || fail "render --sequences wrote no video-0002.mp4"
 # A sequence is drawn the same whatever was drawn before it in the same command (in one
 # process, VTK's text state changed the view titles of 0001 after 15 frames of 0003 at 640x360).
-bash "$src/bench/sim_dataset.sh" -b "$(dirname "$bin")" -n 1 -c -t 1.5 ds15 > /dev/null
+bash "$src/bench/sim_dataset.sh" -b "$(dirname "$bin")" -s "$four_scenes" -n 1 -c -t 1.5 ds15 > /dev/null
 "$bin" track --detections ds15/detection --calib ds15/calib --poses ds15/poses --output order/t --export-states order/s \
   --quiet > /dev/null
 for order in 0003,0001 0001; do

@@ -75,6 +75,45 @@ TEST(RayCast, CarShapeCabinIsSetBack) {
   EXPECT_FALSE(intersect(car, {0, 0, -0.75 + 0.1 * 1.5}, Eigen::Vector3d::UnitX(), 100));
 }
 
+TEST(RayCast, TreeIsATrunkUnderACrown) {
+  // A 4 x 4 x 8 m tree 10 m ahead: at 20 % of its height a ray meets the 0.4 m trunk at
+  // x = 10 - 0.2, at 70 % the crown's near face at x = 8; beside the trunk, low, nothing.
+  CastObject tree = box(10, 0, 0, 4, 4, 8);
+  tree.parts = make_parts(Shape::Tree, 4, 4, 8);
+  const auto trunk = intersect(tree, {0, 0, -4 + 0.2 * 8}, Eigen::Vector3d::UnitX(), 100);
+  const auto crown = intersect(tree, {0, 0, -4 + 0.7 * 8}, Eigen::Vector3d::UnitX(), 100);
+  ASSERT_TRUE(trunk && crown);
+  EXPECT_NEAR(*trunk, 9.8, 1e-9);
+  EXPECT_NEAR(*crown, 8.0, 1e-9);
+  EXPECT_FALSE(intersect(tree, {0, 1.0, -4 + 0.2 * 8}, Eigen::Vector3d::UnitX(), 100));
+}
+
+TEST(RayCast, SignPlateSitsOnAThinPost) {
+  // A sign 0.05 m thick, 0.8 m wide, 2.8 m tall, 10 m ahead, facing the sensor: a ray
+  // 0.3 m to the side passes the post but meets the plate near the top.
+  CastObject sign = box(10, 0, 0, 0.05, 0.8, 2.8);
+  sign.parts = make_parts(Shape::Sign, 0.05, 0.8, 2.8);
+  EXPECT_FALSE(intersect(sign, {0, 0.3, -1.4 + 0.5 * 2.8}, Eigen::Vector3d::UnitX(), 100));
+  EXPECT_TRUE(intersect(sign, {0, 0.3, -1.4 + 0.9 * 2.8}, Eigen::Vector3d::UnitX(), 100));
+  EXPECT_TRUE(intersect(sign, {0, 0, -1.4 + 0.5 * 2.8}, Eigen::Vector3d::UnitX(), 100));
+}
+
+TEST(RayCast, ShelterIsOpenTowardsTheKerb) {
+  // A 4 x 1.5 x 2.5 m shelter centred 10 m to the left (y), yaw 0: its open side (+y in its
+  // frame) faces away from the sensor, so a ray to the left at mid-height meets the back
+  // wall at once; a shelter turned by 180 deg is open towards the sensor and the ray
+  // reaches the back wall at the far side.
+  CastObject s = box(0, 10, 0, 4, 1.5, 2.5);
+  s.parts = make_parts(Shape::Shelter, 4, 1.5, 2.5);
+  const auto back = intersect(s, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitY(), 100);
+  ASSERT_TRUE(back);
+  EXPECT_NEAR(*back, 10 - 0.75, 1e-9);
+  s.yaw = 180 * kDeg;
+  const auto open = intersect(s, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitY(), 100);
+  ASSERT_TRUE(open);
+  EXPECT_NEAR(*open, 10 + 0.75 - 0.06 * 1.5, 1e-9);
+}
+
 TEST(RayCast, GroundAtComputedDistance) {
   // From 1.73 m up, a ray 10 deg down meets the ground after 1.73 / sin(10 deg).
   const double el = -10 * kDeg;

@@ -66,6 +66,37 @@ TEST(Scenario, RepeatShiftsCopiesInSpaceAndTime) {
   EXPECT_DOUBLE_EQ(s.actors[2].motion.spawn_time, 4.0);
 }
 
+TEST(Scenario, StaticRepeatAndShapes) {
+  const auto s = parse_scenario(
+      "static:\n"
+      "  - {name: tree, shape: tree, x_m: 5, y_m: 4, size_m: [4, 4, 8], repeat: {count: 4, offset_m: [10, 0.5]}}\n"
+      "  - {name: shelter, shape: shelter, x_m: 1, size_m: [4, 1.5, 2.5]}\n",
+      "s.yaml");
+  ASSERT_EQ(s.statics.size(), 5u);
+  EXPECT_EQ(s.statics[3].name, "tree_3");
+  EXPECT_DOUBLE_EQ(s.statics[3].pose.x, 35);
+  EXPECT_DOUBLE_EQ(s.statics[3].pose.y, 5.5);
+  EXPECT_EQ(s.statics[0].shape, Shape::Tree);
+  EXPECT_EQ(s.statics[4].shape, Shape::Shelter);
+}
+
+TEST(Scenario, ScenesOfEveryExampleLoad) {
+  // Every example loads and the scenery ones use the new shapes.
+  int trees = 0, signs = 0, shelters = 0, vans = 0, files = 0;
+  for (const char* f : {"suburban_street.yaml", "downtown_corner.yaml", "parking_lot.yaml", "highway.yaml",
+                        "crowded_crossing.yaml", "tree_lined_road.yaml"}) {
+    const auto s = load_scenario(example(f));
+    ++files;
+    for (const auto& o : s.statics) trees += o.shape == Shape::Tree, signs += o.shape == Shape::Sign, shelters += o.shape == Shape::Shelter;
+    for (const auto& a : s.actors) vans += a.shape == Shape::Van;
+  }
+  EXPECT_EQ(files, 6);
+  EXPECT_GT(trees, 0);
+  EXPECT_GT(signs, 0);
+  EXPECT_GT(shelters, 0);
+  EXPECT_GT(vans, 0);
+}
+
 TEST(Motion, QuarterCircleMatchesClosedForm) {
   Motion m;
   m.speed = 10;
@@ -119,6 +150,16 @@ TEST(ScenarioErrors, NameFileAndLine) {
   EXPECT_EQ(error_of(frac).rfind("s.yaml:1: key 'lidar.beams': expected an integer", 0), 0u) << error_of(frac);
   const std::string list = "static:\n  - {size_m: [1, 2]}\n";
   EXPECT_EQ(error_of(list).rfind("s.yaml:2: key 'static[0].size_m': expected a list of 3 numbers", 0), 0u) << error_of(list);
+  const std::string big_tree = "static:\n  - name: t\n    shape: tree\n    size_m: [4, 4, 60]\n";
+  EXPECT_EQ(error_of(big_tree).rfind("s.yaml:4: key 'static[0].size_m': [4, 4, 60] m is too large for a tree (at most [20, 20, 40] m)", 0), 0u)
+      << error_of(big_tree);
+  const std::string wide_car = "actors:\n  - {name: c, type: Car, size_m: [4, 5, 1.5]}\n";
+  EXPECT_EQ(error_of(wide_car).rfind("s.yaml:2: key 'actors[0].size_m': [4, 5, 1.5] m is too large for a car", 0), 0u)
+      << error_of(wide_car);
+  const std::string rep = "static:\n  - size_m: [1, 1, 1]\n    repeat: {count: 0}\n";
+  EXPECT_EQ(error_of(rep).rfind("s.yaml:3: key 'static[0].repeat.count'", 0), 0u) << error_of(rep);
+  const std::string delay = "static:\n  - size_m: [1, 1, 1]\n    repeat: {count: 2, delay_s: 1}\n";
+  EXPECT_EQ(error_of(delay).rfind("s.yaml:3: unknown key 'static[0].repeat.delay_s'", 0), 0u) << error_of(delay);
   // Rules checked after reading (sim::validate) point at the line of the field too.
   const std::string frames = "name: x\nduration_s: 1000\nframe_rate_hz: 1000\n";
   EXPECT_EQ(error_of(frames).rfind("s.yaml:2: key 'duration_s': too many frames (duration x frame rate > 100000)", 0), 0u)

@@ -50,4 +50,5 @@ job_reason() { scontrol show job "$1" | sed -n 's/.* Reason=\([A-Za-z_]*\).*/\1/
 # The job IDs from an example's "... array job A (N tasks), merge job M -> ..." line.
 job_ids() { sed -nE 's/.*array job ([0-9]+) .*merge job ([0-9]+).*/\1 \2/p' "$1"; }
 # The simulated dataset: four sequences of 5 frames with clouds.
-make_dataset() { bash "$src/bench/sim_dataset.sh" -b "$(dirname "$bin")" -n 1 -c -t 0.5 "$1" > /dev/null; }
+four_scenes=crosswalk,intersection,occlusion,street_drive  # the scenes these checks were written for
+make_dataset() { bash "$src/bench/sim_dataset.sh" -b "$(dirname "$bin")" -s "$four_scenes" -n 1 -c -t 0.5 "$1" > /dev/null; }

@@ -58,9 +58,19 @@ const char* to_string(ActorType t);
 std::optional<Category> detected_category(ActorType t);
 
 /// Geometry used by the ray caster; the labelled box is always the whole l x w x h.
-enum class Shape { Box, Car, Truck };
-/// box, car, truck
+/// Box also stands for walls, building blocks, hedges, poles and bollards; the others are
+/// made of a few boxes (src/sim/shapes.cpp): a tree is a trunk under a crown, a sign a post
+/// under a plate, a shelter a roof on a back wall and two side panels, a van a tall body.
+enum class Shape { Box, Car, Truck, Van, Tree, Sign, Shelter };
+/// box, car, truck, van, tree, sign, shelter
 const NameTable<Shape>& shape_names();
+
+/// Largest l, w, h (metres) a shape may have: a tree or sign the size of a building is a
+/// typing error. Box (walls, buildings) is bounded by the sensor range instead.
+struct ShapeLimits {
+  double l_m, w_m, h_m;
+};
+ShapeLimits shape_limits(Shape shape);
 
 struct Actor {
   std::string name;
