@@ -9,7 +9,7 @@ foreach(src ${_benches})
   if(name STREQUAL "soak_bench")
     target_link_libraries(${name} PRIVATE mot3d_pointcloud)
   endif()
-  if(name STREQUAL "detect_bench")
+  if(name MATCHES "^detect_")  # detect_bench, detect_stages_bench
     target_link_libraries(${name} PRIVATE mot3d_lidar mot3d_detect)
     target_compile_definitions(${name} PRIVATE MOT3D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endif()

@@ -24,6 +24,7 @@ DetectorConfig detector_preset_16_32() {
   c.classify.car.full_score_points = 50;
   c.classify.pedestrian.full_score_points = 12;
   c.classify.cyclist.full_score_points = 15;
+  c.classify.fov_top_deg = 15.0;  // VLP-16/32 (HDL-32: +10.7; the crop's max_z_m bounds it anyway)
   return c;
 }
 
@@ -61,6 +62,10 @@ void validate(const DetectorConfig& c) {
   need(c.cluster.merge_gap_m >= 0 && c.cluster.merge_gap_m <= 1, "cluster.merge_gap_m", "cluster.merge_gap_m must be in [0, 1] m");
   need(c.cluster.merge_min_extent_m >= 0 && c.cluster.merge_min_extent_m <= 100, "cluster.merge_min_extent_m",
        "cluster.merge_min_extent_m must be in [0, 100] m");
+  need(c.cluster.fragment_gap_m >= 0 && c.cluster.fragment_gap_m <= 2, "cluster.fragment_gap_m",
+       "cluster.fragment_gap_m must be in [0, 2] m");
+  need(c.cluster.fragment_radial_deg >= 0 && c.cluster.fragment_radial_deg <= 90, "cluster.fragment_radial_deg",
+       "cluster.fragment_radial_deg must be in [0, 90] degrees");
   need(c.cluster.threads >= 0 && c.cluster.threads <= 256, "cluster.threads", "cluster.threads must be in [0, 256]");
   const std::pair<const char*, const ClassShape*> shapes[] = {
       {"Car", &c.classify.car}, {"Pedestrian", &c.classify.pedestrian}, {"Cyclist", &c.classify.cyclist}};
@@ -74,6 +79,10 @@ void validate(const DetectorConfig& c) {
     need(s->full_score_points > 0, k + "full_score_points", "classify: full_score_points must be > 0");
   }
   need(c.classify.min_score > 0 && c.classify.min_score <= 1, "classify.min_score", "classify.min_score must be in (0, 1]");
+  need(c.classify.top_cut_margin_m >= 0 && c.classify.top_cut_margin_m <= 1, "classify.top_cut_margin_m",
+       "classify.top_cut_margin_m must be in [0, 1] m");
+  need(c.classify.fov_top_deg > -30 && c.classify.fov_top_deg < 60, "classify.fov_top_deg",
+       "classify.fov_top_deg must be in (-30, 60) degrees");
 }
 
 void validate(const OdometryConfig& c) {

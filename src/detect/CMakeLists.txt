@@ -4,7 +4,7 @@ find_package(MPI COMPONENTS C QUIET)
 find_package(PCL 1.10 REQUIRED COMPONENTS common kdtree search filters sample_consensus segmentation registration)
 
 mot3d_add_library(detect SOURCES detector.cpp box_fit.cpp classify.cpp ground.cpp ground_ransac.cpp
-                  ground_morphological.cpp cluster.cpp odometry.cpp PUBLIC mot3d_pointcloud)
+                  ground_morphological.cpp cluster.cpp fragments.cpp odometry.cpp PUBLIC mot3d_pointcloud)
 set(_pcl_inc ${PCL_INCLUDE_DIRS})
 list(REMOVE_ITEM _pcl_inc /usr/include)  # see src/pointcloud/CMakeLists.txt
 target_include_directories(mot3d_detect PRIVATE ${_pcl_inc})

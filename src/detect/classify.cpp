@@ -41,6 +41,13 @@ void grow(Box3D& b, double& side, double target, double ax, double ay) {
 
 }  // namespace
 
+bool top_cut(double top_z_m, double top_range_m, const DetectorConfig& cfg) {
+  const double margin = cfg.classify.top_cut_margin_m;
+  if (margin <= 0) return false;
+  const double ceiling = std::min(cfg.crop.max_z_m, top_range_m * std::tan(cfg.classify.fov_top_deg * kPi / 180));
+  return top_z_m >= ceiling - margin;
+}
+
 bool surely_unknown(double extent_x_m, double extent_y_m, double height_m, const ClassifyConfig& cfg) {
   const double min_length = std::max(extent_x_m, extent_y_m) / std::sqrt(2.0) - 1e-6;  // slack: float rounding
   if (min_length > cfg.max_footprint_m) return true;
@@ -78,11 +85,18 @@ Detection classify_cluster(const ClusterBox& seen, const ClassifyConfig& cfg) {
   // Complete the footprint with the class prior.
   Box3D& b = d.box;
   const ClassShape& c = *pick->shape;
-  if (pick->cat == Category::Car && b.l < c.prior_lwh_m[1] + 0.5 && b.w < 1.0) {
-    // A car seen from the front or back: the visible long side is its width.
-    std::swap(b.l, b.w);
-    b.yaw = wrap_angle(b.yaw + kPi / 2);
-    if (b.yaw > kPi / 2) b.yaw -= kPi;
+  if (pick->cat == Category::Car && b.l < c.prior_lwh_m[1] + 0.5) {
+    // Both seen sides fit the car's width: which one is its length cannot be told from the
+    // sizes. Without the rule, a flat face (under 1 m deep) is a front or back; with it, the
+    // length runs along the side nearer the line of sight (cars ahead, behind, oncoming).
+    const double along = std::abs(std::cos(b.yaw) * b.x + std::sin(b.yaw) * b.y);   // |l axis . sight|
+    const double across = std::abs(-std::sin(b.yaw) * b.x + std::cos(b.yaw) * b.y);  // |w axis . sight|
+    const bool swap = cfg.car_length_along_sight ? across > along : b.w < 1.0;
+    if (swap) {
+      std::swap(b.l, b.w);
+      b.yaw = wrap_angle(b.yaw + kPi / 2);
+      if (b.yaw > kPi / 2) b.yaw -= kPi;
+    }
   }
   const double ax = std::cos(b.yaw), ay = std::sin(b.yaw);
   grow(b, b.l, c.prior_lwh_m[0], ax, ay);

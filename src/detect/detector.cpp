@@ -22,48 +22,64 @@ pointcloud::PointCloud preprocess(const pointcloud::PointCloud& cloud, const Det
   return pointcloud::voxel_downsample(pointcloud::crop(cloud, box), static_cast<float>(cfg.voxel_leaf_m));
 }
 
-std::vector<Detection> detect(const pointcloud::PointCloud& cloud, const DetectorConfig& cfg, DetectTimings* timings) {
-  DetectTimings t;
+DetectStages detect_stages(const pointcloud::PointCloud& cloud, const DetectorConfig& cfg) {
+  DetectStages st;
+  DetectTimings& t = st.timings;
   t.input_points = cloud.size();
   auto t0 = std::chrono::steady_clock::now();
-  const pointcloud::PointCloud kept = preprocess(cloud, cfg);
+  st.kept = preprocess(cloud, cfg);
+  const pointcloud::PointCloud& kept = st.kept;
   t.preprocess_ms = ms_since(t0);
   t.kept_points = kept.size();
 
   t0 = std::chrono::steady_clock::now();
-  const std::vector<std::uint8_t> ground = classify_ground(kept, cfg.ground);
-  pointcloud::PointCloud obstacles;
+  st.ground = classify_ground(kept, cfg.ground);
+  pointcloud::PointCloud& obstacles = st.obstacles;
   obstacles.reserve(kept.size());
   for (std::size_t i = 0; i < kept.size(); ++i)
-    if (!ground[i]) obstacles.push_back(kept.x[i], kept.y[i], kept.z[i], kept.intensity[i]);
+    if (!st.ground[i]) obstacles.push_back(kept.x[i], kept.y[i], kept.z[i], kept.intensity[i]);
   t.ground_ms = ms_since(t0);
   t.obstacle_points = obstacles.size();
 
   t0 = std::chrono::steady_clock::now();
-  const auto clusters = cluster_points(obstacles, cfg.cluster);
+  st.clusters = cluster_points(obstacles, cfg.cluster);
+  merge_fragments(obstacles, st.clusters, cfg);
   t.cluster_ms = ms_since(t0);
-  t.clusters = clusters.size();
+  t.clusters = st.clusters.size();
 
   t0 = std::chrono::steady_clock::now();
-  std::vector<Detection> out;
-  for (const auto& c : clusters) {
+  st.per_cluster.resize(st.clusters.size());
+  for (std::size_t k = 0; k < st.clusters.size(); ++k) {
+    const auto& c = st.clusters[k];
     // Walls, hedges and building fronts, most of a street's points: no box fit needed.
     float x0 = obstacles.x[static_cast<std::size_t>(c[0])], x1 = x0, y0 = obstacles.y[static_cast<std::size_t>(c[0])];
     float y1 = y0, z0 = obstacles.z[static_cast<std::size_t>(c[0])], z1 = z0;
+    std::size_t top = static_cast<std::size_t>(c[0]);
     for (int i : c) {
       const auto u = static_cast<std::size_t>(i);
       x0 = std::min(x0, obstacles.x[u]), x1 = std::max(x1, obstacles.x[u]);
       y0 = std::min(y0, obstacles.y[u]), y1 = std::max(y1, obstacles.y[u]);
-      z0 = std::min(z0, obstacles.z[u]), z1 = std::max(z1, obstacles.z[u]);
+      z0 = std::min(z0, obstacles.z[u]);
+      if (obstacles.z[u] > z1) z1 = obstacles.z[u], top = u;
     }
     const double height = static_cast<double>(z1) - (static_cast<double>(z0) - cfg.ground.distance_threshold_m);  // as fit_box
     if (surely_unknown(x1 - x0, y1 - y0, height, cfg.classify)) continue;
-    const Detection d = classify_cluster(fit_box(obstacles, c, cfg.ground.distance_threshold_m), cfg.classify);
-    if (d.category != Category::Unknown) out.push_back(d);
+    if (top_cut(z1, std::hypot(obstacles.x[top], obstacles.y[top]), cfg)) continue;
+    st.per_cluster[k] = classify_cluster(fit_box(obstacles, c, cfg.ground.distance_threshold_m), cfg.classify);
   }
-  std::stable_sort(out.begin(), out.end(), [](const Detection& a, const Detection& b) { return a.score > b.score; });
   t.boxes_ms = ms_since(t0);
-  if (timings) *timings = t;
+  return st;
+}
+
+std::vector<Detection> detect(const pointcloud::PointCloud& cloud, const DetectorConfig& cfg, DetectTimings* timings) {
+  DetectStages st = detect_stages(cloud, cfg);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<Detection> out;
+  for (Detection& d : st.per_cluster)
+    if (d.category != Category::Unknown) out.push_back(std::move(d));
+  std::stable_sort(out.begin(), out.end(), [](const Detection& a, const Detection& b) { return a.score > b.score; });
+  st.timings.boxes_ms += ms_since(t0);
+  if (timings) *timings = st.timings;
   return out;
 }
 

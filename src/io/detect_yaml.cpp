@@ -110,12 +110,17 @@ void apply_detector(const Fields& F, const YAML::Node& root, detect::DetectorCon
                                   {"max_points", F.integer(c.max_points)},
                                   {"merge_gap_m", F.num(c.merge_gap_m)},
                                   {"merge_min_extent_m", F.num(c.merge_min_extent_m)},
+                                  {"fragment_gap_m", F.num(c.fragment_gap_m)},
+                                  {"fragment_radial_deg", F.num(c.fragment_radial_deg)},
                                   {"threads", F.integer(c.threads)}});
         }},
        {"classify", [&](const YAML::Node& n, const std::string&) {
           r.section(n, "detector.classify",
               {{"min_score", F.num(k.min_score)},
                {"max_footprint_m", F.num(k.max_footprint_m)},
+               {"top_cut_margin_m", F.num(k.top_cut_margin_m)},
+               {"fov_top_deg", F.num(k.fov_top_deg)},
+               {"car_length_along_sight", F.flag(k.car_length_along_sight)},
                {"Car", [&](const YAML::Node& v, const std::string&) { apply_class(F, v, k.car, "detector.classify.Car"); }},
                {"Pedestrian", [&](const YAML::Node& v, const std::string&) { apply_class(F, v, k.pedestrian, "detector.classify.Pedestrian"); }},
                {"Cyclist", [&](const YAML::Node& v, const std::string&) { apply_class(F, v, k.cyclist, "detector.classify.Cyclist"); }}});

@@ -120,9 +120,10 @@ SimFrame Simulator::frame(int index, bool with_points) const {
     f.objects.push_back(t);
     cast.push_back(cast_object(t.box, a.shape, a.reflectivity));
   }
-  for (const auto& o : S.statics)
-    cast.push_back(cast_object(to_sensor(o.pose, o.base_z + 0.5 * o.h, o.l, o.w, o.h), o.shape,
-                               o.reflectivity));
+  for (const auto& o : S.statics) {
+    f.statics.push_back(to_sensor(o.pose, o.base_z + 0.5 * o.h, o.l, o.w, o.h));
+    cast.push_back(cast_object(f.statics.back(), o.shape, o.reflectivity));
+  }
 
   Rng scan_rng(derive_seed(seed_, static_cast<std::uint64_t>(index), 1));
   f.scan = cast_scan(S.lidar, cast, scan_rng, with_points);

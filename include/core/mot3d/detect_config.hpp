@@ -55,6 +55,13 @@ struct ClusterConfig {
   /// merge_min_extent_m long in x or y (faces split by voxel quantisation); 0 turns it off
   double merge_gap_m = 0.05;
   double merge_min_extent_m = 1.2;   ///< longer than a pedestrian (classify: at most 1.1 m); cyclists side on are not
+  /// Fragments of one object (a car's roof and bonnet seen from above, whose scan lines lie
+  /// farther apart than the rule; the side of a cyclist seen edge on) merge when their
+  /// bird's-eye gap is at most this and the union still fits the Car window, provided one
+  /// of them is flat (< 0.7 m high), both are long (merge_min_extent_m) or their gap runs
+  /// along the line of sight (within fragment_radial_deg; 0: not by that). 0 turns it off.
+  double fragment_gap_m = 0.0;
+  double fragment_radial_deg = 20.0;
   int threads = 0;                   ///< conditional: workers for the neighbour searches; 0: every hardware thread
 };
 
@@ -73,6 +80,16 @@ struct ClassifyConfig {
   ClassShape cyclist{{1.2, 2.2}, {0.2, 1.0}, {1.3, 2.1}, {1.8, 0.6, 1.75}, 50};
   double min_score = 0.15;           ///< detections below are dropped
   double max_footprint_m = 8.0;      ///< longer side above this: static structure
+  /// Clusters whose highest point lies within top_cut_margin_m of the top of what the
+  /// sensor sees there (the upper beam at fov_top_deg, or the crop's max_z_m) are taller than
+  /// seen: poles, trunks, walls, trucks. They are dropped. 0 turns it off.
+  double top_cut_margin_m = 0.0;
+  /// A car whose two seen sides are both at most its prior width + 0.5 m (a rear or front
+  /// face with a bit of roof, a corner): its length is taken along the side nearer the line
+  /// of sight, as for the cars ahead, behind and oncoming that most such views are. Off: the
+  /// longer seen side is the length unless the shorter is under 1 m.
+  bool car_length_along_sight = false;
+  double fov_top_deg = 2.0;          ///< elevation of the highest beam (HDL-64: +2; HDL-32: +10.7; VLP-16/32: +15)
 };
 
 struct DetectorConfig {

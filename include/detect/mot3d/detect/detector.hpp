@@ -22,6 +22,16 @@ std::vector<std::uint8_t> classify_ground(const pointcloud::PointCloud& cloud, c
 /// Point indices of each cluster (clusters below min_points or above max_points dropped).
 std::vector<std::vector<int>> cluster_points(const pointcloud::PointCloud& cloud, const ClusterConfig& cfg);
 
+/// Merges the fragments of one object (cfg.cluster.fragment_gap_m; nothing when 0), in the
+/// order of their first cluster; each merged cluster's indices sorted.
+void merge_fragments(const pointcloud::PointCloud& cloud, std::vector<std::vector<int>>& clusters, const DetectorConfig& cfg);
+
+/// Whether a cluster's highest point (at `top_z_m`, sensor frame, horizontal range
+/// `top_range_m`) lies within cfg.classify.top_cut_margin_m of the top of what the sensor
+/// sees there: the upper beam (fov_top_deg) or the crop's max_z_m. Such a cluster is taller
+/// than seen (a pole, a trunk, a wall, a truck). False when the margin is 0.
+bool top_cut(double top_z_m, double top_range_m, const DetectorConfig& cfg);
+
 /// Oriented box of one cluster as seen: heading from an L-shape fit (the rectangle around
 /// the bird's-eye-view convex hull whose edges the points lie closest to; length along the
 /// longer side), height from the points down to `ground_margin_m` below the lowest one.
@@ -47,6 +57,19 @@ struct DetectTimings {
   double preprocess_ms = 0, ground_ms = 0, cluster_ms = 0, boxes_ms = 0;
   std::size_t input_points = 0, kept_points = 0, obstacle_points = 0, clusters = 0;
 };
+
+/// What every stage of the chain gave, for measuring the stages (eval::score_ground,
+/// eval::score_clusters): `per_cluster[k]` is the detection of `clusters[k]`, of
+/// Category::Unknown where the cluster was dropped.
+struct DetectStages {
+  pointcloud::PointCloud kept;             ///< after crop and voxel grid
+  std::vector<std::uint8_t> ground;        ///< per point of `kept`
+  pointcloud::PointCloud obstacles;        ///< the points of `kept` that are not ground
+  std::vector<std::vector<int>> clusters;  ///< indices into `obstacles`
+  std::vector<Detection> per_cluster;
+  DetectTimings timings;
+};
+DetectStages detect_stages(const pointcloud::PointCloud& cloud, const DetectorConfig& cfg);
 
 /// The whole chain; detections sorted by decreasing score. An empty or all-ground cloud
 /// gives no detection.

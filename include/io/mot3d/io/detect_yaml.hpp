@@ -11,10 +11,12 @@
 //              seed_margin_m, min_cell_points, ransac_iterations,
 //              pmf_cell_m, pmf_max_window_m, pmf_slope, pmf_initial_distance_m, pmf_max_distance_m}
 //     cluster: {method: euclidean | conditional, tolerance_m, min_tolerance_m, tolerance_per_m,
-//               max_tolerance_m, min_points, max_points, merge_gap_m, merge_min_extent_m, threads}
+//               max_tolerance_m, min_points, max_points, merge_gap_m, merge_min_extent_m,
+//               fragment_gap_m, fragment_radial_deg, threads}
 //     classify:
 //       min_score: 0.15                     # (0, 1]
 //       max_footprint_m: 8.0
+//       top_cut_margin_m, fov_top_deg       # drop clusters cut by the top of the view
 //       Car | Pedestrian | Cyclist: {length_m: [min, max], width_m: [min, max],
 //                                    height_m: [min, max], prior_lwh_m: [l, w, h], full_score_points}
 //   odometry: {method: ndt | gicp, voxel_leaf_m, min_range_m, max_range_m, ndt_resolution_m,

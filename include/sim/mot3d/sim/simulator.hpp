@@ -30,6 +30,7 @@ struct SimFrame {
   EgoPose ego;            ///< world <- sensor (z = LiDAR height)
   Scan scan;
   std::vector<ObjectTruth> objects;         ///< every actor present at this time
+  std::vector<Box3D> statics;               ///< Scenario::statics in the sensor frame (same order)
   std::vector<io::KittiObject> labels;      ///< objects in view, camera frame
   std::vector<SimDetection> detections;     ///< sensor frame, with image boxes
 };

@@ -1,0 +1,379 @@
+// The point-cloud detector measured stage by stage on the simulator scenes
+// (examples/scenarios/*.yaml): precision and recall per class, range band and occlusion
+// level (centre distance: 1.0 m Car, 0.5 m Pedestrian and Cyclist), what ground removal and
+// clustering lose, box errors and the confusion matrix with its clutter row. The scoring is
+// mot3d::eval's (eval/detection_score.hpp); this program only runs the scenes and prints.
+//
+// Usage: detect_stages_bench [--scenes a,b,...] [--frames N] [--step K] [--variants v,w,...] [--loso]
+//                            [--explain SCENE:FRAME]
+//   --frames: first N frames of each scene (default 80), every K-th (default 4).
+//   --variants: detector settings to compare (default: every one below); --loso: for each
+//   scene, the variant with the best mean F1 on the other scenes, reported on the held-out one;
+//   --explain: one frame's objects, their clusters and what those became (first variant).
+#include "mot3d/detect/detector.hpp"
+#include "mot3d/eval/detection_score.hpp"
+#include "mot3d/sim/scenario_yaml.hpp"
+#include "mot3d/sim/simulator.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace mot3d;
+
+struct Variant {
+  std::string name;
+  std::function<void(detect::DetectorConfig&)> apply;
+};
+
+// The settings compared. "before" is the hdl64 preset as it was; each later one adds one
+// change so that the benchmark shows what each gives.
+const std::vector<Variant>& all_variants() {
+  static const std::vector<Variant> v = {
+      {"before", [](detect::DetectorConfig&) {}},
+      {"fragments", [](detect::DetectorConfig& c) { c.cluster.fragment_gap_m = 0.5; }},
+      {"fragments_no_radial", [](detect::DetectorConfig& c) {
+         c.cluster.fragment_gap_m = 0.5;
+         c.cluster.fragment_radial_deg = 0;
+       }},
+      {"top_cut_3cm", [](detect::DetectorConfig& c) { c.classify.top_cut_margin_m = 0.03; }},
+      {"top_cut_6cm", [](detect::DetectorConfig& c) { c.classify.top_cut_margin_m = 0.06; }},
+      {"fragments_no_radial+top_cut_3cm", [](detect::DetectorConfig& c) {
+         c.cluster.fragment_gap_m = 0.5;
+         c.cluster.fragment_radial_deg = 0;
+         c.classify.top_cut_margin_m = 0.03;
+       }},
+      {"fragments+top_cut_3cm", [](detect::DetectorConfig& c) {
+         c.cluster.fragment_gap_m = 0.5;
+         c.classify.top_cut_margin_m = 0.03;
+       }},
+      {"fragments+top_cut_3cm+sight", [](detect::DetectorConfig& c) {
+         c.cluster.fragment_gap_m = 0.5;
+         c.classify.top_cut_margin_m = 0.03;
+         c.classify.car_length_along_sight = true;
+       }},
+      {"fragments_no_radial+top_cut_3cm+sight", [](detect::DetectorConfig& c) {
+         c.cluster.fragment_gap_m = 0.5;
+         c.cluster.fragment_radial_deg = 0;
+         c.classify.top_cut_margin_m = 0.03;
+         c.classify.car_length_along_sight = true;
+       }},
+  };
+  return v;
+}
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  for (std::string item; std::getline(ss, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+pointcloud::PointCloud to_cloud(const sim::Scan& scan) {
+  pointcloud::PointCloud c;
+  c.reserve(scan.points.size() / 4);
+  for (std::size_t i = 0; i + 3 < scan.points.size(); i += 4)
+    c.push_back(scan.points[i], scan.points[i + 1], scan.points[i + 2], scan.points[i + 3]);
+  return c;
+}
+
+// Truth of one frame: the actors (trucks as clutter), then the static objects (clutter).
+std::vector<eval::DetTruth> truth_of(const sim::Scenario& s, const sim::SimFrame& f) {
+  std::vector<eval::DetTruth> t;
+  for (const auto& o : f.objects) {
+    eval::DetTruth d;
+    d.box = o.box;
+    d.category = sim::detected_category(s.actors[static_cast<std::size_t>(o.actor)].type).value_or(Category::Unknown);
+    d.occlusion = sim::occlusion_level(o.first_hits, o.potential_hits);
+    t.push_back(d);
+  }
+  for (const Box3D& b : f.statics) t.push_back({b, Category::Unknown, 0});
+  return t;
+}
+
+struct Result {
+  eval::DetectionScore headline;  // occlusion <= 1
+  eval::DetectionScore all;       // occlusion <= 2
+  eval::GroundScore ground;
+  eval::ClusterScore clusters;
+  std::vector<double> ms;
+};
+
+eval::DetScoreConfig score_config(int max_occlusion) {
+  eval::DetScoreConfig c;
+  c.max_occlusion = max_occlusion;
+  return c;
+}
+
+Result empty_result() { return {eval::empty_score(score_config(1)), eval::empty_score(score_config(2)), {}, {}, {}}; }
+
+void add(Result& a, const Result& b) {
+  a.headline += b.headline;
+  a.all += b.all;
+  a.ground += b.ground;
+  a.clusters += b.clusters;
+  a.ms.insert(a.ms.end(), b.ms.begin(), b.ms.end());
+}
+
+const char* kClass[] = {"Car", "Pedestrian", "Cyclist"};
+const std::vector<double> kEdges = {0, 20, 40, 60};
+
+double f1(const eval::PrCounts& c) {
+  const double p = c.precision(), r = c.recall();
+  return p + r > 0 ? 2 * p * r / (p + r) : 0;
+}
+
+// Mean F1 over the classes that have objects, within 40 m and occlusion <= 1.
+double objective(const Result& r) {
+  double sum = 0;
+  int n = 0;
+  for (int k = 0; k < kNumCategories; ++k) {
+    const auto c = r.headline.total(static_cast<Category>(k), kEdges, 40);
+    if (c.tp + c.fn == 0) continue;
+    sum += f1(c), ++n;
+  }
+  return n ? sum / n : 0;
+}
+
+std::string rp(const eval::PrCounts& c) {
+  char b[64];
+  if (c.tp + c.fn == 0 && c.fp == 0) return "–";
+  if (c.tp + c.fn == 0) std::snprintf(b, sizeof b, "– / 0 (%ld FP)", c.fp);
+  else std::snprintf(b, sizeof b, "%.2f / %.2f", c.recall(), c.precision());
+  return b;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+void print_headline_row(const std::string& label, const Result& r) {
+  std::printf("| %s", label.c_str());
+  for (int k = 0; k < kNumCategories; ++k) std::printf(" | %s", rp(r.headline.total(static_cast<Category>(k), kEdges, 40)).c_str());
+  std::printf(" | %.3f | %.1f |\n", objective(r), median(r.ms));
+}
+
+void print_details(const std::string& variant, const Result& r) {
+  std::printf("\n#### `%s`, every scene pooled\n\nRecall / precision per range band (occlusion <= 2):\n\n", variant.c_str());
+  std::printf("| class | 0–20 m | 20–40 m | 40–60 m |\n|---|---|---|---|\n");
+  for (int k = 0; k < kNumCategories; ++k) {
+    std::printf("| %s", kClass[k]);
+    for (const auto& b : r.all.by_range[static_cast<std::size_t>(k)]) std::printf(" | %s", rp(b).c_str());
+    std::printf(" |\n");
+  }
+  std::printf("\nRecall per occlusion level (within 60 m):\n\n| class | 0 | 1 | 2 |\n|---|---|---|---|\n");
+  for (int k = 0; k < kNumCategories; ++k) {
+    std::printf("| %s", kClass[k]);
+    for (const auto& b : r.all.by_occlusion[static_cast<std::size_t>(k)])
+      std::printf(b.tp + b.fn ? " | %.2f (%ld)" : " | –", b.recall(), b.tp + b.fn);
+    std::printf(" |\n");
+  }
+  const auto& g = r.ground;
+  const auto& c = r.clusters;
+  auto pct = [](long a, long b) { return b ? 100.0 * static_cast<double>(a) / static_cast<double>(b) : 0.0; };
+  std::printf("\nStages: ground removal keeps %.1f %% of the object points and leaves %.2f %% of the ground points; "
+              "of %ld objects (occlusion <= 2, within 60 m, >= 5 points left), clustering splits %.1f %%, merges %.1f %% "
+              "and leaves %.1f %% unclustered.\n",
+              pct(g.object_points_kept, g.object_points), pct(g.ground_points_left, g.ground_points), c.objects,
+              pct(c.split, c.objects), pct(c.merged, c.objects), pct(c.unclustered, c.objects));
+  std::printf("\nBox errors of the matched detections (mean):\n\n| class | matched | centre m | length m | width m | height m | heading deg |\n|---|---:|---:|---:|---:|---:|---:|\n");
+  for (int k = 0; k < kNumCategories; ++k) {
+    const auto& e = r.all.box[static_cast<std::size_t>(k)];
+    const double n = std::max<double>(1, static_cast<double>(e.count));
+    std::printf("| %s | %ld | %.2f | %.2f | %.2f | %.2f | %.1f |\n", kClass[k], e.count, e.centre_m / n, e.length_m / n,
+                e.width_m / n, e.height_m / n, e.heading_rad / n * 180 / 3.14159265358979323846);
+  }
+  std::printf("\nConfusion (rows: truth; detections on clutter and on nothing; columns: detected class, missed):\n\n"
+              "| truth | Car | Pedestrian | Cyclist | missed |\n|---|---:|---:|---:|---:|\n");
+  const char* rows[] = {"Car", "Pedestrian", "Cyclist", "clutter", "nothing"};
+  for (int row = 0; row < eval::kConfusionRows; ++row) {
+    std::printf("| %s", rows[row]);
+    for (int col = 0; col < eval::kConfusionCols; ++col) {
+      if (row >= kNumCategories && col == eval::kConfusionMissed) std::printf(" | –");
+      else std::printf(" | %ld", r.all.confusion[static_cast<std::size_t>(row)][static_cast<std::size_t>(col)]);
+    }
+    std::printf(" |\n");
+  }
+}
+
+// One frame in detail: for each counted object, its points, the clusters they fall in and
+// what the largest one became; then the detections on clutter or on nothing.
+void explain(const sim::Scenario& s, const sim::SimFrame& fr, const detect::DetectorConfig& cfg) {
+  const auto truth = truth_of(s, fr);
+  const detect::DetectStages st = detect::detect_stages(to_cloud(fr.scan), cfg);
+  const auto labels = eval::label_points(st.kept.x, st.kept.y, st.kept.z, truth, -s.lidar.height);
+  std::vector<int> ol;
+  for (std::size_t p = 0; p < labels.size(); ++p)
+    if (!st.ground[p]) ol.push_back(labels[p]);
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    const auto& t = truth[i];
+    const double r = std::hypot(t.box.x, t.box.y);
+    if (t.category == Category::Unknown || r > 40) continue;
+    long total = 0;
+    for (int l : ol) total += l == static_cast<int>(i);
+    std::printf("%-10s %-22s r %5.1f occ %d  at (%6.2f, %6.2f) %4.2fx%4.2fx%4.2f yaw %5.1f  points %ld:", kClass[static_cast<int>(t.category)],
+                i < fr.objects.size() ? s.actors[static_cast<std::size_t>(fr.objects[i].actor)].name.c_str() : "", r, t.occlusion,
+                t.box.x, t.box.y, t.box.l, t.box.w, t.box.h, t.box.yaw * 57.3, total);
+    for (std::size_t k = 0; k < st.clusters.size(); ++k) {
+      long n = 0;
+      for (int p : st.clusters[k]) n += ol[static_cast<std::size_t>(p)] == static_cast<int>(i);
+      if (n == 0) continue;
+      const auto& d = st.per_cluster[k];
+      std::printf("  [c%zu %ld/%zu -> %s (%.2f, %.2f) %.2fx%.2fx%.2f s %.2f]", k, n, st.clusters[k].size(),
+                  d.category == Category::Unknown ? "-" : kClass[static_cast<int>(d.category)], d.box.x, d.box.y, d.box.l,
+                  d.box.w, d.box.h, d.score);
+    }
+    std::printf("\n");
+  }
+  // Detections on clutter, with the clutter's name.
+  for (std::size_t k = 0; k < st.per_cluster.size(); ++k) {
+    const auto& d = st.per_cluster[k];
+    if (d.category == Category::Unknown) continue;
+    std::map<int, long> on;
+    for (int p : st.clusters[k]) on[ol[static_cast<std::size_t>(p)]] += 1;
+    const auto top = std::max_element(on.begin(), on.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+    const int l = top->first;
+    if (l >= 0 && truth[static_cast<std::size_t>(l)].category != Category::Unknown) continue;
+    const std::string name = l < 0 ? (l == eval::kGroundPoint ? "ground" : "nothing")
+                             : static_cast<std::size_t>(l) < fr.objects.size()
+                                 ? s.actors[static_cast<std::size_t>(fr.objects[static_cast<std::size_t>(l)].actor)].name
+                                 : s.statics[static_cast<std::size_t>(l) - fr.objects.size()].name;
+    std::printf("FP %-10s on %-20s (%.2f, %.2f) %.2fx%.2fx%.2f s %.2f, %zu points\n", kClass[static_cast<int>(d.category)],
+                name.c_str(), d.box.x, d.box.y, d.box.l, d.box.w, d.box.h, d.score, st.clusters[k].size());
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> scenes, variants;
+  int frames = 80, step = 4;
+  bool loso = false;
+  std::string explain_at;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "detect_stages_bench: %s needs a value\n", a.c_str());
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--scenes") scenes = split(next());
+    else if (a == "--variants") variants = split(next());
+    else if (a == "--frames") frames = std::stoi(next());
+    else if (a == "--step") step = std::max(1, std::stoi(next()));
+    else if (a == "--loso") loso = true;
+    else if (a == "--explain") explain_at = next();
+    else {
+      std::fprintf(stderr, "usage: detect_stages_bench [--scenes a,b] [--frames N] [--step K] [--variants v,w] [--loso]\n");
+      return 2;
+    }
+  }
+  const std::string dir = std::string(MOT3D_SOURCE_DIR) + "/examples/scenarios/";
+  if (scenes.empty()) {
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+      if (e.path().extension() == ".yaml") scenes.push_back(e.path().stem().string());
+    std::sort(scenes.begin(), scenes.end());
+  }
+  std::vector<Variant> chosen;
+  for (const auto& v : all_variants())
+    if (variants.empty() || std::find(variants.begin(), variants.end(), v.name) != variants.end()) chosen.push_back(v);
+  if (chosen.empty()) {
+    std::fprintf(stderr, "detect_stages_bench: no such variant\n");
+    return 2;
+  }
+  std::vector<detect::DetectorConfig> configs;
+  for (const auto& v : chosen) {
+    configs.push_back(detect::detector_preset_64());
+    v.apply(configs.back());
+  }
+
+  if (!explain_at.empty()) {  // SCENE:FRAME, with the first variant
+    const auto colon = explain_at.rfind(':');
+    const sim::Scenario s = sim::load_scenario(dir + explain_at.substr(0, colon) + ".yaml");
+    explain(s, sim::Simulator(s, s.seed).frame(std::stoi(explain_at.substr(colon + 1)), true), configs.front());
+    return 0;
+  }
+
+  // results[scene][variant]
+  std::vector<std::vector<Result>> results(scenes.size(), std::vector<Result>(chosen.size(), empty_result()));
+  for (std::size_t si = 0; si < scenes.size(); ++si) {
+    const sim::Scenario s = sim::load_scenario(dir + scenes[si] + ".yaml");
+    const sim::Simulator simulator(s, s.seed);
+    const int n = std::min(frames, simulator.num_frames());
+    for (int f = 0; f < n; f += step) {
+      const sim::SimFrame fr = simulator.frame(f, true);
+      const pointcloud::PointCloud cloud = to_cloud(fr.scan);
+      const auto truth = truth_of(s, fr);
+      for (std::size_t vi = 0; vi < chosen.size(); ++vi) {
+        Result& r = results[si][vi];
+        const auto t0 = std::chrono::steady_clock::now();
+        detect::DetectStages st = detect::detect_stages(cloud, configs[vi]);
+        r.ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        std::vector<Detection> dets;
+        for (const auto& d : st.per_cluster)
+          if (d.category != Category::Unknown) dets.push_back(d);
+        eval::score_frame(truth, dets, score_config(1), r.headline);
+        eval::score_frame(truth, dets, score_config(2), r.all);
+        const auto labels = eval::label_points(st.kept.x, st.kept.y, st.kept.z, truth, -s.lidar.height);
+        r.ground += eval::score_ground(labels, st.ground);
+        std::vector<int> obstacle_labels;
+        for (std::size_t p = 0; p < labels.size(); ++p)
+          if (!st.ground[p]) obstacle_labels.push_back(labels[p]);
+        r.clusters += eval::score_clusters(obstacle_labels, st.clusters, truth, score_config(2));
+      }
+    }
+  }
+
+  std::printf("Recall / precision within 40 m, occlusion <= 1 (frames 0..%d, every %d-th), mean F1 of the classes "
+              "present, median detection ms per frame:\n\n| scene | variant | Car | Pedestrian | Cyclist | mean F1 | ms |\n"
+              "|---|---|---|---|---|---:|---:|\n", frames - 1, step);
+  for (std::size_t si = 0; si < scenes.size(); ++si)
+    for (std::size_t vi = 0; vi < chosen.size(); ++vi) print_headline_row(scenes[si] + " | " + chosen[vi].name, results[si][vi]);
+  for (std::size_t vi = 0; vi < chosen.size(); ++vi) {
+    Result pooled = empty_result();
+    for (std::size_t si = 0; si < scenes.size(); ++si) add(pooled, results[si][vi]);
+    print_headline_row("all | " + chosen[vi].name, pooled);
+  }
+
+  if (loso) {
+    std::printf("\nLeave one scene out: the variant with the best mean F1 on the other scenes, on the held-out scene:\n\n"
+                "| held-out scene | chosen | Car | Pedestrian | Cyclist | mean F1 | ms |\n|---|---|---|---|---|---:|---:|\n");
+    Result held = empty_result();
+    for (std::size_t si = 0; si < scenes.size(); ++si) {
+      std::size_t best = 0;
+      double best_f = -1;
+      for (std::size_t vi = 0; vi < chosen.size(); ++vi) {
+        Result train = empty_result();
+        for (std::size_t sj = 0; sj < scenes.size(); ++sj)
+          if (sj != si) add(train, results[sj][vi]);
+        const double f = objective(train);
+        if (f > best_f + 1e-12) best_f = f, best = vi;
+      }
+      print_headline_row(scenes[si] + " | " + chosen[best].name, results[si][best]);
+      add(held, results[si][best]);
+    }
+    print_headline_row("all held out | –", held);
+  }
+
+  for (std::size_t vi = 0; vi < chosen.size(); ++vi) {
+    Result pooled = empty_result();
+    for (std::size_t si = 0; si < scenes.size(); ++si) add(pooled, results[si][vi]);
+    print_details(chosen[vi].name, pooled);
+  }
+  return 0;
+}

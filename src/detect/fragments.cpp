@@ -1,0 +1,124 @@
+// Merging the fragments of one object that the neighbour rule leaves apart. Scan lines on a
+// car's roof and bonnet, seen from above, lie r^2 * beam step / height apart (0.3 m at 6 m
+// for an HDL-64), far beyond a neighbour distance that must keep two people 0.3 m apart; the
+// side of a cyclist seen edge on breaks into slivers along the line of sight. Such pieces are
+// merged when the union still fits a car and they are flat, long, or lined up along the ray.
+#include "mot3d/detect/detector.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace mot3d::detect {
+
+namespace {
+
+struct Extent {
+  float x0, x1, y0, y1, z0, z1;
+  void add(const Extent& o) {
+    x0 = std::min(x0, o.x0), x1 = std::max(x1, o.x1), y0 = std::min(y0, o.y0), y1 = std::max(y1, o.y1);
+    z0 = std::min(z0, o.z0), z1 = std::max(z1, o.z1);
+  }
+  double long_side() const { return std::max(x1 - x0, y1 - y0); }
+  double diagonal() const { return std::hypot(x1 - x0, y1 - y0); }
+  double height() const { return z1 - z0; }
+};
+
+Extent extent_of(const pointcloud::PointCloud& c, const std::vector<int>& idx) {
+  const auto f = static_cast<std::size_t>(idx.front());
+  Extent e{c.x[f], c.x[f], c.y[f], c.y[f], c.z[f], c.z[f]};
+  for (int i : idx) {
+    const auto u = static_cast<std::size_t>(i);
+    e.add({c.x[u], c.x[u], c.y[u], c.y[u], c.z[u], c.z[u]});
+  }
+  return e;
+}
+
+int root(std::vector<int>& parent, int i) {
+  while (parent[static_cast<std::size_t>(i)] != i) i = parent[static_cast<std::size_t>(i)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(i)])];
+  return i;
+}
+
+}  // namespace
+
+void merge_fragments(const pointcloud::PointCloud& cloud, std::vector<std::vector<int>>& clusters, const DetectorConfig& cfg) {
+  const double gap = cfg.cluster.fragment_gap_m;
+  if (gap <= 0 || clusters.size() < 2) return;
+  const ClassShape& car = cfg.classify.car;
+  const double max_diag = std::hypot(car.length_m[1], car.width_m[1]);
+  const double max_height = car.height_m[1] + cfg.ground.distance_threshold_m;
+  constexpr std::size_t kMaxPoints = 3000;  // larger clusters are no fragment (and the pair search is quadratic)
+  std::vector<Extent> ext;
+  std::vector<bool> candidate(clusters.size());
+  for (std::size_t k = 0; k < clusters.size(); ++k) {
+    ext.push_back(extent_of(cloud, clusters[k]));
+    candidate[k] = clusters[k].size() <= kMaxPoints && ext[k].diagonal() <= max_diag && ext[k].height() <= max_height;
+  }
+  struct Pair {
+    double d;
+    int a, b;
+    bool radial;
+  };
+  std::vector<Pair> pairs;
+  for (std::size_t a = 0; a < clusters.size(); ++a) {
+    if (!candidate[a]) continue;
+    for (std::size_t b = a + 1; b < clusters.size(); ++b) {
+      if (!candidate[b]) continue;
+      const Extent &A = ext[a], &B = ext[b];
+      const double gx = std::max({0.0f, A.x0 - B.x1, B.x0 - A.x1}), gy = std::max({0.0f, A.y0 - B.y1, B.y0 - A.y1});
+      if (std::hypot(gx, gy) > gap) continue;
+      Extent u = A;
+      u.add(B);
+      if (u.diagonal() > max_diag || u.height() > max_height) continue;
+      // Closest pair of points on the ground plane.
+      double best = gap * gap + 1e-9;
+      std::size_t pa = 0, pb = 0;
+      for (int i : clusters[a])
+        for (int j : clusters[b]) {
+          const auto ui = static_cast<std::size_t>(i), uj = static_cast<std::size_t>(j);
+          const double dx = cloud.x[ui] - cloud.x[uj], dy = cloud.y[ui] - cloud.y[uj], d2 = dx * dx + dy * dy;
+          if (d2 < best) best = d2, pa = ui, pb = uj;
+        }
+      if (best > gap * gap) continue;
+      const double dx = cloud.x[pb] - cloud.x[pa], dy = cloud.y[pb] - cloud.y[pa];
+      const double rx = 0.5 * (cloud.x[pa] + cloud.x[pb]), ry = 0.5 * (cloud.y[pa] + cloud.y[pb]);
+      const double norm = std::hypot(dx, dy) * std::hypot(rx, ry);
+      const double max_angle = cfg.cluster.fragment_radial_deg * 3.14159265358979323846 / 180;
+      const bool radial = max_angle > 0 && norm > 0 && std::abs(dx * rx + dy * ry) / norm >= std::cos(max_angle);
+      pairs.push_back({std::sqrt(best), static_cast<int>(a), static_cast<int>(b), radial});
+    }
+  }
+  if (pairs.empty()) return;
+  std::sort(pairs.begin(), pairs.end(), [](const Pair& p, const Pair& q) {
+    return p.d != q.d ? p.d < q.d : p.a != q.a ? p.a < q.a : p.b < q.b;
+  });
+  std::vector<int> parent(clusters.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  std::vector<Extent> group = ext;
+  for (const Pair& p : pairs) {
+    const int ra = root(parent, p.a), rb = root(parent, p.b);
+    if (ra == rb) continue;
+    const Extent &A = group[static_cast<std::size_t>(ra)], &B = group[static_cast<std::size_t>(rb)];
+    const bool flat = A.height() < 0.7 || B.height() < 0.7;
+    const bool both_long = A.long_side() >= cfg.cluster.merge_min_extent_m && B.long_side() >= cfg.cluster.merge_min_extent_m;
+    if (!flat && !both_long && !p.radial) continue;
+    Extent u = A;
+    u.add(B);
+    if (u.diagonal() > max_diag || u.height() > max_height) continue;
+    const int lo = std::min(ra, rb), hi = std::max(ra, rb);
+    parent[static_cast<std::size_t>(hi)] = lo;
+    group[static_cast<std::size_t>(lo)] = u;
+  }
+  std::vector<std::vector<int>> merged;
+  std::vector<int> slot(clusters.size(), -1);
+  for (std::size_t k = 0; k < clusters.size(); ++k) {
+    const auto r = static_cast<std::size_t>(root(parent, static_cast<int>(k)));
+    if (slot[r] < 0) slot[r] = static_cast<int>(merged.size()), merged.emplace_back();
+    auto& m = merged[static_cast<std::size_t>(slot[r])];
+    m.insert(m.end(), clusters[k].begin(), clusters[k].end());
+  }
+  for (auto& m : merged) std::sort(m.begin(), m.end());
+  clusters = std::move(merged);
+}
+
+}  // namespace mot3d::detect

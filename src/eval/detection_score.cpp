@@ -1,0 +1,255 @@
+#include "mot3d/eval/detection_score.hpp"
+
+#include "mot3d/angles.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+namespace mot3d::eval {
+
+namespace {
+
+// Band of a horizontal range, or -1 beyond the last edge (or before the first).
+int band_of(double range_m, const std::vector<double>& edges) {
+  for (std::size_t k = 0; k + 1 < edges.size(); ++k)
+    if (range_m >= edges[k] && range_m < edges[k + 1]) return static_cast<int>(k);
+  return -1;
+}
+
+double ground_distance(const Box3D& a, const Box3D& b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+// Whether (x, y) lies within `margin` of the footprint of `b`.
+bool near_footprint(const Box3D& b, double x, double y, double margin) {
+  const double c = std::cos(b.yaw), s = std::sin(b.yaw), dx = x - b.x, dy = y - b.y;
+  const double u = c * dx + s * dy, v = -s * dx + c * dy;
+  return std::abs(u) <= 0.5 * b.l + margin && std::abs(v) <= 0.5 * b.w + margin;
+}
+
+std::size_t idx(Category c) { return static_cast<std::size_t>(c); }
+
+}  // namespace
+
+BoxErrorSums& BoxErrorSums::operator+=(const BoxErrorSums& o) {
+  count += o.count, centre_m += o.centre_m, length_m += o.length_m, width_m += o.width_m, height_m += o.height_m;
+  heading_rad += o.heading_rad;
+  return *this;
+}
+
+GroundScore& GroundScore::operator+=(const GroundScore& o) {
+  object_points += o.object_points, object_points_kept += o.object_points_kept;
+  ground_points += o.ground_points, ground_points_left += o.ground_points_left;
+  return *this;
+}
+
+ClusterScore& ClusterScore::operator+=(const ClusterScore& o) {
+  objects += o.objects, unclustered += o.unclustered, split += o.split, merged += o.merged;
+  return *this;
+}
+
+PrCounts DetectionScore::total(Category c, const std::vector<double>& edges, double max_range_m) const {
+  PrCounts t;
+  const auto& bands = by_range[idx(c)];
+  for (std::size_t k = 0; k < bands.size() && k + 1 < edges.size(); ++k)
+    if (edges[k + 1] <= max_range_m + 1e-9) t += bands[k];
+  return t;
+}
+
+DetectionScore& DetectionScore::operator+=(const DetectionScore& o) {
+  for (std::size_t c = 0; c < by_range.size(); ++c) {
+    if (by_range[c].size() != o.by_range[c].size()) throw std::invalid_argument("detection scores with different range bands");
+    for (std::size_t k = 0; k < by_range[c].size(); ++k) by_range[c][k] += o.by_range[c][k];
+    for (std::size_t k = 0; k < 3; ++k) by_occlusion[c][k] += o.by_occlusion[c][k];
+    box[c] += o.box[c];
+  }
+  for (std::size_t r = 0; r < confusion.size(); ++r)
+    for (std::size_t k = 0; k < confusion[r].size(); ++k) confusion[r][k] += o.confusion[r][k];
+  frames += o.frames;
+  return *this;
+}
+
+DetectionScore empty_score(const DetScoreConfig& cfg) {
+  DetectionScore s;
+  const std::size_t bands = cfg.range_edges_m.size() > 1 ? cfg.range_edges_m.size() - 1 : 0;
+  for (auto& b : s.by_range) b.assign(bands, PrCounts{});
+  return s;
+}
+
+void score_frame(const std::vector<DetTruth>& truth, const std::vector<Detection>& detections,
+                 const DetScoreConfig& cfg, DetectionScore& score) {
+  ++score.frames;
+  const auto& edges = cfg.range_edges_m;
+  std::vector<int> tband(truth.size()), dband(detections.size());
+  std::vector<bool> counted(truth.size());
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    tband[i] = band_of(std::hypot(truth[i].box.x, truth[i].box.y), edges);
+    counted[i] = truth[i].category != Category::Unknown && truth[i].occlusion <= cfg.max_occlusion && tband[i] >= 0;
+  }
+  for (std::size_t j = 0; j < detections.size(); ++j) dband[j] = band_of(std::hypot(detections[j].box.x, detections[j].box.y), edges);
+
+  // Same-class matching, closest pairs first (ties: lower truth, then lower detection index).
+  struct Pair {
+    double d;
+    std::size_t i, j;
+  };
+  std::vector<Pair> pairs;
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    if (!counted[i]) continue;
+    for (std::size_t j = 0; j < detections.size(); ++j) {
+      if (detections[j].category != truth[i].category || dband[j] < 0) continue;
+      const double d = ground_distance(truth[i].box, detections[j].box);
+      if (d < cfg.gate(truth[i].category)) pairs.push_back({d, i, j});
+    }
+  }
+  std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) {
+    return a.d != b.d ? a.d < b.d : a.i != b.i ? a.i < b.i : a.j < b.j;
+  });
+  std::vector<int> truth_match(truth.size(), -1), det_match(detections.size(), -1);
+  for (const Pair& p : pairs) {
+    if (truth_match[p.i] >= 0 || det_match[p.j] >= 0) continue;
+    truth_match[p.i] = static_cast<int>(p.j);
+    det_match[p.j] = static_cast<int>(p.i);
+    const Box3D& t = truth[p.i].box;
+    const Box3D& d = detections[p.j].box;
+    const std::size_t c = idx(truth[p.i].category);
+    score.by_range[c][static_cast<std::size_t>(tband[p.i])].tp += 1;
+    score.by_occlusion[c][static_cast<std::size_t>(std::clamp(truth[p.i].occlusion, 0, 2))].tp += 1;
+    score.confusion[c][c] += 1;
+    BoxErrorSums& e = score.box[c];
+    e.count += 1;
+    e.centre_m += p.d;
+    e.length_m += std::abs(d.l - t.l);
+    e.width_m += std::abs(d.w - t.w);
+    e.height_m += std::abs(d.h - t.h);
+    const double dyaw = std::abs(wrap_angle(d.yaw - t.yaw));
+    e.heading_rad += std::min(dyaw, kPi - dyaw);
+  }
+
+  // Unmatched detections: on an object not counted (ignored), on an object of another
+  // class, on clutter, or on nothing.
+  std::vector<bool> seen_as_other(truth.size(), false);
+  for (std::size_t j = 0; j < detections.size(); ++j) {
+    const Detection& det = detections[j];
+    if (det_match[j] >= 0 || det.category == Category::Unknown || dband[j] < 0) continue;
+    bool ignored = false;
+    int other = -1;
+    double best = 0;
+    for (std::size_t i = 0; i < truth.size(); ++i) {
+      if (truth[i].category == Category::Unknown) continue;
+      const double d = ground_distance(truth[i].box, det.box);
+      if (d >= cfg.gate(truth[i].category)) continue;
+      if (!counted[i]) {
+        if (truth[i].category == det.category) ignored = true;
+        continue;
+      }
+      if (truth[i].category != det.category && (other < 0 || d < best)) other = static_cast<int>(i), best = d;
+    }
+    if (ignored && other < 0) continue;
+    const std::size_t c = idx(det.category);
+    score.by_range[c][static_cast<std::size_t>(dband[j])].fp += 1;
+    if (other >= 0) {
+      score.confusion[idx(truth[static_cast<std::size_t>(other)].category)][c] += 1;
+      seen_as_other[static_cast<std::size_t>(other)] = true;
+      continue;
+    }
+    bool on_clutter = false;
+    for (const DetTruth& t : truth)
+      if (t.category == Category::Unknown && near_footprint(t.box, det.box.x, det.box.y, cfg.clutter_margin_m)) on_clutter = true;
+    score.confusion[on_clutter ? kConfusionClutter : kConfusionBackground][c] += 1;
+  }
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    if (!counted[i] || truth_match[i] >= 0) continue;
+    const std::size_t c = idx(truth[i].category);
+    score.by_range[c][static_cast<std::size_t>(tband[i])].fn += 1;
+    score.by_occlusion[c][static_cast<std::size_t>(std::clamp(truth[i].occlusion, 0, 2))].fn += 1;
+    if (!seen_as_other[i]) score.confusion[c][kConfusionMissed] += 1;
+  }
+}
+
+std::vector<int> label_points(const std::vector<float>& x, const std::vector<float>& y, const std::vector<float>& z,
+                              const std::vector<DetTruth>& truth, double ground_z_m, double margin_m, double ground_band_m) {
+  if (x.size() != y.size() || x.size() != z.size()) throw std::invalid_argument("label_points: coordinate arrays differ in length");
+  struct Prepared {
+    double x, y, c, s, hl, hw, z0, z1, radius;
+  };
+  std::vector<Prepared> boxes;
+  boxes.reserve(truth.size());
+  for (const DetTruth& t : truth) {
+    const Box3D& b = t.box;
+    const double hl = 0.5 * b.l + margin_m, hw = 0.5 * b.w + margin_m;
+    boxes.push_back({b.x, b.y, std::cos(b.yaw), std::sin(b.yaw), hl, hw, b.z - 0.5 * b.h - margin_m,
+                     b.z + 0.5 * b.h + margin_m, std::hypot(hl, hw)});
+  }
+  std::vector<int> labels(x.size(), kNoObject);
+  for (std::size_t p = 0; p < x.size(); ++p) {
+    const double px = x[p], py = y[p], pz = z[p];
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+      const Prepared& b = boxes[i];
+      const double dx = px - b.x, dy = py - b.y;
+      if (std::abs(dx) > b.radius || std::abs(dy) > b.radius || pz < b.z0 || pz > b.z1) continue;
+      if (std::abs(b.c * dx + b.s * dy) <= b.hl && std::abs(-b.s * dx + b.c * dy) <= b.hw) {
+        labels[p] = static_cast<int>(i);
+        break;
+      }
+    }
+    if (labels[p] == kNoObject && std::abs(pz - ground_z_m) <= ground_band_m) labels[p] = kGroundPoint;
+  }
+  return labels;
+}
+
+GroundScore score_ground(const std::vector<int>& labels, const std::vector<std::uint8_t>& is_ground) {
+  if (labels.size() != is_ground.size()) throw std::invalid_argument("score_ground: labels and ground mask differ in length");
+  GroundScore g;
+  for (std::size_t p = 0; p < labels.size(); ++p) {
+    if (labels[p] >= 0) g.object_points += 1, g.object_points_kept += !is_ground[p];
+    if (labels[p] == kGroundPoint) g.ground_points += 1, g.ground_points_left += !is_ground[p];
+  }
+  return g;
+}
+
+ClusterScore score_clusters(const std::vector<int>& labels, const std::vector<std::vector<int>>& clusters,
+                            const std::vector<DetTruth>& truth, const DetScoreConfig& cfg, int min_points) {
+  ClusterScore out;
+  std::vector<long> total(truth.size(), 0);
+  for (int l : labels)
+    if (l >= 0 && static_cast<std::size_t>(l) < truth.size()) total[static_cast<std::size_t>(l)] += 1;
+  // Per cluster: points of each truth object.
+  std::vector<std::map<int, long>> counts(clusters.size());
+  std::vector<std::vector<std::pair<std::size_t, long>>> of_object(truth.size());  // (cluster, points)
+  for (std::size_t k = 0; k < clusters.size(); ++k) {
+    for (int p : clusters[k]) {
+      const int l = labels.at(static_cast<std::size_t>(p));
+      if (l >= 0 && static_cast<std::size_t>(l) < truth.size()) counts[k][l] += 1;
+    }
+    for (const auto& [l, n] : counts[k]) of_object[static_cast<std::size_t>(l)].push_back({k, n});
+  }
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    const DetTruth& t = truth[i];
+    if (t.category == Category::Unknown || t.occlusion > cfg.max_occlusion) continue;
+    if (band_of(std::hypot(t.box.x, t.box.y), cfg.range_edges_m) < 0 || total[i] < min_points) continue;
+    out.objects += 1;
+    long clustered = 0, best = 0;
+    std::size_t main = 0;
+    for (const auto& [k, n] : of_object[i]) {
+      clustered += n;
+      if (n > best) best = n, main = k;
+    }
+    if (best < min_points) {
+      out.unclustered += 1;
+      continue;
+    }
+    int big = 0;
+    for (const auto& [k, n] : of_object[i]) big += n >= std::max<double>(min_points, 0.1 * static_cast<double>(clustered));
+    if (big >= 2) out.split += 1;
+    const double floor_other = std::max<double>(min_points, 0.1 * static_cast<double>(clusters[main].size()));
+    for (const auto& [l, n] : counts[main])
+      if (static_cast<std::size_t>(l) != i && static_cast<double>(n) >= floor_other) {
+        out.merged += 1;
+        break;
+      }
+  }
+  return out;
+}
+
+}  // namespace mot3d::eval
