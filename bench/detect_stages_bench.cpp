@@ -42,31 +42,42 @@ const std::vector<Variant>& all_variants() {
   static const std::vector<Variant> v = {
       {"before", [](detect::DetectorConfig&) {}},
       {"fragments", [](detect::DetectorConfig& c) { c.cluster.fragment_gap_m = 0.5; }},
-      {"fragments_no_radial", [](detect::DetectorConfig& c) {
-         c.cluster.fragment_gap_m = 0.5;
-         c.cluster.fragment_radial_deg = 0;
-       }},
-      {"top_cut_3cm", [](detect::DetectorConfig& c) { c.classify.top_cut_margin_m = 0.03; }},
-      {"top_cut_6cm", [](detect::DetectorConfig& c) { c.classify.top_cut_margin_m = 0.06; }},
-      {"fragments_no_radial+top_cut_3cm", [](detect::DetectorConfig& c) {
-         c.cluster.fragment_gap_m = 0.5;
-         c.cluster.fragment_radial_deg = 0;
-         c.classify.top_cut_margin_m = 0.03;
-       }},
-      {"fragments+top_cut_3cm", [](detect::DetectorConfig& c) {
-         c.cluster.fragment_gap_m = 0.5;
-         c.classify.top_cut_margin_m = 0.03;
-       }},
-      {"fragments+top_cut_3cm+sight", [](detect::DetectorConfig& c) {
+      {"top_cut", [](detect::DetectorConfig& c) { c.classify.top_cut_margin_m = 0.03; }},
+      {"sight", [](detect::DetectorConfig& c) { c.classify.car_length_along_sight = true; }},
+      {"fragments+top_cut+sight", [](detect::DetectorConfig& c) {
          c.cluster.fragment_gap_m = 0.5;
          c.classify.top_cut_margin_m = 0.03;
          c.classify.car_length_along_sight = true;
        }},
-      {"fragments_no_radial+top_cut_3cm+sight", [](detect::DetectorConfig& c) {
-         c.cluster.fragment_gap_m = 0.5;
-         c.cluster.fragment_radial_deg = 0;
+      {"fragments_0.8+top_cut+sight", [](detect::DetectorConfig& c) {
+         c.cluster.fragment_gap_m = 0.8;
          c.classify.top_cut_margin_m = 0.03;
          c.classify.car_length_along_sight = true;
+       }},
+      {"fragments_1.0+top_cut+sight", [](detect::DetectorConfig& c) {
+         c.cluster.fragment_gap_m = 1.0;
+         c.classify.top_cut_margin_m = 0.03;
+         c.classify.car_length_along_sight = true;
+       }},
+      {"fragments_0.8+top_cut+sight+thin_cyclist", [](detect::DetectorConfig& c) {
+         c.cluster.fragment_gap_m = 0.8;
+         c.classify.top_cut_margin_m = 0.03;
+         c.classify.car_length_along_sight = true;
+         c.classify.cyclist.width_m = {0.0, 1.0};
+       }},
+      {"best+flat_0.2", [](detect::DetectorConfig& c) {
+         c.cluster.fragment_gap_m = 0.8;
+         c.classify.top_cut_margin_m = 0.03;
+         c.classify.car_length_along_sight = true;
+         c.classify.cyclist.width_m = {0.0, 1.0};
+         c.classify.car_min_top_step_m = 0.2;
+       }},
+      {"best+flat_0.35", [](detect::DetectorConfig& c) {
+         c.cluster.fragment_gap_m = 0.8;
+         c.classify.top_cut_margin_m = 0.03;
+         c.classify.car_length_along_sight = true;
+         c.classify.cyclist.width_m = {0.0, 1.0};
+         c.classify.car_min_top_step_m = 0.35;
        }},
   };
   return v;
@@ -232,9 +243,10 @@ void explain(const sim::Scenario& s, const sim::SimFrame& fr, const detect::Dete
       for (int p : st.clusters[k]) n += ol[static_cast<std::size_t>(p)] == static_cast<int>(i);
       if (n == 0) continue;
       const auto& d = st.per_cluster[k];
-      std::printf("  [c%zu %ld/%zu -> %s (%.2f, %.2f) %.2fx%.2fx%.2f s %.2f]", k, n, st.clusters[k].size(),
+      const detect::ClusterBox fit = detect::fit_box(st.obstacles, st.clusters[k], cfg.ground.distance_threshold_m);
+      std::printf("  [c%zu %ld/%zu -> %s (%.2f, %.2f) %.2fx%.2fx%.2f s %.2f; seen %.2fx%.2fx%.2f top %.2f]", k, n, st.clusters[k].size(),
                   d.category == Category::Unknown ? "-" : kClass[static_cast<int>(d.category)], d.box.x, d.box.y, d.box.l,
-                  d.box.w, d.box.h, d.score);
+                  d.box.w, d.box.h, d.score, fit.box.l, fit.box.w, fit.box.h, fit.box.z + 0.5 * fit.box.h);
     }
     std::printf("\n");
   }

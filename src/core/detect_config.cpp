@@ -25,6 +25,7 @@ DetectorConfig detector_preset_16_32() {
   c.classify.pedestrian.full_score_points = 12;
   c.classify.cyclist.full_score_points = 15;
   c.classify.fov_top_deg = 15.0;  // VLP-16/32 (HDL-32: +10.7; the crop's max_z_m bounds it anyway)
+  c.classify.beam_step_deg = 2.0;  // VLP-16 (HDL-32: 1.33; VLP-32: 0.33 to 1)
   return c;
 }
 
@@ -81,6 +82,10 @@ void validate(const DetectorConfig& c) {
   need(c.classify.min_score > 0 && c.classify.min_score <= 1, "classify.min_score", "classify.min_score must be in (0, 1]");
   need(c.classify.top_cut_margin_m >= 0 && c.classify.top_cut_margin_m <= 1, "classify.top_cut_margin_m",
        "classify.top_cut_margin_m must be in [0, 1] m");
+  need(c.classify.car_min_top_step_m >= 0 && c.classify.car_min_top_step_m <= 2, "classify.car_min_top_step_m",
+       "classify.car_min_top_step_m must be in [0, 2] m");
+  need(c.classify.beam_step_deg >= 0 && c.classify.beam_step_deg <= 10, "classify.beam_step_deg",
+       "classify.beam_step_deg must be in [0, 10] degrees");
   need(c.classify.fov_top_deg > -30 && c.classify.fov_top_deg < 60, "classify.fov_top_deg",
        "classify.fov_top_deg must be in (-30, 60) degrees");
 }

@@ -44,8 +44,9 @@ void grow(Box3D& b, double& side, double target, double ax, double ay) {
 bool top_cut(double top_z_m, double top_range_m, const DetectorConfig& cfg) {
   const double margin = cfg.classify.top_cut_margin_m;
   if (margin <= 0) return false;
-  const double ceiling = std::min(cfg.crop.max_z_m, top_range_m * std::tan(cfg.classify.fov_top_deg * kPi / 180));
-  return top_z_m >= ceiling - margin;
+  const double deg = kPi / 180;
+  if (top_z_m >= top_range_m * std::tan(cfg.classify.fov_top_deg * deg) - margin) return true;  // the upper beam
+  return top_z_m >= cfg.crop.max_z_m - margin - top_range_m * std::tan(cfg.classify.beam_step_deg * deg);  // the crop
 }
 
 bool surely_unknown(double extent_x_m, double extent_y_m, double height_m, const ClassifyConfig& cfg) {
@@ -73,6 +74,8 @@ Detection classify_cluster(const ClusterBox& seen, const ClassifyConfig& cfg) {
   for (const Option& o : options) {
     const ClassShape& c = *o.shape;
     if (!inside(seen.box.l, c.length_m) || !inside(seen.box.w, c.width_m) || !inside(seen.box.h, c.height_m)) continue;
+    if (o.cat == Category::Car && cfg.car_min_top_step_m > 0 && seen.box.l >= 2.5 && seen.top_step_m < cfg.car_min_top_step_m)
+      continue;  // flat on top over a car's length: a hedge, a wall, a fence
     const double s = shape_score(seen, c, o.height_sigma_m);
     if (s > best) best = s, pick = &o;
   }

@@ -50,8 +50,17 @@ void merge_fragments(const pointcloud::PointCloud& cloud, std::vector<std::vecto
   constexpr std::size_t kMaxPoints = 3000;  // larger clusters are no fragment (and the pair search is quadratic)
   std::vector<Extent> ext;
   std::vector<bool> candidate(clusters.size());
+  std::vector<double> across(clusters.size(), 0);  // extent across the line of sight, metres
   for (std::size_t k = 0; k < clusters.size(); ++k) {
     ext.push_back(extent_of(cloud, clusters[k]));
+    const double cx = 0.5 * (ext[k].x0 + ext[k].x1), cy = 0.5 * (ext[k].y0 + ext[k].y1), r = std::max(1e-6, std::hypot(cx, cy));
+    double lo = 1e9, hi = -1e9;
+    for (int i : clusters[k]) {
+      const auto u = static_cast<std::size_t>(i);
+      const double v = (-cy * cloud.x[u] + cx * cloud.y[u]) / r;
+      lo = std::min(lo, v), hi = std::max(hi, v);
+    }
+    across[k] = hi - lo;
     candidate[k] = clusters[k].size() <= kMaxPoints && ext[k].diagonal() <= max_diag && ext[k].height() <= max_height;
   }
   struct Pair {
@@ -99,6 +108,17 @@ void merge_fragments(const pointcloud::PointCloud& cloud, std::vector<std::vecto
     const int ra = root(parent, p.a), rb = root(parent, p.b);
     if (ra == rb) continue;
     const Extent &A = group[static_cast<std::size_t>(ra)], &B = group[static_cast<std::size_t>(rb)];
+    // A person-sized piece (tall, at most a pedestrian long) joins only along the line of
+    // sight, and only when it is a sliver across it (a face seen edge on; a person's front
+    // is wider): people beside a car or each other stay apart.
+    const double person = cfg.classify.pedestrian.length_m[1];
+    auto is_person = [&](const Extent& e, int piece) {
+      return e.height() >= 1.0 && e.long_side() <= person && across[static_cast<std::size_t>(piece)] > 0.3;
+    };
+    auto sliver = [&](const Extent& e) { return e.height() >= 1.0 && e.long_side() <= person; };
+    const bool a_person = is_person(A, p.a), b_person = is_person(B, p.b);
+    if (a_person || b_person) continue;
+    if ((sliver(A) || sliver(B)) && !p.radial) continue;
     const bool flat = A.height() < 0.7 || B.height() < 0.7;
     const bool both_long = A.long_side() >= cfg.cluster.merge_min_extent_m && B.long_side() >= cfg.cluster.merge_min_extent_m;
     if (!flat && !both_long && !p.radial) continue;

@@ -120,7 +120,9 @@ void apply_detector(const Fields& F, const YAML::Node& root, detect::DetectorCon
                {"max_footprint_m", F.num(k.max_footprint_m)},
                {"top_cut_margin_m", F.num(k.top_cut_margin_m)},
                {"fov_top_deg", F.num(k.fov_top_deg)},
+               {"beam_step_deg", F.num(k.beam_step_deg)},
                {"car_length_along_sight", F.flag(k.car_length_along_sight)},
+               {"car_min_top_step_m", F.num(k.car_min_top_step_m)},
                {"Car", [&](const YAML::Node& v, const std::string&) { apply_class(F, v, k.car, "detector.classify.Car"); }},
                {"Pedestrian", [&](const YAML::Node& v, const std::string&) { apply_class(F, v, k.pedestrian, "detector.classify.Pedestrian"); }},
                {"Cyclist", [&](const YAML::Node& v, const std::string&) { apply_class(F, v, k.cyclist, "detector.classify.Cyclist"); }}});

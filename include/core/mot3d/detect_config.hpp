@@ -81,14 +81,20 @@ struct ClassifyConfig {
   double min_score = 0.15;           ///< detections below are dropped
   double max_footprint_m = 8.0;      ///< longer side above this: static structure
   /// Clusters whose highest point lies within top_cut_margin_m of the top of what the
-  /// sensor sees there (the upper beam at fov_top_deg, or the crop's max_z_m) are taller than
-  /// seen: poles, trunks, walls, trucks. They are dropped. 0 turns it off.
+  /// sensor sees there are taller than seen: poles, trunks, walls, trucks. They are dropped.
+  /// That top is the upper beam (fov_top_deg) or the crop's max_z_m; below the crop's, the
+  /// next beam up (beam_step_deg higher) may already be above it, so its margin grows by
+  /// range * tan(beam_step_deg). 0 turns it off.
   double top_cut_margin_m = 0.0;
+  double beam_step_deg = 0.42;       ///< elevation between neighbouring beams (HDL-64: 26.9 / 63)
   /// A car whose two seen sides are both at most its prior width + 0.5 m (a rear or front
   /// face with a bit of roof, a corner): its length is taken along the side nearer the line
   /// of sight, as for the cars ahead, behind and oncoming that most such views are. Off: the
   /// longer seen side is the length unless the shorter is under 1 m.
   bool car_length_along_sight = false;
+  /// A cluster seen over at least 2.5 m whose height profile is flatter than this
+  /// (ClusterBox::top_step_m) is a hedge, wall or fence, not a car. 0 turns it off.
+  double car_min_top_step_m = 0.0;
   double fov_top_deg = 2.0;          ///< elevation of the highest beam (HDL-64: +2; HDL-32: +10.7; VLP-16/32: +15)
 };
 

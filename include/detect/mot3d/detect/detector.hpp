@@ -28,8 +28,9 @@ void merge_fragments(const pointcloud::PointCloud& cloud, std::vector<std::vecto
 
 /// Whether a cluster's highest point (at `top_z_m`, sensor frame, horizontal range
 /// `top_range_m`) lies within cfg.classify.top_cut_margin_m of the top of what the sensor
-/// sees there: the upper beam (fov_top_deg) or the crop's max_z_m. Such a cluster is taller
-/// than seen (a pole, a trunk, a wall, a truck). False when the margin is 0.
+/// sees there: the upper beam (fov_top_deg), or the crop's max_z_m less one beam step at
+/// that range (beam_step_deg). Such a cluster is taller than seen (a pole, a trunk, a wall,
+/// a truck). False when the margin is 0.
 bool top_cut(double top_z_m, double top_range_m, const DetectorConfig& cfg);
 
 /// Oriented box of one cluster as seen: heading from an L-shape fit (the rectangle around
@@ -39,6 +40,10 @@ struct ClusterBox {
   Box3D box;
   int points = 0;
   double range_m = 0;  ///< horizontal distance of the box centre
+  /// Height profile along the length: the highest point of each 0.4 m slice (slices with
+  /// 2 points or more), max minus min, metres. A car seen from the side steps from bonnet
+  /// to cabin; a hedge, a wall or a fence is flat on top.
+  double top_step_m = 0;
 };
 ClusterBox fit_box(const pointcloud::PointCloud& cloud, const std::vector<int>& indices, double ground_margin_m);
 
