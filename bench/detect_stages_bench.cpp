@@ -36,49 +36,36 @@ struct Variant {
   std::function<void(detect::DetectorConfig&)> apply;
 };
 
-// The settings compared. "before" is the hdl64 preset as it was; each later one adds one
-// change so that the benchmark shows what each gives.
+// The settings compared. "before" is the hdl64 preset without the stages added since the
+// benchmark exists (the detector as it was); each "+" row adds one on top of the row before,
+// and the others try a different value of one setting. "preset" is detector_preset_64().
+void before(detect::DetectorConfig& c) {
+  c.cluster.fragment_gap_m = 0;
+  c.classify.top_cut_margin_m = 0;
+  c.classify.car_length_along_sight = false;
+  c.classify.cyclist.width_m = {0.2, 1.0};
+  c.classify.car_min_top_step_m = 0;
+}
+void fragments(detect::DetectorConfig& c) { before(c), c.cluster.fragment_gap_m = 0.8; }
+void top_cut(detect::DetectorConfig& c) { fragments(c), c.classify.top_cut_margin_m = 0.03; }
+void sight(detect::DetectorConfig& c) { top_cut(c), c.classify.car_length_along_sight = true; }
+void thin_cyclist(detect::DetectorConfig& c) { sight(c), c.classify.cyclist.width_m = {0.0, 1.0}; }
+void flat_top(detect::DetectorConfig& c) { thin_cyclist(c), c.classify.car_min_top_step_m = 0.35; }
+
 const std::vector<Variant>& all_variants() {
   static const std::vector<Variant> v = {
-      {"before", [](detect::DetectorConfig&) {}},
-      {"fragments", [](detect::DetectorConfig& c) { c.cluster.fragment_gap_m = 0.5; }},
-      {"top_cut", [](detect::DetectorConfig& c) { c.classify.top_cut_margin_m = 0.03; }},
-      {"sight", [](detect::DetectorConfig& c) { c.classify.car_length_along_sight = true; }},
-      {"fragments+top_cut+sight", [](detect::DetectorConfig& c) {
-         c.cluster.fragment_gap_m = 0.5;
-         c.classify.top_cut_margin_m = 0.03;
-         c.classify.car_length_along_sight = true;
-       }},
-      {"fragments_0.8+top_cut+sight", [](detect::DetectorConfig& c) {
-         c.cluster.fragment_gap_m = 0.8;
-         c.classify.top_cut_margin_m = 0.03;
-         c.classify.car_length_along_sight = true;
-       }},
-      {"fragments_1.0+top_cut+sight", [](detect::DetectorConfig& c) {
-         c.cluster.fragment_gap_m = 1.0;
-         c.classify.top_cut_margin_m = 0.03;
-         c.classify.car_length_along_sight = true;
-       }},
-      {"fragments_0.8+top_cut+sight+thin_cyclist", [](detect::DetectorConfig& c) {
-         c.cluster.fragment_gap_m = 0.8;
-         c.classify.top_cut_margin_m = 0.03;
-         c.classify.car_length_along_sight = true;
-         c.classify.cyclist.width_m = {0.0, 1.0};
-       }},
-      {"best+flat_0.2", [](detect::DetectorConfig& c) {
-         c.cluster.fragment_gap_m = 0.8;
-         c.classify.top_cut_margin_m = 0.03;
-         c.classify.car_length_along_sight = true;
-         c.classify.cyclist.width_m = {0.0, 1.0};
-         c.classify.car_min_top_step_m = 0.2;
-       }},
-      {"best+flat_0.35", [](detect::DetectorConfig& c) {
-         c.cluster.fragment_gap_m = 0.8;
-         c.classify.top_cut_margin_m = 0.03;
-         c.classify.car_length_along_sight = true;
-         c.classify.cyclist.width_m = {0.0, 1.0};
-         c.classify.car_min_top_step_m = 0.35;
-       }},
+      {"before", before},
+      {"+fragments", fragments},
+      {"+top_cut", top_cut},
+      {"+sight", sight},
+      {"+thin_cyclist", thin_cyclist},
+      {"+flat_top", flat_top},
+      {"flat_top, fragment gap 0.5", [](detect::DetectorConfig& c) { flat_top(c), c.cluster.fragment_gap_m = 0.5; }},
+      {"flat_top, fragment gap 1.0", [](detect::DetectorConfig& c) { flat_top(c), c.cluster.fragment_gap_m = 1.0; }},
+      {"flat_top, no radial join", [](detect::DetectorConfig& c) { flat_top(c), c.cluster.fragment_radial_deg = 0; }},
+      {"flat_top, top margin 0.1", [](detect::DetectorConfig& c) { flat_top(c), c.classify.top_cut_margin_m = 0.1; }},
+      {"flat_top, step 0.2", [](detect::DetectorConfig& c) { flat_top(c), c.classify.car_min_top_step_m = 0.2; }},
+      {"preset", [](detect::DetectorConfig&) {}},
   };
   return v;
 }

@@ -26,6 +26,12 @@ DetectorConfig detector_preset_16_32() {
   c.classify.cyclist.full_score_points = 15;
   c.classify.fov_top_deg = 15.0;  // VLP-16/32 (HDL-32: +10.7; the crop's max_z_m bounds it anyway)
   c.classify.beam_step_deg = 2.0;  // VLP-16 (HDL-32: 1.33; VLP-32: 0.33 to 1)
+  // Measured on 64-beam scenes only (bench/RESULTS.md): off here until measured on 16/32 beams.
+  c.cluster.fragment_gap_m = 0;
+  c.classify.top_cut_margin_m = 0;
+  c.classify.car_length_along_sight = false;
+  c.classify.car_min_top_step_m = 0;
+  c.classify.cyclist.width_m = {0.2, 1.0};
   return c;
 }
 

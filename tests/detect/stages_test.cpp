@@ -65,8 +65,16 @@ TEST(DetectStages, LongClustersAcrossASmallGapMergeShortOnesDoNot) {
   EXPECT_EQ(cluster_points(strips(2.0), cfg).size(), 2u);  // gap 0.17 > tol 0.14 + 0.02
 }
 
+// The synthetic cars here are boxes, flat on top: the flat-top rule (a hedge, not a car;
+// tests/detect/clutter_test.cpp) is off for them.
+DetectorConfig box_car_config() {
+  DetectorConfig cfg = detector_preset_64();
+  cfg.classify.car_min_top_step_m = 0;
+  return cfg;
+}
+
 void expect_one_car_with_heading(const std::vector<double>& headings_deg) {
-  const DetectorConfig cfg = detector_preset_64();
+  const DetectorConfig cfg = box_car_config();
   for (double yaw_deg : headings_deg) {
     pointcloud::PointCloud c;
     test::add_ground(c, 30, 0.2, flat);
@@ -231,7 +239,13 @@ TEST(DetectStages, SlopedAndKerbedGroundIsRemoved) {
   EXPECT_GT(static_cast<double>(ground_hit) / ground_points, 0.98);
   EXPECT_GT(static_cast<double>(car_kept) / car_above, 0.98);
   // And the chain finds the car on the slope, nothing else.
-  const auto dets = detect(c, detector_preset_64());
+  // The car's roof, 1.2 m up the slope, is 0.97 m above the sensor: at the crop's top and
+  // above an HDL-64's upper beam at 25 m (0.87 m), where the top-cut rule could not tell it
+  // from a wall. This synthetic cloud has no upper beam, and the crop reaches higher here.
+  DetectorConfig chain = box_car_config();
+  chain.crop.max_z_m = 2.0;
+  chain.classify.fov_top_deg = 10;
+  const auto dets = detect(c, chain);
   ASSERT_EQ(dets.size(), 1u);
   EXPECT_EQ(dets[0].category, Category::Car);
 }

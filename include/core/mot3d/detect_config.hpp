@@ -60,7 +60,7 @@ struct ClusterConfig {
   /// bird's-eye gap is at most this and the union still fits the Car window, provided one
   /// of them is flat (< 0.7 m high), both are long (merge_min_extent_m) or their gap runs
   /// along the line of sight (within fragment_radial_deg; 0: not by that). 0 turns it off.
-  double fragment_gap_m = 0.0;
+  double fragment_gap_m = 0.8;
   double fragment_radial_deg = 20.0;
   int threads = 0;                   ///< conditional: workers for the neighbour searches; 0: every hardware thread
 };
@@ -77,7 +77,7 @@ struct ClassShape {
 struct ClassifyConfig {
   ClassShape car{{1.2, 6.5}, {0.0, 2.6}, {1.0, 2.3}, {4.3, 1.8, 1.55}, 150};
   ClassShape pedestrian{{0.15, 1.1}, {0.1, 0.9}, {1.0, 2.1}, {0.7, 0.6, 1.75}, 40};
-  ClassShape cyclist{{1.2, 2.2}, {0.2, 1.0}, {1.3, 2.1}, {1.8, 0.6, 1.75}, 50};
+  ClassShape cyclist{{1.2, 2.2}, {0.0, 1.0}, {1.3, 2.1}, {1.8, 0.6, 1.75}, 50};  // width from 0: a bicycle seen edge on
   double min_score = 0.15;           ///< detections below are dropped
   double max_footprint_m = 8.0;      ///< longer side above this: static structure
   /// Clusters whose highest point lies within top_cut_margin_m of the top of what the
@@ -85,16 +85,16 @@ struct ClassifyConfig {
   /// That top is the upper beam (fov_top_deg) or the crop's max_z_m; below the crop's, the
   /// next beam up (beam_step_deg higher) may already be above it, so its margin grows by
   /// range * tan(beam_step_deg). 0 turns it off.
-  double top_cut_margin_m = 0.0;
+  double top_cut_margin_m = 0.03;
   double beam_step_deg = 0.42;       ///< elevation between neighbouring beams (HDL-64: 26.9 / 63)
   /// A car whose two seen sides are both at most its prior width + 0.5 m (a rear or front
   /// face with a bit of roof, a corner): its length is taken along the side nearer the line
   /// of sight, as for the cars ahead, behind and oncoming that most such views are. Off: the
   /// longer seen side is the length unless the shorter is under 1 m.
-  bool car_length_along_sight = false;
+  bool car_length_along_sight = true;
   /// A cluster seen over at least 2.5 m whose height profile is flatter than this
   /// (ClusterBox::top_step_m) is a hedge, wall or fence, not a car. 0 turns it off.
-  double car_min_top_step_m = 0.0;
+  double car_min_top_step_m = 0.35;
   double fov_top_deg = 2.0;          ///< elevation of the highest beam (HDL-64: +2; HDL-32: +10.7; VLP-16/32: +15)
 };
 

@@ -9,6 +9,7 @@
 #include "mot3d/types.hpp"
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace mot3d::detect {
@@ -42,8 +43,8 @@ struct ClusterBox {
   double range_m = 0;  ///< horizontal distance of the box centre
   /// Height profile along the length: the highest point of each 0.4 m slice (slices with
   /// 2 points or more), max minus min, metres. A car seen from the side steps from bonnet
-  /// to cabin; a hedge, a wall or a fence is flat on top.
-  double top_step_m = 0;
+  /// to cabin; a hedge, a wall or a fence is flat on top. Infinity: not measured (no check).
+  double top_step_m = std::numeric_limits<double>::infinity();
 };
 ClusterBox fit_box(const pointcloud::PointCloud& cloud, const std::vector<int>& indices, double ground_margin_m);
 

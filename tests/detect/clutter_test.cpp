@@ -1,0 +1,129 @@
+// The stages that tell objects from clutter and join the pieces of one object: the top-cut
+// rule (poles, trunks, walls reach the top of the view), fragment merging (a car's rear and
+// cabin, people kept apart), the flat-top rule (hedges are no car) and a car's length along
+// the line of sight when its seen sides cannot tell.
+#include "mot3d/angles.hpp"
+#include "mot3d/detect/detector.hpp"
+#include "synthetic.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace mot3d::detect {
+namespace {
+
+constexpr double kGroundZ = -1.73;  // sensor 1.73 m above a flat road
+constexpr double kDeg = kPi / 180.0;
+
+// Points on a vertical rectangle across the line of sight at distance x: y in [y0, y1],
+// height above the ground in [h0, h1], `step` metres apart.
+void add_face(pointcloud::PointCloud& c, double x, double y0, double y1, double h0, double h1, double step) {
+  for (double y = y0; y <= y1 + 1e-9; y += step)
+    for (double h = h0; h <= h1 + 1e-9; h += step) c.push_back(float(x), float(y), float(kGroundZ + h), 0.5f);
+}
+
+TEST(Clutter, TopCutAtTheUpperBeamAndOneBeamBelowTheCrop) {
+  DetectorConfig cfg = detector_preset_64();
+  ASSERT_GT(cfg.classify.top_cut_margin_m, 0);
+  const double beam = 10 * std::tan(cfg.classify.fov_top_deg * kDeg);  // upper beam at 10 m
+  EXPECT_TRUE(top_cut(beam - 0.01, 10, cfg));
+  EXPECT_FALSE(top_cut(beam - 0.1, 10, cfg));
+  EXPECT_FALSE(top_cut(-0.2, 10, cfg));  // a car roof 1.5 m above the road
+  // At 40 m the upper beam is above the crop (1 m); a point within one beam step (0.29 m)
+  // below the crop may have the next beam above it.
+  EXPECT_TRUE(top_cut(cfg.crop.max_z_m - 0.25, 40, cfg));
+  EXPECT_FALSE(top_cut(cfg.crop.max_z_m - 0.4, 40, cfg));
+  cfg.classify.top_cut_margin_m = 0;
+  EXPECT_FALSE(top_cut(beam, 10, cfg));
+}
+
+TEST(Clutter, TrunkUpToTheTopOfTheViewIsNoPedestrian) {
+  // A 0.35 m trunk 6 m ahead whose points reach the upper beam there (1.73 + 0.21 m above
+  // the road): a pedestrian by size, clutter by the top cut.
+  pointcloud::PointCloud c;
+  test::add_ground(c, 20, 0.2, [](double, double) { return kGroundZ; });
+  const double top = 1.73 + 6 * std::tan(2.0 * kDeg) - 0.01;
+  test::add_visible_box(c, 6, 0, kGroundZ, 0.35, 0.35, top, kPi / 4, 0.03);  // two faces in view
+  DetectorConfig cfg = detector_preset_64();
+  cfg.voxel_leaf_m = 0;  // the points as the sensor gives them (a voxel centroid lies lower)
+  EXPECT_TRUE(detect(c, cfg).empty());
+  cfg.classify.top_cut_margin_m = 0;
+  const auto d = detect(c, cfg);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].category, Category::Pedestrian);
+}
+
+TEST(Clutter, RearAndCabinOfACarMergePeopleStayApart) {
+  // A car 18 m ahead seen from behind: its rear (0.3-0.9 m) and, 0.7 m behind it, the rear of
+  // its cabin (0.9-1.5 m); the boot between them gets no return. Two clusters without the
+  // fragment merge, one car with it.
+  pointcloud::PointCloud car;
+  add_face(car, 18.0, -0.9, 0.9, 0.3, 0.9, 0.05);
+  add_face(car, 18.7, -0.8, 0.8, 0.92, 1.5, 0.05);
+  DetectorConfig cfg = detector_preset_64();
+  const pointcloud::PointCloud kept = preprocess(car, cfg);
+  std::vector<std::vector<int>> clusters = cluster_points(kept, cfg.cluster);
+  ASSERT_EQ(clusters.size(), 2u);
+  merge_fragments(kept, clusters, cfg);
+  ASSERT_EQ(clusters.size(), 1u);
+  EXPECT_EQ(clusters[0].size(), kept.size());
+  const Detection d = classify_cluster(fit_box(kept, clusters[0], cfg.ground.distance_threshold_m), cfg.classify);
+  EXPECT_EQ(d.category, Category::Car);
+  EXPECT_NEAR(d.box.x, 18 + 4.3 / 2, 0.15);  // completed away from the sensor, along the line of sight
+  EXPECT_NEAR(d.box.y, 0, 0.1);
+
+  // Two people side by side across the line of sight, 0.3 m apart, and one 0.5 m behind a
+  // car's flank: all stay apart.
+  pointcloud::PointCloud people;
+  add_face(people, 10, -0.65, -0.15, 0.2, 1.75, 0.04);
+  add_face(people, 10, 0.15, 0.65, 0.2, 1.75, 0.04);
+  const pointcloud::PointCloud kp = preprocess(people, cfg);
+  clusters = cluster_points(kp, cfg.cluster);
+  ASSERT_EQ(clusters.size(), 2u);
+  merge_fragments(kp, clusters, cfg);
+  EXPECT_EQ(clusters.size(), 2u);
+}
+
+TEST(Clutter, FlatTopOverACarsLengthIsAHedge) {
+  DetectorConfig cfg = detector_preset_64();
+  // A hedge 4 m long, 1.3 m high, seen side on 8 m to the left; a car seen side on: body to
+  // 0.9 m over its length, cabin to 1.5 m over the middle half.
+  pointcloud::PointCloud hedge, car;
+  for (double x = -2; x <= 2; x += 0.05)
+    for (double h = 0.25; h <= 1.3; h += 0.05) hedge.push_back(float(x), 8.f, float(kGroundZ + h), 0.5f);
+  for (double x = -2.15; x <= 2.15; x += 0.05)
+    for (double h = 0.3; h <= (std::abs(x) < 1.1 ? 1.5 : 0.9); h += 0.05) car.push_back(float(x), 8.f, float(kGroundZ + h), 0.5f);
+  std::vector<int> all_h(hedge.size()), all_c(car.size());
+  for (std::size_t i = 0; i < all_h.size(); ++i) all_h[i] = static_cast<int>(i);
+  for (std::size_t i = 0; i < all_c.size(); ++i) all_c[i] = static_cast<int>(i);
+  const ClusterBox hb = fit_box(hedge, all_h, cfg.ground.distance_threshold_m);
+  const ClusterBox cb = fit_box(car, all_c, cfg.ground.distance_threshold_m);
+  EXPECT_LT(hb.top_step_m, 0.05);
+  EXPECT_NEAR(cb.top_step_m, 0.6, 0.06);
+  EXPECT_EQ(classify_cluster(hb, cfg.classify).category, Category::Unknown);
+  EXPECT_EQ(classify_cluster(cb, cfg.classify).category, Category::Car);
+  cfg.classify.car_min_top_step_m = 0;
+  EXPECT_EQ(classify_cluster(hb, cfg.classify).category, Category::Car);  // what the size alone says
+}
+
+TEST(Clutter, AmbiguousCarViewTakesItsLengthAlongTheLineOfSight) {
+  // 1.8 m across and 1.2 m deep, 20 m ahead and 3 m to the left: the rear of a car ahead
+  // with some roof, not a car crossing seen 1.8 m long.
+  DetectorConfig cfg = detector_preset_64();
+  ClusterBox seen;
+  seen.box = {20, 3, -1, 1.8, 1.2, 1.5, kPi / 2};  // the fit's length axis: across the sight
+  seen.points = 200, seen.range_m = std::hypot(20, 3);
+  Detection d = classify_cluster(seen, cfg.classify);
+  ASSERT_EQ(d.category, Category::Car);
+  EXPECT_NEAR(std::abs(std::cos(d.box.yaw)), 1, 1e-9);  // heading along x, near the line of sight
+  EXPECT_NEAR(d.box.x, 20 + (4.3 - 1.2) / 2, 1e-9);
+  EXPECT_NEAR(d.box.y, 3, 1e-9);
+  cfg.classify.car_length_along_sight = false;  // as before: the 1.8 m side is the length
+  d = classify_cluster(seen, cfg.classify);
+  EXPECT_NEAR(std::abs(std::sin(d.box.yaw)), 1, 1e-9);
+  EXPECT_NEAR(d.box.y, 3 + (4.3 - 1.8) / 2, 1e-9);
+}
+
+}  // namespace
+}  // namespace mot3d::detect
