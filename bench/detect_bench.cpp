@@ -81,14 +81,20 @@ void BM_Detect_Udacity(benchmark::State& st) {
   if (st.range(0) == 1) cfg.cluster.method = detect::ClusterMethod::Euclidean;
   if (st.range(0) == 2) cfg.cluster.threads = 1;
   if (st.range(0) == 3) cfg.cluster.merge_gap_m = 0;
+  if (st.range(0) == 4) {  // the stages measured by bench/detect_stages_bench, off
+    cfg.cluster.fragment_gap_m = 0;
+    cfg.classify.top_cut_margin_m = 0;
+    cfg.classify.car_min_top_step_m = 0;
+  }
   st.SetLabel(st.range(0) == 1   ? "euclidean clustering"
               : st.range(0) == 2 ? "conditional clustering, 1 thread"
               : st.range(0) == 3 ? "conditional clustering, merge off"
+              : st.range(0) == 4 ? "default without fragment merge, top cut, flat-top check"
                                  : "conditional clustering (default, every core)");
   run_detect(st, udacity_frames()[0], cfg);
 }
 // Wall time is the figure (the clustering's searches run on every core): UseRealTime.
-BENCHMARK(BM_Detect_Udacity)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Detect_Udacity)->DenseRange(0, 4)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_Detect_SimStreet(benchmark::State& st) { run_detect(st, street_frame(), detect::detector_preset_64()); }
 BENCHMARK(BM_Detect_SimStreet)->Unit(benchmark::kMillisecond)->UseRealTime();
