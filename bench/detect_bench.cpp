@@ -7,6 +7,7 @@
 #include "mot3d/detect/odometry.hpp"
 #include "mot3d/eval/odometry_drift.hpp"
 #include "mot3d/io/cloud_files.hpp"
+#include "mot3d/pointcloud/interleaved.hpp"
 #include "mot3d/sim/scenario_yaml.hpp"
 #include "mot3d/sim/simulator.hpp"
 
@@ -23,13 +24,6 @@ using namespace mot3d;
 
 const std::string kUdacity = std::string(MOT3D_SHARED_DIR) + "/data/lidar_pcd/udacity_data_1";
 
-pointcloud::PointCloud to_cloud(const sim::Scan& scan) {
-  pointcloud::PointCloud c;
-  c.reserve(scan.points.size() / 4);
-  for (std::size_t i = 0; i + 3 < scan.points.size(); i += 4)
-    c.push_back(scan.points[i], scan.points[i + 1], scan.points[i + 2], scan.points[i + 3]);
-  return c;
-}
 
 sim::Scenario scenario(const std::string& name) {
   return name.empty() ? sim::default_scenario()
@@ -49,7 +43,7 @@ const std::vector<pointcloud::PointCloud>& udacity_frames() {
 const pointcloud::PointCloud& street_frame() {
   static const pointcloud::PointCloud c = [] {
     const auto s = scenario("street_drive.yaml");
-    return to_cloud(sim::Simulator(s, s.seed).frame(30, true).scan);
+    return pointcloud::from_xyzi(sim::Simulator(s, s.seed).frame(30, true).scan.points);
   }();
   return c;
 }
@@ -162,7 +156,7 @@ void BM_RecallPrecision(benchmark::State& st) {
     tp = {}, gt = {}, det = {};
     for (int f = 0; f < sim.num_frames(); f += 2) {
       const sim::SimFrame fr = sim.frame(f, true);
-      const auto dets = detect::detect(to_cloud(fr.scan), cfg);
+      const auto dets = detect::detect(pointcloud::from_xyzi(fr.scan.points), cfg);
       std::vector<bool> used(dets.size(), false);
       for (const auto& d : dets)
         if (std::hypot(d.box.x, d.box.y) <= 40) det[static_cast<std::size_t>(d.category)] += 1;
@@ -230,7 +224,7 @@ void BM_OdometryDrift_Sim(benchmark::State& st) {
   std::vector<EgoPose> truth;
   for (int f = 0; f < sim.num_frames(); ++f) {
     const auto fr = sim.frame(f, true);
-    clouds.push_back(to_cloud(fr.scan));
+    clouds.push_back(pointcloud::from_xyzi(fr.scan.points));
     truth.push_back(fr.ego);
   }
   std::vector<EgoPose> est;

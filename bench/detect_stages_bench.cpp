@@ -12,6 +12,7 @@
 //   --explain: one frame's objects, their clusters and what those became (first variant).
 #include "mot3d/detect/detector.hpp"
 #include "mot3d/eval/detection_score.hpp"
+#include "mot3d/pointcloud/interleaved.hpp"
 #include "mot3d/sim/scenario_yaml.hpp"
 #include "mot3d/sim/simulator.hpp"
 
@@ -60,11 +61,12 @@ const std::vector<Variant>& all_variants() {
       {"+sight", sight},
       {"+thin_cyclist", thin_cyclist},
       {"+flat_top", flat_top},
-      {"flat_top, fragment gap 0.5", [](detect::DetectorConfig& c) { flat_top(c), c.cluster.fragment_gap_m = 0.5; }},
-      {"flat_top, fragment gap 1.0", [](detect::DetectorConfig& c) { flat_top(c), c.cluster.fragment_gap_m = 1.0; }},
-      {"flat_top, no radial join", [](detect::DetectorConfig& c) { flat_top(c), c.cluster.fragment_radial_deg = 0; }},
-      {"flat_top, top margin 0.1", [](detect::DetectorConfig& c) { flat_top(c), c.classify.top_cut_margin_m = 0.1; }},
-      {"flat_top, step 0.2", [](detect::DetectorConfig& c) { flat_top(c), c.classify.car_min_top_step_m = 0.2; }},
+      {"flat_top with fragment gap 0.5", [](detect::DetectorConfig& c) { flat_top(c), c.cluster.fragment_gap_m = 0.5; }},
+      {"flat_top with fragment gap 1.0", [](detect::DetectorConfig& c) { flat_top(c), c.cluster.fragment_gap_m = 1.0; }},
+      {"flat_top with no radial join", [](detect::DetectorConfig& c) { flat_top(c), c.cluster.fragment_radial_deg = 0; }},
+      {"flat_top with top margin 0.1", [](detect::DetectorConfig& c) { flat_top(c), c.classify.top_cut_margin_m = 0.1; }},
+      {"flat_top with step 0.2", [](detect::DetectorConfig& c) { flat_top(c), c.classify.car_min_top_step_m = 0.2; }},
+      {"flat_top with car height from 0.8 m", [](detect::DetectorConfig& c) { flat_top(c), c.classify.car.height_m = {0.8, 2.3}; }},
       {"preset", [](detect::DetectorConfig&) {}},
   };
   return v;
@@ -78,13 +80,6 @@ std::vector<std::string> split(const std::string& s) {
   return out;
 }
 
-pointcloud::PointCloud to_cloud(const sim::Scan& scan) {
-  pointcloud::PointCloud c;
-  c.reserve(scan.points.size() / 4);
-  for (std::size_t i = 0; i + 3 < scan.points.size(); i += 4)
-    c.push_back(scan.points[i], scan.points[i + 1], scan.points[i + 2], scan.points[i + 3]);
-  return c;
-}
 
 // Truth of one frame: the actors (trucks as clutter), then the static objects (clutter).
 std::vector<eval::DetTruth> truth_of(const sim::Scenario& s, const sim::SimFrame& f) {
@@ -211,7 +206,7 @@ void print_details(const std::string& variant, const Result& r) {
 // what the largest one became; then the detections on clutter or on nothing.
 void explain(const sim::Scenario& s, const sim::SimFrame& fr, const detect::DetectorConfig& cfg) {
   const auto truth = truth_of(s, fr);
-  const detect::DetectStages st = detect::detect_stages(to_cloud(fr.scan), cfg);
+  const detect::DetectStages st = detect::detect_stages(pointcloud::from_xyzi(fr.scan.points), cfg);
   const auto labels = eval::label_points(st.kept.x, st.kept.y, st.kept.z, truth, -s.lidar.height);
   std::vector<int> ol;
   for (std::size_t p = 0; p < labels.size(); ++p)
@@ -316,7 +311,7 @@ int main(int argc, char** argv) {
     const int n = std::min(frames, simulator.num_frames());
     for (int f = 0; f < n; f += step) {
       const sim::SimFrame fr = simulator.frame(f, true);
-      const pointcloud::PointCloud cloud = to_cloud(fr.scan);
+      const pointcloud::PointCloud cloud = pointcloud::from_xyzi(fr.scan.points);
       const auto truth = truth_of(s, fr);
       for (std::size_t vi = 0; vi < chosen.size(); ++vi) {
         Result& r = results[si][vi];

@@ -4,7 +4,7 @@
 find_package(MPI COMPONENTS C QUIET)
 find_package(PCL 1.10 REQUIRED COMPONENTS common io)
 
-mot3d_add_library(pointcloud SOURCES raw_formats.cpp filters.cpp pcd_header.cpp ply_header.cpp pcl_formats.cpp
+mot3d_add_library(pointcloud SOURCES raw_formats.cpp interleaved.cpp filters.cpp pcd_header.cpp ply_header.cpp pcl_formats.cpp
                   PUBLIC mot3d_io)
 # PCL's include paths and definitions only for the PCL translation unit. /usr/include is
 # dropped: other targets mark it as a system folder, and `-isystem /usr/include` breaks

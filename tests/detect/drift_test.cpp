@@ -1,6 +1,7 @@
 // LiDAR odometry on the simulator, where the true poses are known: drift over a 120 m drive.
 #include "mot3d/detect/odometry.hpp"
 #include "mot3d/eval/odometry_drift.hpp"
+#include "mot3d/pointcloud/interleaved.hpp"
 #include "mot3d/sim/scenario_yaml.hpp"
 #include "mot3d/sim/simulator.hpp"
 
@@ -11,13 +12,6 @@
 namespace mot3d::detect {
 namespace {
 
-pointcloud::PointCloud to_cloud(const sim::Scan& scan) {
-  pointcloud::PointCloud c;
-  c.reserve(scan.points.size() / 4);
-  for (std::size_t i = 0; i + 3 < scan.points.size(); i += 4)
-    c.push_back(scan.points[i], scan.points[i + 1], scan.points[i + 2], scan.points[i + 3]);
-  return c;
-}
 
 TEST(OdometryDrift, StreetDriveStaysUnderTheBound) {
   const sim::Scenario s = sim::load_scenario(std::string(MOT3D_SOURCE_DIR) + "/examples/scenarios/street_drive.yaml");
@@ -27,7 +21,7 @@ TEST(OdometryDrift, StreetDriveStaysUnderTheBound) {
   for (int f = 0; f < sim.num_frames(); ++f) {
     const sim::SimFrame fr = sim.frame(f, true);
     truth.push_back(fr.ego);
-    estimate.push_back(to_ego_pose(odo.add_scan(to_cloud(fr.scan))));
+    estimate.push_back(to_ego_pose(odo.add_scan(pointcloud::from_xyzi(fr.scan.points))));
   }
   const eval::OdometryDrift d = eval::odometry_drift(truth, estimate);
   std::cout << "[ street_drive ] " << d.distance_m << " m: translation drift " << d.translation_per_100m
@@ -52,7 +46,7 @@ TEST(OdometryDrift, StandingEgoAmongPassingTrafficStaysPut) {
   for (int f = 0; f < sim.num_frames(); ++f) {
     const sim::SimFrame fr = sim.frame(f, true);
     ASSERT_NEAR(fr.ego.x, sim.frame(0, false).ego.x, 1e-9) << "the scene's ego should stand";
-    worst_m = std::max(worst_m, odo.add_scan(to_cloud(fr.scan)).translation().head<2>().norm());
+    worst_m = std::max(worst_m, odo.add_scan(pointcloud::from_xyzi(fr.scan.points)).translation().head<2>().norm());
   }
   std::cout << "[ occlusion, standing ego ] largest position error " << worst_m << " m\n";
   EXPECT_LT(worst_m, 0.1);

@@ -170,11 +170,13 @@ TEST(RunCli, EmptyAndAllGroundCloudsGiveEmptyFramesAndGoOn) {
   for (float x = -30; x <= 30; x += 0.25f)
     for (float y = -30; y <= 30; y += 0.25f) ground.push_back(x, y, -1.73f, 0.1f);
   car = ground;
-  for (float s = 0; s <= 4.2f; s += 0.05f)  // the rear and the right side of a car
-    for (float z = -1.73f; z <= -0.2f; z += 0.05f) {
+  for (float s = 0; s <= 4.2f; s += 0.05f) {  // the rear and the right side of a car
+    const float top = s >= 1.0f && s <= 3.2f ? -0.2f : -0.8f;  // cabin above the boot and bonnet
+    for (float z = -1.73f; z <= top; z += 0.05f) {
       car.push_back(10.0f + s, 3.0f, z, 0.5f);
       if (s <= 1.8f) car.push_back(10.0f, 3.0f + s, z, 0.5f);
     }
+  }
   pointcloud::write_pcd(dir + "/0007/000000.pcd", pointcloud::PointCloud{}, pointcloud::PcdEncoding::Binary);  // a cloud with no point
   pointcloud::write_kitti_bin(dir + "/0007/000001.bin", ground);
   pointcloud::write_kitti_bin(dir + "/0007/000002.bin", car);

@@ -4,6 +4,7 @@
 #include "shared_data.hpp"
 
 #include "mot3d/io/errors.hpp"
+#include "mot3d/pointcloud/interleaved.hpp"
 #include "mot3d/pointcloud/pointcloud.hpp"
 
 #include <gtest/gtest.h>
@@ -191,6 +192,16 @@ TEST_F(PointCloudFiles, PlyAsciiAndBinary) {
 TEST_F(PointCloudFiles, UnknownExtension) {
   const auto p = write("cloud.xyz", "1 2 3\n");
   expect_error([&] { read_point_cloud(p); }, p, "unknown point cloud format");
+}
+
+TEST(PointCloudInterleaved, FourFloatsAPointAndAPartialRecordIgnored) {
+  const pointcloud::PointCloud c = pointcloud::from_xyzi({1, 2, 3, 0.5f, -4, 5, -6, 1, 7, 8});
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_EQ(c.x[1], -4);
+  EXPECT_EQ(c.y[1], 5);
+  EXPECT_EQ(c.z[1], -6);
+  EXPECT_EQ(c.intensity[0], 0.5f);
+  EXPECT_EQ(pointcloud::from_xyzi({}).size(), 0u);
 }
 
 TEST(PointCloudFilters, VoxelCentroidsInFirstSeenOrder) {
