@@ -240,7 +240,16 @@ void explain(const sim::Scenario& s, const sim::SimFrame& fr, const detect::Dete
     for (int p : st.clusters[k]) on[ol[static_cast<std::size_t>(p)]] += 1;
     const auto top = std::max_element(on.begin(), on.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
     const int l = top->first;
-    if (l >= 0 && truth[static_cast<std::size_t>(l)].category != Category::Unknown) continue;
+    if (l >= 0 && truth[static_cast<std::size_t>(l)].category != Category::Unknown) {
+      // On an object: report it when the box lies beyond the match gate (misplaced or of the wrong class).
+      const auto& t = truth[static_cast<std::size_t>(l)];
+      const double off = std::hypot(d.box.x - t.box.x, d.box.y - t.box.y);
+      if (t.category != d.category || off >= eval::DetScoreConfig{}.gate(t.category))
+        std::printf("OFF %-10s on a %-10s %.2f m from its centre (%.2f, %.2f) %.2fx%.2f yaw %.0f, truth yaw %.0f, %zu points\n",
+                    kClass[static_cast<int>(d.category)], kClass[static_cast<int>(t.category)], off, d.box.x, d.box.y, d.box.l,
+                    d.box.w, d.box.yaw * 57.3, t.box.yaw * 57.3, st.clusters[k].size());
+      continue;
+    }
     const std::string name = l < 0 ? (l == eval::kGroundPoint ? "ground" : "nothing")
                              : static_cast<std::size_t>(l) < fr.objects.size()
                                  ? s.actors[static_cast<std::size_t>(fr.objects[static_cast<std::size_t>(l)].actor)].name
