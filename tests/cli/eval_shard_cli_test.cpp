@@ -78,7 +78,8 @@ TEST(EvalShard, SimulatedSequencesMergeIntoOneRunsFiles) {
   const std::string dir = mot3d::test::temp_dir("eval_shard_sim");
   // Four simulated sequences of 2 s (bench/sim_dataset.sh runs `mot3d simulate`), tracked.
   ASSERT_EQ(run_shell("bash '" + std::string(MOT3D_SOURCE_DIR) + "/bench/sim_dataset.sh' -b '" +
-                          fs::path(MOT3D_BINARY).parent_path().string() + "' -n 1 -t 2 '" + dir + "/ds'",
+                          fs::path(MOT3D_BINARY).parent_path().string() +
+                          "' -s crosswalk,intersection,occlusion,street_drive -n 1 -t 2 '" + dir + "/ds'",
                       dir + "/sim.log"),
             0)
       << slurp(dir + "/sim.log");
