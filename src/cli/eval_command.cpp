@@ -25,6 +25,8 @@ struct EvalArgs {
   std::string dataroot, version, scenes, split;
   bool markdown_header = false;
   double iou = 0.25;
+  double max_range_m = 0;  // 0: no region filter (the KITTI protocol)
+  int max_occlusion = 2;   // the reference's
   bool no_drift = false, continuity = false, quiet = false, no_per_sequence = false;
 };
 
@@ -59,6 +61,8 @@ void run(const EvalArgs& a) {
   req.reproduce_score_drift = !a.no_drift;
   req.keep_previous_matches = a.continuity;
   req.categories = categories_of(a.category);
+  req.max_range_m = a.max_range_m;
+  req.max_occlusion = a.max_occlusion;
   const eval::EvalReport rep = eval::evaluate_kitti(req);
   for (const auto& w : rep.warnings) std::cerr << "mot3d eval: warning: " << w << "\n";
   if (!a.json.empty()) eval::write_report_json(a.json, rep);
@@ -85,6 +89,14 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--split", args->split, "nuScenes: split name from VERSION/splits.json");
   cmd->add_option("--category", args->category, "Car, Pedestrian, Cyclist or all")->capture_default_str();
   cmd->add_option("--iou", args->iou, "3D IoU threshold of a match, in (0, 1]")->capture_default_str();
+  cmd->add_option("--max-range", args->max_range_m,
+                  "kitti: count only objects within METRES horizontally of the sensor (the origin of the "
+                  "boxes' frame); GT and results beyond are don't care (default: no limit)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--max-occlusion", args->max_occlusion,
+                  "kitti: GT with a higher occlusion level (0-3) is don't care")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 3));
   auto* seqs = cmd->add_option("--sequences", args->sequences, "comma-separated sequences, e.g. 0000,0002");
   cmd->add_option("--seqmap", args->seqmap, "KITTI seqmap file (SSSS empty FIRST LAST)")->excludes(seqs)->check(kFile);
   cmd->add_option("--json", args->json, "write every metric to this JSON file (atomically)");

@@ -14,6 +14,9 @@ namespace mot3d::eval {
 ClassResult evaluate_class(const std::vector<SequenceData>& sequences, const EvalOptions& options) {
   if (!(options.iou_threshold > 0 && options.iou_threshold <= 1))
     throw std::invalid_argument("IoU threshold must be in (0, 1], got " + std::to_string(options.iou_threshold));
+  if (!(options.max_range_m >= 0) || !std::isfinite(options.max_range_m))
+    throw std::invalid_argument("maximum range must be a finite number of metres >= 0 (0: off), got " +
+                                std::to_string(options.max_range_m));
   std::vector<detail::PreparedSequence> seqs;
   seqs.reserve(sequences.size());
   for (const auto& s : sequences) seqs.push_back(detail::prepare_sequence(s, options));

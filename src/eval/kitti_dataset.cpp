@@ -133,6 +133,8 @@ EvalReport evaluate_kitti(const KittiEvalRequest& req) {
     opt.record_matches = req.record_matches;
     opt.reproduce_score_drift = req.reproduce_score_drift;
     opt.keep_previous_matches = req.keep_previous_matches;
+    opt.max_occlusion = req.max_occlusion;
+    opt.max_range_m = req.max_range_m;
     rep.classes.push_back(evaluate_class(data, opt));
   }
   if (rep.classes.size() > 1) rep.overall = overall_row(rep.classes);

@@ -149,6 +149,26 @@ TEST(EvalCli, PrintsTableAndWritesJson) {
   EXPECT_TRUE(j.contains("overall"));
 }
 
+TEST(EvalCli, MaxRangeLeavesTheFalsePositiveBeyondItOut) {
+  REQUIRE_BINARY();
+  Folder d("eval_cli_range");  // the false positive is 36 m away (x 30, z 20)
+  const std::string base = "--gt " + d.gt + " --results " + d.res + " --iou 0.5 --quiet --json " + d.root;
+  ASSERT_EQ(run_cli(base + "/all.json", d.root).status, 0);
+  const auto r = run_cli(base + "/near.json --max-range 30 --max-occlusion 1", d.root);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto all = nlohmann::json::parse(std::ifstream(d.root + "/all.json"));
+  const auto near = nlohmann::json::parse(std::ifstream(d.root + "/near.json"));
+  EXPECT_EQ(all["classes"][0]["FP"], 1);
+  EXPECT_EQ(near["classes"][0]["FP"], 0);
+  EXPECT_EQ(near["classes"][0]["TP"], 4);
+  for (const char* bad : {" --max-range 0", " --max-range -5", " --max-occlusion 4"}) {
+    const auto b = run_cli(base + "/bad.json" + bad, d.root);
+    EXPECT_NE(b.status, 0) << bad;
+    EXPECT_NE(b.err.find("--max-"), std::string::npos) << b.err;
+    EXPECT_FALSE(fs::exists(d.root + "/bad.json"));
+  }
+}
+
 TEST(EvalCli, BadInputExitsOneWithFileAndLineAndNoOutput) {
   REQUIRE_BINARY();
   Folder d("eval_cli_bad");

@@ -36,6 +36,12 @@ struct EvalOptions {
   /// previous frame stays matched while its IoU passes the threshold, before the optimal
   /// matching of the rest. Off by default, because the reference evaluator does not do it.
   bool keep_previous_matches = false;
+  /// Region filter, off at 0 (the KITTI protocol): GT boxes whose bottom-face centre lies
+  /// farther than this (metres, horizontally: sqrt(x^2 + z^2) in the file's camera axes,
+  /// i.e. from the origin of the frame the boxes are written in) are ignored like occluded
+  /// GT, and unmatched results out there are ignored like results in a DontCare region, so
+  /// nothing beyond it counts as TP, FP or FN.
+  double max_range_m = 0;
 };
 
 /// Ground truth and results of one sequence, as read from the KITTI files.
@@ -161,6 +167,8 @@ struct KittiEvalRequest {
   bool record_matches = false;
   bool reproduce_score_drift = true;
   bool keep_previous_matches = false;  ///< see EvalOptions
+  int max_occlusion = 2;               ///< see EvalOptions (2: the reference)
+  double max_range_m = 0;              ///< see EvalOptions (0: no region filter)
 };
 
 struct EvalReport {
