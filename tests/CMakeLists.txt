@@ -28,6 +28,10 @@ mot3d_add_test_suite(pipeline mot3d_pipeline nlohmann_json::nlohmann_json)
 if(MOT3D_WITH_POINTCLOUD)
   mot3d_add_test_suite(detect mot3d_lidar mot3d_detect mot3d_sim mot3d_eval mot3d_io mot3d_core
                        nlohmann_json::nlohmann_json)
+  # bench/sim_run_eval.sh (simulate, run, eval --max-range) on six frames of one scene.
+  add_test(NAME cli.sim_run_eval COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sim_run_eval_test.sh $<TARGET_FILE:mot3d>
+           ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.sim_run_eval PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
 endif()
 if(MOT3D_WITH_VIEWER)
   # Each cloud opened once and no output read back, traced with strace (a rendered run).
