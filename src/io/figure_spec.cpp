@@ -80,7 +80,8 @@ FigureSpec read_figure_spec(const std::string& path) {
     {"datasets", [&](auto& n, auto& p) {
       if (!n.IsMap()) r.fail(n, p, "expected a mapping of dataset names");
       for (const auto& kv : n) {
-        const std::string name = kv.first.template as<std::string>();
+        if (!kv.first.IsScalar()) r.fail(kv.first, p, "a dataset name must be a plain name");
+        const std::string name = kv.first.Scalar();
         FigureDataset d;
         // Each path must be of the kind it is read as, checked here so that the error
         // points at its line (a label file given as `points:` would draw nothing).

@@ -15,17 +15,26 @@ namespace {
 const char* kClouds = "point clouds (.pcd .bin .pcd.bin .ply)";
 
 // A folder with cloud files directly in it, or in one of its sub-folders (velodyne/SSSS/).
-// Looks no further than needed: the first cloud found answers.
-bool holds_clouds(const fs::path& dir) {
+// Looks no further than needed: the first cloud found answers. At most
+// kMaxFolderEntriesScanned entries are looked at in all, so that a path to a huge tree (`/`, a
+// network share) is answered at once instead of after a walk of its whole first level.
+enum class CloudSearch { Found, None, GaveUp };
+
+CloudSearch holds_clouds(const fs::path& dir) {
   std::error_code ec;
-  for (const auto& e : fs::directory_iterator(dir, ec))
-    if (e.is_regular_file(ec) && is_point_cloud_file(e.path().string())) return true;
+  std::size_t seen = 0;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    if (++seen > kMaxFolderEntriesScanned) return CloudSearch::GaveUp;
+    if (e.is_regular_file(ec) && is_point_cloud_file(e.path().string())) return CloudSearch::Found;
+  }
   for (const auto& e : fs::directory_iterator(dir, ec)) {
     if (!e.is_directory(ec)) continue;
-    for (const auto& f : fs::directory_iterator(e.path(), ec))
-      if (f.is_regular_file(ec) && is_point_cloud_file(f.path().string())) return true;
+    for (const auto& f : fs::directory_iterator(e.path(), ec)) {
+      if (++seen > kMaxFolderEntriesScanned) return CloudSearch::GaveUp;
+      if (f.is_regular_file(ec) && is_point_cloud_file(f.path().string())) return CloudSearch::Found;
+    }
   }
-  return false;
+  return CloudSearch::None;
 }
 
 std::string expected(PathKind kind) {
@@ -68,8 +77,14 @@ std::string path_kind_problem(const std::string& path, PathKind kind) {
     case PathKind::Clouds:
       if (file && !is_point_cloud_file(path))
         return "expected " + expected(kind) + ", found a file that is not one by its name: " + shown;
-      if (dir && !holds_clouds(path))
-        return "expected " + expected(kind) + ", found a folder with none of them: " + shown;
+      if (dir) {
+        const CloudSearch found = holds_clouds(path);
+        if (found == CloudSearch::None)
+          return "expected " + expected(kind) + ", found a folder with none of them: " + shown;
+        if (found == CloudSearch::GaveUp)
+          return "expected " + expected(kind) + ", found a folder with none of them among its first " +
+                 std::to_string(kMaxFolderEntriesScanned) + " entries (its own and its sub-folders'): " + shown;
+      }
       ok = dir || file;
       break;
   }

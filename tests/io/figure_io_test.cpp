@@ -133,6 +133,11 @@ TEST(FigureSpec, ErrorsNameFileLineAndKey) {
   EXPECT_NE(error_of("page: {columns: 1}\npanels: [{plot: alpha, span: 2, results: [{file: a.json}]}]\n").find("span"),
             std::string::npos);
   EXPECT_NE(error_of("page: {dpi: 300}\n").find("no panels"), std::string::npos);
+  // A dataset named by a mapping (YAML's explicit `? key`) is refused at its line, not thrown
+  // out of yaml-cpp as a conversion error (found by fuzz_figure_spec).
+  EXPECT_NE(error_of("datasets:\n ? sim:\n    points: x\n").find("bad.yaml:2: key 'datasets': a dataset name must be a plain name"),
+            std::string::npos)
+      << error_of("datasets:\n ? sim:\n    points: x\n");
 }
 
 }  // namespace

@@ -3,9 +3,15 @@
 // found instead. Every command's path options and the figure spec's dataset paths use it.
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 namespace mot3d::io {
+
+/// A folder given as clouds is searched for one cloud file, in it and in its sub-folders, among
+/// at most this many entries in all; a folder whose clouds lie further is refused with a
+/// message saying so (give the sub-folder that holds them).
+constexpr std::size_t kMaxFolderEntriesScanned = 1000;
 
 enum class PathKind {
   Folder,        ///< a folder
@@ -20,8 +26,9 @@ enum class PathKind {
 std::string describe_path(const std::string& path);
 
 /// "" when `path` is of `kind`, else what is wrong, e.g. "expected a folder, found a regular
-/// file: 'PATH'", "expected point clouds (...), found a folder with none of them: 'PATH'" or
-/// "'PATH' not found (expected a file)".
+/// file: 'PATH'", "expected point clouds (...), found a folder with none of them: 'PATH'"
+/// (or "... none of them among its first 1000 entries ...") or "'PATH' not found (expected a
+/// file)".
 std::string path_kind_problem(const std::string& path, PathKind kind);
 
 /// Throws std::invalid_argument "ARGUMENT: <path_kind_problem>" unless `path` is of `kind`.

@@ -1,0 +1,4 @@
+# Qpose}
+datasets:
+ ? sim:
+    points: ..kkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkk../output/figures/data/ver recal./,,,../,,,,,,,EARÞ MOT ola]}
