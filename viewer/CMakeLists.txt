@@ -75,6 +75,7 @@ add_library(mot3d_scene STATIC
   src/trajectories.cpp
   src/events.cpp
   src/label_layout.cpp
+  src/point_splat.cpp
   src/cost_heatmap.cpp
   src/sequence.cpp)
 add_library(mot3d::scene ALIAS mot3d_scene)

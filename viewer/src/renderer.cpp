@@ -4,7 +4,10 @@
 // frame; only their data changes. Plots are built by chart.cpp.
 #include "mot3d/viewer/renderer.hpp"
 
+#include <vtk_glew.h>  // GL names for the point copy; before any other GL header
+
 #include "mot3d/media/temporary_file.hpp"
+#include "mot3d/scene/point_splat.hpp"
 
 #include "chart.hpp"
 #include "gl_context.hpp"
@@ -20,12 +23,18 @@
 #include <vtkContextScene.h>
 #include <vtkCoordinate.h>
 #include <vtkFloatArray.h>
+#include <vtkFreeTypeTools.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkIdTypeArray.h>
 #include <vtkLookupTable.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
+#include <vtkOpenGLFramebufferObject.h>
 #include <vtkOpenGLGL2PSExporter.h>
+#include <vtkOpenGLShaderCache.h>
+#include <vtkOpenGLState.h>
+#include <vtkOpenGLVertexArrayObject.h>
+#include <vtkShaderProgram.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -38,6 +47,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
+#include <vtkTextureObject.h>
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
@@ -150,6 +160,11 @@ struct FrameSlot {
   std::vector<vtkSmartPointer<vtkRenderer>> renderers;
   std::vector<std::unique_ptr<LayerActor>> layers;
   std::vector<std::unique_ptr<LayerActor>> leaders;  // per view, in that view's renderer only
+  // Opaque point layers that PointSplat draws instead of VTK: their actors stay hidden and
+  // unfilled (VTK's copy of 120k points costs a millisecond or two); a vector export, which
+  // draws through VTK, fills them from the copies kept here.
+  std::vector<LayerActor*> splatted;
+  std::vector<Layer> splatted_layers;
   // Per view. Labels and HUD text have pools of their own: a text actor that changes role
   // (bold HUD line -> label) kept its old look in VTK 9.1.
   std::vector<std::vector<vtkSmartPointer<vtkTextActor>>> label_pool, hud_pool;
@@ -205,6 +220,8 @@ struct FrameSlot {
     return pool[i];
   }
 
+  static bool splattable(const Layer& l) { return l.kind == Layer::Kind::Points && l.opacity >= 1.0f; }
+
   void set_color_bar(const std::optional<ColorBar>& cb, const Rgb& text_color) {
     for (auto& r : renderers) r->RemoveActor2D(bar);
     bar_spec = cb;
@@ -227,13 +244,25 @@ struct FrameSlot {
     renderers[cb->view]->AddActor2D(bar);
   }
 
-  /// Fills the actors from `d`, its views placed inside `area` of a window `height` pixels high.
-  void set(const FrameDrawing& d, const Viewport& area, int height) {
+  /// Fills the actors from `d`, its views placed inside `area` of a window `height` pixels
+  /// high; with `splat`, opaque point layers are left hidden (in `splatted`).
+  void set(const FrameDrawing& d, const Viewport& area, int height, bool splat) {
     ensure_views(d.views.size());
     // Empty layers are skipped: VTK 9.1 crashes computing the bounds of a cell-less polydata.
     std::size_t used_layers = 0;
-    for (const Layer& l : d.scene.layers)
-      if (l.vertex_count() > 0) layer_actor(used_layers++).set(l);
+    splatted.clear();
+    for (const Layer& l : d.scene.layers) {
+      if (l.vertex_count() == 0) continue;
+      LayerActor& a = layer_actor(used_layers++);
+      if (splat && splattable(l)) {
+        a.actor->VisibilityOff();
+        splatted.push_back(&a);
+        if (splatted_layers.size() < splatted.size()) splatted_layers.emplace_back();
+        splatted_layers[splatted.size() - 1] = l;  // reuses the copy's buffers
+      } else {
+        a.set(l);
+      }
+    }
     for (std::size_t i = used_layers; i < layers.size(); ++i) layers[i]->actor->VisibilityOff();
 
     const double aw = area.x1 - area.x0, ah = area.y1 - area.y0;
@@ -289,6 +318,24 @@ struct FrameSlot {
 
 std::string lower_ext(VectorFormat f) { return extension(f) + 1; }
 
+// Copies the splatted points' colour and depth into the bound framebuffer in one pass.
+const char* kSplatVertexShader =
+    "//VTK::System::Dec\n"
+    "in vec4 vertexMC;\n"
+    "in vec2 tcoordMC;\n"
+    "out vec2 tcoordVC;\n"
+    "void main() { tcoordVC = tcoordMC; gl_Position = vertexMC; }\n";
+const char* kSplatFragmentShader =
+    "//VTK::System::Dec\n"
+    "in vec2 tcoordVC;\n"
+    "uniform sampler2D source;\n"
+    "uniform sampler2D depth;\n"
+    "//VTK::Output::Dec\n"
+    "void main() {\n"
+    "  gl_FragData[0] = texture2D(source, tcoordVC);\n"
+    "  gl_FragDepth = texture2D(depth, tcoordVC).r;\n"
+    "}\n";
+
 }  // namespace
 
 VectorFormat vector_format_from_string(const std::string& s) {
@@ -329,8 +376,20 @@ struct Renderer::Impl {
   std::vector<std::unique_ptr<FrameSlot>> frames;
   std::vector<vtkRenderer*> attached;  // the window's renderers, in drawing order
   int width = 0, height = 0;
+  bool splat_points = true;   // opaque points of a single frame drawn by PointSplat
+  PointSplat splat;
+  int framebuffer_w = 0, framebuffer_h = 0;  // VTK's render framebuffer exists at this size
+  // Kept from frame to frame: a texture re-specified at the same size keeps its storage (a
+  // new one each frame cost a page fault per 4 KiB in the GL).
+  vtkNew<vtkTextureObject> splat_color, splat_depth;
+  vtkNew<vtkOpenGLVertexArrayObject> splat_vao;
+  vtkShaderProgram* splat_program = nullptr;
 
   Impl(int w, int h) : gl(detail::GlContext::create(w, h)) {
+    // FreeType's caches, before their first use: VTK's default of 300 kB evicted the faces
+    // and glyphs of a frame's labels, so each frame opened the embedded fonts again.
+    vtkFreeTypeTools* ft = vtkFreeTypeTools::GetInstance();
+    ft->SetMaximumNumberOfBytes(std::max<unsigned long>(ft->GetMaximumNumberOfBytes(), 16ul << 20));
     window->SetIsDirect(1);
     window->SetSupportsOpenGL(1);
     window->SetIsCurrent(true);
@@ -352,6 +411,9 @@ struct Renderer::Impl {
     // VTK releases its GL objects in Finalize(); the context must still exist and be current.
     try {
       gl->make_current(width, height);
+      splat_color->ReleaseGraphicsResources(window);
+      splat_depth->ReleaseGraphicsResources(window);
+      splat_vao->ReleaseGraphicsResources();
       window->Finalize();
     } catch (const std::exception&) {
       // Nothing sensible to do while destroying; the context goes away next anyway.
@@ -384,11 +446,86 @@ struct Renderer::Impl {
     resize(d.width, d.height);
     gl->make_current(width, height);
     FrameSlot& slot = frame_slot(0);
-    slot.set(d, {0, 0, 1, 1}, height);
+    slot.set(d, {0, 0, 1, 1}, height, splat_points);
     std::vector<vtkRenderer*> wanted;
     for (auto& r : slot.renderers) wanted.push_back(r);
     attach(wanted);
+    const bool splatting = !slot.splatted.empty();
+    if (splatting) draw_splatted_points(d, slot);
+    for (auto& r : slot.renderers) {
+      // Over the points already in the framebuffer: no clearing of colour or depth.
+      r->SetPreserveColorBuffer(splatting);
+      r->SetPreserveDepthBuffer(splatting);
+    }
     window->Render();
+    framebuffer_w = width;
+    framebuffer_h = height;
+  }
+
+  // Draws the frame's opaque point layers into PointSplat's buffers, view by view through
+  // VTK's own camera matrices, and writes colour and depth into VTK's render framebuffer;
+  // the renderers then draw the rest of the scene over them, depth-tested.
+  void draw_splatted_points(const FrameDrawing& d, FrameSlot& slot) {
+    if (framebuffer_w != width || framebuffer_h != height) {
+      // VTK makes (or resizes) its framebuffer in Render(): once per size, before writing to it.
+      for (auto& r : slot.renderers) r->SetPreserveColorBuffer(false), r->SetPreserveDepthBuffer(false);
+      window->Render();
+    }
+    splat.clear(width, height, d.background);
+    for (std::size_t v = 0; v < slot.renderers.size(); ++v) {
+      vtkRenderer* r = slot.renderers[v];
+      int w = 0, h = 0, x0 = 0, y0 = 0;
+      r->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
+      vtkMatrix4x4* m = r->GetActiveCamera()->GetCompositeProjectionTransformMatrix(r->GetTiledAspectRatio(), -1, 1);
+      Eigen::Matrix4d world_to_clip;
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) world_to_clip(i, j) = m->GetElement(i, j);
+      for (const Layer& l : d.scene.layers)
+        if (l.vertex_count() > 0 && FrameSlot::splattable(l)) splat.draw(l, world_to_clip, x0, y0, w, h);
+    }
+    splat.finish();
+    write_splat();
+  }
+
+  // Colour and depth of `splat` into VTK's render framebuffer: two textures, one full-window
+  // quad whose fragments take both (depth test always passing, no blending).
+  void write_splat() {
+    vtkOpenGLRenderWindow* w = window;
+    splat_color->SetContext(w);
+    splat_depth->SetContext(w);
+    // VTK's calls take non-const buffers; they only read them.
+    if (!splat_color->Create2DFromRaw(width, height, 4, VTK_UNSIGNED_CHAR, const_cast<std::uint32_t*>(splat.rgba().data())) ||
+        !splat_depth->CreateDepthFromRaw(width, height, vtkTextureObject::Float32, VTK_FLOAT,
+                                         const_cast<float*>(splat.depth().data())))
+      throw std::runtime_error("renderer: cannot upload the points to the GL");
+    vtkShaderProgram* program = w->GetShaderCache()->ReadyShaderProgram(kSplatVertexShader, kSplatFragmentShader, "");
+    if (!program) throw std::runtime_error("renderer: the GL cannot compile the point copy shader");
+    if (program != splat_program) {
+      splat_vao->ShaderProgramChanged();
+      splat_program = program;
+    }
+    vtkOpenGLState* st = w->GetState();
+    st->Push();  // VTK's state is restored afterwards: without it, the next frame's translucent
+                 // HUD backdrops came out darker
+    st->PushDrawFramebufferBinding();
+    w->GetRenderFramebuffer()->Bind(GL_DRAW_FRAMEBUFFER);
+    w->GetRenderFramebuffer()->ActivateDrawBuffer(0);
+    st->vtkglDisable(GL_SCISSOR_TEST);
+    st->vtkglDisable(GL_BLEND);
+    st->vtkglEnable(GL_DEPTH_TEST);
+    st->vtkglDepthFunc(GL_ALWAYS);
+    st->vtkglDepthMask(GL_TRUE);
+    st->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    splat_color->Activate();
+    splat_depth->Activate();
+    program->SetUniformi("source", splat_color->GetTextureUnit());
+    program->SetUniformi("depth", splat_depth->GetTextureUnit());
+    splat_color->CopyToFrameBuffer(0, 0, width - 1, height - 1, 0, 0, width - 1, height - 1, width, height, program,
+                                   splat_vao);
+    splat_depth->Deactivate();
+    splat_color->Deactivate();
+    st->PopDrawFramebufferBinding();
+    st->Pop();
   }
 
   void draw(const Page& page) {
@@ -399,8 +536,12 @@ struct Renderer::Impl {
     page_renderer->SetBackground(page.background.r / 255.0, page.background.g / 255.0, page.background.b / 255.0);
     for (std::size_t i = 0; i < page.frames.size(); ++i) {
       FrameSlot& slot = frame_slot(i);
-      slot.set(page.frames[i].drawing, page.frames[i].area, height);
-      for (auto& r : slot.renderers) wanted.push_back(r);
+      slot.set(page.frames[i].drawing, page.frames[i].area, height, false);
+      for (auto& r : slot.renderers) {
+        r->SetPreserveColorBuffer(false);
+        r->SetPreserveDepthBuffer(false);
+        wanted.push_back(r);
+      }
     }
     plots->GetScene()->ClearItems();
     for (const PlotPanel& p : page.plots) {
@@ -440,6 +581,12 @@ struct Renderer::Impl {
     // GL2PS's SVG has no raster image (no background, no rasterised points): all vectors.
     VectorOptions o = options;
     if (format == VectorFormat::Svg) o.points_as_vectors = true;
+    // The export draws through VTK: splatted points become VTK's again, on cleared views.
+    for (auto& f : frames) {
+      for (std::size_t i = 0; i < f->splatted.size(); ++i) f->splatted[i]->set(f->splatted_layers[i]);
+      f->splatted.clear();
+      for (auto& r : f->renderers) r->SetPreserveColorBuffer(false), r->SetPreserveDepthBuffer(false);
+    }
     // Point vertices in the attached frame slots, for the point budget.
     std::size_t total_points = 0;
     for (auto& f : frames)
@@ -580,6 +727,7 @@ Image Renderer::read_back() {
   return img;
 }
 void Renderer::read_back(Image& into) { impl_->read_back(into); }
+void Renderer::set_point_splatting(bool on) { impl_->splat_points = on; }
 std::string Renderer::context_description() const { return impl_->gl->description(); }
 
 }  // namespace mot3d::viewer

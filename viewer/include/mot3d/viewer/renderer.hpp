@@ -61,6 +61,12 @@ class Renderer {
   /// read_back() before it when the pixels are wanted too.
   void export_vector(const std::string& path, VectorFormat format, const VectorOptions& options);
 
+  /// Opaque point layers of a single frame (draw(FrameDrawing)) are drawn by PointSplat,
+  /// on the CPU, and handed to GL as colour and depth before the rest of the scene: the same
+  /// pixels as GL's points up to rounding at pixel edges, at a fraction of a software GL's
+  /// cost. Off: GL draws them. Pages (figures) and vector exports always draw through GL.
+  void set_point_splatting(bool on);
+
   /// Which GL context is in use, e.g. "OSMesa (software, Mesa llvmpipe)".
   std::string context_description() const;
 
