@@ -23,7 +23,6 @@
 #include <vtkContextScene.h>
 #include <vtkCoordinate.h>
 #include <vtkFloatArray.h>
-#include <vtkFreeTypeTools.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkIdTypeArray.h>
 #include <vtkLookupTable.h>
@@ -386,10 +385,6 @@ struct Renderer::Impl {
   vtkShaderProgram* splat_program = nullptr;
 
   Impl(int w, int h) : gl(detail::GlContext::create(w, h)) {
-    // FreeType's caches, before their first use: VTK's default of 300 kB evicted the faces
-    // and glyphs of a frame's labels, so each frame opened the embedded fonts again.
-    vtkFreeTypeTools* ft = vtkFreeTypeTools::GetInstance();
-    ft->SetMaximumNumberOfBytes(std::max<unsigned long>(ft->GetMaximumNumberOfBytes(), 16ul << 20));
     window->SetIsDirect(1);
     window->SetSupportsOpenGL(1);
     window->SetIsCurrent(true);
