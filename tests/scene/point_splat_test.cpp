@@ -28,8 +28,8 @@ Layer one_point(double x, double y, double z, float size, Rgb c) {
   return l;
 }
 
-std::vector<std::pair<int, int>> written(PointSplat& s) {
-  s.finish();
+// The pixels the last finished frame wrote (depth nearer than the far plane).
+std::vector<std::pair<int, int>> written(const PointSplat& s) {
   std::vector<std::pair<int, int>> out;
   for (int y = 0; y < s.height(); ++y)
     for (int x = 0; x < s.width(); ++x)
@@ -39,74 +39,91 @@ std::vector<std::pair<int, int>> written(PointSplat& s) {
 
 const Rgb kBg{18, 18, 24}, kRed{255, 0, 0}, kBlue{0, 0, 255};
 
-Rgb at(PointSplat& s, int x, int y) {
+// One frame: clear, draw each layer through `m` into the whole buffer, finish.
+void frame(PointSplat& s, const std::vector<Layer>& layers, const Eigen::Matrix4d& m = pixels_to_clip()) {
+  s.clear(kW, kH, kBg);
+  for (const Layer& l : layers) s.draw(l, m, 0, 0, kW, kH);
   s.finish();
-  return s.at(x, y);
 }
 
 TEST(PointSplat, ClearFillsBackgroundAndFarDepth) {
   PointSplat s;
-  s.clear(kW, kH, kBg);
-  s.finish();
+  frame(s, {});
   EXPECT_EQ(s.rgba().size(), 1u * kW * kH);
-  EXPECT_EQ(at(s, 0, 0), kBg);
-  EXPECT_EQ(at(s, kW - 1, kH - 1), kBg);
+  EXPECT_EQ(s.at(0, 0), kBg);
+  EXPECT_EQ(s.at(kW - 1, kH - 1), kBg);
   EXPECT_TRUE(written(s).empty());
 }
 
 TEST(PointSplat, PixelsWhoseCentresLieInTheSquare) {
   PointSplat s;
-  s.clear(kW, kH, kBg);
-  s.draw(one_point(10.5, 5.5, 0, 1.0f, kRed), pixels_to_clip(), 0, 0, kW, kH);
+  frame(s, {one_point(10.5, 5.5, 0, 1.0f, kRed)});
   EXPECT_EQ(written(s), (std::vector<std::pair<int, int>>{{10, 5}}));
-  EXPECT_EQ(at(s, 10, 5), kRed);
+  EXPECT_EQ(s.at(10, 5), kRed);
   EXPECT_FLOAT_EQ(s.depth()[5 * kW + 10], 0.5f);  // z = 0 is the middle of the depth range
 
-  s.clear(kW, kH, kBg);  // size 2 at a pixel corner: the four pixels around it
-  s.draw(one_point(10.0, 5.0, 0, 2.0f, kRed), pixels_to_clip(), 0, 0, kW, kH);
+  frame(s, {one_point(10.0, 5.0, 0, 2.0f, kRed)});  // size 2 at a pixel corner: the four pixels around it
   EXPECT_EQ(written(s), (std::vector<std::pair<int, int>>{{9, 4}, {10, 4}, {9, 5}, {10, 5}}));
 
-  s.clear(kW, kH, kBg);  // size 1.5: the square [9.45, 10.95) x [4.45, 5.95) holds centres 9.5, 10.5 and 4.5, 5.5
-  s.draw(one_point(10.2, 5.2, 0, 1.5f, kRed), pixels_to_clip(), 0, 0, kW, kH);
+  // size 1.5: the square [9.45, 10.95) x [4.45, 5.95) holds centres 9.5, 10.5 and 4.5, 5.5
+  frame(s, {one_point(10.2, 5.2, 0, 1.5f, kRed)});
   EXPECT_EQ(written(s), (std::vector<std::pair<int, int>>{{9, 4}, {10, 4}, {9, 5}, {10, 5}}));
 
-  s.clear(kW, kH, kBg);  // below one pixel: drawn as one pixel, as GL does
-  s.draw(one_point(3.5, 3.5, 0, 0.2f, kRed), pixels_to_clip(), 0, 0, kW, kH);
+  frame(s, {one_point(3.5, 3.5, 0, 0.2f, kRed)});  // below one pixel: drawn as one pixel, as GL does
   EXPECT_EQ(written(s), (std::vector<std::pair<int, int>>{{3, 3}}));
 }
 
 TEST(PointSplat, TheNearerPointShowsTheLaterOnATie) {
   PointSplat s;
-  s.clear(kW, kH, kBg);
-  s.draw(one_point(10.5, 5.5, -0.5, 1.0f, kRed), pixels_to_clip(), 0, 0, kW, kH);
-  s.draw(one_point(10.5, 5.5, 0.5, 1.0f, kBlue), pixels_to_clip(), 0, 0, kW, kH);  // behind
-  EXPECT_EQ(at(s, 10, 5), kRed);
-  s.draw(one_point(10.5, 5.5, -0.9, 1.0f, kBlue), pixels_to_clip(), 0, 0, kW, kH);  // in front
-  EXPECT_EQ(at(s, 10, 5), kBlue);
-  s.draw(one_point(10.5, 5.5, -0.9, 1.0f, kRed), pixels_to_clip(), 0, 0, kW, kH);  // a tie
-  EXPECT_EQ(at(s, 10, 5), kRed);
+  const Layer red_front = one_point(10.5, 5.5, -0.5, 1.0f, kRed), blue_behind = one_point(10.5, 5.5, 0.5, 1.0f, kBlue);
+  frame(s, {red_front, blue_behind});
+  EXPECT_EQ(s.at(10, 5), kRed);
+  frame(s, {blue_behind, red_front});
+  EXPECT_EQ(s.at(10, 5), kRed);
+  const Layer blue_nearest = one_point(10.5, 5.5, -0.9, 1.0f, kBlue), red_tie = one_point(10.5, 5.5, -0.9, 1.0f, kRed);
+  frame(s, {red_front, blue_nearest});
+  EXPECT_EQ(s.at(10, 5), kBlue);
+  frame(s, {red_front, blue_nearest, red_tie});  // a tie: the later
+  EXPECT_EQ(s.at(10, 5), kRed);
 }
 
 TEST(PointSplat, OnlyInsideItsViewAndNothingForAClippedCentre) {
   PointSplat s;
-  s.clear(kW, kH, kBg);
   // A view of the left half: a wide point on its right edge stops at the edge.
-  const Eigen::Matrix4d half = [] {
-    Eigen::Matrix4d m = pixels_to_clip();
-    m(0, 0) = 2.0 / (kW / 2);
-    return m;
-  }();
+  Eigen::Matrix4d half = pixels_to_clip();
+  half(0, 0) = 2.0 / (kW / 2);
+  s.clear(kW, kH, kBg);
   s.draw(one_point(19.5, 10.5, 0, 5.0f, kRed), half, 0, 0, kW / 2, kH);
+  s.finish();
   for (const auto& [x, y] : written(s)) EXPECT_LT(x, kW / 2);
   EXPECT_EQ(written(s).size(), 3u * 5u);  // columns 17..19, rows 8..12
   // Centre just outside the view (and beyond the far plane): nothing, though the square would reach in.
-  s.clear(kW, kH, kBg);
-  s.draw(one_point(-0.2, 10.5, 0, 5.0f, kRed), pixels_to_clip(), 0, 0, kW, kH);
-  s.draw(one_point(5.5, 10.5, 1.5, 5.0f, kRed), pixels_to_clip(), 0, 0, kW, kH);
+  frame(s, {one_point(-0.2, 10.5, 0, 5.0f, kRed), one_point(5.5, 10.5, 1.5, 5.0f, kRed)});
   EXPECT_TRUE(written(s).empty());
   // A view placed at an offset: window coordinates start at its origin.
+  s.clear(kW, kH, kBg);
   s.draw(one_point(0.5, 0.5, 0, 1.0f, kRed), half, 20, 3, kW / 2, kH - 3);
-  EXPECT_EQ(written(s).size(), 1u);
+  s.finish();
+  EXPECT_EQ(written(s), (std::vector<std::pair<int, int>>{{20, 3}}));
+}
+
+TEST(PointSplat, EachFrameStartsEmpty) {
+  // finish() leaves the buffer cleared, so that the next clear() of the same size has
+  // nothing to do: nothing of one frame may show in the next, nor after a new background.
+  PointSplat s;
+  frame(s, {one_point(10.5, 5.5, 0, 1.0f, kRed)});
+  frame(s, {one_point(20.5, 5.5, 0, 1.0f, kBlue)});
+  EXPECT_EQ(written(s), (std::vector<std::pair<int, int>>{{20, 5}}));
+  EXPECT_EQ(s.at(10, 5), kBg);
+  const Rgb other{1, 2, 3};
+  s.clear(kW, kH, other);
+  s.finish();
+  EXPECT_EQ(s.at(20, 5), other);
+  EXPECT_EQ(s.at(0, 0), other);
+  s.clear(kW + 1, kH, kBg);  // a new size
+  s.finish();
+  EXPECT_EQ(s.rgba().size(), static_cast<std::size_t>(kW + 1) * kH);
+  EXPECT_TRUE(written(s).empty());
 }
 
 }  // namespace

@@ -31,13 +31,19 @@ long ceil_div256(long a) { return (a + 255) >> 8; }
 }  // namespace
 
 void PointSplat::clear(int width, int height, Rgb background) {
+  const std::uint64_t empty = pack(1.0f, rgba_word(background.r, background.g, background.b));
+  const std::size_t n = static_cast<std::size_t>(std::max(0, width)) * std::max(0, height);
+  if (width == width_ && height == height_ && empty == empty_ && cleared_) return;  // finish() left it so
   width_ = std::max(0, width);
   height_ = std::max(0, height);
-  pixels_.assign(static_cast<std::size_t>(width_) * height_, pack(1.0f, rgba_word(background.r, background.g, background.b)));
+  empty_ = empty;
+  pixels_.assign(n, empty);
+  cleared_ = true;
 }
 
 void PointSplat::draw(const Layer& layer, const Eigen::Matrix4d& world_to_clip, int x0, int y0, int w, int h) {
   if (layer.kind != Layer::Kind::Points || w <= 0 || h <= 0) return;
+  cleared_ = false;
   // The rectangle, cut to the buffer.
   const long xa = std::max(0, x0), ya = std::max(0, y0);
   const long xb = std::min(width_, x0 + w), yb = std::min(height_, y0 + h);
@@ -76,12 +82,15 @@ void PointSplat::finish() {
   const std::size_t n = pixels_.size();
   rgba_.resize(n);
   depth_.resize(n);
+  // Unpacked and cleared in one pass: the next frame's clear() has nothing left to do.
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint64_t v = pixels_[k];
+    pixels_[k] = empty_;
     rgba_[k] = static_cast<std::uint32_t>(v);
     const auto bits = static_cast<std::uint32_t>(v >> 32);
     std::memcpy(&depth_[k], &bits, sizeof bits);
   }
+  cleared_ = true;
 }
 
 Rgb PointSplat::at(int x, int y) const {

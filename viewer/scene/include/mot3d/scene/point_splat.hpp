@@ -29,7 +29,8 @@ class PointSplat {
   /// (origin at the bottom left). Pixels outside the rectangle are never written.
   void draw(const Layer& layer, const Eigen::Matrix4d& world_to_clip, int x0, int y0, int w, int h);
 
-  /// After the frame's last draw(): fills rgba(), depth() and at().
+  /// After the frame's last draw(): fills rgba(), depth() and at(), and leaves the drawing
+  /// buffer cleared for the next frame of the same size and background.
   void finish();
 
   int width() const { return width_; }
@@ -45,6 +46,8 @@ class PointSplat {
  private:
   int width_ = 0, height_ = 0;
   std::vector<std::uint64_t> pixels_;  // depth bits << 32 | RGBA word
+  std::uint64_t empty_ = 0;            // a cleared pixel
+  bool cleared_ = false;               // pixels_ holds only empty_
   std::vector<std::uint32_t> rgba_;
   std::vector<float> depth_;
 };
