@@ -23,6 +23,7 @@
 #include <vtkContextScene.h>
 #include <vtkCoordinate.h>
 #include <vtkFloatArray.h>
+#include <vtkFreeTypeTools.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkIdTypeArray.h>
 #include <vtkLookupTable.h>
@@ -385,6 +386,11 @@ struct Renderer::Impl {
   vtkShaderProgram* splat_program = nullptr;
 
   Impl(int w, int h) : gl(detail::GlContext::create(w, h)) {
+    // VTK's FreeType cache keys a face by the whole text property, colour included, and keeps
+    // 30: a frame's labels in their track colours evicted each other, and each miss parsed
+    // the embedded font again. Set before the cache exists (it is made at the first text).
+    vtkFreeTypeTools* fonts = vtkFreeTypeTools::GetInstance();
+    fonts->SetMaximumNumberOfFaces(std::max(fonts->GetMaximumNumberOfFaces(), 512u));
     window->SetIsDirect(1);
     window->SetSupportsOpenGL(1);
     window->SetIsCurrent(true);
