@@ -31,10 +31,6 @@
 #include <vtkNew.h>
 #include <vtkOpenGLFramebufferObject.h>
 #include <vtkOpenGLGL2PSExporter.h>
-#include <vtkOpenGLShaderCache.h>
-#include <vtkOpenGLState.h>
-#include <vtkOpenGLVertexArrayObject.h>
-#include <vtkShaderProgram.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -318,24 +314,6 @@ struct FrameSlot {
 
 std::string lower_ext(VectorFormat f) { return extension(f) + 1; }
 
-// Copies the splatted points' colour and depth into the bound framebuffer in one pass.
-const char* kSplatVertexShader =
-    "//VTK::System::Dec\n"
-    "in vec4 vertexMC;\n"
-    "in vec2 tcoordMC;\n"
-    "out vec2 tcoordVC;\n"
-    "void main() { tcoordVC = tcoordMC; gl_Position = vertexMC; }\n";
-const char* kSplatFragmentShader =
-    "//VTK::System::Dec\n"
-    "in vec2 tcoordVC;\n"
-    "uniform sampler2D source;\n"
-    "uniform sampler2D depth;\n"
-    "//VTK::Output::Dec\n"
-    "void main() {\n"
-    "  gl_FragData[0] = texture2D(source, tcoordVC);\n"
-    "  gl_FragDepth = texture2D(depth, tcoordVC).r;\n"
-    "}\n";
-
 }  // namespace
 
 VectorFormat vector_format_from_string(const std::string& s) {
@@ -379,11 +357,6 @@ struct Renderer::Impl {
   bool splat_points = true;   // opaque points of a single frame drawn by PointSplat
   PointSplat splat;
   int framebuffer_w = 0, framebuffer_h = 0;  // VTK's render framebuffer exists at this size
-  // Kept from frame to frame: a texture re-specified at the same size keeps its storage (a
-  // new one each frame cost a page fault per 4 KiB in the GL).
-  vtkNew<vtkTextureObject> splat_color, splat_depth;
-  vtkNew<vtkOpenGLVertexArrayObject> splat_vao;
-  vtkShaderProgram* splat_program = nullptr;
 
   Impl(int w, int h) : gl(detail::GlContext::create(w, h)) {
     // VTK's FreeType cache keys a face by the whole text property, colour included, and keeps
@@ -412,9 +385,6 @@ struct Renderer::Impl {
     // VTK releases its GL objects in Finalize(); the context must still exist and be current.
     try {
       gl->make_current(width, height);
-      splat_color->ReleaseGraphicsResources(window);
-      splat_depth->ReleaseGraphicsResources(window);
-      splat_vao->ReleaseGraphicsResources();
       window->Finalize();
     } catch (const std::exception&) {
       // Nothing sensible to do while destroying; the context goes away next anyway.
@@ -451,8 +421,13 @@ struct Renderer::Impl {
     std::vector<vtkRenderer*> wanted;
     for (auto& r : slot.renderers) wanted.push_back(r);
     attach(wanted);
-    const bool splatting = !slot.splatted.empty();
-    if (splatting) draw_splatted_points(d, slot);
+    bool splatting = !slot.splatted.empty();
+    if (splatting && !draw_splatted_points(d, slot)) {
+      // The framebuffer is not one we can write into: GL draws the points after all.
+      for (std::size_t i = 0; i < slot.splatted.size(); ++i) slot.splatted[i]->set(slot.splatted_layers[i]);
+      slot.splatted.clear();
+      splatting = false;
+    }
     for (auto& r : slot.renderers) {
       // Over the points already in the framebuffer: no clearing of colour or depth.
       r->SetPreserveColorBuffer(splatting);
@@ -465,8 +440,9 @@ struct Renderer::Impl {
 
   // Draws the frame's opaque point layers into PointSplat's buffers, view by view through
   // VTK's own camera matrices, and writes colour and depth into VTK's render framebuffer;
-  // the renderers then draw the rest of the scene over them, depth-tested.
-  void draw_splatted_points(const FrameDrawing& d, FrameSlot& slot) {
+  // the renderers then draw the rest of the scene over them, depth-tested. False (nothing
+  // written) when the framebuffer's attachments are not plain textures of the window's size.
+  bool draw_splatted_points(const FrameDrawing& d, FrameSlot& slot) {
     if (framebuffer_w != width || framebuffer_h != height) {
       // VTK makes (or resizes) its framebuffer in Render(): once per size, before writing to it.
       for (auto& r : slot.renderers) r->SetPreserveColorBuffer(false), r->SetPreserveDepthBuffer(false);
@@ -485,48 +461,30 @@ struct Renderer::Impl {
         if (l.vertex_count() > 0 && FrameSlot::splattable(l)) splat.draw(l, world_to_clip, x0, y0, w, h);
     }
     splat.finish();
-    write_splat();
+    return write_splat(window->GetRenderFramebuffer());
   }
 
-  // Colour and depth of `splat` into VTK's render framebuffer: two textures, one full-window
-  // quad whose fragments take both (depth test always passing, no blending).
-  void write_splat() {
-    vtkOpenGLRenderWindow* w = window;
-    splat_color->SetContext(w);
-    splat_depth->SetContext(w);
-    // VTK's calls take non-const buffers; they only read them.
-    if (!splat_color->Create2DFromRaw(width, height, 4, VTK_UNSIGNED_CHAR, const_cast<std::uint32_t*>(splat.rgba().data())) ||
-        !splat_depth->CreateDepthFromRaw(width, height, vtkTextureObject::Float32, VTK_FLOAT,
-                                         const_cast<float*>(splat.depth().data())))
-      throw std::runtime_error("renderer: cannot upload the points to the GL");
-    vtkShaderProgram* program = w->GetShaderCache()->ReadyShaderProgram(kSplatVertexShader, kSplatFragmentShader, "");
-    if (!program) throw std::runtime_error("renderer: the GL cannot compile the point copy shader");
-    if (program != splat_program) {
-      splat_vao->ShaderProgramChanged();
-      splat_program = program;
+  // Colour and depth of `splat` straight into the textures of VTK's render framebuffer (it
+  // has texture attachments when it is not multisampled): an upload, no drawing. Before
+  // Render(), whose renderers then keep both (PreserveColorBuffer, PreserveDepthBuffer).
+  bool write_splat(vtkOpenGLFramebufferObject* fbo) {
+    vtkTextureObject* color = fbo ? fbo->GetColorAttachmentAsTextureObject(0) : nullptr;
+    vtkTextureObject* depth = fbo ? fbo->GetDepthAttachmentAsTextureObject() : nullptr;
+    const auto fits = [&](vtkTextureObject* t) {
+      return t && t->GetHandle() != 0 && t->GetTarget() == GL_TEXTURE_2D && static_cast<int>(t->GetWidth()) == width &&
+             static_cast<int>(t->GetHeight()) == height;
+    };
+    if (!fits(color) || !fits(depth)) return false;
+    while (glGetError() != GL_NO_ERROR) {
     }
-    vtkOpenGLState* st = w->GetState();
-    st->Push();  // VTK's state is restored afterwards: without it, the next frame's translucent
-                 // HUD backdrops came out darker
-    st->PushDrawFramebufferBinding();
-    w->GetRenderFramebuffer()->Bind(GL_DRAW_FRAMEBUFFER);
-    w->GetRenderFramebuffer()->ActivateDrawBuffer(0);
-    st->vtkglDisable(GL_SCISSOR_TEST);
-    st->vtkglDisable(GL_BLEND);
-    st->vtkglEnable(GL_DEPTH_TEST);
-    st->vtkglDepthFunc(GL_ALWAYS);
-    st->vtkglDepthMask(GL_TRUE);
-    st->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    splat_color->Activate();
-    splat_depth->Activate();
-    program->SetUniformi("source", splat_color->GetTextureUnit());
-    program->SetUniformi("depth", splat_depth->GetTextureUnit());
-    splat_color->CopyToFrameBuffer(0, 0, width - 1, height - 1, 0, 0, width - 1, height - 1, width, height, program,
-                                   splat_vao);
-    splat_depth->Deactivate();
-    splat_color->Deactivate();
-    st->PopDrawFramebufferBinding();
-    st->Pop();
+    color->Activate();
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, splat.rgba().data());
+    color->Deactivate();
+    depth->Activate();
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width, height, GL_DEPTH_COMPONENT, GL_FLOAT, splat.depth().data());
+    depth->Deactivate();
+    if (glGetError() != GL_NO_ERROR) throw std::runtime_error("renderer: cannot write the points into the framebuffer");
+    return true;
   }
 
   void draw(const Page& page) {
