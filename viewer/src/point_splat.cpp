@@ -70,10 +70,26 @@ void PointSplat::draw(const Layer& layer, const Eigen::Matrix4d& world_to_clip, 
     // Pixels i with centre 256 i + 128 in [p - half, p + half).
     const long i0 = std::max(xa, ceil_div256(px - half - 128)), i1 = std::min(xb, ceil_div256(px + half - 128));
     const long j0 = std::max(ya, ceil_div256(py - half - 128)), j1 = std::min(yb, ceil_div256(py + half - 128));
+    const long nx = i1 - i0, ny = j1 - j0;
+    if (nx <= 0 || ny <= 0) continue;
+    // The later wins a tie (GL_LEQUAL).
+    const auto put = [&](std::uint64_t* p) {
+      const std::uint64_t old = *p;
+      *p = depth_bits <= (old >> 32) ? value : old;
+    };
+    if (nx <= 2 && ny <= 2) {
+      // Points of up to two pixels a side (the usual sizes) without loops, whose varying trip
+      // counts the branch predictor cannot guess: a square of one pixel a side visits its
+      // pixel more than once, to the same effect.
+      std::uint64_t* r0 = pixels_.data() + j0 * width_;
+      std::uint64_t* r1 = r0 + (ny - 1) * width_;
+      const long xa2 = i0, xb2 = i0 + nx - 1;
+      put(r0 + xa2), put(r0 + xb2), put(r1 + xa2), put(r1 + xb2);
+      continue;
+    }
     for (long y = j0; y < j1; ++y) {
       std::uint64_t* row = pixels_.data() + y * width_;
-      for (long x = i0; x < i1; ++x)
-        if (depth_bits <= (row[x] >> 32)) row[x] = value;  // the later wins a tie (GL_LEQUAL)
+      for (long x = i0; x < i1; ++x) put(row + x);
     }
   }
 }
