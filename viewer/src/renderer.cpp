@@ -4,7 +4,7 @@
 // frame; only their data changes. Plots are built by chart.cpp.
 #include "mot3d/viewer/renderer.hpp"
 
-#include <vtk_glew.h>  // GL names for the point copy; before any other GL header
+#include <vtk_glew.h>  // GL names for the point upload; before any other GL header
 
 #include "mot3d/media/temporary_file.hpp"
 #include "mot3d/scene/point_splat.hpp"
@@ -218,6 +218,22 @@ struct FrameSlot {
 
   static bool splattable(const Layer& l) { return l.kind == Layer::Kind::Points && l.opacity >= 1.0f; }
 
+  /// The splatted point layers drawn by VTK again (a vector export, or a framebuffer that
+  /// cannot take the splat).
+  void unsplat() {
+    for (std::size_t i = 0; i < splatted.size(); ++i) splatted[i]->set(splatted_layers[i]);
+    splatted.clear();
+  }
+
+  /// true: the views draw over what the framebuffer holds (the splatted points), clearing
+  /// neither colour nor depth.
+  void preserve_buffers(bool on) {
+    for (auto& r : renderers) {
+      r->SetPreserveColorBuffer(on);
+      r->SetPreserveDepthBuffer(on);
+    }
+  }
+
   void set_color_bar(const std::optional<ColorBar>& cb, const Rgb& text_color) {
     for (auto& r : renderers) r->RemoveActor2D(bar);
     bar_spec = cb;
@@ -423,16 +439,10 @@ struct Renderer::Impl {
     attach(wanted);
     bool splatting = !slot.splatted.empty();
     if (splatting && !draw_splatted_points(d, slot)) {
-      // The framebuffer is not one we can write into: GL draws the points after all.
-      for (std::size_t i = 0; i < slot.splatted.size(); ++i) slot.splatted[i]->set(slot.splatted_layers[i]);
-      slot.splatted.clear();
+      slot.unsplat();  // the framebuffer is not one we can write into: GL draws the points
       splatting = false;
     }
-    for (auto& r : slot.renderers) {
-      // Over the points already in the framebuffer: no clearing of colour or depth.
-      r->SetPreserveColorBuffer(splatting);
-      r->SetPreserveDepthBuffer(splatting);
-    }
+    slot.preserve_buffers(splatting);
     window->Render();
     framebuffer_w = width;
     framebuffer_h = height;
@@ -445,7 +455,7 @@ struct Renderer::Impl {
   bool draw_splatted_points(const FrameDrawing& d, FrameSlot& slot) {
     if (framebuffer_w != width || framebuffer_h != height) {
       // VTK makes (or resizes) its framebuffer in Render(): once per size, before writing to it.
-      for (auto& r : slot.renderers) r->SetPreserveColorBuffer(false), r->SetPreserveDepthBuffer(false);
+      slot.preserve_buffers(false);
       window->Render();
     }
     splat.clear(width, height, d.background);
@@ -496,11 +506,8 @@ struct Renderer::Impl {
     for (std::size_t i = 0; i < page.frames.size(); ++i) {
       FrameSlot& slot = frame_slot(i);
       slot.set(page.frames[i].drawing, page.frames[i].area, height, false);
-      for (auto& r : slot.renderers) {
-        r->SetPreserveColorBuffer(false);
-        r->SetPreserveDepthBuffer(false);
-        wanted.push_back(r);
-      }
+      slot.preserve_buffers(false);
+      for (auto& r : slot.renderers) wanted.push_back(r);
     }
     plots->GetScene()->ClearItems();
     for (const PlotPanel& p : page.plots) {
@@ -542,9 +549,8 @@ struct Renderer::Impl {
     if (format == VectorFormat::Svg) o.points_as_vectors = true;
     // The export draws through VTK: splatted points become VTK's again, on cleared views.
     for (auto& f : frames) {
-      for (std::size_t i = 0; i < f->splatted.size(); ++i) f->splatted[i]->set(f->splatted_layers[i]);
-      f->splatted.clear();
-      for (auto& r : f->renderers) r->SetPreserveColorBuffer(false), r->SetPreserveDepthBuffer(false);
+      f->unsplat();
+      f->preserve_buffers(false);
     }
     // Point vertices in the attached frame slots, for the point budget.
     std::size_t total_points = 0;
