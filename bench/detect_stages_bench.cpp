@@ -39,19 +39,29 @@ struct Variant {
 
 // The settings compared. "before" is the hdl64 preset without the stages added since the
 // benchmark exists (the detector as it was); each "+" row adds one on top of the row before,
-// and the others try a different value of one setting. "preset" is detector_preset_64().
+// and the others try a different value of one setting on the last "+" row. "preset" is
+// detector_preset_64(), which must equal the last "+" row.
 void before(detect::DetectorConfig& c) {
   c.cluster.fragment_gap_m = 0;
   c.classify.top_cut_margin_m = 0;
   c.classify.car_length_along_sight = false;
   c.classify.cyclist.width_m = {0.2, 1.0};
   c.classify.car_min_top_step_m = 0;
+  c.cluster.fragment_stacked_gap_m = 0;
+  c.classify.pedestrian.width_m = {0.1, 0.9};
 }
 void fragments(detect::DetectorConfig& c) { before(c), c.cluster.fragment_gap_m = 0.8; }
 void top_cut(detect::DetectorConfig& c) { fragments(c), c.classify.top_cut_margin_m = 0.03; }
 void sight(detect::DetectorConfig& c) { top_cut(c), c.classify.car_length_along_sight = true; }
 void thin_cyclist(detect::DetectorConfig& c) { sight(c), c.classify.cyclist.width_m = {0.0, 1.0}; }
 void flat_top(detect::DetectorConfig& c) { thin_cyclist(c), c.classify.car_min_top_step_m = 0.35; }
+void stacked(detect::DetectorConfig& c) { flat_top(c), c.cluster.fragment_stacked_gap_m = 1.5; }
+void thin_pedestrian(detect::DetectorConfig& c) { stacked(c), c.classify.pedestrian.width_m = {0.0, 0.9}; }
+void short_gap(detect::DetectorConfig& c) { thin_pedestrian(c), c.cluster.fragment_gap_m = 0.5; }
+using Apply = std::function<void(detect::DetectorConfig&)>;
+Apply after(Apply change) {
+  return [change](detect::DetectorConfig& c) { short_gap(c), change(c); };
+}
 
 const std::vector<Variant>& all_variants() {
   static const std::vector<Variant> v = {
@@ -61,12 +71,19 @@ const std::vector<Variant>& all_variants() {
       {"+sight", sight},
       {"+thin_cyclist", thin_cyclist},
       {"+flat_top", flat_top},
-      {"flat_top with fragment gap 0.5", [](detect::DetectorConfig& c) { flat_top(c), c.cluster.fragment_gap_m = 0.5; }},
-      {"flat_top with fragment gap 1.0", [](detect::DetectorConfig& c) { flat_top(c), c.cluster.fragment_gap_m = 1.0; }},
-      {"flat_top with no radial join", [](detect::DetectorConfig& c) { flat_top(c), c.cluster.fragment_radial_deg = 0; }},
-      {"flat_top with top margin 0.1", [](detect::DetectorConfig& c) { flat_top(c), c.classify.top_cut_margin_m = 0.1; }},
-      {"flat_top with step 0.2", [](detect::DetectorConfig& c) { flat_top(c), c.classify.car_min_top_step_m = 0.2; }},
-      {"flat_top with car height from 0.8 m", [](detect::DetectorConfig& c) { flat_top(c), c.classify.car.height_m = {0.8, 2.3}; }},
+      {"+stacked", stacked},
+      {"+thin_pedestrian", thin_pedestrian},
+      {"+short_gap", short_gap},
+      {"fragment gap 0.3", after([](detect::DetectorConfig& c) { c.cluster.fragment_gap_m = 0.3; })},
+      {"fragment gap 0.8", after([](detect::DetectorConfig& c) { c.cluster.fragment_gap_m = 0.8; })},
+      {"fragment gap 1.0", after([](detect::DetectorConfig& c) { c.cluster.fragment_gap_m = 1.0; })},
+      {"no radial join", after([](detect::DetectorConfig& c) { c.cluster.fragment_radial_deg = 0; })},
+      {"stacked gap 1.0", after([](detect::DetectorConfig& c) { c.cluster.fragment_stacked_gap_m = 1.0; })},
+      {"stacked gap 2.0", after([](detect::DetectorConfig& c) { c.cluster.fragment_stacked_gap_m = 2.0; })},
+      {"top margin 0.1", after([](detect::DetectorConfig& c) { c.classify.top_cut_margin_m = 0.1; })},
+      {"step 0.2", after([](detect::DetectorConfig& c) { c.classify.car_min_top_step_m = 0.2; })},
+      {"car height from 0.8 m", after([](detect::DetectorConfig& c) { c.classify.car.height_m = {0.8, 2.3}; })},
+      {"pedestrian width from 0.05 m", after([](detect::DetectorConfig& c) { c.classify.pedestrian.width_m = {0.05, 0.9}; })},
       {"preset", [](detect::DetectorConfig&) {}},
   };
   return v;
@@ -100,8 +117,44 @@ struct Result {
   eval::DetectionScore all;       // occlusion <= 2
   eval::GroundScore ground;
   eval::ClusterScore clusters;
+  eval::LossCounts losses;  // within 40 m, occlusion <= 1
+  // [class][reason] for the objects whose main cluster was dropped (kDropReasons).
+  std::array<std::array<long, 7>, kNumCategories> dropped{};  // NOLINT: size of kDropReasons
   std::vector<double> ms;
 };
+
+// Why the detector dropped a cluster, told by rerunning its rules one at a time.
+const char* kDropReasons[] = {"too big (no box fit)", "top cut", "flat top", "low score", "length window", "width window", "height window"};
+
+int drop_reason(const pointcloud::PointCloud& obstacles, const std::vector<int>& c, Category truth_class,
+                const detect::DetectorConfig& cfg) {
+  float x0 = obstacles.x[static_cast<std::size_t>(c[0])], x1 = x0, y0 = obstacles.y[static_cast<std::size_t>(c[0])], y1 = y0;
+  float z0 = obstacles.z[static_cast<std::size_t>(c[0])], z1 = z0;
+  std::size_t top = static_cast<std::size_t>(c[0]);
+  for (int i : c) {
+    const auto u = static_cast<std::size_t>(i);
+    x0 = std::min(x0, obstacles.x[u]), x1 = std::max(x1, obstacles.x[u]);
+    y0 = std::min(y0, obstacles.y[u]), y1 = std::max(y1, obstacles.y[u]);
+    z0 = std::min(z0, obstacles.z[u]);
+    if (obstacles.z[u] > z1) z1 = obstacles.z[u], top = u;
+  }
+  const double height = static_cast<double>(z1) - (static_cast<double>(z0) - cfg.ground.distance_threshold_m);
+  if (detect::top_cut(z1, std::hypot(obstacles.x[top], obstacles.y[top]), cfg)) return 1;
+  const detect::ClusterBox fit = detect::fit_box(obstacles, c, cfg.ground.distance_threshold_m);
+  detect::ClassifyConfig k = cfg.classify;
+  k.car_min_top_step_m = 0;
+  if (detect::classify_cluster(fit, k).category != Category::Unknown) return 2;
+  k.min_score = 0;
+  if (detect::classify_cluster(fit, k).category != Category::Unknown) return 3;
+  if (detect::surely_unknown(x1 - x0, y1 - y0, height, cfg.classify)) return 0;
+  const detect::ClassShape& w = truth_class == Category::Car          ? cfg.classify.car
+                                : truth_class == Category::Pedestrian ? cfg.classify.pedestrian
+                                                                      : cfg.classify.cyclist;
+  auto out = [](double v, const std::array<double, 2>& r) { return v < r[0] || v > r[1]; };
+  if (out(fit.box.l, w.length_m)) return 4;
+  if (out(fit.box.w, w.width_m)) return 5;
+  return 6;
+}
 
 eval::DetScoreConfig score_config(int max_occlusion) {
   eval::DetScoreConfig c;
@@ -109,13 +162,16 @@ eval::DetScoreConfig score_config(int max_occlusion) {
   return c;
 }
 
-Result empty_result() { return {eval::empty_score(score_config(1)), eval::empty_score(score_config(2)), {}, {}, {}}; }
+Result empty_result() { return {eval::empty_score(score_config(1)), eval::empty_score(score_config(2)), {}, {}, {}, {}, {}}; }
 
 void add(Result& a, const Result& b) {
   a.headline += b.headline;
   a.all += b.all;
   a.ground += b.ground;
   a.clusters += b.clusters;
+  a.losses += b.losses;
+  for (std::size_t c = 0; c < a.dropped.size(); ++c)
+    for (std::size_t k = 0; k < a.dropped[c].size(); ++k) a.dropped[c][k] += b.dropped[c][k];
   a.ms.insert(a.ms.end(), b.ms.begin(), b.ms.end());
 }
 
@@ -188,6 +244,32 @@ void print_details(const std::string& variant, const Result& r) {
     const double n = std::max<double>(1, static_cast<double>(e.count));
     std::printf("| %s | %ld | %.2f | %.2f | %.2f | %.2f | %.1f |\n", kClass[k], e.count, e.centre_m / n, e.length_m / n,
                 e.width_m / n, e.height_m / n, e.heading_rad / n * 180 / 3.14159265358979323846);
+  }
+  std::printf("\nWhy objects were missed and what the false positives were (within 40 m, occlusion <= 1; an object's "
+              "main cluster holds most of its points):\n\n| class | missed | few points | split | merged | dropped | wrong class | "
+              "misplaced | taken | false positives | on its class | on another class | on clutter | on nothing | on ground |\n"
+              "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  for (int k = 0; k < kNumCategories; ++k) {
+    const auto& m = r.losses.missed[static_cast<std::size_t>(k)];
+    const auto& f = r.losses.false_positives[static_cast<std::size_t>(k)];
+    long nm = 0, nf = 0;
+    for (long v : m) nm += v;
+    for (long v : f) nf += v;
+    std::printf("| %s | %ld", kClass[k], nm);
+    for (long v : m) std::printf(" | %ld", v);
+    std::printf(" | %ld", nf);
+    for (long v : f) std::printf(" | %ld", v);
+    std::printf(" |\n");
+  }
+  std::printf("\nDropped main clusters by the rule that dropped them (the first that does, in this order):\n\n| class");
+  for (const char* d : kDropReasons) std::printf(" | %s", d);
+  std::printf(" |\n|---");
+  for (std::size_t d = 0; d < std::size(kDropReasons); ++d) std::printf("|---:");
+  std::printf("|\n");
+  for (int k = 0; k < kNumCategories; ++k) {
+    std::printf("| %s", kClass[k]);
+    for (long v : r.dropped[static_cast<std::size_t>(k)]) std::printf(" | %ld", v);
+    std::printf(" |\n");
   }
   std::printf("\nConfusion (rows: truth; detections on clutter and on nothing; columns: detected class, missed):\n\n"
               "| truth | Car | Pedestrian | Cyclist | missed |\n|---|---:|---:|---:|---:|\n");
@@ -338,6 +420,16 @@ int main(int argc, char** argv) {
         for (std::size_t p = 0; p < labels.size(); ++p)
           if (!st.ground[p]) obstacle_labels.push_back(labels[p]);
         r.clusters += eval::score_clusters(obstacle_labels, st.clusters, truth, score_config(2));
+        eval::DetScoreConfig within40 = score_config(1);
+        within40.range_edges_m = {0, 40};
+        std::vector<int> dropped;
+        r.losses += eval::attribute_losses(truth, obstacle_labels, st.clusters, st.per_cluster, within40, &dropped);
+        for (std::size_t i = 0; i < truth.size(); ++i) {
+          if (dropped[i] < 0) continue;
+          const auto k = static_cast<std::size_t>(dropped[i]);
+          r.dropped[static_cast<std::size_t>(truth[i].category)]
+                   [static_cast<std::size_t>(drop_reason(st.obstacles, st.clusters[k], truth[i].category, configs[vi]))] += 1;
+        }
       }
     }
   }

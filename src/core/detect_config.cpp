@@ -28,10 +28,12 @@ DetectorConfig detector_preset_16_32() {
   c.classify.beam_step_deg = 2.0;  // VLP-16 (HDL-32: 1.33; VLP-32: 0.33 to 1)
   // Measured on 64-beam scenes only (bench/RESULTS.md): off here until measured on 16/32 beams.
   c.cluster.fragment_gap_m = 0;
+  c.cluster.fragment_stacked_gap_m = 0;
   c.classify.top_cut_margin_m = 0;
   c.classify.car_length_along_sight = false;
   c.classify.car_min_top_step_m = 0;
   c.classify.cyclist.width_m = {0.2, 1.0};
+  c.classify.pedestrian.width_m = {0.1, 0.9};
   return c;
 }
 
@@ -71,6 +73,8 @@ void validate(const DetectorConfig& c) {
        "cluster.merge_min_extent_m must be in [0, 100] m");
   need(c.cluster.fragment_gap_m >= 0 && c.cluster.fragment_gap_m <= 2, "cluster.fragment_gap_m",
        "cluster.fragment_gap_m must be in [0, 2] m");
+  need(c.cluster.fragment_stacked_gap_m >= 0 && c.cluster.fragment_stacked_gap_m <= 5, "cluster.fragment_stacked_gap_m",
+       "cluster.fragment_stacked_gap_m must be in [0, 5] metres");
   need(c.cluster.fragment_radial_deg >= 0 && c.cluster.fragment_radial_deg <= 90, "cluster.fragment_radial_deg",
        "cluster.fragment_radial_deg must be in [0, 90] degrees");
   need(c.cluster.threads >= 0 && c.cluster.threads <= 256, "cluster.threads", "cluster.threads must be in [0, 256]");

@@ -3,6 +3,7 @@
 // for an HDL-64), far beyond a neighbour distance that must keep two people 0.3 m apart; the
 // side of a cyclist seen edge on breaks into slivers along the line of sight. Such pieces are
 // merged when the union still fits a car and they are flat, long, or lined up along the ray.
+#include "mot3d/angles.hpp"
 #include "mot3d/detect/detector.hpp"
 
 #include <algorithm>
@@ -51,22 +52,41 @@ void merge_fragments(const pointcloud::PointCloud& cloud, std::vector<std::vecto
   std::vector<Extent> ext;
   std::vector<bool> candidate(clusters.size());
   std::vector<double> across(clusters.size(), 0);  // extent across the line of sight, metres
+  std::vector<double> bearing(clusters.size(), 0), bearing_lo(clusters.size(), 0), bearing_hi(clusters.size(), 0);  // radians
+  std::vector<double> range(clusters.size(), 0);  // of the box centre, metres
   for (std::size_t k = 0; k < clusters.size(); ++k) {
     ext.push_back(extent_of(cloud, clusters[k]));
     const double cx = 0.5 * (ext[k].x0 + ext[k].x1), cy = 0.5 * (ext[k].y0 + ext[k].y1), r = std::max(1e-6, std::hypot(cx, cy));
-    double lo = 1e9, hi = -1e9;
+    double lo = 1e9, hi = -1e9, alo = 1e9, ahi = -1e9;
     for (int i : clusters[k]) {
       const auto u = static_cast<std::size_t>(i);
       const double v = (-cy * cloud.x[u] + cx * cloud.y[u]) / r;
+      const double along = (cx * cloud.x[u] + cy * cloud.y[u]) / r;
+      const double a = std::atan2(v, std::max(along, 1e-6));  // bearing from the centre's
       lo = std::min(lo, v), hi = std::max(hi, v);
+      alo = std::min(alo, a), ahi = std::max(ahi, a);
     }
     across[k] = hi - lo;
+    bearing[k] = std::atan2(cy, cx), bearing_lo[k] = alo, bearing_hi[k] = ahi, range[k] = r;
     candidate[k] = clusters[k].size() <= kMaxPoints && ext[k].diagonal() <= max_diag && ext[k].height() <= max_height;
   }
   struct Pair {
     double d;
     int a, b;
     bool radial;
+    bool stacked;  ///< beyond `gap`, joined as stacked faces
+  };
+  // Two faces of one stepped body seen end on: their bearings span most of the same width,
+  // the far one shows above the near one and lies behind it along the line of sight.
+  const double stacked_gap = std::max(gap, cfg.cluster.fragment_stacked_gap_m);
+  auto stacked = [&](std::size_t a, std::size_t b) {
+    if (cfg.cluster.fragment_stacked_gap_m <= 0) return false;
+    const std::size_t near = range[a] <= range[b] ? a : b, far = near == a ? b : a;
+    if (ext[far].z0 < ext[near].z1 - 0.15) return false;
+    const double shift = wrap_angle(bearing[far] - bearing[near]);
+    const double lo = std::max(bearing_lo[near], bearing_lo[far] + shift), hi = std::min(bearing_hi[near], bearing_hi[far] + shift);
+    const double wider = std::max(bearing_hi[near] - bearing_lo[near], bearing_hi[far] - bearing_lo[far]);
+    return wider > 0 && hi - lo >= 0.7 * wider;
   };
   std::vector<Pair> pairs;
   for (std::size_t a = 0; a < clusters.size(); ++a) {
@@ -75,12 +95,13 @@ void merge_fragments(const pointcloud::PointCloud& cloud, std::vector<std::vecto
       if (!candidate[b]) continue;
       const Extent &A = ext[a], &B = ext[b];
       const double gx = std::max({0.0f, A.x0 - B.x1, B.x0 - A.x1}), gy = std::max({0.0f, A.y0 - B.y1, B.y0 - A.y1});
-      if (std::hypot(gx, gy) > gap) continue;
+      const double box_gap = std::hypot(gx, gy);
+      if (box_gap > stacked_gap || (box_gap > gap && !stacked(a, b))) continue;
       Extent u = A;
       u.add(B);
       if (u.diagonal() > max_diag || u.height() > max_height) continue;
       // Closest pair of points on the ground plane.
-      double best = gap * gap + 1e-9;
+      double best = stacked_gap * stacked_gap + 1e-9;
       std::size_t pa = 0, pb = 0;
       for (int i : clusters[a])
         for (int j : clusters[b]) {
@@ -88,13 +109,14 @@ void merge_fragments(const pointcloud::PointCloud& cloud, std::vector<std::vecto
           const double dx = cloud.x[ui] - cloud.x[uj], dy = cloud.y[ui] - cloud.y[uj], d2 = dx * dx + dy * dy;
           if (d2 < best) best = d2, pa = ui, pb = uj;
         }
-      if (best > gap * gap) continue;
+      if (best > stacked_gap * stacked_gap) continue;
       const double dx = cloud.x[pb] - cloud.x[pa], dy = cloud.y[pb] - cloud.y[pa];
       const double rx = 0.5 * (cloud.x[pa] + cloud.x[pb]), ry = 0.5 * (cloud.y[pa] + cloud.y[pb]);
       const double norm = std::hypot(dx, dy) * std::hypot(rx, ry);
       const double max_angle = cfg.cluster.fragment_radial_deg * 3.14159265358979323846 / 180;
       const bool radial = max_angle > 0 && norm > 0 && std::abs(dx * rx + dy * ry) / norm >= std::cos(max_angle);
-      pairs.push_back({std::sqrt(best), static_cast<int>(a), static_cast<int>(b), radial});
+      if (best > gap * gap && !(radial && stacked(a, b))) continue;
+      pairs.push_back({std::sqrt(best), static_cast<int>(a), static_cast<int>(b), radial, best > gap * gap});
     }
   }
   if (pairs.empty()) return;
@@ -117,6 +139,15 @@ void merge_fragments(const pointcloud::PointCloud& cloud, std::vector<std::vecto
     };
     auto sliver = [&](const Extent& e) { return e.height() >= 1.0 && e.long_side() <= person; };
     const bool a_person = is_person(A, p.a), b_person = is_person(B, p.b);
+    if (p.stacked) {  // checked on the pieces; the groups they belong to must still fit a car
+      Extent u = A;
+      u.add(B);
+      if (u.diagonal() > max_diag || u.height() > max_height) continue;
+      const int lo = std::min(ra, rb), hi = std::max(ra, rb);
+      parent[static_cast<std::size_t>(hi)] = lo;
+      group[static_cast<std::size_t>(lo)] = u;
+      continue;
+    }
     if (a_person || b_person) continue;
     if ((sliver(A) || sliver(B)) && !p.radial) continue;
     const bool flat = A.height() < 0.7 || B.height() < 0.7;

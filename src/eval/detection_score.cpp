@@ -76,17 +76,19 @@ DetectionScore empty_score(const DetScoreConfig& cfg) {
   return s;
 }
 
-void score_frame(const std::vector<DetTruth>& truth, const std::vector<Detection>& detections,
-                 const DetScoreConfig& cfg, DetectionScore& score) {
-  ++score.frames;
+DetectionMatch match_detections(const std::vector<DetTruth>& truth, const std::vector<Detection>& detections,
+                                const DetScoreConfig& cfg) {
   const auto& edges = cfg.range_edges_m;
-  std::vector<int> tband(truth.size()), dband(detections.size());
-  std::vector<bool> counted(truth.size());
+  DetectionMatch m;
+  m.truth_band.resize(truth.size());
+  m.detection_band.resize(detections.size());
+  m.counted.resize(truth.size());
   for (std::size_t i = 0; i < truth.size(); ++i) {
-    tband[i] = band_of(std::hypot(truth[i].box.x, truth[i].box.y), edges);
-    counted[i] = truth[i].category != Category::Unknown && truth[i].occlusion <= cfg.max_occlusion && tband[i] >= 0;
+    m.truth_band[i] = band_of(std::hypot(truth[i].box.x, truth[i].box.y), edges);
+    m.counted[i] = truth[i].category != Category::Unknown && truth[i].occlusion <= cfg.max_occlusion && m.truth_band[i] >= 0;
   }
-  for (std::size_t j = 0; j < detections.size(); ++j) dband[j] = band_of(std::hypot(detections[j].box.x, detections[j].box.y), edges);
+  for (std::size_t j = 0; j < detections.size(); ++j)
+    m.detection_band[j] = band_of(std::hypot(detections[j].box.x, detections[j].box.y), edges);
 
   // Same-class matching, closest pairs first (ties: lower truth, then lower detection index).
   struct Pair {
@@ -95,9 +97,9 @@ void score_frame(const std::vector<DetTruth>& truth, const std::vector<Detection
   };
   std::vector<Pair> pairs;
   for (std::size_t i = 0; i < truth.size(); ++i) {
-    if (!counted[i]) continue;
+    if (!m.counted[i]) continue;
     for (std::size_t j = 0; j < detections.size(); ++j) {
-      if (detections[j].category != truth[i].category || dband[j] < 0) continue;
+      if (detections[j].category != truth[i].category || m.detection_band[j] < 0) continue;
       const double d = ground_distance(truth[i].box, detections[j].box);
       if (d < cfg.gate(truth[i].category)) pairs.push_back({d, i, j});
     }
@@ -105,33 +107,20 @@ void score_frame(const std::vector<DetTruth>& truth, const std::vector<Detection
   std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) {
     return a.d != b.d ? a.d < b.d : a.i != b.i ? a.i < b.i : a.j < b.j;
   });
-  std::vector<int> truth_match(truth.size(), -1), det_match(detections.size(), -1);
+  m.truth_match.assign(truth.size(), -1);
+  m.detection_match.assign(detections.size(), -1);
   for (const Pair& p : pairs) {
-    if (truth_match[p.i] >= 0 || det_match[p.j] >= 0) continue;
-    truth_match[p.i] = static_cast<int>(p.j);
-    det_match[p.j] = static_cast<int>(p.i);
-    const Box3D& t = truth[p.i].box;
-    const Box3D& d = detections[p.j].box;
-    const std::size_t c = idx(truth[p.i].category);
-    score.by_range[c][static_cast<std::size_t>(tband[p.i])].tp += 1;
-    score.by_occlusion[c][static_cast<std::size_t>(std::clamp(truth[p.i].occlusion, 0, 2))].tp += 1;
-    score.confusion[c][c] += 1;
-    BoxErrorSums& e = score.box[c];
-    e.count += 1;
-    e.centre_m += p.d;
-    e.length_m += std::abs(d.l - t.l);
-    e.width_m += std::abs(d.w - t.w);
-    e.height_m += std::abs(d.h - t.h);
-    const double dyaw = std::abs(wrap_angle(d.yaw - t.yaw));
-    e.heading_rad += std::min(dyaw, kPi - dyaw);
+    if (m.truth_match[p.i] >= 0 || m.detection_match[p.j] >= 0) continue;
+    m.truth_match[p.i] = static_cast<int>(p.j);
+    m.detection_match[p.j] = static_cast<int>(p.i);
   }
-
-  // Unmatched detections: on an object not counted (ignored), on an object of another
-  // class, on clutter, or on nothing.
-  std::vector<bool> seen_as_other(truth.size(), false);
+  // An unmatched detection on an object not counted is ignored, unless it also lies on a
+  // counted object of another class.
+  m.false_positive.assign(detections.size(), false);
+  m.other_class.assign(detections.size(), -1);
   for (std::size_t j = 0; j < detections.size(); ++j) {
     const Detection& det = detections[j];
-    if (det_match[j] >= 0 || det.category == Category::Unknown || dband[j] < 0) continue;
+    if (m.detection_match[j] >= 0 || det.category == Category::Unknown || m.detection_band[j] < 0) continue;
     bool ignored = false;
     int other = -1;
     double best = 0;
@@ -139,13 +128,51 @@ void score_frame(const std::vector<DetTruth>& truth, const std::vector<Detection
       if (truth[i].category == Category::Unknown) continue;
       const double d = ground_distance(truth[i].box, det.box);
       if (d >= cfg.gate(truth[i].category)) continue;
-      if (!counted[i]) {
+      if (!m.counted[i]) {
         if (truth[i].category == det.category) ignored = true;
         continue;
       }
       if (truth[i].category != det.category && (other < 0 || d < best)) other = static_cast<int>(i), best = d;
     }
-    if (ignored && other < 0) continue;
+    m.false_positive[j] = !(ignored && other < 0);
+    m.other_class[j] = other;
+  }
+  return m;
+}
+
+void score_frame(const std::vector<DetTruth>& truth, const std::vector<Detection>& detections,
+                 const DetScoreConfig& cfg, DetectionScore& score) {
+  ++score.frames;
+  const DetectionMatch m = match_detections(truth, detections, cfg);
+  const std::vector<int>& tband = m.truth_band;
+  const std::vector<int>& dband = m.detection_band;
+  const std::vector<bool>& counted = m.counted;
+  const std::vector<int>& truth_match = m.truth_match;
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    if (truth_match[i] < 0) continue;
+    const std::size_t j = static_cast<std::size_t>(truth_match[i]);
+    const Box3D& t = truth[i].box;
+    const Box3D& d = detections[j].box;
+    const std::size_t c = idx(truth[i].category);
+    score.by_range[c][static_cast<std::size_t>(tband[i])].tp += 1;
+    score.by_occlusion[c][static_cast<std::size_t>(std::clamp(truth[i].occlusion, 0, 2))].tp += 1;
+    score.confusion[c][c] += 1;
+    BoxErrorSums& e = score.box[c];
+    e.count += 1;
+    e.centre_m += ground_distance(t, d);
+    e.length_m += std::abs(d.l - t.l);
+    e.width_m += std::abs(d.w - t.w);
+    e.height_m += std::abs(d.h - t.h);
+    const double dyaw = std::abs(wrap_angle(d.yaw - t.yaw));
+    e.heading_rad += std::min(dyaw, kPi - dyaw);
+  }
+
+  // Unmatched detections: on an object of another class, on clutter, or on nothing.
+  std::vector<bool> seen_as_other(truth.size(), false);
+  for (std::size_t j = 0; j < detections.size(); ++j) {
+    if (!m.false_positive[j]) continue;
+    const Detection& det = detections[j];
+    const int other = m.other_class[j];
     const std::size_t c = idx(det.category);
     score.by_range[c][static_cast<std::size_t>(dband[j])].fp += 1;
     if (other >= 0) {
@@ -248,6 +275,85 @@ ClusterScore score_clusters(const std::vector<int>& labels, const std::vector<st
         out.merged += 1;
         break;
       }
+  }
+  return out;
+}
+
+LossCounts& LossCounts::operator+=(const LossCounts& o) {
+  for (std::size_t c = 0; c < missed.size(); ++c) {
+    for (std::size_t k = 0; k < missed[c].size(); ++k) missed[c][k] += o.missed[c][k];
+    for (std::size_t k = 0; k < false_positives[c].size(); ++k) false_positives[c][k] += o.false_positives[c][k];
+  }
+  return *this;
+}
+
+LossCounts attribute_losses(const std::vector<DetTruth>& truth, const std::vector<int>& labels,
+                            const std::vector<std::vector<int>>& clusters, const std::vector<Detection>& per_cluster,
+                            const DetScoreConfig& cfg, std::vector<int>* dropped_cluster, int min_points) {
+  if (per_cluster.size() != clusters.size()) throw std::invalid_argument("attribute_losses: one detection per cluster needed");
+  // The output, and the cluster of each detection.
+  std::vector<Detection> dets;
+  std::vector<std::size_t> cluster_of;
+  std::vector<int> det_of(clusters.size(), -1);
+  for (std::size_t k = 0; k < per_cluster.size(); ++k)
+    if (per_cluster[k].category != Category::Unknown) {
+      det_of[k] = static_cast<int>(dets.size());
+      dets.push_back(per_cluster[k]);
+      cluster_of.push_back(k);
+    }
+  const DetectionMatch m = match_detections(truth, dets, cfg);
+
+  // Points per (cluster, label); labels below 0 are kNoObject and kGroundPoint.
+  std::vector<std::map<int, long>> counts(clusters.size());
+  std::vector<long> clustered(truth.size(), 0);
+  for (std::size_t k = 0; k < clusters.size(); ++k)
+    for (int p : clusters[k]) {
+      const int l = labels.at(static_cast<std::size_t>(p));
+      counts[k][l] += 1;
+      if (l >= 0 && static_cast<std::size_t>(l) < truth.size()) clustered[static_cast<std::size_t>(l)] += 1;
+    }
+  std::vector<long> total(truth.size(), 0);
+  for (int l : labels)
+    if (l >= 0 && static_cast<std::size_t>(l) < truth.size()) total[static_cast<std::size_t>(l)] += 1;
+  std::vector<int> main(truth.size(), -1);
+  std::vector<long> main_points(truth.size(), 0);
+  for (std::size_t k = 0; k < clusters.size(); ++k)
+    for (const auto& [l, n] : counts[k])
+      if (l >= 0 && static_cast<std::size_t>(l) < truth.size() && n > main_points[static_cast<std::size_t>(l)])
+        main_points[static_cast<std::size_t>(l)] = n, main[static_cast<std::size_t>(l)] = static_cast<int>(k);
+
+  LossCounts out;
+  if (dropped_cluster) dropped_cluster->assign(truth.size(), -1);
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    if (!m.counted[i] || m.truth_match[i] >= 0) continue;
+    MissCause why = MissCause::Taken;
+    const int k = main[i];
+    if (total[i] < min_points || k < 0) why = MissCause::FewPoints;
+    else if (2 * main_points[i] < clustered[i]) why = MissCause::Split;
+    else if (4 * (static_cast<long>(clusters[static_cast<std::size_t>(k)].size()) - main_points[i]) >=
+             static_cast<long>(clusters[static_cast<std::size_t>(k)].size()))
+      why = MissCause::Merged;
+    else if (det_of[static_cast<std::size_t>(k)] < 0) {
+      why = MissCause::Dropped;
+      if (dropped_cluster) (*dropped_cluster)[i] = k;
+    }    else {
+      const Detection& d = dets[static_cast<std::size_t>(det_of[static_cast<std::size_t>(k)])];
+      if (d.category != truth[i].category) why = MissCause::WrongClass;
+      else if (ground_distance(d.box, truth[i].box) >= cfg.gate(truth[i].category)) why = MissCause::Misplaced;
+    }
+    out.missed[idx(truth[i].category)][static_cast<std::size_t>(why)] += 1;
+  }
+  for (std::size_t j = 0; j < dets.size(); ++j) {
+    if (!m.false_positive[j]) continue;
+    const auto& c = counts[cluster_of[j]];
+    const auto top = std::max_element(c.begin(), c.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+    FalseCause why = FalseCause::Nothing;
+    if (top != c.end() && top->first == kGroundPoint) why = FalseCause::Ground;
+    else if (top != c.end() && top->first >= 0 && static_cast<std::size_t>(top->first) < truth.size()) {
+      const Category t = truth[static_cast<std::size_t>(top->first)].category;
+      why = t == Category::Unknown ? FalseCause::Clutter : t == dets[j].category ? FalseCause::SameClass : FalseCause::OtherClass;
+    }
+    out.false_positives[idx(dets[j].category)][static_cast<std::size_t>(why)] += 1;
   }
   return out;
 }

@@ -112,6 +112,7 @@ void apply_detector(const Fields& F, const YAML::Node& root, detect::DetectorCon
                                   {"merge_min_extent_m", F.num(c.merge_min_extent_m)},
                                   {"fragment_gap_m", F.num(c.fragment_gap_m)},
                                   {"fragment_radial_deg", F.num(c.fragment_radial_deg)},
+                                  {"fragment_stacked_gap_m", F.num(c.fragment_stacked_gap_m)},
                                   {"threads", F.integer(c.threads)}});
         }},
        {"classify", [&](const YAML::Node& n, const std::string&) {

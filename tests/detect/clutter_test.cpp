@@ -1,7 +1,8 @@
 // The stages that tell objects from clutter and join the pieces of one object: the top-cut
 // rule (poles, trunks, walls reach the top of the view), fragment merging (a car's rear and
 // cabin, people kept apart), the flat-top rule (hedges are no car) and a car's length along
-// the line of sight when its seen sides cannot tell.
+// the line of sight when its seen sides cannot tell; the stacked faces of one car seen end
+// on; a person seen as one flat face.
 #include "mot3d/angles.hpp"
 #include "mot3d/detect/detector.hpp"
 #include "synthetic.hpp"
@@ -83,6 +84,60 @@ TEST(Clutter, RearAndCabinOfACarMergePeopleStayApart) {
   ASSERT_EQ(clusters.size(), 2u);
   merge_fragments(kp, clusters, cfg);
   EXPECT_EQ(clusters.size(), 2u);
+}
+
+TEST(Clutter, StackedFacesOfACarMergeAPersonBehindItDoesNot) {
+  // A car 20 m ahead seen from behind, as the simulator draws one: its rear (0.3-0.9 m) and,
+  // 0.9 m behind it (the boot), the rear of its cabin (0.9-1.5 m). Farther apart than the
+  // fragment gap, so only the stacked rule joins them.
+  DetectorConfig cfg = detector_preset_64();
+  ASSERT_LT(cfg.cluster.fragment_gap_m, 0.9);
+  ASSERT_GT(cfg.cluster.fragment_stacked_gap_m, 0.9);
+  pointcloud::PointCloud car;
+  add_face(car, 20.0, -0.9, 0.9, 0.3, 0.9, 0.05);
+  add_face(car, 20.9, -0.8, 0.8, 0.92, 1.5, 0.05);
+  const pointcloud::PointCloud kept = preprocess(car, cfg);
+  std::vector<std::vector<int>> clusters = cluster_points(kept, cfg.cluster);
+  ASSERT_EQ(clusters.size(), 2u);
+  auto off = cfg;
+  off.cluster.fragment_stacked_gap_m = 0;
+  merge_fragments(kept, clusters, off);
+  EXPECT_EQ(clusters.size(), 2u);
+  merge_fragments(kept, clusters, cfg);
+  ASSERT_EQ(clusters.size(), 1u);
+  const Detection d = classify_cluster(fit_box(kept, clusters[0], cfg.ground.distance_threshold_m), cfg.classify);
+  EXPECT_EQ(d.category, Category::Car);
+  EXPECT_NEAR(d.box.x, 20 + 4.3 / 2, 0.15);
+  EXPECT_NEAR(d.box.yaw, 0, 0.05);
+
+  // A person 1 m behind the same rear, seen above it from the waist up (0.5 m wide): the
+  // faces do not span the same width, so they stay apart. Nor does a second car's cabin
+  // 2.5 m behind the rear (beyond the stacked gap).
+  for (const double behind : {1.0, 2.5}) {
+    pointcloud::PointCloud c;
+    add_face(c, 20.0, -0.9, 0.9, 0.3, 0.9, 0.05);
+    if (behind < 2) add_face(c, 20.0 + behind, -0.25, 0.25, 0.95, 1.75, 0.05);
+    else add_face(c, 20.0 + behind, -0.8, 0.8, 0.95, 1.5, 0.05);
+    const pointcloud::PointCloud k = preprocess(c, cfg);
+    clusters = cluster_points(k, cfg.cluster);
+    ASSERT_EQ(clusters.size(), 2u) << behind;
+    merge_fragments(k, clusters, cfg);
+    EXPECT_EQ(clusters.size(), 2u) << behind;
+  }
+}
+
+TEST(Clutter, PersonSeenAsOneFlatFaceIsAPedestrian) {
+  // A person 15 m ahead whose points lie in one vertical plane (0.5 m wide, one voxel deep):
+  // a width under 0.1 m, which the Pedestrian window admits.
+  pointcloud::PointCloud c;
+  add_face(c, 15.0, -0.25, 0.25, 0.1, 1.7, 0.04);
+  const DetectorConfig cfg = detector_preset_64();
+  const auto d = detect(c, cfg);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].category, Category::Pedestrian);
+  auto narrow = cfg;
+  narrow.classify.pedestrian.width_m = {0.1, 0.9};
+  EXPECT_TRUE(detect(c, narrow).empty());
 }
 
 TEST(Clutter, FlatTopOverACarsLengthIsAHedge) {

@@ -26,12 +26,14 @@ void expect_same(const detect::DetectorConfig& a, const detect::DetectorConfig& 
   EXPECT_EQ(a.cluster.threads, b.cluster.threads);
   EXPECT_EQ(a.cluster.fragment_gap_m, b.cluster.fragment_gap_m);
   EXPECT_EQ(a.cluster.fragment_radial_deg, b.cluster.fragment_radial_deg);
+  EXPECT_EQ(a.cluster.fragment_stacked_gap_m, b.cluster.fragment_stacked_gap_m);
   EXPECT_EQ(a.classify.top_cut_margin_m, b.classify.top_cut_margin_m);
   EXPECT_EQ(a.classify.fov_top_deg, b.classify.fov_top_deg);
   EXPECT_EQ(a.classify.beam_step_deg, b.classify.beam_step_deg);
   EXPECT_EQ(a.classify.car_length_along_sight, b.classify.car_length_along_sight);
   EXPECT_EQ(a.classify.car_min_top_step_m, b.classify.car_min_top_step_m);
   EXPECT_EQ(a.classify.cyclist.width_m, b.classify.cyclist.width_m);
+  EXPECT_EQ(a.classify.pedestrian.width_m, b.classify.pedestrian.width_m);
   EXPECT_EQ(a.classify.car.prior_lwh_m, b.classify.car.prior_lwh_m);
   EXPECT_EQ(a.classify.pedestrian.full_score_points, b.classify.pedestrian.full_score_points);
   EXPECT_EQ(a.classify.cyclist.height_m, b.classify.cyclist.height_m);
@@ -68,7 +70,7 @@ void expect_error(const std::string& yaml, const std::string& what) {
 }
 
 TEST(DetectYaml, BadInputNamesFileAndLine) {
-  expect_error("detector:\n  cluster:\n    tolerence_m: 0.3\n", "bad.yaml:3: unknown key 'detector.cluster.tolerence_m' (known: fragment_gap_m, fragment_radial_deg, max_points, max_tolerance_m, "
+  expect_error("detector:\n  cluster:\n    tolerence_m: 0.3\n", "bad.yaml:3: unknown key 'detector.cluster.tolerence_m' (known: fragment_gap_m, fragment_radial_deg, fragment_stacked_gap_m, max_points, max_tolerance_m, "
                "merge_gap_m, merge_min_extent_m, method, min_points, min_tolerance_m, threads, tolerance_m, tolerance_per_m)");
   expect_error("detector:\n  cluster: {threads: 1000}\n",
                "bad.yaml:2: key 'detector.cluster.threads': detector.cluster.threads must be in [0, 256]");

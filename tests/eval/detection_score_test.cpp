@@ -157,5 +157,60 @@ TEST(DetectionStages, PointLabelsGroundAndClusters) {
   EXPECT_EQ(c.unclustered, 2);
 }
 
+TEST(DetectionStages, MissesAndFalsePositivesGetTheirCause) {
+  // Truth: cars A (matched), B (split in three), E (merged with background points), a
+  // pedestrian C (its cluster dropped), a cyclist F (reported as a pedestrian) and a pole D.
+  const std::vector<DetTruth> truth = {obj(Category::Car, 10, 0),
+                                       obj(Category::Car, 20, 0),
+                                       obj(Category::Pedestrian, 15, 5, 0.6, 0.6, 1.7),
+                                       obj(Category::Unknown, 12, -5, 0.3, 0.3, 4),
+                                       obj(Category::Car, 5, 5),
+                                       obj(Category::Cyclist, 8, -3, 1.8, 0.6, 1.7)};
+  std::vector<int> labels;
+  std::vector<std::vector<int>> clusters;
+  auto add = [&](int label, int n, bool new_cluster = true) {
+    if (new_cluster) clusters.emplace_back();
+    for (int k = 0; k < n; ++k) clusters.back().push_back(static_cast<int>(labels.size())), labels.push_back(label);
+  };
+  std::vector<Detection> per;
+  const Detection none;
+  add(0, 10), per.push_back(det(Category::Car, 10.2, 0));             // A, found
+  add(1, 4), per.push_back(det(Category::Car, 22.5, 0));              // B: a piece, misplaced
+  add(1, 4), per.push_back(none);
+  add(1, 4), per.push_back(none);
+  add(2, 10), per.push_back(none);                                    // C dropped
+  add(3, 10), per.push_back(det(Category::Pedestrian, 12, -5, 0.6, 0.6, 1.7));  // on the pole
+  add(kNoObject, 5), per.push_back(det(Category::Car, 30, 10));       // on nothing
+  add(4, 10), add(kNoObject, 12, false), per.push_back(det(Category::Car, 5, 7));  // E merged
+  add(5, 10), per.push_back(det(Category::Pedestrian, 8, -3, 0.6, 0.6, 1.7));      // F as a pedestrian
+  std::vector<int> dropped;
+  const LossCounts l = attribute_losses(truth, labels, clusters, per, DetScoreConfig{}, &dropped);
+  auto miss = [&](Category c, MissCause m) { return l.missed[static_cast<std::size_t>(c)][static_cast<std::size_t>(m)]; };
+  auto fp = [&](Category c, FalseCause f) { return l.false_positives[static_cast<std::size_t>(c)][static_cast<std::size_t>(f)]; };
+  EXPECT_EQ(miss(Category::Car, MissCause::Split), 1);
+  EXPECT_EQ(miss(Category::Car, MissCause::Merged), 1);
+  EXPECT_EQ(miss(Category::Pedestrian, MissCause::Dropped), 1);
+  EXPECT_EQ(miss(Category::Cyclist, MissCause::WrongClass), 1);
+  long missed = 0, false_positives = 0;
+  for (const auto& row : l.missed)
+    for (long v : row) missed += v;
+  for (const auto& row : l.false_positives)
+    for (long v : row) false_positives += v;
+  EXPECT_EQ(missed, 4);  // A was found
+  EXPECT_EQ(fp(Category::Car, FalseCause::SameClass), 1);
+  EXPECT_EQ(fp(Category::Car, FalseCause::Nothing), 2);
+  EXPECT_EQ(fp(Category::Pedestrian, FalseCause::Clutter), 1);
+  EXPECT_EQ(fp(Category::Pedestrian, FalseCause::OtherClass), 1);
+  EXPECT_EQ(false_positives, 5);
+  EXPECT_EQ(dropped, (std::vector<int>{-1, -1, 4, -1, -1, -1}));
+
+  // The same with the pedestrian's cluster found: no longer missed, no cluster to explain.
+  per[4] = det(Category::Pedestrian, 15, 5, 0.6, 0.6, 1.7);
+  const LossCounts m = attribute_losses(truth, labels, clusters, per, DetScoreConfig{}, &dropped);
+  EXPECT_EQ(m.missed[static_cast<std::size_t>(Category::Pedestrian)][static_cast<std::size_t>(MissCause::Dropped)], 0);
+  EXPECT_EQ(dropped[2], -1);
+  EXPECT_THROW(attribute_losses(truth, labels, clusters, {}, DetScoreConfig{}), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace mot3d::eval

@@ -74,6 +74,20 @@ struct DetectionScore {
   DetectionScore& operator+=(const DetectionScore& o);
 };
 
+/// The matching score_frame counts: per class, pairs within the gate, closest first
+/// (ties: lower truth, then lower detection index). Indices are -1 where unmatched.
+struct DetectionMatch {
+  std::vector<int> truth_match;      ///< per truth object: its detection
+  std::vector<int> detection_match;  ///< per detection: its truth object
+  std::vector<bool> counted;         ///< per truth object: a class, occlusion <= max, within the bands
+  std::vector<int> truth_band, detection_band;  ///< range band, -1 beyond the last edge
+  /// Per detection: unmatched and counted as a false positive (not one within the gate of
+  /// an object that is not counted, unless it also lies on a counted object of another class).
+  std::vector<bool> false_positive;
+  std::vector<int> other_class;  ///< per false positive: the counted object of another class it lies on, or -1
+};
+DetectionMatch match_detections(const std::vector<DetTruth>& truth, const std::vector<Detection>& detections,
+                                const DetScoreConfig& cfg);
 /// Scores one frame into `score` (which must come from `empty_score(cfg)` or an earlier
 /// call with the same cfg). Matching: per class, pairs within the gate, closest first.
 /// Detections of class Unknown are ignored.
@@ -110,4 +124,38 @@ struct ClusterScore {
 ClusterScore score_clusters(const std::vector<int>& labels, const std::vector<std::vector<int>>& clusters,
                             const std::vector<DetTruth>& truth, const DetScoreConfig& cfg, int min_points = 5);
 
+/// Why each counted object was missed and what each false positive was made of, from the
+/// clusters and the detection each became. An object's main cluster is the one holding most
+/// of its points.
+enum class MissCause {
+  FewPoints,   ///< fewer than min_points obstacle points (hidden, or called ground)
+  Split,       ///< its main cluster holds less than half of its clustered points
+  Merged,      ///< a quarter or more of its main cluster is other things' points
+  Dropped,     ///< its main cluster gave no detection
+  WrongClass,  ///< ... a detection of another class
+  Misplaced,   ///< ... one of its class, beyond the gate
+  Taken,       ///< ... one within the gate, matched to another object
+};
+constexpr int kMissCauses = 7;
+enum class FalseCause {
+  SameClass,   ///< most of its points are an object of its class: a fragment or a misplaced box
+  OtherClass,  ///< ... an object of another class
+  Clutter,     ///< ... a clutter object (a truth object of no class)
+  Nothing,     ///< ... no object (buildings, or anything the truth does not hold)
+  Ground,      ///< ... within the ground band
+};
+constexpr int kFalseCauses = 5;
+struct LossCounts {
+  std::array<std::array<long, kMissCauses>, kNumCategories> missed{};
+  std::array<std::array<long, kFalseCauses>, kNumCategories> false_positives{};  ///< by the class reported
+  LossCounts& operator+=(const LossCounts& o);
+};
+/// labels: label_points of the clustered cloud; clusters: point indices into it;
+/// per_cluster[k]: what clusters[k] became (Category::Unknown: dropped). Matching as
+/// score_frame's with `cfg`. `dropped_cluster`, when given, receives per truth object its
+/// main cluster where the object was missed for MissCause::Dropped (else -1), so that a
+/// caller can tell which of its rules dropped it.
+LossCounts attribute_losses(const std::vector<DetTruth>& truth, const std::vector<int>& labels,
+                            const std::vector<std::vector<int>>& clusters, const std::vector<Detection>& per_cluster,
+                            const DetScoreConfig& cfg, std::vector<int>* dropped_cluster = nullptr, int min_points = 5);
 }  // namespace mot3d::eval
