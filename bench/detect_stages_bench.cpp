@@ -49,6 +49,7 @@ void before(detect::DetectorConfig& c) {
   c.classify.car_min_top_step_m = 0;
   c.cluster.fragment_stacked_gap_m = 0;
   c.classify.pedestrian.width_m = {0.1, 0.9};
+  c.classify.car_narrow_along_sight_deg = 0;
 }
 void fragments(detect::DetectorConfig& c) { before(c), c.cluster.fragment_gap_m = 0.8; }
 void top_cut(detect::DetectorConfig& c) { fragments(c), c.classify.top_cut_margin_m = 0.03; }
@@ -58,9 +59,10 @@ void flat_top(detect::DetectorConfig& c) { thin_cyclist(c), c.classify.car_min_t
 void stacked(detect::DetectorConfig& c) { flat_top(c), c.cluster.fragment_stacked_gap_m = 1.5; }
 void thin_pedestrian(detect::DetectorConfig& c) { stacked(c), c.classify.pedestrian.width_m = {0.0, 0.9}; }
 void short_gap(detect::DetectorConfig& c) { thin_pedestrian(c), c.cluster.fragment_gap_m = 0.5; }
+void narrow(detect::DetectorConfig& c) { short_gap(c), c.classify.car_narrow_along_sight_deg = 30; }
 using Apply = std::function<void(detect::DetectorConfig&)>;
 Apply after(Apply change) {
-  return [change](detect::DetectorConfig& c) { short_gap(c), change(c); };
+  return [change](detect::DetectorConfig& c) { narrow(c), change(c); };
 }
 
 const std::vector<Variant>& all_variants() {
@@ -74,6 +76,9 @@ const std::vector<Variant>& all_variants() {
       {"+stacked", stacked},
       {"+thin_pedestrian", thin_pedestrian},
       {"+short_gap", short_gap},
+      {"+narrow", narrow},
+      {"narrow within 15 deg", after([](detect::DetectorConfig& c) { c.classify.car_narrow_along_sight_deg = 15; })},
+      {"narrow within 45 deg", after([](detect::DetectorConfig& c) { c.classify.car_narrow_along_sight_deg = 45; })},
       {"fragment gap 0.3", after([](detect::DetectorConfig& c) { c.cluster.fragment_gap_m = 0.3; })},
       {"fragment gap 0.8", after([](detect::DetectorConfig& c) { c.cluster.fragment_gap_m = 0.8; })},
       {"fragment gap 1.0", after([](detect::DetectorConfig& c) { c.cluster.fragment_gap_m = 1.0; })},

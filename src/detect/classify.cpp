@@ -39,6 +39,15 @@ void grow(Box3D& b, double& side, double target, double ax, double ay) {
   side = target;
 }
 
+// A footprint no larger than a cyclist's whose long side runs along the line of sight.
+bool narrow_along_sight(const ClusterBox& s, const ClassifyConfig& cfg) {
+  if (cfg.car_narrow_along_sight_deg <= 0 || s.box.l > cfg.cyclist.length_m[1] || s.box.w > cfg.cyclist.width_m[1]) return false;
+  const double r = std::hypot(s.box.x, s.box.y);
+  if (r <= 0) return false;
+  const double cos_angle = std::abs(std::cos(s.box.yaw) * s.box.x + std::sin(s.box.yaw) * s.box.y) / r;
+  return cos_angle >= std::cos(cfg.car_narrow_along_sight_deg * kPi / 180);
+}
+
 }  // namespace
 
 bool top_cut(double top_z_m, double top_range_m, const DetectorConfig& cfg) {
@@ -76,6 +85,7 @@ Detection classify_cluster(const ClusterBox& seen, const ClassifyConfig& cfg) {
     if (!inside(seen.box.l, c.length_m) || !inside(seen.box.w, c.width_m) || !inside(seen.box.h, c.height_m)) continue;
     if (o.cat == Category::Car && cfg.car_min_top_step_m > 0 && seen.box.l >= 2.5 && seen.top_step_m < cfg.car_min_top_step_m)
       continue;  // flat on top over a car's length: a hedge, a wall, a fence
+    if (o.cat == Category::Car && narrow_along_sight(seen, cfg)) continue;
     const double s = shape_score(seen, c, o.height_sigma_m);
     if (s > best) best = s, pick = &o;
   }

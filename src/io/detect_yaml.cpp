@@ -124,6 +124,7 @@ void apply_detector(const Fields& F, const YAML::Node& root, detect::DetectorCon
                {"beam_step_deg", F.num(k.beam_step_deg)},
                {"car_length_along_sight", F.flag(k.car_length_along_sight)},
                {"car_min_top_step_m", F.num(k.car_min_top_step_m)},
+               {"car_narrow_along_sight_deg", F.num(k.car_narrow_along_sight_deg)},
                {"Car", [&](const YAML::Node& v, const std::string&) { apply_class(F, v, k.car, "detector.classify.Car"); }},
                {"Pedestrian", [&](const YAML::Node& v, const std::string&) { apply_class(F, v, k.pedestrian, "detector.classify.Pedestrian"); }},
                {"Cyclist", [&](const YAML::Node& v, const std::string&) { apply_class(F, v, k.cyclist, "detector.classify.Cyclist"); }}});

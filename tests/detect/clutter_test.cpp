@@ -2,7 +2,7 @@
 // rule (poles, trunks, walls reach the top of the view), fragment merging (a car's rear and
 // cabin, people kept apart), the flat-top rule (hedges are no car) and a car's length along
 // the line of sight when its seen sides cannot tell; the stacked faces of one car seen end
-// on; a person seen as one flat face.
+// on; a person seen as one flat face; a cyclist side on along the line of sight.
 #include "mot3d/angles.hpp"
 #include "mot3d/detect/detector.hpp"
 #include "synthetic.hpp"
@@ -138,6 +138,30 @@ TEST(Clutter, PersonSeenAsOneFlatFaceIsAPedestrian) {
   auto narrow = cfg;
   narrow.classify.pedestrian.width_m = {0.1, 0.9};
   EXPECT_TRUE(detect(c, narrow).empty());
+}
+
+TEST(Clutter, CyclistSideOnAlongTheLineOfSightIsNoCar) {
+  // The side of a cyclist 7.5 m ahead-right riding away along the road (1.8 m long, 0.2 to
+  // 1.65 m above the road), 15 degrees from the line of sight: by size a partly seen car
+  // too, and the car's shape score wins. A car would show its front or back across the ray.
+  pointcloud::PointCloud c;
+  for (double x = 6.3; x <= 8.1 + 1e-9; x += 0.03)
+    for (double h = 0.2; h <= 1.65 + 1e-9; h += 0.03) c.push_back(float(x), -1.95f, float(kGroundZ + h), 0.5f);
+  const DetectorConfig cfg = detector_preset_64();
+  auto d = detect(c, cfg);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].category, Category::Cyclist);
+  auto off = cfg;
+  off.classify.car_narrow_along_sight_deg = 0;
+  d = detect(c, off);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].category, Category::Car);
+  // The same footprint across the line of sight (a car's rear face and a bit of its roof) stays a car.
+  pointcloud::PointCloud rear;
+  test::add_visible_box(rear, 12, 0, kGroundZ + 0.3, 0.6, 1.8, 1.2, 0, 0.03);
+  d = detect(rear, cfg);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].category, Category::Car);
 }
 
 TEST(Clutter, FlatTopOverACarsLengthIsAHedge) {

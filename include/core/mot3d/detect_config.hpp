@@ -100,6 +100,10 @@ struct ClassifyConfig {
   /// A cluster seen over at least 2.5 m whose height profile is flatter than this
   /// (ClusterBox::top_step_m) is a hedge, wall or fence, not a car. 0 turns it off.
   double car_min_top_step_m = 0.35;
+  /// A cluster no longer and wider than a cyclist whose long side lies within this angle of
+  /// the line of sight is no car: a car seen that way would show its front or back across the
+  /// ray, so it is a cyclist (or a narrow thing) seen from the side ahead of the sensor. 0 turns it off.
+  double car_narrow_along_sight_deg = 30.0;
   double fov_top_deg = 2.0;          ///< elevation of the highest beam (HDL-64: +2; HDL-32: +10.7; VLP-16/32: +15)
 };
 
