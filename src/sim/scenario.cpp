@@ -79,7 +79,7 @@ const NameTable<ActorType>& actor_type_names() {
 const NameTable<Shape>& shape_names() {
   static const NameTable<Shape> t{{"box", Shape::Box},   {"car", Shape::Car},   {"truck", Shape::Truck},
                                   {"van", Shape::Van},   {"tree", Shape::Tree}, {"sign", Shape::Sign},
-                                  {"shelter", Shape::Shelter}};
+                                  {"shelter", Shape::Shelter}, {"person", Shape::Person}, {"cyclist", Shape::Cyclist}};
   return t;
 }
 
@@ -93,6 +93,8 @@ ShapeLimits shape_limits(Shape shape) {
     case Shape::Tree: return {20, 20, 40};      // crown diameter, height
     case Shape::Sign: return {1, 4, 8};         // plate thickness, width, height with post
     case Shape::Shelter: return {20, 5, 5};
+    case Shape::Person: return {1.5, 1.5, 2.5};
+    case Shape::Cyclist: return {3, 1.5, 2.5};  // a cargo or tandem bicycle
   }
   return {any, any, any};
 }

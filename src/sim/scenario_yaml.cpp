@@ -121,9 +121,10 @@ void read_actors(YamlMap& top, Scenario& s) {
     a.name = m.text("name", "actor" + std::to_string(s.actors.size()));
     if (!m.has("type")) m.fail_here("missing key 'type'");
     a.type = m.reader().choice(m.get("type"), m.key("type"), actor_type_names());
-    a.shape = shape_of(m, "shape", a.type == ActorType::Car     ? Shape::Car
-                                   : a.type == ActorType::Truck ? Shape::Truck
-                                                                : Shape::Box);
+    a.shape = shape_of(m, "shape", a.type == ActorType::Car          ? Shape::Car
+                                   : a.type == ActorType::Truck      ? Shape::Truck
+                                   : a.type == ActorType::Pedestrian ? Shape::Person
+                                                                     : Shape::Cyclist);
     Eigen::Vector3d size = typical(a.type);
     if (m.has("size_m")) {
       const auto v = m.numbers("size_m", 3, kPos);

@@ -57,6 +57,23 @@ std::vector<Part> make_parts(Shape shape, double l, double w, double h) {
       const double py = std::min(0.1, 0.5 * w) / w;
       return {frac(l, w, h, 0, 1, 0.5 - py / 2, 0.5 + py / 2, 0, 0.75), frac(l, w, h, 0, 1, 0, 1, 0.75, 1)};
     }
+    case Shape::Person:
+      // Facing +x: two legs (a hand's width apart) under a torso and a head.
+      return {frac(l, w, h, 0.3, 0.6, 0.15, 0.45, 0, 0.5),      // legs
+              frac(l, w, h, 0.3, 0.6, 0.55, 0.85, 0, 0.5),
+              frac(l, w, h, 0.3, 0.7, 0.1, 0.9, 0.5, 0.82),     // torso and arms
+              frac(l, w, h, 0.35, 0.65, 0.35, 0.65, 0.82, 1)};  // head
+    case Shape::Cyclist:
+      // Riding towards +x: two thin wheels and the frame in the middle plane, a foot on a
+      // pedal to one side, the rider's legs, torso, head and the handlebar.
+      return {frac(l, w, h, 0, 0.38, 0.46, 0.54, 0, 0.39),      // rear wheel
+              frac(l, w, h, 0.62, 1, 0.46, 0.54, 0, 0.39),      // front wheel
+              frac(l, w, h, 0.2, 0.75, 0.46, 0.54, 0.25, 0.5),  // frame
+              frac(l, w, h, 0.4, 0.5, 0.3, 0.38, 0.15, 0.3),    // foot on the pedal
+              frac(l, w, h, 0.35, 0.55, 0.3, 0.7, 0.3, 0.55),   // legs
+              frac(l, w, h, 0.3, 0.6, 0.2, 0.8, 0.55, 0.85),    // torso
+              frac(l, w, h, 0.5, 0.65, 0.38, 0.62, 0.85, 1),    // head
+              frac(l, w, h, 0.75, 0.8, 0.1, 0.9, 0.55, 0.6)};   // handlebar
     case Shape::Shelter:
       // Open towards +y (the kerb): roof, back wall and two side panels that stop 10 cm
       // above the ground (glass panels on posts).

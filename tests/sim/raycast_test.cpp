@@ -88,6 +88,33 @@ TEST(RayCast, TreeIsATrunkUnderACrown) {
   EXPECT_FALSE(intersect(tree, {0, 1.0, -4 + 0.2 * 8}, Eigen::Vector3d::UnitX(), 100));
 }
 
+TEST(RayCast, PersonHasTwoLegsUnderATorso) {
+  // A person 0.7 x 0.6 x 1.75 m, 10 m ahead, facing the sensor (its back to it: the same
+  // outline): low on the centre line the ray passes between the legs, beside it meets one
+  // leg; at chest height the torso, with its arms, is wider than the legs.
+  CastObject p = box(10, 0, 0, 0.7, 0.6, 1.75);
+  p.parts = make_parts(Shape::Person, 0.7, 0.6, 1.75);
+  const double low = -0.875 + 0.2 * 1.75, chest = -0.875 + 0.7 * 1.75;
+  EXPECT_FALSE(intersect(p, {0, 0, low}, Eigen::Vector3d::UnitX(), 100));
+  EXPECT_TRUE(intersect(p, {0, 0.15, low}, Eigen::Vector3d::UnitX(), 100));
+  EXPECT_FALSE(intersect(p, {0, 0.225, low}, Eigen::Vector3d::UnitX(), 100));  // legs span 0.42 m
+  EXPECT_TRUE(intersect(p, {0, 0.225, chest}, Eigen::Vector3d::UnitX(), 100));   // the torso 0.48 m
+}
+
+TEST(RayCast, CyclistFromBehindIsAThinWheelUnderTheRider) {
+  // A cyclist 1.8 x 0.6 x 1.75 m riding away 10 m ahead: at wheel height only the middle
+  // 5 cm meets anything (the wheel, 10 m - 0.9 m away); at chest height the rider is 0.36 m wide.
+  CastObject c = box(10, 0, 0, 1.8, 0.6, 1.75);
+  c.parts = make_parts(Shape::Cyclist, 1.8, 0.6, 1.75);
+  const double wheel = -0.875 + 0.1 * 1.75, chest = -0.875 + 0.7 * 1.75;
+  const auto hit = intersect(c, {0, 0, wheel}, Eigen::Vector3d::UnitX(), 100);
+  ASSERT_TRUE(hit);
+  EXPECT_NEAR(*hit, 9.1, 1e-9);
+  EXPECT_FALSE(intersect(c, {0, 0.05, wheel}, Eigen::Vector3d::UnitX(), 100));
+  EXPECT_TRUE(intersect(c, {0, 0.15, chest}, Eigen::Vector3d::UnitX(), 100));
+  EXPECT_FALSE(intersect(c, {0, 0.2, chest}, Eigen::Vector3d::UnitX(), 100));
+}
+
 TEST(RayCast, SignPlateSitsOnAThinPost) {
   // A sign 0.05 m thick, 0.8 m wide, 2.8 m tall, 10 m ahead, facing the sensor: a ray
   // 0.3 m to the side passes the post but meets the plate near the top.

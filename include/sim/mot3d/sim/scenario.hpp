@@ -60,9 +60,10 @@ std::optional<Category> detected_category(ActorType t);
 /// Geometry used by the ray caster; the labelled box is always the whole l x w x h.
 /// Box also stands for walls, building blocks, hedges, poles and bollards; the others are
 /// made of a few boxes (src/sim/shapes.cpp): a tree is a trunk under a crown, a sign a post
-/// under a plate, a shelter a roof on a back wall and two side panels, a van a tall body.
-enum class Shape { Box, Car, Truck, Van, Tree, Sign, Shelter };
-/// box, car, truck, van, tree, sign, shelter
+/// under a plate, a shelter a roof on a back wall and two side panels, a van a tall body,
+/// a person legs under a torso and a head, a cyclist a rider on a bicycle (thin wheels).
+enum class Shape { Box, Car, Truck, Van, Tree, Sign, Shelter, Person, Cyclist };
+/// box, car, truck, van, tree, sign, shelter, person, cyclist
 const NameTable<Shape>& shape_names();
 
 /// Largest l, w, h (metres) a shape may have: a tree or sign the size of a building is a
