@@ -58,8 +58,7 @@ void thin_cyclist(detect::DetectorConfig& c) { sight(c), c.classify.cyclist.widt
 void flat_top(detect::DetectorConfig& c) { thin_cyclist(c), c.classify.car_min_top_step_m = 0.35; }
 void stacked(detect::DetectorConfig& c) { flat_top(c), c.cluster.fragment_stacked_gap_m = 1.5; }
 void thin_pedestrian(detect::DetectorConfig& c) { stacked(c), c.classify.pedestrian.width_m = {0.0, 0.9}; }
-void short_gap(detect::DetectorConfig& c) { thin_pedestrian(c), c.cluster.fragment_gap_m = 0.5; }
-void narrow(detect::DetectorConfig& c) { short_gap(c), c.classify.car_narrow_along_sight_deg = 30; }
+void narrow(detect::DetectorConfig& c) { thin_pedestrian(c), c.classify.car_narrow_along_sight_deg = 45; }
 using Apply = std::function<void(detect::DetectorConfig&)>;
 Apply after(Apply change) {
   return [change](detect::DetectorConfig& c) { narrow(c), change(c); };
@@ -75,12 +74,10 @@ const std::vector<Variant>& all_variants() {
       {"+flat_top", flat_top},
       {"+stacked", stacked},
       {"+thin_pedestrian", thin_pedestrian},
-      {"+short_gap", short_gap},
       {"+narrow", narrow},
       {"narrow within 15 deg", after([](detect::DetectorConfig& c) { c.classify.car_narrow_along_sight_deg = 15; })},
-      {"narrow within 45 deg", after([](detect::DetectorConfig& c) { c.classify.car_narrow_along_sight_deg = 45; })},
-      {"fragment gap 0.3", after([](detect::DetectorConfig& c) { c.cluster.fragment_gap_m = 0.3; })},
-      {"fragment gap 0.8", after([](detect::DetectorConfig& c) { c.cluster.fragment_gap_m = 0.8; })},
+      {"narrow within 30 deg", after([](detect::DetectorConfig& c) { c.classify.car_narrow_along_sight_deg = 30; })},
+      {"fragment gap 0.5", after([](detect::DetectorConfig& c) { c.cluster.fragment_gap_m = 0.5; })},
       {"fragment gap 1.0", after([](detect::DetectorConfig& c) { c.cluster.fragment_gap_m = 1.0; })},
       {"no radial join", after([](detect::DetectorConfig& c) { c.cluster.fragment_radial_deg = 0; })},
       {"stacked gap 1.0", after([](detect::DetectorConfig& c) { c.cluster.fragment_stacked_gap_m = 1.0; })},

@@ -60,7 +60,7 @@ struct ClusterConfig {
   /// bird's-eye gap is at most this and the union still fits the Car window, provided one
   /// of them is flat (< 0.7 m high), both are long (merge_min_extent_m) or their gap runs
   /// along the line of sight (within fragment_radial_deg; 0: not by that). 0 turns it off.
-  double fragment_gap_m = 0.5;
+  double fragment_gap_m = 0.8;
   double fragment_radial_deg = 20.0;
   /// Faces of one stepped body seen end on (a car's rear or front below its cabin's, set
   /// back by the boot or bonnet; a van's cab below its box) merge across a larger gap, up
@@ -103,7 +103,7 @@ struct ClassifyConfig {
   /// A cluster no longer and wider than a cyclist whose long side lies within this angle of
   /// the line of sight is no car: a car seen that way would show its front or back across the
   /// ray, so it is a cyclist (or a narrow thing) seen from the side ahead of the sensor. 0 turns it off.
-  double car_narrow_along_sight_deg = 30.0;
+  double car_narrow_along_sight_deg = 45.0;
   double fov_top_deg = 2.0;          ///< elevation of the highest beam (HDL-64: +2; HDL-32: +10.7; VLP-16/32: +15)
 };
 
