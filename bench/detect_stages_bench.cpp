@@ -50,6 +50,7 @@ void before(detect::DetectorConfig& c) {
   c.cluster.fragment_stacked_gap_m = 0;
   c.classify.pedestrian.width_m = {0.1, 0.9};
   c.classify.car_narrow_along_sight_deg = 0;
+  c.classify.cyclist_min_depth_step_m = 0;
 }
 void fragments(detect::DetectorConfig& c) { before(c), c.cluster.fragment_gap_m = 0.8; }
 void top_cut(detect::DetectorConfig& c) { fragments(c), c.classify.top_cut_margin_m = 0.03; }
@@ -59,9 +60,10 @@ void flat_top(detect::DetectorConfig& c) { thin_cyclist(c), c.classify.car_min_t
 void stacked(detect::DetectorConfig& c) { flat_top(c), c.cluster.fragment_stacked_gap_m = 1.5; }
 void thin_pedestrian(detect::DetectorConfig& c) { stacked(c), c.classify.pedestrian.width_m = {0.0, 0.9}; }
 void narrow(detect::DetectorConfig& c) { thin_pedestrian(c), c.classify.car_narrow_along_sight_deg = 45; }
+void wheel_ahead(detect::DetectorConfig& c) { narrow(c), c.classify.cyclist_min_depth_step_m = 0.25; }
 using Apply = std::function<void(detect::DetectorConfig&)>;
 Apply after(Apply change) {
-  return [change](detect::DetectorConfig& c) { narrow(c), change(c); };
+  return [change](detect::DetectorConfig& c) { wheel_ahead(c), change(c); };
 }
 
 const std::vector<Variant>& all_variants() {
@@ -75,6 +77,9 @@ const std::vector<Variant>& all_variants() {
       {"+stacked", stacked},
       {"+thin_pedestrian", thin_pedestrian},
       {"+narrow", narrow},
+      {"+wheel_ahead", wheel_ahead},
+      {"wheel ahead by 0.15 m", after([](detect::DetectorConfig& c) { c.classify.cyclist_min_depth_step_m = 0.15; })},
+      {"wheel ahead by 0.35 m", after([](detect::DetectorConfig& c) { c.classify.cyclist_min_depth_step_m = 0.35; })},
       {"narrow within 15 deg", after([](detect::DetectorConfig& c) { c.classify.car_narrow_along_sight_deg = 15; })},
       {"narrow within 30 deg", after([](detect::DetectorConfig& c) { c.classify.car_narrow_along_sight_deg = 30; })},
       {"fragment gap 0.5", after([](detect::DetectorConfig& c) { c.cluster.fragment_gap_m = 0.5; })},

@@ -87,6 +87,18 @@ ClusterBox fit_box(const pointcloud::PointCloud& cloud, const std::vector<int>& 
       if (count[k] >= 2) lo = std::min(lo, top[k]), hi = std::max(hi, top[k]);
     out.top_step_m = hi >= lo ? hi - lo : 0.0;
   }
+  // Depth of a torso's height band behind the lowest points (a wheel under a rider).
+  {
+    double low = std::numeric_limits<double>::max(), torso = low;
+    int n_low = 0, n_torso = 0;
+    for (int i : indices) {
+      const auto u = static_cast<std::size_t>(i);
+      const double dz = cloud.z[u] - zmin, r = std::hypot(cloud.x[u], cloud.y[u]);
+      if (dz <= 0.35) low = std::min(low, r), ++n_low;
+      else if (dz >= 0.7 && dz <= 1.2) torso = std::min(torso, r), ++n_torso;
+    }
+    if (n_low >= 2 && n_torso >= 2) out.depth_step_m = torso - low;
+  }
   out.box.x = c * cu - s * cv;
   out.box.y = s * cu + c * cv;
   const double bottom = zmin - ground_margin_m;  // points this close to the road were removed as ground

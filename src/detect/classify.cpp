@@ -90,6 +90,10 @@ Detection classify_cluster(const ClusterBox& seen, const ClassifyConfig& cfg) {
     if (s > best) best = s, pick = &o;
   }
   if (!pick) return d;
+  // A person-sized view whose wheel is nearer than its rider: a cyclist end on.
+  const bool cyclist_end_on = pick->cat == Category::Pedestrian && cfg.cyclist_min_depth_step_m > 0 &&
+                              seen.depth_step_m >= cfg.cyclist_min_depth_step_m && inside(seen.box.h, cfg.cyclist.height_m);
+  if (cyclist_end_on) pick = &options[2], best = shape_score(seen, cfg.cyclist, pick->height_sigma_m);
   const double score = std::sqrt(best) * (0.3 + 0.7 * density_score(seen, *pick->shape));
   if (!(score >= cfg.min_score)) return d;
   d.category = pick->cat;
@@ -110,6 +114,13 @@ Detection classify_cluster(const ClusterBox& seen, const ClassifyConfig& cfg) {
       b.yaw = wrap_angle(b.yaw + kPi / 2);
       if (b.yaw > kPi / 2) b.yaw -= kPi;
     }
+  }
+  if (cyclist_end_on) {  // its length runs along the line of sight
+    const double across = b.l, along = b.w;
+    b.yaw = std::atan2(b.y, b.x);
+    if (b.yaw > kPi / 2) b.yaw -= kPi;
+    if (b.yaw <= -kPi / 2) b.yaw += kPi;
+    b.l = along, b.w = across;
   }
   const double ax = std::cos(b.yaw), ay = std::sin(b.yaw);
   grow(b, b.l, c.prior_lwh_m[0], ax, ay);

@@ -2,14 +2,19 @@
 // rule (poles, trunks, walls reach the top of the view), fragment merging (a car's rear and
 // cabin, people kept apart), the flat-top rule (hedges are no car) and a car's length along
 // the line of sight when its seen sides cannot tell; the stacked faces of one car seen end
-// on; a person seen as one flat face; a cyclist side on along the line of sight.
+// on; a person seen as one flat face; a cyclist side on along the line of sight, and one
+// seen from behind or ahead (its wheel nearer than its rider).
 #include "mot3d/angles.hpp"
 #include "mot3d/detect/detector.hpp"
+#include "mot3d/pointcloud/interleaved.hpp"
+#include "mot3d/sim/scenario_yaml.hpp"
+#include "mot3d/sim/simulator.hpp"
 #include "synthetic.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 namespace mot3d::detect {
 namespace {
@@ -162,6 +167,41 @@ TEST(Clutter, CyclistSideOnAlongTheLineOfSightIsNoCar) {
   d = detect(rear, cfg);
   ASSERT_EQ(d.size(), 1u);
   EXPECT_EQ(d[0].category, Category::Car);
+}
+
+// One frame of a scene with `actors` (YAML list items) and nothing else, as the simulator
+// casts it (HDL-64, no noise or dropout: each run the same points).
+pointcloud::PointCloud simulated(const std::string& actors) {
+  const sim::Scenario s = sim::parse_scenario("name: t\nduration_s: 1\nlidar: {range_noise_m: 0, dropout: 0}\n"
+                                              "ego:\n  start: {x_m: 0, y_m: 0, yaw_deg: 0}\nactors:\n" + actors, "t.yaml");
+  return pointcloud::from_xyzi(sim::Simulator(s, 1).frame(0).scan.points);
+}
+
+TEST(Clutter, CyclistFromBehindHasItsWheelNearerThanItsRider) {
+  // A cyclist riding away 12 m ahead and one riding towards the sensor 9 m ahead: a thin
+  // wheel under a rider 0.6 m wide at most, a pedestrian by size; the rider's torso lies
+  // half a metre or more behind the nearest wheel. A person at the same place stays one.
+  const DetectorConfig cfg = detector_preset_64();
+  for (const double yaw_deg : {0.0, 180.0}) {
+    const double x = yaw_deg == 0 ? 12 : 9;
+    const auto c = simulated("  - {name: c, type: Cyclist, start: {x_m: " + std::to_string(x) +
+                             ", y_m: 0, yaw_deg: " + std::to_string(yaw_deg) + "}}\n");
+    auto d = detect(c, cfg);
+    ASSERT_EQ(d.size(), 1u) << yaw_deg;
+    EXPECT_EQ(d[0].category, Category::Cyclist) << yaw_deg;
+    EXPECT_NEAR(d[0].box.x, x, 0.5) << yaw_deg;  // completed along the line of sight
+    EXPECT_NEAR(d[0].box.y, 0, 0.1) << yaw_deg;
+    EXPECT_NEAR(std::abs(d[0].box.yaw), 0, 0.1) << yaw_deg;
+    auto off = cfg;
+    off.classify.cyclist_min_depth_step_m = 0;
+    d = detect(c, off);
+    ASSERT_EQ(d.size(), 1u) << yaw_deg;
+    EXPECT_EQ(d[0].category, Category::Pedestrian) << yaw_deg;
+  }
+  const auto person = simulated("  - {name: p, type: Pedestrian, start: {x_m: 12, y_m: 0, yaw_deg: 0}}\n");
+  const auto d = detect(person, cfg);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].category, Category::Pedestrian);
 }
 
 TEST(Clutter, FlatTopOverACarsLengthIsAHedge) {

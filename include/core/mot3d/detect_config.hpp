@@ -104,6 +104,10 @@ struct ClassifyConfig {
   /// the line of sight is no car: a car seen that way would show its front or back across the
   /// ray, so it is a cyclist (or a narrow thing) seen from the side ahead of the sensor. 0 turns it off.
   double car_narrow_along_sight_deg = 45.0;
+  /// A pedestrian-sized cluster whose torso band lies at least this much farther from the
+  /// sensor than its lowest points (ClusterBox::depth_step_m) is a cyclist seen from behind
+  /// or ahead, its length along the line of sight. 0 turns it off.
+  double cyclist_min_depth_step_m = 0.25;
   double fov_top_deg = 2.0;          ///< elevation of the highest beam (HDL-64: +2; HDL-32: +10.7; VLP-16/32: +15)
 };
 

@@ -45,6 +45,11 @@ struct ClusterBox {
   /// 2 points or more), max minus min, metres. A car seen from the side steps from bonnet
   /// to cabin; a hedge, a wall or a fence is flat on top. Infinity: not measured (no check).
   double top_step_m = std::numeric_limits<double>::infinity();
+  /// Range of the nearest point 0.7 to 1.2 m above the cluster's lowest point, less that of
+  /// the nearest among its lowest 0.35 m (metres). A cyclist seen from behind or ahead has
+  /// its wheel nearer the sensor than the rider's torso (0.5 m or more); a person's legs and
+  /// torso are at one depth. -Infinity: fewer than 2 points in either band.
+  double depth_step_m = -std::numeric_limits<double>::infinity();
 };
 ClusterBox fit_box(const pointcloud::PointCloud& cloud, const std::vector<int>& indices, double ground_margin_m);
 
