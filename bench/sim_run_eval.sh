@@ -5,7 +5,9 @@
 # Usage: bench/sim_run_eval.sh [SCENARIO.yaml ...]   (default: examples/scenarios/*.yaml)
 #   Needs python3 (reads `mot3d eval --json`).
 #   Env: MOT3D=build/mot3d   FRAMES=80 (frames 0..FRAMES-1 of each scene, the scene's own seed)
-#        MAX_RANGE_M=40  MAX_OCCLUSION=1 (the region: `mot3d eval --max-range --max-occlusion`)
+#        MAX_RANGE_M=40  MAX_OCCLUSION=1  MAX_BEARING_DEG=45 (the region: `mot3d eval --max-range
+#        --max-occlusion --max-bearing`; 45: the simulator's camera, whose 90 degree view is the
+#        only one labelled, while `mot3d run` tracks all around; 0: no bearing limit)
 #        IOU=0.25  RUN_ARGS="" (extra `mot3d run` arguments, e.g. "--config FILE")
 #
 # Prints a markdown table: per scene and class, sAMOTA in the region / unfiltered; "–" where
@@ -18,6 +20,7 @@ mot3d=${MOT3D:-$root/build/mot3d}
 frames=${FRAMES:-80}
 range=${MAX_RANGE_M:-40}
 occ=${MAX_OCCLUSION:-1}
+bearing=${MAX_BEARING_DEG:-45}
 iou=${IOU:-0.25}
 [ -x "$mot3d" ] || { echo "sim_run_eval.sh: $mot3d not built (cmake --build build --target mot3d)" >&2; exit 1; }
 if [ $# -eq 0 ]; then set -- "$root"/examples/scenarios/*.yaml; fi
@@ -37,7 +40,7 @@ for c in json.load(open(sys.argv[1]))["classes"]:
     print(c["class"].capitalize(), "%.3f" % c["sAMOTA"] if counted else "-", c["FP"])' "$tmp/eval.json"
 }
 
-echo "\`mot3d run\` on the simulator scenes, frames 0-$((frames - 1)), IoU $iou: sAMOTA within ${range} m and occlusion <= $occ / unfiltered"
+echo "\`mot3d run\` on the simulator scenes, frames 0-$((frames - 1)), IoU $iou: sAMOTA within ${range} m, occlusion <= $occ and ${bearing} degrees of the camera's axis (0: any) / unfiltered"
 echo
 echo "| scene | Car | Pedestrian | Cyclist |"
 echo "|---|---|---|---|"
@@ -53,7 +56,9 @@ for scenario in "$@"; do
   awk -v n="$frames" '$1 < n' "$tmp/sim/label_02/0000.txt" >"$tmp/labels" && mv "$tmp/labels" "$tmp/sim/label_02/0000.txt"
   # shellcheck disable=SC2086
   "$mot3d" run --points "$tmp/sim/velodyne/0000" --calib "$tmp/sim/calib" --output "$tmp/run" --no-render --quiet ${RUN_ARGS:-}
-  near=$(score --max-range "$range" --max-occlusion "$occ")
+  region=(--max-range "$range" --max-occlusion "$occ")
+  [ "$bearing" = 0 ] || region+=(--max-bearing "$bearing")
+  near=$(score "${region[@]}")
   all=$(score)
   row="| $name |"
   for cls in Car Pedestrian Cyclist; do

@@ -30,6 +30,7 @@ struct EvalArgs {
   bool markdown_header = false;
   double iou = 0.25;
   double max_range_m = 0;  // 0: no region filter (the KITTI protocol)
+  double max_bearing_deg = 0;  // 0: no bearing filter
   int max_occlusion = 2;   // the reference's
   bool no_drift = false, continuity = false, quiet = false, no_per_sequence = false;
 };
@@ -98,6 +99,7 @@ void run(const EvalArgs& a, const CLI::App& cmd) {
   req.keep_previous_matches = a.continuity;
   req.categories = categories_of(a.category);
   req.max_range_m = a.max_range_m;
+  req.max_bearing_deg = a.max_bearing_deg;
   req.max_occlusion = a.max_occlusion;
   if (!a.each_sequence.empty()) return run_each_sequence(a, req, cmd);
   const eval::EvalReport rep = eval::evaluate_kitti(req);
@@ -130,6 +132,10 @@ void add_eval_command(CLI::App& app) {
                   "kitti: count only objects within METRES horizontally of the sensor (the origin of the "
                   "boxes' frame); GT and results beyond are don't care (default: no limit)")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--max-bearing", args->max_bearing_deg,
+                  "kitti: count only objects within DEGREES of the camera's optical axis (|atan2(x, z)|); GT "
+                  "and results beside or behind are don't care (default: no limit)")
+      ->check(CLI::Range(0.0, 180.0));
   cmd->add_option("--max-occlusion", args->max_occlusion,
                   "kitti: GT with a higher occlusion level (0-3) is don't care")
       ->capture_default_str()

@@ -17,6 +17,9 @@ ClassResult evaluate_class(const std::vector<SequenceData>& sequences, const Eva
   if (!(options.max_range_m >= 0) || !std::isfinite(options.max_range_m))
     throw std::invalid_argument("maximum range must be a finite number of metres >= 0 (0: off), got " +
                                 std::to_string(options.max_range_m));
+  if (!(options.max_bearing_deg >= 0 && options.max_bearing_deg <= 180))
+    throw std::invalid_argument("maximum bearing must be in [0, 180] degrees (0: off), got " +
+                                std::to_string(options.max_bearing_deg));
   std::vector<detail::PreparedSequence> seqs;
   seqs.reserve(sequences.size());
   for (const auto& s : sequences) seqs.push_back(detail::prepare_sequence(s, options));

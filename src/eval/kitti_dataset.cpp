@@ -142,6 +142,7 @@ EvalReport evaluate_loaded(const KittiEvalRequest& req, const std::vector<Sequen
     opt.keep_previous_matches = req.keep_previous_matches;
     opt.max_occlusion = req.max_occlusion;
     opt.max_range_m = req.max_range_m;
+    opt.max_bearing_deg = req.max_bearing_deg;
     rep.classes.push_back(evaluate_class(data, opt));
   }
   if (rep.classes.size() > 1) rep.overall = overall_row(rep.classes);

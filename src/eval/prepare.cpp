@@ -46,9 +46,11 @@ double overlap_of_a(const Box2D& a, const Box2D& b) {
   return (w * h) / ((a.x2 - a.x1) * (a.y2 - a.y1));
 }
 
-// The region filter (EvalOptions::max_range_m): beyond it when farther horizontally.
-bool beyond_range(const io::CameraBox& b, double max_range_m) {
-  return max_range_m > 0 && std::hypot(b.x, b.z) > max_range_m;
+// The region filter (EvalOptions::max_range_m, max_bearing_deg): outside it when farther
+// horizontally, or farther to the side of the optical axis (or behind it).
+bool outside_region(const io::CameraBox& b, const EvalOptions& opt) {
+  if (opt.max_range_m > 0 && std::hypot(b.x, b.z) > opt.max_range_m) return true;
+  return opt.max_bearing_deg > 0 && std::abs(std::atan2(b.x, b.z)) > opt.max_bearing_deg * 3.14159265358979323846 / 180;
 }
 
 }  // namespace
@@ -100,7 +102,7 @@ PreparedSequence prepare_sequence(const SequenceData& data, const EvalOptions& o
     // The reference reads truncation with int(float(.)).
     const int truncation = static_cast<int>(o.truncated);
     g.ignored = truncation > opt.max_truncation || o.occluded > opt.max_occlusion ||
-                (neutral && type == neutral) || beyond_range(o.box, opt.max_range_m);
+                (neutral && type == neutral) || outside_region(o.box, opt);
     g.box = prepare_box(o.box);
     seq.frames[index_of.at(o.frame)].gt.push_back(g);
     ++seq.gt_total;
@@ -141,8 +143,7 @@ PreparedSequence prepare_sequence(const SequenceData& data, const EvalOptions& o
     t.track = it->second;
     t.track_id = o.track_id;
     const double height = std::fabs(o.image_box.y1 - o.image_box.y2);
-    t.ignorable = (neutral && type == neutral) || height <= opt.min_height_px ||
-                  beyond_range(o.box, opt.max_range_m);
+    t.ignorable = (neutral && type == neutral) || height <= opt.min_height_px || outside_region(o.box, opt);
     if (!t.ignorable)
       for (const auto& d : dontcare[index_of.at(o.frame)])
         if (overlap_of_a(o.image_box, d) > 0.5) {

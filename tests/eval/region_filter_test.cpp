@@ -82,3 +82,24 @@ TEST(RegionFilter, NegativeOrInfiniteRangeIsRefused) {
   EXPECT_THROW(run(near_and_far(), -1), std::invalid_argument);
   EXPECT_THROW(run(near_and_far(), std::numeric_limits<double>::infinity()), std::invalid_argument);
 }
+
+TEST(RegionFilter, MaxBearingLeavesResultsBesideAndBehindTheCameraOut) {
+  // A car found ahead, a car 50 degrees to the right (missed), a result beside the camera
+  // (x 10, z 2: 79 degrees) and one behind it: with a 45 degree bearing, only the first counts.
+  auto s = test::make_sequence("0000", 1);
+  s.gt = {kobj(0, 1, "Car", 0, 20), kobj(0, 2, "Car", 12, 10)};
+  s.results = {kobj(0, 5, "Car", 0, 20, 1.0), kobj(0, 6, "Car", 10, 2, 1.0), kobj(0, 7, "Car", -3, -8, 1.0)};
+  auto o = test::options(Category::Car, 0.5);
+  auto r = eval::evaluate_class({s}, o);
+  EXPECT_EQ(r.best.fp, 2);
+  EXPECT_EQ(r.best.fn, 1);
+  o.max_bearing_deg = 45;
+  r = eval::evaluate_class({s}, o);
+  EXPECT_EQ(r.best.tp, 1);
+  EXPECT_EQ(r.best.fp, 0);
+  EXPECT_EQ(r.best.fn, 0);
+  EXPECT_EQ(r.best.gt_counted, 1);
+  EXPECT_DOUBLE_EQ(r.best.mota, 1.0);
+  o.max_bearing_deg = 181;
+  EXPECT_THROW(eval::evaluate_class({s}, o), std::invalid_argument);
+}

@@ -42,6 +42,11 @@ struct EvalOptions {
   /// GT, and unmatched results out there are ignored like results in a DontCare region, so
   /// nothing beyond it counts as TP, FP or FN.
   double max_range_m = 0;
+  /// The same for a bearing, off at 0: boxes whose centre lies more than this (degrees)
+  /// to either side of the camera's optical axis (|atan2(x, z)|, the file's camera axes) or
+  /// behind it. Labels that exist only in a camera's view (KITTI's, the simulator's 90
+  /// degrees) leave a 360 degree tracker's results beside and behind it unmatched.
+  double max_bearing_deg = 0;
 };
 
 /// Ground truth and results of one sequence, as read from the KITTI files.
@@ -169,6 +174,7 @@ struct KittiEvalRequest {
   bool keep_previous_matches = false;  ///< see EvalOptions
   int max_occlusion = 2;               ///< see EvalOptions (2: the reference)
   double max_range_m = 0;              ///< see EvalOptions (0: no region filter)
+  double max_bearing_deg = 0;          ///< see EvalOptions (0: no bearing filter)
 };
 
 struct EvalReport {
