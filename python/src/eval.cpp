@@ -15,7 +15,7 @@ void bind_eval(py::module_& m) {
       "_kitti",
       [](const std::string& gt, const std::string& results, const std::vector<std::string>& categories, double iou,
          const std::vector<std::string>& sequences, const std::string& seqmap, bool reproduce_score_drift,
-         bool keep_previous_matches) {
+         bool keep_previous_matches, double max_range_m, int max_occlusion, double max_bearing_deg) {
         eval::KittiEvalRequest req;
         req.gt_dir = gt;
         req.results_dir = results;
@@ -25,11 +25,15 @@ void bind_eval(py::module_& m) {
         req.seqmap = seqmap;
         req.reproduce_score_drift = reproduce_score_drift;
         req.keep_previous_matches = keep_previous_matches;
+        req.max_range_m = max_range_m;
+        req.max_occlusion = max_occlusion;
+        req.max_bearing_deg = max_bearing_deg;
         py::gil_scoped_release unlocked;
         return eval::report_to_json(eval::evaluate_kitti(req));
       },
       py::arg("gt"), py::arg("results"), py::arg("categories"), py::arg("iou"), py::arg("sequences"),
-      py::arg("seqmap"), py::arg("reproduce_score_drift"), py::arg("keep_previous_matches"));
+      py::arg("seqmap"), py::arg("reproduce_score_drift"), py::arg("keep_previous_matches"), py::arg("max_range_m"),
+      py::arg("max_occlusion"), py::arg("max_bearing_deg"));
   m.def(
       "_nuscenes",
       [](const std::string& dataroot, const std::string& version, const std::string& results,

@@ -31,6 +31,23 @@ def test_kitti_eval_equals_cli_on_simulated_data(sim, tmp_path):
                           "--sequences", "0000")
 
 
+def test_kitti_region_equals_cli(sim, tmp_path):
+    res = str(tmp_path / "res")
+    example.track_folder(os.path.join(sim, "detection"), res, mot3d.TrackerConfig.preset("kitti"))
+    gt = os.path.join(sim, "label_02")
+    py = mot3d.eval.kitti(gt, res, "all", 0.25, max_range=20, max_occlusion=1, max_bearing=30)
+    assert py == cli_json(tmp_path, "--gt", gt, "--results", res, "--category", "all", "--iou", "0.25",
+                          "--max-range", "20", "--max-occlusion", "1", "--max-bearing", "30")
+    full = mot3d.eval.kitti(gt, res, "all", 0.25)
+    assert py["classes"][0]["details"]["GT_counted"] < full["classes"][0]["details"]["GT_counted"]
+    with pytest.raises(ValueError, match="max_bearing"):
+        mot3d.eval.kitti(gt, res, "Car", 0.25, max_bearing=200)
+    with pytest.raises(ValueError, match="max_occlusion"):
+        mot3d.eval.kitti(gt, res, "Car", 0.25, max_occlusion=4)
+    with pytest.raises(TypeError, match="max_range"):
+        mot3d.eval.kitti(gt, res, "Car", 0.25, max_range="far")
+
+
 def test_kitti_eval_equals_cli_on_kitti_train(kitti, tmp_path):
     res = os.path.join(SHARED, "reference", "kitti_train", "tracks", "twc_Car")
     gt = os.path.join(kitti, "label_02")
