@@ -125,42 +125,34 @@ struct Result {
   eval::GroundScore ground;
   eval::ClusterScore clusters;
   eval::LossCounts losses;  // within 40 m, occlusion <= 1
-  // [class][reason] for the objects whose main cluster was dropped (kDropReasons).
-  std::array<std::array<long, 7>, kNumCategories> dropped{};  // NOLINT: size of kDropReasons
+  std::array<std::array<long, 8>, kNumCategories> dropped{};  // [class][kDropReasons]: objects whose main cluster was dropped
   std::vector<double> ms;
 };
 
-// Why the detector dropped a cluster, told by rerunning its rules one at a time.
-const char* kDropReasons[] = {"too big (no box fit)", "top cut", "flat top", "low score", "length window", "width window", "height window"};
+// The detector's rule that dropped a cluster (detect::DropRule), the size window split by the
+// side of the truth class's window the seen box falls outside.
+const char* kDropReasons[] = {"no class size (before the box fit)", "top cut", "footprint", "length window", "width window",
+                              "height window", "car shape rule", "low score"};
 
-int drop_reason(const pointcloud::PointCloud& obstacles, const std::vector<int>& c, Category truth_class,
+int drop_reason(detect::DropRule rule, const pointcloud::PointCloud& obstacles, const std::vector<int>& c, Category truth_class,
                 const detect::DetectorConfig& cfg) {
-  float x0 = obstacles.x[static_cast<std::size_t>(c[0])], x1 = x0, y0 = obstacles.y[static_cast<std::size_t>(c[0])], y1 = y0;
-  float z0 = obstacles.z[static_cast<std::size_t>(c[0])], z1 = z0;
-  std::size_t top = static_cast<std::size_t>(c[0]);
-  for (int i : c) {
-    const auto u = static_cast<std::size_t>(i);
-    x0 = std::min(x0, obstacles.x[u]), x1 = std::max(x1, obstacles.x[u]);
-    y0 = std::min(y0, obstacles.y[u]), y1 = std::max(y1, obstacles.y[u]);
-    z0 = std::min(z0, obstacles.z[u]);
-    if (obstacles.z[u] > z1) z1 = obstacles.z[u], top = u;
+  switch (rule) {
+    case detect::DropRule::NoClassSize: return 0;
+    case detect::DropRule::TopCut: return 1;
+    case detect::DropRule::Footprint: return 2;
+    case detect::DropRule::CarShape: return 6;
+    case detect::DropRule::LowScore: return 7;
+    case detect::DropRule::SizeWindow:
+    case detect::DropRule::None: break;
   }
-  const double height = static_cast<double>(z1) - (static_cast<double>(z0) - cfg.ground.distance_threshold_m);
-  if (detect::top_cut(z1, std::hypot(obstacles.x[top], obstacles.y[top]), cfg)) return 1;
   const detect::ClusterBox fit = detect::fit_box(obstacles, c, cfg.ground.distance_threshold_m);
-  detect::ClassifyConfig k = cfg.classify;
-  k.car_min_top_step_m = 0;
-  if (detect::classify_cluster(fit, k).category != Category::Unknown) return 2;
-  k.min_score = 0;
-  if (detect::classify_cluster(fit, k).category != Category::Unknown) return 3;
-  if (detect::surely_unknown(x1 - x0, y1 - y0, height, cfg.classify)) return 0;
   const detect::ClassShape& w = truth_class == Category::Car          ? cfg.classify.car
                                 : truth_class == Category::Pedestrian ? cfg.classify.pedestrian
                                                                       : cfg.classify.cyclist;
   auto out = [](double v, const std::array<double, 2>& r) { return v < r[0] || v > r[1]; };
-  if (out(fit.box.l, w.length_m)) return 4;
-  if (out(fit.box.w, w.width_m)) return 5;
-  return 6;
+  if (out(fit.box.l, w.length_m)) return 3;
+  if (out(fit.box.w, w.width_m)) return 4;
+  return 5;
 }
 
 eval::DetScoreConfig score_config(int max_occlusion) {
@@ -268,7 +260,8 @@ void print_details(const std::string& variant, const Result& r) {
     for (long v : f) std::printf(" | %ld", v);
     std::printf(" |\n");
   }
-  std::printf("\nDropped main clusters by the rule that dropped them (the first that does, in this order):\n\n| class");
+  std::printf("\nDropped main clusters by the detector's rule that dropped them (the size window: the side of the "
+              "truth class's window the seen box falls outside):\n\n| class");
   for (const char* d : kDropReasons) std::printf(" | %s", d);
   std::printf(" |\n|---");
   for (std::size_t d = 0; d < std::size(kDropReasons); ++d) std::printf("|---:");
@@ -435,7 +428,7 @@ int main(int argc, char** argv) {
           if (dropped[i] < 0) continue;
           const auto k = static_cast<std::size_t>(dropped[i]);
           r.dropped[static_cast<std::size_t>(truth[i].category)]
-                   [static_cast<std::size_t>(drop_reason(st.obstacles, st.clusters[k], truth[i].category, configs[vi]))] += 1;
+                   [static_cast<std::size_t>(drop_reason(st.dropped_by[k], st.obstacles, st.clusters[k], truth[i].category, configs[vi]))] += 1;
         }
       }
     }

@@ -66,10 +66,14 @@ bool surely_unknown(double extent_x_m, double extent_y_m, double height_m, const
   return true;
 }
 
-Detection classify_cluster(const ClusterBox& seen, const ClassifyConfig& cfg) {
+Detection classify_cluster(const ClusterBox& seen, const ClassifyConfig& cfg, DropRule* dropped_by) {
   Detection d;
   d.box = seen.box;
-  if (seen.box.l > cfg.max_footprint_m) return d;  // walls, building fronts, hedges
+  auto drop = [&](DropRule why) {
+    if (dropped_by) *dropped_by = why;
+    return d;
+  };
+  if (seen.box.l > cfg.max_footprint_m) return drop(DropRule::Footprint);  // walls, building fronts, hedges
   struct Option {
     Category cat;
     const ClassShape* shape;
@@ -80,22 +84,28 @@ Detection classify_cluster(const ClusterBox& seen, const ClassifyConfig& cfg) {
                             {Category::Cyclist, &cfg.cyclist, 0.2}};
   double best = 0;
   const Option* pick = nullptr;
+  bool car_shape_rule = false;  // the Car window fitted but a car rule said no
+  const bool flat_top = cfg.car_min_top_step_m > 0 && seen.box.l >= 2.5 && seen.top_step_m < cfg.car_min_top_step_m;  // a hedge, a wall, a fence
   for (const Option& o : options) {
     const ClassShape& c = *o.shape;
     if (!inside(seen.box.l, c.length_m) || !inside(seen.box.w, c.width_m) || !inside(seen.box.h, c.height_m)) continue;
-    if (o.cat == Category::Car && cfg.car_min_top_step_m > 0 && seen.box.l >= 2.5 && seen.top_step_m < cfg.car_min_top_step_m)
-      continue;  // flat on top over a car's length: a hedge, a wall, a fence
-    if (o.cat == Category::Car && narrow_along_sight(seen, cfg)) continue;
+    if (o.cat == Category::Car && (flat_top || narrow_along_sight(seen, cfg))) {
+      car_shape_rule = true;
+      continue;
+    }
     const double s = shape_score(seen, c, o.height_sigma_m);
     if (s > best) best = s, pick = &o;
   }
-  if (!pick) return d;
+  if (!pick) return drop(car_shape_rule ? DropRule::CarShape : DropRule::SizeWindow);
   // A person-sized view whose wheel is nearer than its rider: a cyclist end on.
   const bool cyclist_end_on = pick->cat == Category::Pedestrian && cfg.cyclist_min_depth_step_m > 0 &&
                               seen.depth_step_m >= cfg.cyclist_min_depth_step_m && inside(seen.box.h, cfg.cyclist.height_m);
-  if (cyclist_end_on) pick = &options[2], best = shape_score(seen, cfg.cyclist, pick->height_sigma_m);
+  if (cyclist_end_on) {
+    pick = std::find_if(std::begin(options), std::end(options), [](const Option& o) { return o.cat == Category::Cyclist; });
+    best = shape_score(seen, *pick->shape, pick->height_sigma_m);
+  }
   const double score = std::sqrt(best) * (0.3 + 0.7 * density_score(seen, *pick->shape));
-  if (!(score >= cfg.min_score)) return d;
+  if (!(score >= cfg.min_score)) return drop(DropRule::LowScore);
   d.category = pick->cat;
   d.score = std::clamp(score, 1e-3, 1.0);
 

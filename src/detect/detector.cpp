@@ -49,6 +49,7 @@ DetectStages detect_stages(const pointcloud::PointCloud& cloud, const DetectorCo
 
   t0 = std::chrono::steady_clock::now();
   st.per_cluster.resize(st.clusters.size());
+  st.dropped_by.assign(st.clusters.size(), DropRule::None);
   for (std::size_t k = 0; k < st.clusters.size(); ++k) {
     const auto& c = st.clusters[k];
     // Walls, hedges and building fronts, most of a street's points: no box fit needed.
@@ -63,9 +64,15 @@ DetectStages detect_stages(const pointcloud::PointCloud& cloud, const DetectorCo
       if (obstacles.z[u] > z1) z1 = obstacles.z[u], top = u;
     }
     const double height = static_cast<double>(z1) - (static_cast<double>(z0) - cfg.ground.distance_threshold_m);  // as fit_box
-    if (surely_unknown(x1 - x0, y1 - y0, height, cfg.classify)) continue;
-    if (top_cut(z1, std::hypot(obstacles.x[top], obstacles.y[top]), cfg)) continue;
-    st.per_cluster[k] = classify_cluster(fit_box(obstacles, c, cfg.ground.distance_threshold_m), cfg.classify);
+    if (surely_unknown(x1 - x0, y1 - y0, height, cfg.classify)) {
+      st.dropped_by[k] = DropRule::NoClassSize;
+      continue;
+    }
+    if (top_cut(z1, std::hypot(obstacles.x[top], obstacles.y[top]), cfg)) {
+      st.dropped_by[k] = DropRule::TopCut;
+      continue;
+    }
+    st.per_cluster[k] = classify_cluster(fit_box(obstacles, c, cfg.ground.distance_threshold_m), cfg.classify, &st.dropped_by[k]);
   }
   t.boxes_ms = ms_since(t0);
   return st;

@@ -2,7 +2,9 @@
 // car's roof and bonnet, seen from above, lie r^2 * beam step / height apart (0.3 m at 6 m
 // for an HDL-64), far beyond a neighbour distance that must keep two people 0.3 m apart; the
 // side of a cyclist seen edge on breaks into slivers along the line of sight. Such pieces are
-// merged when the union still fits a car and they are flat, long, or lined up along the ray.
+// merged when the union still fits a car and they are flat, long, or lined up along the ray;
+// a car's rear (or front) below its cabin's face, set back by the boot (or bonnet), merges
+// across a larger gap when the two are stacked along the ray and as wide.
 #include "mot3d/angles.hpp"
 #include "mot3d/detect/detector.hpp"
 
@@ -113,7 +115,7 @@ void merge_fragments(const pointcloud::PointCloud& cloud, std::vector<std::vecto
       const double dx = cloud.x[pb] - cloud.x[pa], dy = cloud.y[pb] - cloud.y[pa];
       const double rx = 0.5 * (cloud.x[pa] + cloud.x[pb]), ry = 0.5 * (cloud.y[pa] + cloud.y[pb]);
       const double norm = std::hypot(dx, dy) * std::hypot(rx, ry);
-      const double max_angle = cfg.cluster.fragment_radial_deg * 3.14159265358979323846 / 180;
+      const double max_angle = cfg.cluster.fragment_radial_deg * kPi / 180;
       const bool radial = max_angle > 0 && norm > 0 && std::abs(dx * rx + dy * ry) / norm >= std::cos(max_angle);
       if (best > gap * gap && !(radial && stacked(a, b))) continue;
       pairs.push_back({std::sqrt(best), static_cast<int>(a), static_cast<int>(b), radial, best > gap * gap});
@@ -138,21 +140,13 @@ void merge_fragments(const pointcloud::PointCloud& cloud, std::vector<std::vecto
       return e.height() >= 1.0 && e.long_side() <= person && across[static_cast<std::size_t>(piece)] > 0.3;
     };
     auto sliver = [&](const Extent& e) { return e.height() >= 1.0 && e.long_side() <= person; };
-    const bool a_person = is_person(A, p.a), b_person = is_person(B, p.b);
-    if (p.stacked) {  // checked on the pieces; the groups they belong to must still fit a car
-      Extent u = A;
-      u.add(B);
-      if (u.diagonal() > max_diag || u.height() > max_height) continue;
-      const int lo = std::min(ra, rb), hi = std::max(ra, rb);
-      parent[static_cast<std::size_t>(hi)] = lo;
-      group[static_cast<std::size_t>(lo)] = u;
-      continue;
+    if (!p.stacked) {  // stacked faces were told apart from people on the pieces themselves
+      if (is_person(A, p.a) || is_person(B, p.b)) continue;
+      if ((sliver(A) || sliver(B)) && !p.radial) continue;
+      const bool flat = A.height() < 0.7 || B.height() < 0.7;
+      const bool both_long = A.long_side() >= cfg.cluster.merge_min_extent_m && B.long_side() >= cfg.cluster.merge_min_extent_m;
+      if (!flat && !both_long && !p.radial) continue;
     }
-    if (a_person || b_person) continue;
-    if ((sliver(A) || sliver(B)) && !p.radial) continue;
-    const bool flat = A.height() < 0.7 || B.height() < 0.7;
-    const bool both_long = A.long_side() >= cfg.cluster.merge_min_extent_m && B.long_side() >= cfg.cluster.merge_min_extent_m;
-    if (!flat && !both_long && !p.radial) continue;
     Extent u = A;
     u.add(B);
     if (u.diagonal() > max_diag || u.height() > max_height) continue;

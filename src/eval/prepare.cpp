@@ -1,5 +1,6 @@
 #include "prepared.hpp"
 
+#include "mot3d/angles.hpp"
 #include "mot3d/io/errors.hpp"
 #include "mot3d/strings.hpp"
 
@@ -50,7 +51,7 @@ double overlap_of_a(const Box2D& a, const Box2D& b) {
 // horizontally, or farther to the side of the optical axis (or behind it).
 bool outside_region(const io::CameraBox& b, const EvalOptions& opt) {
   if (opt.max_range_m > 0 && std::hypot(b.x, b.z) > opt.max_range_m) return true;
-  return opt.max_bearing_deg > 0 && std::abs(std::atan2(b.x, b.z)) > opt.max_bearing_deg * 3.14159265358979323846 / 180;
+  return opt.max_bearing_deg > 0 && std::abs(std::atan2(b.x, b.z)) > opt.max_bearing_deg * kPi / 180;
 }
 
 }  // namespace

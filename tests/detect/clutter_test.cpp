@@ -54,6 +54,9 @@ TEST(Clutter, TrunkUpToTheTopOfTheViewIsNoPedestrian) {
   DetectorConfig cfg = detector_preset_64();
   cfg.voxel_leaf_m = 0;  // the points as the sensor gives them (a voxel centroid lies lower)
   EXPECT_TRUE(detect(c, cfg).empty());
+  const DetectStages st = detect_stages(c, cfg);
+  ASSERT_EQ(st.dropped_by.size(), 1u);
+  EXPECT_EQ(st.dropped_by[0], DropRule::TopCut);
   cfg.classify.top_cut_margin_m = 0;
   const auto d = detect(c, cfg);
   ASSERT_EQ(d.size(), 1u);
@@ -220,10 +223,23 @@ TEST(Clutter, FlatTopOverACarsLengthIsAHedge) {
   const ClusterBox cb = fit_box(car, all_c, cfg.ground.distance_threshold_m);
   EXPECT_LT(hb.top_step_m, 0.05);
   EXPECT_NEAR(cb.top_step_m, 0.6, 0.06);
-  EXPECT_EQ(classify_cluster(hb, cfg.classify).category, Category::Unknown);
+  DropRule why = DropRule::None;
+  EXPECT_EQ(classify_cluster(hb, cfg.classify, &why).category, Category::Unknown);
+  EXPECT_EQ(why, DropRule::CarShape);
   EXPECT_EQ(classify_cluster(cb, cfg.classify).category, Category::Car);
   cfg.classify.car_min_top_step_m = 0;
   EXPECT_EQ(classify_cluster(hb, cfg.classify).category, Category::Car);  // what the size alone says
+  // The other rules' names: a box no window admits, and a car-sized box of two points.
+  ClusterBox tall = hb;
+  tall.box.h = 2.8;
+  EXPECT_EQ(classify_cluster(tall, cfg.classify, &why).category, Category::Unknown);
+  EXPECT_EQ(why, DropRule::SizeWindow);
+  ClusterBox sparse = cb;
+  sparse.points = 2;
+  sparse.range_m = 45;
+  cfg.classify.min_score = 0.9;
+  EXPECT_EQ(classify_cluster(sparse, cfg.classify, &why).category, Category::Unknown);
+  EXPECT_EQ(why, DropRule::LowScore);
 }
 
 TEST(Clutter, AmbiguousCarViewTakesItsLengthAlongTheLineOfSight) {

@@ -53,10 +53,21 @@ struct ClusterBox {
 };
 ClusterBox fit_box(const pointcloud::PointCloud& cloud, const std::vector<int>& indices, double ground_margin_m);
 
+/// Which rule dropped a cluster (DetectStages::dropped_by), in the order they are tried.
+enum class DropRule {
+  None,         ///< not dropped
+  NoClassSize,  ///< surely_unknown: its extents rule out every class before the box fit
+  TopCut,       ///< top_cut: taller than seen (a pole, a trunk, a wall, a truck)
+  Footprint,    ///< longer than max_footprint_m
+  SizeWindow,   ///< its seen box fits no class's window
+  CarShape,     ///< only the Car window fits, and the flat-top or narrow-along-sight rule says no car
+  LowScore,     ///< a class fits, with a score below min_score
+};
 /// Class and score from the fitted box and its point count; sizes below the class prior
 /// are completed (the box grows away from the sensor, the side it cannot see).
-/// Returns a detection with Category::Unknown when nothing fits (to be dropped).
-Detection classify_cluster(const ClusterBox& seen, const ClassifyConfig& cfg);
+/// Returns a detection with Category::Unknown when nothing fits (to be dropped), and then
+/// tells why in `dropped_by` when given.
+Detection classify_cluster(const ClusterBox& seen, const ClassifyConfig& cfg, DropRule* dropped_by = nullptr);
 
 /// Exact shortcut before fit_box: true when the cluster's axis-aligned extents (metres)
 /// already rule out every class, so that classify_cluster(fit_box(...)) would give Unknown.
@@ -78,6 +89,7 @@ struct DetectStages {
   pointcloud::PointCloud obstacles;        ///< the points of `kept` that are not ground
   std::vector<std::vector<int>> clusters;  ///< indices into `obstacles`
   std::vector<Detection> per_cluster;
+  std::vector<DropRule> dropped_by;        ///< per cluster: what dropped it, DropRule::None if nothing
   DetectTimings timings;
 };
 DetectStages detect_stages(const pointcloud::PointCloud& cloud, const DetectorConfig& cfg);
