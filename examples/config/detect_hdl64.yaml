@@ -42,6 +42,7 @@ detector:
     beam_step_deg: 0.42           # elevation between beams
     car_length_along_sight: true  # ambiguous car views: length along the line of sight
     car_min_top_step_m: 0.35      # flat on top over 2.5 m or more: a hedge or wall, not a car; 0 = off
+    car_ambiguous_score_factor: 0.6  # score factor of a car view whose heading is a guess; 1 = off
     cyclist_min_depth_step_m: 0.25  # person-sized, torso this far behind the lowest points: a cyclist end on; 0 = off
     car_narrow_along_sight_deg: 45  # cyclist-sized, long side this close to the line of sight: no car; 0 = off
     Car: {length_m: [1.2, 6.5], width_m: [0.0, 2.6], height_m: [1.0, 2.3], prior_lwh_m: [4.3, 1.8, 1.55], full_score_points: 150}

@@ -34,6 +34,7 @@ DetectorConfig detector_preset_16_32() {
   c.classify.car_min_top_step_m = 0;
   c.classify.car_narrow_along_sight_deg = 0;
   c.classify.cyclist_min_depth_step_m = 0;
+  c.classify.car_ambiguous_score_factor = 1;
   c.classify.cyclist.width_m = {0.2, 1.0};
   c.classify.pedestrian.width_m = {0.1, 0.9};
   return c;
@@ -98,6 +99,8 @@ void validate(const DetectorConfig& c) {
        "classify.car_min_top_step_m must be in [0, 2] m");
   need(c.classify.car_narrow_along_sight_deg >= 0 && c.classify.car_narrow_along_sight_deg <= 90,
        "classify.car_narrow_along_sight_deg", "classify.car_narrow_along_sight_deg must be in [0, 90] degrees");
+  need(c.classify.car_ambiguous_score_factor > 0 && c.classify.car_ambiguous_score_factor <= 1,
+       "classify.car_ambiguous_score_factor", "classify.car_ambiguous_score_factor must be in (0, 1]");
   need(c.classify.cyclist_min_depth_step_m >= 0 && c.classify.cyclist_min_depth_step_m <= 2, "classify.cyclist_min_depth_step_m",
        "classify.cyclist_min_depth_step_m must be in [0, 2] metres");
   need(c.classify.beam_step_deg >= 0 && c.classify.beam_step_deg <= 10, "classify.beam_step_deg",

@@ -113,6 +113,7 @@ Detection classify_cluster(const ClusterBox& seen, const ClassifyConfig& cfg, Dr
   Box3D& b = d.box;
   const ClassShape& c = *pick->shape;
   if (pick->cat == Category::Car && b.l < c.prior_lwh_m[1] + 0.5) {
+    d.score *= cfg.car_ambiguous_score_factor;  // its heading is a guess
     // Both seen sides fit the car's width: which one is its length cannot be told from the
     // sizes. Without the rule, a flat face (under 1 m deep) is a front or back; with it, the
     // length runs along the side nearer the line of sight (cars ahead, behind, oncoming).

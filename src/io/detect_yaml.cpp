@@ -125,6 +125,7 @@ void apply_detector(const Fields& F, const YAML::Node& root, detect::DetectorCon
                {"car_length_along_sight", F.flag(k.car_length_along_sight)},
                {"car_min_top_step_m", F.num(k.car_min_top_step_m)},
                {"car_narrow_along_sight_deg", F.num(k.car_narrow_along_sight_deg)},
+               {"car_ambiguous_score_factor", F.num(k.car_ambiguous_score_factor)},
                {"cyclist_min_depth_step_m", F.num(k.cyclist_min_depth_step_m)},
                {"Car", [&](const YAML::Node& v, const std::string&) { apply_class(F, v, k.car, "detector.classify.Car"); }},
                {"Pedestrian", [&](const YAML::Node& v, const std::string&) { apply_class(F, v, k.pedestrian, "detector.classify.Pedestrian"); }},

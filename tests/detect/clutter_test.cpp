@@ -254,6 +254,17 @@ TEST(Clutter, AmbiguousCarViewTakesItsLengthAlongTheLineOfSight) {
   EXPECT_NEAR(std::abs(std::cos(d.box.yaw)), 1, 1e-9);  // heading along x, near the line of sight
   EXPECT_NEAR(d.box.x, 20 + (4.3 - 1.2) / 2, 1e-9);
   EXPECT_NEAR(d.box.y, 3, 1e-9);
+  // Its heading is a guess, so it scores below the same car seen whole (4.3 m side on).
+  ClusterBox whole = seen;
+  whole.box.l = 4.3, whole.box.w = 1.8;
+  const Detection w = classify_cluster(whole, cfg.classify);
+  ASSERT_EQ(w.category, Category::Car);
+  auto plain = cfg;
+  plain.classify.car_ambiguous_score_factor = 1;
+  const Detection p = classify_cluster(seen, plain.classify);
+  EXPECT_NEAR(d.score, cfg.classify.car_ambiguous_score_factor * p.score, 1e-9);
+  EXPECT_LT(d.score, w.score);
+  EXPECT_NEAR(classify_cluster(whole, plain.classify).score, w.score, 1e-12);  // whole views keep theirs
   cfg.classify.car_length_along_sight = false;  // as before: the 1.8 m side is the length
   d = classify_cluster(seen, cfg.classify);
   EXPECT_NEAR(std::abs(std::sin(d.box.yaw)), 1, 1e-9);

@@ -34,6 +34,7 @@ void expect_same(const detect::DetectorConfig& a, const detect::DetectorConfig& 
   EXPECT_EQ(a.classify.car_min_top_step_m, b.classify.car_min_top_step_m);
   EXPECT_EQ(a.classify.car_narrow_along_sight_deg, b.classify.car_narrow_along_sight_deg);
   EXPECT_EQ(a.classify.cyclist_min_depth_step_m, b.classify.cyclist_min_depth_step_m);
+  EXPECT_EQ(a.classify.car_ambiguous_score_factor, b.classify.car_ambiguous_score_factor);
   EXPECT_EQ(a.classify.cyclist.width_m, b.classify.cyclist.width_m);
   EXPECT_EQ(a.classify.pedestrian.width_m, b.classify.pedestrian.width_m);
   EXPECT_EQ(a.classify.car.prior_lwh_m, b.classify.car.prior_lwh_m);

@@ -97,6 +97,9 @@ struct ClassifyConfig {
   /// of sight, as for the cars ahead, behind and oncoming that most such views are. Off: the
   /// longer seen side is the length unless the shorter is under 1 m.
   bool car_length_along_sight = true;
+  /// Score factor of such an ambiguous car view (its heading, hence its box, is a guess), so
+  /// that whole views rank above it; 1 leaves the score as it is.
+  double car_ambiguous_score_factor = 0.6;
   /// A cluster seen over at least 2.5 m whose height profile is flatter than this
   /// (ClusterBox::top_step_m) is a hedge, wall or fence, not a car. 0 turns it off.
   double car_min_top_step_m = 0.35;

@@ -20,6 +20,7 @@
 //       car_length_along_sight: false       # ambiguous car views: length along the line of sight
 //       car_min_top_step_m                  # flat-topped clusters (hedges, walls) are no car
 //       car_narrow_along_sight_deg          # cyclist-sized clusters along the line of sight are no car
+//       car_ambiguous_score_factor          # score factor of a car view whose heading is a guess
 //       cyclist_min_depth_step_m            # a wheel nearer than the rider: a cyclist end on
 //       Car | Pedestrian | Cyclist: {length_m: [min, max], width_m: [min, max],
 //                                    height_m: [min, max], prior_lwh_m: [l, w, h], full_score_points}
