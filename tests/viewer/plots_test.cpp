@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <utility>
+
 namespace mot3d::viewer {
 namespace {
 
@@ -107,6 +109,35 @@ TEST(MetricPlots, PaletteIsOkabeIto) {
   EXPECT_EQ(palette_color(0), (Rgb{0, 114, 178}));
   EXPECT_EQ(palette_color(1), (Rgb{230, 159, 0}));
   EXPECT_EQ(palette_color(8), palette_color(0));
+}
+
+TEST(MetricPlots, LegendGoesWhereItHidesTheLeastData) {
+  // HOTA over alpha as in the results figure: level near the top, then falling at the right;
+  // a second curve level at 0.5. Top right and top left hold curve, bottom left is free.
+  Plot p;
+  p.y_range = std::make_pair(0.0, 1.0);
+  PlotSeries high{"HOTA", {}, {}, palette_color(0), false}, mid{"DetA", {}, {}, palette_color(1), false};
+  for (int i = 0; i <= 19; ++i) {
+    const double a = 0.05 * (i + 1);
+    high.x.push_back(a), high.y.push_back(a < 0.6 ? 0.9 : 0.9 - 2.2 * (a - 0.6));
+    mid.x.push_back(a), mid.y.push_back(0.5);
+  }
+  p.series = {high, mid};
+  EXPECT_EQ(legend_corner(p, 0.4, 0.3), LegendCorner::BottomLeft);
+  // A curve along the bottom only: the usual top right.
+  Plot low;
+  low.series = {{"MOTA", {0, 0.5, 1}, {0.0, 0.1, 0.05}, palette_color(0), false}};
+  low.y_range = std::make_pair(0.0, 1.0);
+  EXPECT_EQ(legend_corner(low, 0.4, 0.3), LegendCorner::TopRight);
+  // Bars fill from 0 up: tall bars on the left leave the top right free.
+  Plot bars;
+  bars.kind = Plot::Kind::Bars;
+  bars.x_categories = {"0000", "0001", "0002"};
+  bars.series = {{"ours", {0, 1, 2}, {0.9, 0.5, 0.1}, palette_color(0), false}};
+  EXPECT_EQ(legend_corner(bars, 0.35, 0.3), LegendCorner::TopRight);
+  bars.series[0].y = {0.1, 0.5, 0.9};
+  EXPECT_EQ(legend_corner(bars, 0.35, 0.3), LegendCorner::TopLeft);
+  EXPECT_EQ(legend_corner(Plot{}, 0.4, 0.3), LegendCorner::TopRight);  // no data
 }
 
 }  // namespace

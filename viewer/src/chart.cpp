@@ -42,7 +42,7 @@ void style_axis(vtkAxis* a, const Plot& plot, const std::string& title, double k
 
 }  // namespace
 
-vtkSmartPointer<vtkChartXY> make_chart(const Plot& plot, double k) {
+vtkSmartPointer<vtkChartXY> make_chart(const Plot& plot, double k, double width_px, double height_px) {
   auto chart = vtkSmartPointer<vtkChartXY>::New();
   chart->SetTitle(plot.title);
   font(chart->GetTitleProperties(), plot, (plot.font_pt + 1) * k, true);
@@ -102,8 +102,20 @@ vtkSmartPointer<vtkChartXY> make_chart(const Plot& plot, double k) {
   font(legend->GetLabelProperties(), plot, plot.font_pt * k);
   legend->GetBrush()->SetColor(255, 255, 255, 255);
   legend->GetPen()->SetColor(160, 160, 160);
-  legend->SetHorizontalAlignment(vtkChartLegend::RIGHT);
-  legend->SetVerticalAlignment(vtkChartLegend::TOP);
+  // The legend's box as a share of the plot area, estimated from the font (a line per
+  // series, a line sample and the longest name across) and the area left by the axes, title
+  // and tick labels (about 5 font heights across, 6 down).
+  const double font_px = plot.font_pt * k;
+  std::size_t longest = 0;
+  for (const PlotSeries& s : plot.series) longest = std::max(longest, s.name.size());
+  const double area_w = std::max(1.0, width_px - 5 * font_px), area_h = std::max(1.0, height_px - 6 * font_px);
+  const double box_w = std::min(1.0, (0.55 * static_cast<double>(longest) + 3.5) * font_px / area_w);
+  const double box_h = std::min(1.0, (1.3 * static_cast<double>(plot.series.size()) + 1.0) * font_px / area_h);
+  const LegendCorner corner = legend_corner(plot, box_w, box_h);
+  const bool right = corner == LegendCorner::TopRight || corner == LegendCorner::BottomRight;
+  const bool top = corner == LegendCorner::TopRight || corner == LegendCorner::TopLeft;
+  legend->SetHorizontalAlignment(right ? vtkChartLegend::RIGHT : vtkChartLegend::LEFT);
+  legend->SetVerticalAlignment(top ? vtkChartLegend::TOP : vtkChartLegend::BOTTOM);
   return chart;
 }
 

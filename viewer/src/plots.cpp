@@ -5,7 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 namespace mot3d::viewer {
 
@@ -13,6 +16,49 @@ Rgb palette_color(std::size_t i) {
   static const Rgb okabe_ito[] = {{0, 114, 178},  {230, 159, 0},   {0, 158, 115}, {213, 94, 0},
                                   {86, 180, 233}, {204, 121, 167}, {240, 228, 66}, {0, 0, 0}};
   return okabe_ito[i % 8];
+}
+
+LegendCorner legend_corner(const Plot& plot, double box_w, double box_h) {
+  // Axis spans: the fixed ranges, else the data's (bars and categories from 0).
+  double x0 = std::numeric_limits<double>::max(), x1 = -x0, y0 = x0, y1 = -x0;
+  for (const PlotSeries& s : plot.series)
+    for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i)
+      if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) x0 = std::min(x0, s.x[i]), x1 = std::max(x1, s.x[i]), y0 = std::min(y0, s.y[i]), y1 = std::max(y1, s.y[i]);
+  if (!(x0 <= x1)) return LegendCorner::TopRight;  // no data
+  if (plot.kind == Plot::Kind::Bars || !plot.x_categories.empty()) y0 = std::min(y0, 0.0);
+  if (!plot.x_categories.empty()) x0 = -0.6, x1 = static_cast<double>(plot.x_categories.size()) - 0.4;
+  if (plot.x_range) x0 = plot.x_range->first, x1 = plot.x_range->second;
+  if (plot.y_range) y0 = plot.y_range->first, y1 = plot.y_range->second;
+  const double w = std::max(x1 - x0, 1e-12), h = std::max(y1 - y0, 1e-12);
+  // Samples along each curve (or up each bar) in axis fractions [0, 1].
+  std::vector<std::pair<double, double>> samples;
+  for (const PlotSeries& s : plot.series)
+    for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
+      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
+      const double u = (s.x[i] - x0) / w, v = (s.y[i] - y0) / h;
+      if (plot.kind == Plot::Kind::Bars) {
+        const double base = (std::max(0.0, y0) - y0) / h;
+        for (int k = 0; k <= 20; ++k) samples.emplace_back(u, base + (v - base) * k / 20.0);
+        continue;
+      }
+      samples.emplace_back(u, v);
+      if (i + 1 < s.x.size() && std::isfinite(s.x[i + 1]) && std::isfinite(s.y[i + 1])) {
+        const double u2 = (s.x[i + 1] - x0) / w, v2 = (s.y[i + 1] - y0) / h;
+        for (int k = 1; k < 20; ++k) samples.emplace_back(u + (u2 - u) * k / 20.0, v + (v2 - v) * k / 20.0);
+      }
+    }
+  const LegendCorner order[] = {LegendCorner::TopRight, LegendCorner::TopLeft, LegendCorner::BottomRight, LegendCorner::BottomLeft};
+  LegendCorner best = LegendCorner::TopRight;
+  long fewest = std::numeric_limits<long>::max();
+  for (LegendCorner c : order) {
+    const bool right = c == LegendCorner::TopRight || c == LegendCorner::BottomRight;
+    const bool top = c == LegendCorner::TopRight || c == LegendCorner::TopLeft;
+    const double ua = right ? 1 - box_w : 0, ub = right ? 1 : box_w, va = top ? 1 - box_h : 0, vb = top ? 1 : box_h;
+    long n = 0;
+    for (const auto& [u, v] : samples) n += u >= ua && u <= ub && v >= va && v <= vb;
+    if (n < fewest) fewest = n, best = c;
+  }
+  return best;
 }
 
 MetricPlot metric_plot_from_string(const std::string& s) {

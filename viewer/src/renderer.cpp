@@ -511,11 +511,11 @@ struct Renderer::Impl {
     }
     plots->GetScene()->ClearItems();
     for (const PlotPanel& p : page.plots) {
-      vtkSmartPointer<vtkChartXY> chart = make_chart(p.plot, page.px_per_pt);
+      const double w = (p.area.x1 - p.area.x0) * width, h = (p.area.y1 - p.area.y0) * height;
+      vtkSmartPointer<vtkChartXY> chart = make_chart(p.plot, page.px_per_pt, w, h);
       chart->SetAutoSize(false);
       chart->SetSize(vtkRectf(static_cast<float>(p.area.x0 * width), static_cast<float>(p.area.y0 * height),
-                              static_cast<float>((p.area.x1 - p.area.x0) * width),
-                              static_cast<float>((p.area.y1 - p.area.y0) * height)));
+                              static_cast<float>(w), static_cast<float>(h)));
       plots->GetScene()->AddItem(chart);
     }
     while (page_text.size() < page.text.size()) {

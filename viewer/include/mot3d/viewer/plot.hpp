@@ -32,6 +32,12 @@ struct Plot {
   bool legend = true;
 };
 
+/// Where the legend goes: the corner of the plot area whose legend-sized box, `box_w` by
+/// `box_h` (fractions of the axis spans), covers the fewest curve or bar samples, so that
+/// the legend hides as little data as possible; ties in this order (top right first).
+enum class LegendCorner { TopRight, TopLeft, BottomRight, BottomLeft };
+LegendCorner legend_corner(const Plot& plot, double box_w, double box_h);
+
 /// Okabe & Ito's colour-blind-safe palette (blue, orange, green, vermillion, sky blue,
 /// purple, yellow, black), cycled by index.
 Rgb palette_color(std::size_t i);
