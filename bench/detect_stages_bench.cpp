@@ -51,6 +51,9 @@ void before(detect::DetectorConfig& c) {
   c.classify.pedestrian.width_m = {0.1, 0.9};
   c.classify.car_narrow_along_sight_deg = 0;
   c.classify.cyclist_min_depth_step_m = 0;
+  c.cluster.wheel_max_width_m = 0;
+  c.classify.cyclist_min_top_step_m = 0;
+  c.classify.cyclist.length_m = {1.2, 2.2};
 }
 void fragments(detect::DetectorConfig& c) { before(c), c.cluster.fragment_gap_m = 0.8; }
 void top_cut(detect::DetectorConfig& c) { fragments(c), c.classify.top_cut_margin_m = 0.03; }
@@ -61,9 +64,13 @@ void stacked(detect::DetectorConfig& c) { flat_top(c), c.cluster.fragment_stacke
 void thin_pedestrian(detect::DetectorConfig& c) { stacked(c), c.classify.pedestrian.width_m = {0.0, 0.9}; }
 void narrow(detect::DetectorConfig& c) { thin_pedestrian(c), c.classify.car_narrow_along_sight_deg = 45; }
 void wheel_ahead(detect::DetectorConfig& c) { narrow(c), c.classify.cyclist_min_depth_step_m = 0.25; }
+void wheels(detect::DetectorConfig& c) { wheel_ahead(c), c.cluster.wheel_max_width_m = 0.08; }
+void rider_step(detect::DetectorConfig& c) { wheels(c), c.classify.cyclist_min_top_step_m = 0.9; }
+void short_cyclist(detect::DetectorConfig& c) { rider_step(c), c.classify.cyclist.length_m = {1.1, 2.2}; }
+void wide_fragments(detect::DetectorConfig& c) { short_cyclist(c), c.cluster.fragment_gap_m = 1.0; }
 using Apply = std::function<void(detect::DetectorConfig&)>;
 Apply after(Apply change) {
-  return [change](detect::DetectorConfig& c) { wheel_ahead(c), change(c); };
+  return [change](detect::DetectorConfig& c) { wide_fragments(c), change(c); };
 }
 
 const std::vector<Variant>& all_variants() {
@@ -78,12 +85,21 @@ const std::vector<Variant>& all_variants() {
       {"+thin_pedestrian", thin_pedestrian},
       {"+narrow", narrow},
       {"+wheel_ahead", wheel_ahead},
+      {"+wheels", wheels},
+      {"+rider_step", rider_step},
+      {"+short_cyclist", short_cyclist},
+      {"+wide_fragments", wide_fragments},
+      {"wheels up to 0.05 m", after([](detect::DetectorConfig& c) { c.cluster.wheel_max_width_m = 0.05; })},
+      {"wheels up to 0.12 m", after([](detect::DetectorConfig& c) { c.cluster.wheel_max_width_m = 0.12; })},
+      {"rider step 0.7 m", after([](detect::DetectorConfig& c) { c.classify.cyclist_min_top_step_m = 0.7; })},
+      {"rider step 1.1 m", after([](detect::DetectorConfig& c) { c.classify.cyclist_min_top_step_m = 1.1; })},
+      {"cyclist from 1.0 m", after([](detect::DetectorConfig& c) { c.classify.cyclist.length_m = {1.0, 2.2}; })},
       {"wheel ahead by 0.15 m", after([](detect::DetectorConfig& c) { c.classify.cyclist_min_depth_step_m = 0.15; })},
       {"wheel ahead by 0.35 m", after([](detect::DetectorConfig& c) { c.classify.cyclist_min_depth_step_m = 0.35; })},
       {"narrow within 15 deg", after([](detect::DetectorConfig& c) { c.classify.car_narrow_along_sight_deg = 15; })},
       {"narrow within 30 deg", after([](detect::DetectorConfig& c) { c.classify.car_narrow_along_sight_deg = 30; })},
-      {"fragment gap 0.5", after([](detect::DetectorConfig& c) { c.cluster.fragment_gap_m = 0.5; })},
-      {"fragment gap 1.0", after([](detect::DetectorConfig& c) { c.cluster.fragment_gap_m = 1.0; })},
+      {"fragment gap 0.8", after([](detect::DetectorConfig& c) { c.cluster.fragment_gap_m = 0.8; })},
+      {"fragment gap 1.2", after([](detect::DetectorConfig& c) { c.cluster.fragment_gap_m = 1.2; })},
       {"no radial join", after([](detect::DetectorConfig& c) { c.cluster.fragment_radial_deg = 0; })},
       {"stacked gap 1.0", after([](detect::DetectorConfig& c) { c.cluster.fragment_stacked_gap_m = 1.0; })},
       {"stacked gap 2.0", after([](detect::DetectorConfig& c) { c.cluster.fragment_stacked_gap_m = 2.0; })},

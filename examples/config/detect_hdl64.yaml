@@ -30,9 +30,10 @@ detector:
     max_points: 25000
     merge_gap_m: 0.05             # conditional: merge long clusters this much farther apart than tol
     merge_min_extent_m: 1.2       # ... when both are at least this long in x or y
-    fragment_gap_m: 0.8           # merge pieces of one car (roof, bonnet, slivers) this close; 0 = off
+    fragment_gap_m: 1.0           # merge pieces of one car (roof, bonnet, slivers) this close; 0 = off
     fragment_radial_deg: 20.0     # ... also tall slivers whose gap runs along the line of sight
     fragment_stacked_gap_m: 1.5   # ... and a rear or front below its cabin's face, this far behind; 0 = off
+    wheel_max_width_m: 0.08       # a low piece this thin is a bicycle wheel: the rider's pieces join it; 0 = off
     threads: 0                    # conditional: neighbour-search workers; 0 = every hardware thread
   classify:
     min_score: 0.15
@@ -44,10 +45,11 @@ detector:
     car_min_top_step_m: 0.35      # flat on top over 2.5 m or more: a hedge or wall, not a car; 0 = off
     car_ambiguous_score_factor: 0.6  # score factor of a car view whose heading is a guess; 1 = off
     cyclist_min_depth_step_m: 0.25  # person-sized, torso this far behind the lowest points: a cyclist end on; 0 = off
+    cyclist_min_top_step_m: 0.9   # a car face or a person mid-stride whose top steps this much: a cyclist side on; 0 = off
     car_narrow_along_sight_deg: 45  # cyclist-sized, long side this close to the line of sight: no car; 0 = off
     Car: {length_m: [1.2, 6.5], width_m: [0.0, 2.6], height_m: [1.0, 2.3], prior_lwh_m: [4.3, 1.8, 1.55], full_score_points: 150}
     Pedestrian: {length_m: [0.15, 1.1], width_m: [0.0, 0.9], height_m: [1.0, 2.1], prior_lwh_m: [0.7, 0.6, 1.75], full_score_points: 40}
-    Cyclist: {length_m: [1.2, 2.2], width_m: [0.0, 1.0], height_m: [1.3, 2.1], prior_lwh_m: [1.8, 0.6, 1.75], full_score_points: 50}
+    Cyclist: {length_m: [1.1, 2.2], width_m: [0.0, 1.0], height_m: [1.3, 2.1], prior_lwh_m: [1.8, 0.6, 1.75], full_score_points: 50}
 odometry:
   method: gicp                    # gicp | ndt (measured in bench/RESULTS.md)
   voxel_leaf_m: 1.0

@@ -34,6 +34,9 @@ DetectorConfig detector_preset_16_32() {
   c.classify.car_min_top_step_m = 0;
   c.classify.car_narrow_along_sight_deg = 0;
   c.classify.cyclist_min_depth_step_m = 0;
+  c.classify.cyclist_min_top_step_m = 0;
+  c.cluster.wheel_max_width_m = 0;
+  c.classify.cyclist.length_m = {1.2, 2.2};
   c.classify.car_ambiguous_score_factor = 1;
   c.classify.cyclist.width_m = {0.2, 1.0};
   c.classify.pedestrian.width_m = {0.1, 0.9};
@@ -78,6 +81,8 @@ void validate(const DetectorConfig& c) {
        "cluster.fragment_gap_m must be in [0, 2] m");
   need(c.cluster.fragment_stacked_gap_m >= 0 && c.cluster.fragment_stacked_gap_m <= 5, "cluster.fragment_stacked_gap_m",
        "cluster.fragment_stacked_gap_m must be in [0, 5] metres");
+  need(c.cluster.wheel_max_width_m >= 0 && c.cluster.wheel_max_width_m <= 0.5, "cluster.wheel_max_width_m",
+       "cluster.wheel_max_width_m must be in [0, 0.5] metres");
   need(c.cluster.fragment_radial_deg >= 0 && c.cluster.fragment_radial_deg <= 90, "cluster.fragment_radial_deg",
        "cluster.fragment_radial_deg must be in [0, 90] degrees");
   need(c.cluster.threads >= 0 && c.cluster.threads <= 256, "cluster.threads", "cluster.threads must be in [0, 256]");
@@ -103,6 +108,8 @@ void validate(const DetectorConfig& c) {
        "classify.car_ambiguous_score_factor", "classify.car_ambiguous_score_factor must be in (0, 1]");
   need(c.classify.cyclist_min_depth_step_m >= 0 && c.classify.cyclist_min_depth_step_m <= 2, "classify.cyclist_min_depth_step_m",
        "classify.cyclist_min_depth_step_m must be in [0, 2] metres");
+  need(c.classify.cyclist_min_top_step_m >= 0 && c.classify.cyclist_min_top_step_m <= 2, "classify.cyclist_min_top_step_m",
+       "classify.cyclist_min_top_step_m must be in [0, 2] metres");
   need(c.classify.beam_step_deg >= 0 && c.classify.beam_step_deg <= 10, "classify.beam_step_deg",
        "classify.beam_step_deg must be in [0, 10] degrees");
   need(c.classify.fov_top_deg > -30 && c.classify.fov_top_deg < 60, "classify.fov_top_deg",

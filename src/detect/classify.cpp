@@ -29,10 +29,13 @@ double density_score(const ClusterBox& s, const ClassShape& c) {
 }
 
 // Grows a side of the seen box to `target` metres along unit axis (ax, ay), moving the
-// centre away from the sensor: the unseen part of an object is on its far side.
+// centre away from the sensor: the unseen part of an object is on its far side. An axis
+// within 10 degrees of square to the line of sight has no far side: both ends are in view
+// as much, so the side grows about its centre.
 void grow(Box3D& b, double& side, double target, double ax, double ay) {
   if (side >= target) return;
-  const double sign = (ax * b.x + ay * b.y) >= 0 ? 1.0 : -1.0;
+  const double along = (ax * b.x + ay * b.y) / std::max(std::hypot(b.x, b.y), 1e-9);  // cosine to the sight
+  const double sign = std::abs(along) < std::sin(10 * kPi / 180) ? 0.0 : along >= 0 ? 1.0 : -1.0;
   const double shift = 0.5 * (target - side) * sign;
   b.x += shift * ax;
   b.y += shift * ay;
@@ -100,7 +103,15 @@ Detection classify_cluster(const ClusterBox& seen, const ClassifyConfig& cfg, Dr
   // A person-sized view whose wheel is nearer than its rider: a cyclist end on.
   const bool cyclist_end_on = pick->cat == Category::Pedestrian && cfg.cyclist_min_depth_step_m > 0 &&
                               seen.depth_step_m >= cfg.cyclist_min_depth_step_m && inside(seen.box.h, cfg.cyclist.height_m);
-  if (cyclist_end_on) {
+  // A rider's head a metre above the wheels ahead and behind: a cyclist seen from the side,
+  // which the sizes alone give to a car's face or a person mid-stride.
+  const ClassShape& cyc = cfg.cyclist;
+  const bool rider_step = cfg.cyclist_min_top_step_m > 0 && std::isfinite(seen.top_step_m) &&
+                          seen.top_step_m >= cfg.cyclist_min_top_step_m && seen.box.l <= cyc.length_m[1] &&
+                          seen.box.w <= cyc.width_m[1] && inside(seen.box.h, cyc.height_m) &&
+                          ((pick->cat == Category::Car && seen.box.l < cfg.car.prior_lwh_m[1] + 0.5) ||
+                           (pick->cat == Category::Pedestrian && seen.box.l > cfg.pedestrian.prior_lwh_m[0]));
+  if (cyclist_end_on || rider_step) {
     pick = std::find_if(std::begin(options), std::end(options), [](const Option& o) { return o.cat == Category::Cyclist; });
     best = shape_score(seen, *pick->shape, pick->height_sigma_m);
   }
@@ -127,8 +138,9 @@ Detection classify_cluster(const ClusterBox& seen, const ClassifyConfig& cfg, Dr
     }
   }
   if (cyclist_end_on) {  // its length runs along the line of sight
-    const double across = b.l, along = b.w;
-    b.yaw = std::atan2(b.y, b.x);
+    const double bearing = std::atan2(b.y, b.x), c = std::abs(std::cos(b.yaw - bearing)), s = std::abs(std::sin(b.yaw - bearing));
+    const double along = std::max(b.l * c, b.w * s), across = std::max(b.l * s, b.w * c);  // the seen box's larger projections
+    b.yaw = bearing;
     if (b.yaw > kPi / 2) b.yaw -= kPi;
     if (b.yaw <= -kPi / 2) b.yaw += kPi;
     b.l = along, b.w = across;

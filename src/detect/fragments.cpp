@@ -2,15 +2,20 @@
 // car's roof and bonnet, seen from above, lie r^2 * beam step / height apart (0.3 m at 6 m
 // for an HDL-64), far beyond a neighbour distance that must keep two people 0.3 m apart; the
 // side of a cyclist seen edge on breaks into slivers along the line of sight. Such pieces are
-// merged when the union still fits a car and they are flat, long, or lined up along the ray;
-// a car's rear (or front) below its cabin's face, set back by the boot (or bonnet), merges
-// across a larger gap when the two are stacked along the ray and as wide.
+// merged when the union still fits a car's footprint and they are flat, long, or lined up
+// along the ray; a car's rear (or front) below its cabin's face, set back by the boot (or
+// bonnet), merges across a larger gap when the two are stacked along the ray and as wide. A
+// bicycle's thin wheel, apart from its rider, takes the rider's pieces along the ray into a
+// union no larger than a cyclist.
 #include "mot3d/angles.hpp"
 #include "mot3d/detect/detector.hpp"
+#include "mot3d/footprint.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
+#include <utility>
 
 namespace mot3d::detect {
 
@@ -37,6 +42,56 @@ Extent extent_of(const pointcloud::PointCloud& c, const std::vector<int>& idx) {
   return e;
 }
 
+using P2 = Eigen::Vector2d;
+
+// Extents (metres) of planar points along the heading `deg` degrees and across it.
+std::pair<double, double> extents_at(const std::vector<P2>& pts, int deg) {
+  const double ca = std::cos(deg * kPi / 180), sa = std::sin(deg * kPi / 180);
+  double u0 = std::numeric_limits<double>::max(), u1 = -u0, v0 = u0, v1 = -u0;
+  for (const P2& p : pts) {
+    const double u = ca * p.x() + sa * p.y(), v = -sa * p.x() + ca * p.y();
+    u0 = std::min(u0, u), u1 = std::max(u1, u), v0 = std::min(v0, v), v1 = std::max(v1, v);
+  }
+  return {u1 - u0, v1 - v0};
+}
+
+// Headings 3 degrees apart: a quarter turn covers both sides of a rectangle.
+constexpr int kStepDeg = 3;
+
+// The smallest width of a piece on the ground plane (a wheel seen from any side is thin).
+double thickness(const std::vector<P2>& hull) {
+  double best = std::numeric_limits<double>::max();
+  for (int d = 0; d < 90; d += kStepDeg) {
+    const auto [a, b] = extents_at(hull, d);
+    best = std::min({best, a, b});
+  }
+  return best;
+}
+
+// Whether some heading puts the points in a rectangle at most max_l by max_w metres: the
+// union of two pieces must fit an object's footprint, not only its diagonal (two cars
+// parked side by side a metre apart fit a car's diagonal).
+bool fits(const std::vector<P2>& hull, double max_l, double max_w) {
+  for (int d = 0; d < 90; d += kStepDeg) {
+    const auto [a, b] = extents_at(hull, d);
+    if (std::max(a, b) <= max_l && std::min(a, b) <= max_w) return true;
+  }
+  return false;
+}
+
+std::vector<P2> hull_of(const pointcloud::PointCloud& c, const std::vector<int>& idx) {
+  std::vector<P2> pts;
+  pts.reserve(idx.size());
+  for (int i : idx) pts.emplace_back(c.x[static_cast<std::size_t>(i)], c.y[static_cast<std::size_t>(i)]);
+  return convex_hull(std::move(pts));
+}
+
+std::vector<P2> joined_hull(const std::vector<P2>& a, const std::vector<P2>& b) {
+  std::vector<P2> pts = a;
+  pts.insert(pts.end(), b.begin(), b.end());
+  return convex_hull(std::move(pts));
+}
+
 int root(std::vector<int>& parent, int i) {
   while (parent[static_cast<std::size_t>(i)] != i) i = parent[static_cast<std::size_t>(i)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(i)])];
   return i;
@@ -56,6 +111,12 @@ void merge_fragments(const pointcloud::PointCloud& cloud, std::vector<std::vecto
   std::vector<double> across(clusters.size(), 0);  // extent across the line of sight, metres
   std::vector<double> bearing(clusters.size(), 0), bearing_lo(clusters.size(), 0), bearing_hi(clusters.size(), 0);  // radians
   std::vector<double> range(clusters.size(), 0);  // of the box centre, metres
+  // A bicycle's wheel: a thin, low piece that the neighbour rule leaves apart from its rider.
+  const double wheel_width = cfg.cluster.wheel_max_width_m;
+  std::vector<char> wheel(clusters.size(), 0);
+  const ClassShape& cyc = cfg.classify.cyclist;
+  const double cyclist_diag = std::hypot(cyc.length_m[1], cyc.width_m[1]);
+  const double cyclist_height = cyc.height_m[1] + cfg.ground.distance_threshold_m;
   for (std::size_t k = 0; k < clusters.size(); ++k) {
     ext.push_back(extent_of(cloud, clusters[k]));
     const double cx = 0.5 * (ext[k].x0 + ext[k].x1), cy = 0.5 * (ext[k].y0 + ext[k].y1), r = std::max(1e-6, std::hypot(cx, cy));
@@ -71,6 +132,14 @@ void merge_fragments(const pointcloud::PointCloud& cloud, std::vector<std::vecto
     across[k] = hi - lo;
     bearing[k] = std::atan2(cy, cx), bearing_lo[k] = alo, bearing_hi[k] = ahi, range[k] = r;
     candidate[k] = clusters[k].size() <= kMaxPoints && ext[k].diagonal() <= max_diag && ext[k].height() <= max_height;
+    // A wheel (0.7 m across) seen from any side: 0.3 to 0.8 m high, 0.9 m long at most, its
+    // foot within 0.45 m of the road under the sensor (the ground filter takes its lowest
+    // 0.2 m; a wheel stands on the road) and thin, yet longer than a voxel: a single column
+    // of returns (a pole's or a leg's edge) lies within one.
+    wheel[k] = wheel_width > 0 && clusters[k].size() <= 300 && ext[k].height() >= 0.3 && ext[k].height() <= 0.8 &&
+               ext[k].long_side() > cfg.voxel_leaf_m && ext[k].long_side() <= 0.9 &&
+               ext[k].z0 <= -cfg.ground.sensor_height_m + 0.45 &&
+               thickness(hull_of(cloud, clusters[k])) <= wheel_width;
   }
   struct Pair {
     double d;
@@ -128,10 +197,23 @@ void merge_fragments(const pointcloud::PointCloud& cloud, std::vector<std::vecto
   std::vector<int> parent(clusters.size());
   std::iota(parent.begin(), parent.end(), 0);
   std::vector<Extent> group = ext;
+  std::vector<char> has_wheel = wheel;
+  std::vector<std::vector<P2>> hull(clusters.size());
+  for (const Pair& p : pairs)
+    for (int k : {p.a, p.b})
+      if (hull[static_cast<std::size_t>(k)].empty()) hull[static_cast<std::size_t>(k)] = hull_of(cloud, clusters[static_cast<std::size_t>(k)]);
+  // Twice: a rider's pieces join each other once a wheel has joined one of them.
+  for (int pass = 0; pass < 2; ++pass)
   for (const Pair& p : pairs) {
     const int ra = root(parent, p.a), rb = root(parent, p.b);
     if (ra == rb) continue;
     const Extent &A = group[static_cast<std::size_t>(ra)], &B = group[static_cast<std::size_t>(rb)];
+    Extent both = A;
+    both.add(B);
+    // A wheel and the rest of a bicycle and its rider: the union no larger than a cyclist.
+    const bool cyclist_parts = (has_wheel[static_cast<std::size_t>(ra)] || has_wheel[static_cast<std::size_t>(rb)]) &&
+                               p.radial && p.d <= gap && both.diagonal() <= cyclist_diag && both.height() <= cyclist_height;
+    if (pass == 1 && !cyclist_parts) continue;
     // A person-sized piece (tall, at most a pedestrian long) joins only along the line of
     // sight, and only when it is a sliver across it (a face seen edge on; a person's front
     // is wider): people beside a car or each other stay apart.
@@ -140,7 +222,7 @@ void merge_fragments(const pointcloud::PointCloud& cloud, std::vector<std::vecto
       return e.height() >= 1.0 && e.long_side() <= person && across[static_cast<std::size_t>(piece)] > 0.3;
     };
     auto sliver = [&](const Extent& e) { return e.height() >= 1.0 && e.long_side() <= person; };
-    if (!p.stacked) {  // stacked faces were told apart from people on the pieces themselves
+    if (!p.stacked && !cyclist_parts) {  // stacked faces were told apart from people on the pieces themselves
       if (is_person(A, p.a) || is_person(B, p.b)) continue;
       if ((sliver(A) || sliver(B)) && !p.radial) continue;
       const bool flat = A.height() < 0.7 || B.height() < 0.7;
@@ -150,9 +232,14 @@ void merge_fragments(const pointcloud::PointCloud& cloud, std::vector<std::vecto
     Extent u = A;
     u.add(B);
     if (u.diagonal() > max_diag || u.height() > max_height) continue;
+    std::vector<P2> joined = joined_hull(hull[static_cast<std::size_t>(ra)], hull[static_cast<std::size_t>(rb)]);
+    if (!fits(joined, car.length_m[1], car.width_m[1])) continue;
+    if (cyclist_parts && !fits(joined, cyc.length_m[1], cyc.width_m[1])) continue;
     const int lo = std::min(ra, rb), hi = std::max(ra, rb);
+    hull[static_cast<std::size_t>(lo)] = std::move(joined);
     parent[static_cast<std::size_t>(hi)] = lo;
     group[static_cast<std::size_t>(lo)] = u;
+    has_wheel[static_cast<std::size_t>(lo)] = has_wheel[static_cast<std::size_t>(ra)] || has_wheel[static_cast<std::size_t>(rb)];
   }
   std::vector<std::vector<int>> merged;
   std::vector<int> slot(clusters.size(), -1);

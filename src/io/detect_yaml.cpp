@@ -113,6 +113,7 @@ void apply_detector(const Fields& F, const YAML::Node& root, detect::DetectorCon
                                   {"fragment_gap_m", F.num(c.fragment_gap_m)},
                                   {"fragment_radial_deg", F.num(c.fragment_radial_deg)},
                                   {"fragment_stacked_gap_m", F.num(c.fragment_stacked_gap_m)},
+                                  {"wheel_max_width_m", F.num(c.wheel_max_width_m)},
                                   {"threads", F.integer(c.threads)}});
         }},
        {"classify", [&](const YAML::Node& n, const std::string&) {
@@ -127,6 +128,7 @@ void apply_detector(const Fields& F, const YAML::Node& root, detect::DetectorCon
                {"car_narrow_along_sight_deg", F.num(k.car_narrow_along_sight_deg)},
                {"car_ambiguous_score_factor", F.num(k.car_ambiguous_score_factor)},
                {"cyclist_min_depth_step_m", F.num(k.cyclist_min_depth_step_m)},
+               {"cyclist_min_top_step_m", F.num(k.cyclist_min_top_step_m)},
                {"Car", [&](const YAML::Node& v, const std::string&) { apply_class(F, v, k.car, "detector.classify.Car"); }},
                {"Pedestrian", [&](const YAML::Node& v, const std::string&) { apply_class(F, v, k.pedestrian, "detector.classify.Pedestrian"); }},
                {"Cyclist", [&](const YAML::Node& v, const std::string&) { apply_class(F, v, k.cyclist, "detector.classify.Cyclist"); }}});

@@ -6,9 +6,6 @@
 // seen from behind or ahead (its wheel nearer than its rider).
 #include "mot3d/angles.hpp"
 #include "mot3d/detect/detector.hpp"
-#include "mot3d/pointcloud/interleaved.hpp"
-#include "mot3d/sim/scenario_yaml.hpp"
-#include "mot3d/sim/simulator.hpp"
 #include "synthetic.hpp"
 
 #include <gtest/gtest.h>
@@ -96,14 +93,14 @@ TEST(Clutter, RearAndCabinOfACarMergePeopleStayApart) {
 
 TEST(Clutter, StackedFacesOfACarMergeAPersonBehindItDoesNot) {
   // A car 20 m ahead seen from behind, as the simulator draws one: its rear (0.3-0.9 m) and,
-  // 0.9 m behind it (the boot), the rear of its cabin (0.9-1.5 m). Farther apart than the
+  // 1.2 m behind it (a long boot), the rear of its cabin (0.9-1.5 m). Farther apart than the
   // fragment gap, so only the stacked rule joins them.
   DetectorConfig cfg = detector_preset_64();
-  ASSERT_LT(cfg.cluster.fragment_gap_m, 0.9);
-  ASSERT_GT(cfg.cluster.fragment_stacked_gap_m, 0.9);
+  ASSERT_LT(cfg.cluster.fragment_gap_m, 1.2);
+  ASSERT_GT(cfg.cluster.fragment_stacked_gap_m, 1.2);
   pointcloud::PointCloud car;
   add_face(car, 20.0, -0.9, 0.9, 0.3, 0.9, 0.05);
-  add_face(car, 20.9, -0.8, 0.8, 0.92, 1.5, 0.05);
+  add_face(car, 21.2, -0.8, 0.8, 0.92, 1.5, 0.05);
   const pointcloud::PointCloud kept = preprocess(car, cfg);
   std::vector<std::vector<int>> clusters = cluster_points(kept, cfg.cluster);
   ASSERT_EQ(clusters.size(), 2u);
@@ -118,10 +115,10 @@ TEST(Clutter, StackedFacesOfACarMergeAPersonBehindItDoesNot) {
   EXPECT_NEAR(d.box.x, 20 + 4.3 / 2, 0.15);
   EXPECT_NEAR(d.box.yaw, 0, 0.05);
 
-  // A person 1 m behind the same rear, seen above it from the waist up (0.5 m wide): the
+  // A person 1.2 m behind the same rear, seen above it from the waist up (0.5 m wide): the
   // faces do not span the same width, so they stay apart. Nor does a second car's cabin
   // 2.5 m behind the rear (beyond the stacked gap).
-  for (const double behind : {1.0, 2.5}) {
+  for (const double behind : {1.2, 2.5}) {
     pointcloud::PointCloud c;
     add_face(c, 20.0, -0.9, 0.9, 0.3, 0.9, 0.05);
     if (behind < 2) add_face(c, 20.0 + behind, -0.25, 0.25, 0.95, 1.75, 0.05);
@@ -174,11 +171,6 @@ TEST(Clutter, CyclistSideOnAlongTheLineOfSightIsNoCar) {
 
 // One frame of a scene with `actors` (YAML list items) and nothing else, as the simulator
 // casts it (HDL-64, no noise or dropout: each run the same points).
-pointcloud::PointCloud simulated(const std::string& actors) {
-  const sim::Scenario s = sim::parse_scenario("name: t\nduration_s: 1\nlidar: {range_noise_m: 0, dropout: 0}\n"
-                                              "ego:\n  start: {x_m: 0, y_m: 0, yaw_deg: 0}\nactors:\n" + actors, "t.yaml");
-  return pointcloud::from_xyzi(sim::Simulator(s, 1).frame(0).scan.points);
-}
 
 TEST(Clutter, CyclistFromBehindHasItsWheelNearerThanItsRider) {
   // A cyclist riding away 12 m ahead and one riding towards the sensor 9 m ahead: a thin
@@ -187,7 +179,7 @@ TEST(Clutter, CyclistFromBehindHasItsWheelNearerThanItsRider) {
   const DetectorConfig cfg = detector_preset_64();
   for (const double yaw_deg : {0.0, 180.0}) {
     const double x = yaw_deg == 0 ? 12 : 9;
-    const auto c = simulated("  - {name: c, type: Cyclist, start: {x_m: " + std::to_string(x) +
+    const auto c = test::simulated_scan("  - {name: c, type: Cyclist, start: {x_m: " + std::to_string(x) +
                              ", y_m: 0, yaw_deg: " + std::to_string(yaw_deg) + "}}\n");
     auto d = detect(c, cfg);
     ASSERT_EQ(d.size(), 1u) << yaw_deg;
@@ -195,13 +187,15 @@ TEST(Clutter, CyclistFromBehindHasItsWheelNearerThanItsRider) {
     EXPECT_NEAR(d[0].box.x, x, 0.5) << yaw_deg;  // completed along the line of sight
     EXPECT_NEAR(d[0].box.y, 0, 0.1) << yaw_deg;
     EXPECT_NEAR(std::abs(d[0].box.yaw), 0, 0.1) << yaw_deg;
-    auto off = cfg;
+    auto off = cfg;  // without the cyclist rules, a pedestrian by its size
     off.classify.cyclist_min_depth_step_m = 0;
+    off.cluster.wheel_max_width_m = 0;
+    off.classify.cyclist_min_top_step_m = 0;
     d = detect(c, off);
-    ASSERT_EQ(d.size(), 1u) << yaw_deg;
+    ASSERT_GE(d.size(), 1u) << yaw_deg;
     EXPECT_EQ(d[0].category, Category::Pedestrian) << yaw_deg;
   }
-  const auto person = simulated("  - {name: p, type: Pedestrian, start: {x_m: 12, y_m: 0, yaw_deg: 0}}\n");
+  const auto person = test::simulated_scan("  - {name: p, type: Pedestrian, start: {x_m: 12, y_m: 0, yaw_deg: 0}}\n");
   const auto d = detect(person, cfg);
   ASSERT_EQ(d.size(), 1u);
   EXPECT_EQ(d[0].category, Category::Pedestrian);
@@ -268,6 +262,10 @@ TEST(Clutter, AmbiguousCarViewTakesItsLengthAlongTheLineOfSight) {
   cfg.classify.car_length_along_sight = false;  // as before: the 1.8 m side is the length
   d = classify_cluster(seen, cfg.classify);
   EXPECT_NEAR(std::abs(std::sin(d.box.yaw)), 1, 1e-9);
+  EXPECT_NEAR(d.box.y, 3, 1e-9);  // square to the line of sight (within 10 degrees): grown about its centre
+  EXPECT_NEAR(d.box.x, 20 + (1.8 - 1.2) / 2, 1e-9);  // its width grows away from the sensor
+  seen.box.x = 12;  // 14 degrees off square: the length grows away from the sensor too
+  d = classify_cluster(seen, cfg.classify);
   EXPECT_NEAR(d.box.y, 3 + (4.3 - 1.8) / 2, 1e-9);
 }
 

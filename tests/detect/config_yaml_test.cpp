@@ -27,6 +27,7 @@ void expect_same(const detect::DetectorConfig& a, const detect::DetectorConfig& 
   EXPECT_EQ(a.cluster.fragment_gap_m, b.cluster.fragment_gap_m);
   EXPECT_EQ(a.cluster.fragment_radial_deg, b.cluster.fragment_radial_deg);
   EXPECT_EQ(a.cluster.fragment_stacked_gap_m, b.cluster.fragment_stacked_gap_m);
+  EXPECT_EQ(a.cluster.wheel_max_width_m, b.cluster.wheel_max_width_m);
   EXPECT_EQ(a.classify.top_cut_margin_m, b.classify.top_cut_margin_m);
   EXPECT_EQ(a.classify.fov_top_deg, b.classify.fov_top_deg);
   EXPECT_EQ(a.classify.beam_step_deg, b.classify.beam_step_deg);
@@ -34,6 +35,8 @@ void expect_same(const detect::DetectorConfig& a, const detect::DetectorConfig& 
   EXPECT_EQ(a.classify.car_min_top_step_m, b.classify.car_min_top_step_m);
   EXPECT_EQ(a.classify.car_narrow_along_sight_deg, b.classify.car_narrow_along_sight_deg);
   EXPECT_EQ(a.classify.cyclist_min_depth_step_m, b.classify.cyclist_min_depth_step_m);
+  EXPECT_EQ(a.classify.cyclist_min_top_step_m, b.classify.cyclist_min_top_step_m);
+  EXPECT_EQ(a.classify.cyclist.length_m, b.classify.cyclist.length_m);
   EXPECT_EQ(a.classify.car_ambiguous_score_factor, b.classify.car_ambiguous_score_factor);
   EXPECT_EQ(a.classify.cyclist.width_m, b.classify.cyclist.width_m);
   EXPECT_EQ(a.classify.pedestrian.width_m, b.classify.pedestrian.width_m);
@@ -74,7 +77,7 @@ void expect_error(const std::string& yaml, const std::string& what) {
 
 TEST(DetectYaml, BadInputNamesFileAndLine) {
   expect_error("detector:\n  cluster:\n    tolerence_m: 0.3\n", "bad.yaml:3: unknown key 'detector.cluster.tolerence_m' (known: fragment_gap_m, fragment_radial_deg, fragment_stacked_gap_m, max_points, max_tolerance_m, "
-               "merge_gap_m, merge_min_extent_m, method, min_points, min_tolerance_m, threads, tolerance_m, tolerance_per_m)");
+               "merge_gap_m, merge_min_extent_m, method, min_points, min_tolerance_m, threads, tolerance_m, tolerance_per_m, wheel_max_width_m)");
   expect_error("detector:\n  cluster: {threads: 1000}\n",
                "bad.yaml:2: key 'detector.cluster.threads': detector.cluster.threads must be in [0, 256]");
   expect_error("detector:\n  ground: {method: flat}\n", "bad.yaml:2: key 'detector.ground.method': ground.method must be ransac_bands or morphological");

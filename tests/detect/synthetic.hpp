@@ -1,10 +1,14 @@
 // Small synthetic clouds with known answers for the detector and odometry tests.
 #pragma once
 
+#include "mot3d/pointcloud/interleaved.hpp"
 #include "mot3d/pointcloud/pointcloud.hpp"
+#include "mot3d/sim/scenario_yaml.hpp"
+#include "mot3d/sim/simulator.hpp"
 
 #include <cmath>
 #include <random>
+#include <string>
 
 namespace mot3d::test {
 
@@ -40,6 +44,14 @@ void add_ground(pointcloud::PointCloud& c, double half, double step, Height heig
     for (double y = -half; y <= half; y += step)
       if (std::hypot(x, y) >= min_range) c.push_back(static_cast<float>(x), static_cast<float>(y),
                                                     static_cast<float>(height(x, y)), 0.2f);
+}
+
+/// The first scan of a noiseless simulated scene: the ego at the origin facing +x, and the
+/// given `actors:` entries (YAML lines).
+inline pointcloud::PointCloud simulated_scan(const std::string& actors) {
+  const sim::Scenario s = sim::parse_scenario("name: t\nduration_s: 1\nlidar: {range_noise_m: 0, dropout: 0}\n"
+                                              "ego:\n  start: {x_m: 0, y_m: 0, yaw_deg: 0}\nactors:\n" + actors, "t.yaml");
+  return pointcloud::from_xyzi(sim::Simulator(s, 1).frame(0).scan.points);
 }
 
 }  // namespace mot3d::test

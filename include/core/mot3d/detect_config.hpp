@@ -60,13 +60,17 @@ struct ClusterConfig {
   /// bird's-eye gap is at most this and the union still fits the Car window, provided one
   /// of them is flat (< 0.7 m high), both are long (merge_min_extent_m) or their gap runs
   /// along the line of sight (within fragment_radial_deg; 0: not by that). 0 turns it off.
-  double fragment_gap_m = 0.8;
+  double fragment_gap_m = 1.0;
   double fragment_radial_deg = 20.0;
   /// Faces of one stepped body seen end on (a car's rear or front below its cabin's, set
   /// back by the boot or bonnet; a van's cab below its box) merge across a larger gap, up
   /// to this, when the gap runs along the line of sight, the far piece shows above the near
   /// one and both span most of the same width across the line of sight. 0 turns it off.
   double fragment_stacked_gap_m = 1.5;
+  /// A piece at most this thick on the ground plane, at most 0.8 m high and 0.9 m long, is
+  /// taken for a bicycle wheel: pieces within fragment_gap_m join it, people-sized ones
+  /// included, while the union fits the Cyclist window. 0 turns it off.
+  double wheel_max_width_m = 0.08;
   int threads = 0;                   ///< conditional: workers for the neighbour searches; 0: every hardware thread
 };
 
@@ -82,7 +86,7 @@ struct ClassShape {
 struct ClassifyConfig {
   ClassShape car{{1.2, 6.5}, {0.0, 2.6}, {1.0, 2.3}, {4.3, 1.8, 1.55}, 150};
   ClassShape pedestrian{{0.15, 1.1}, {0.0, 0.9}, {1.0, 2.1}, {0.7, 0.6, 1.75}, 40};  // width from 0: a person seen as one flat face
-  ClassShape cyclist{{1.2, 2.2}, {0.0, 1.0}, {1.3, 2.1}, {1.8, 0.6, 1.75}, 50};  // width from 0: a bicycle seen edge on
+  ClassShape cyclist{{1.1, 2.2}, {0.0, 1.0}, {1.3, 2.1}, {1.8, 0.6, 1.75}, 50};  // width from 0: a bicycle seen edge on
   double min_score = 0.15;           ///< detections below are dropped
   double max_footprint_m = 8.0;      ///< longer side above this: static structure
   /// Clusters whose highest point lies within top_cut_margin_m of the top of what the
@@ -111,6 +115,11 @@ struct ClassifyConfig {
   /// sensor than its lowest points (ClusterBox::depth_step_m) is a cyclist seen from behind
   /// or ahead, its length along the line of sight. 0 turns it off.
   double cyclist_min_depth_step_m = 0.25;
+  /// A car view no longer than its prior width + 0.5 m, or a person view longer than the
+  /// person prior, whose height profile steps at least this much (ClusterBox::top_step_m)
+  /// and which fits the Cyclist window is a cyclist seen from the side: the rider's head
+  /// above the wheels ahead and behind. 0 turns it off.
+  double cyclist_min_top_step_m = 0.9;
   double fov_top_deg = 2.0;          ///< elevation of the highest beam (HDL-64: +2; HDL-32: +10.7; VLP-16/32: +15)
 };
 

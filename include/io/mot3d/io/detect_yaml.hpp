@@ -12,7 +12,7 @@
 //              pmf_cell_m, pmf_max_window_m, pmf_slope, pmf_initial_distance_m, pmf_max_distance_m}
 //     cluster: {method: euclidean | conditional, tolerance_m, min_tolerance_m, tolerance_per_m,
 //               max_tolerance_m, min_points, max_points, merge_gap_m, merge_min_extent_m,
-//               fragment_gap_m, fragment_radial_deg, fragment_stacked_gap_m, threads}
+//               fragment_gap_m, fragment_radial_deg, fragment_stacked_gap_m, wheel_max_width_m, threads}
 //     classify:
 //       min_score: 0.15                     # (0, 1]
 //       max_footprint_m: 8.0
@@ -22,6 +22,7 @@
 //       car_narrow_along_sight_deg          # cyclist-sized clusters along the line of sight are no car
 //       car_ambiguous_score_factor          # score factor of a car view whose heading is a guess
 //       cyclist_min_depth_step_m            # a wheel nearer than the rider: a cyclist end on
+//       cyclist_min_top_step_m              # a head a metre above the wheels: a cyclist side on
 //       Car | Pedestrian | Cyclist: {length_m: [min, max], width_m: [min, max],
 //                                    height_m: [min, max], prior_lwh_m: [l, w, h], full_score_points}
 //   odometry: {method: ndt | gicp, voxel_leaf_m, min_range_m, max_range_m, ndt_resolution_m,
