@@ -35,7 +35,7 @@ actors:
      repeat: {count: 2, offset_m: [0.8, 0.5]}}
   # Two walking along the far sidewalk, away from the ego.
   - {name: ped_sidewalk, type: Pedestrian, start: {x_m: 15, y_m: 7.5, yaw_deg: 0}, speed_mps: 1.3}
-  - {name: ped_sidewalk_far, type: Pedestrian, start: {x_m: 18, y_m: -7.5, yaw_deg: 180}, speed_mps: 1.0}
+  - {name: ped_sidewalk_far, type: Pedestrian, start: {x_m: 20, y_m: -7.5, yaw_deg: 180}, speed_mps: 1.0}
   # Cyclists crossing on the far side of the crosswalk.
   - {name: cyclist_left, type: Cyclist, start: {x_m: 14, y_m: -14, yaw_deg: 90}, speed_mps: 4}
   - {name: cyclist_right, type: Cyclist, start: {x_m: 15.2, y_m: 16, yaw_deg: -90}, speed_mps: 3.5}

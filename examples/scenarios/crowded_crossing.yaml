@@ -17,19 +17,19 @@ actors:
      repeat: {count: 4, offset_m: [0.8, 0.7], delay_s: 0.5}}
   - {name: wait_kerb_r, type: Pedestrian, start: {x_m: 8, y_m: -6.4, yaw_deg: 90}, despawn_s: 1,
      repeat: {count: 5, offset_m: [0.9, 0.0]}}
-  - {name: wait_kerb_l, type: Pedestrian, start: {x_m: 9, y_m: 6.4, yaw_deg: -90},
-     repeat: {count: 4, offset_m: [1.0, 0.2]}}
-  - {name: ped_by_pole, type: Pedestrian, start: {x_m: 7.4, y_m: -5.9, yaw_deg: 0}}
+  - {name: wait_kerb_l, type: Pedestrian, start: {x_m: 6.5, y_m: 6.4, yaw_deg: -90},  # beside the crossing group's path
+     repeat: {count: 4, offset_m: [0.9, 0.2]}}
+  - {name: ped_by_pole, type: Pedestrian, start: {x_m: 7.0, y_m: -5.3, yaw_deg: 0}}
   - {name: ped_by_sign, type: Pedestrian, start: {x_m: 15.5, y_m: 6.5, yaw_deg: 180}}
   - {name: ped_sidewalk, type: Pedestrian, start: {x_m: 25, y_m: -7.3, yaw_deg: 180}, speed_mps: 1.4,
      repeat: {count: 3, offset_m: [6, 0.3], delay_s: 0}}
-  - {name: cyclist_cross, type: Cyclist, start: {x_m: 13, y_m: -12, yaw_deg: 90}, speed_mps: 3.5, spawn_s: 1}
-  - {name: cyclist_along, type: Cyclist, start: {x_m: 4, y_m: -4.0, yaw_deg: 0}, speed_mps: 4}
+  - {name: cyclist_cross, type: Cyclist, start: {x_m: 13.95, y_m: -12, yaw_deg: 90}, speed_mps: 3.5, spawn_s: 1}  # between two bollards
+  - {name: cyclist_along, type: Cyclist, start: {x_m: 4, y_m: -3.4, yaw_deg: 0}, speed_mps: 4}  # 0.4 m from the parked cars
   - {name: car_waiting, type: Car, size_m: [4.4, 1.8, 1.5], start: {x_m: -6, y_m: -1.75, yaw_deg: 0}}
   - {name: car_opposite, type: Car, size_m: [4.5, 1.8, 1.5], start: {x_m: 20, y_m: 1.75, yaw_deg: 180}}
-  - {name: car_far_cross, type: Car, size_m: [4.6, 1.85, 1.5], start: {x_m: 40, y_m: -40, yaw_deg: 90}, speed_mps: 10}
+  - {name: car_far_cross, type: Car, size_m: [4.6, 1.85, 1.5], start: {x_m: 41, y_m: -40, yaw_deg: 90}, speed_mps: 10}
   - {name: bus, type: Truck, size_m: [12, 2.55, 3.2], start: {x_m: 38, y_m: 45, yaw_deg: -90}, speed_mps: 9}
-  - {name: parked, type: Car, size_m: [4.2, 1.8, 1.5], start: {x_m: 24, y_m: -4.6, yaw_deg: 0},
+  - {name: parked, type: Car, size_m: [4.2, 1.8, 1.5], start: {x_m: 24, y_m: -5.0, yaw_deg: 0},
      repeat: {count: 2, offset_m: [6, 0]}}
 
 static:

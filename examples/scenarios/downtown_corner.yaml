@@ -16,14 +16,15 @@ ego:
     - {duration_s: 3.4, speed_mps: 6}
 
 actors:
-  - {name: car_cross, type: Car, size_m: [4.6, 1.85, 1.5], start: {x_m: 34, y_m: 30, yaw_deg: -90}, speed_mps: 7}
+  - {name: car_cross, type: Car, size_m: [4.6, 1.85, 1.5], start: {x_m: 33.5, y_m: 30, yaw_deg: -90}, speed_mps: 7}
   - {name: car_cross_back, type: Car, size_m: [4.2, 1.8, 1.45], start: {x_m: 37.5, y_m: -40, yaw_deg: 90}, speed_mps: 6}
   - {name: car_waiting, type: Car, size_m: [4.4, 1.8, 1.5], start: {x_m: 44, y_m: 1.75, yaw_deg: 180}}
-  - {name: taxi_parked, type: Car, size_m: [4.7, 1.85, 1.55], start: {x_m: 12, y_m: -4.6, yaw_deg: 0},
+  - {name: taxi_parked, type: Car, size_m: [4.7, 1.85, 1.55], start: {x_m: 12, y_m: -4.9, yaw_deg: 0},
      repeat: {count: 2, offset_m: [6.0, 0]}}
   - {name: delivery_truck, type: Truck, size_m: [7.5, 2.4, 3.2], start: {x_m: 26, y_m: 4.8, yaw_deg: 180}}
-  - {name: cyclist, type: Cyclist, start: {x_m: 20, y_m: -3.8, yaw_deg: 0}, speed_mps: 4,
-     segments: [{duration_s: 3}, {duration_s: 2, yaw_rate_deg_s: -45}, {duration_s: 3}]}
+  # Past the taxis, then right into the cross street, beside the car coming down it.
+  - {name: cyclist, type: Cyclist, start: {x_m: 20, y_m: -3.4, yaw_deg: 0}, speed_mps: 4,
+     segments: [{duration_s: 2.5}, {duration_s: 2, yaw_rate_deg_s: -45}, {duration_s: 3.5}]}
   - {name: crowd_corner, type: Pedestrian, start: {x_m: 27.5, y_m: -7.2, yaw_deg: 0},
      repeat: {count: 4, offset_m: [0.8, 0.3]}}
   - {name: crowd_far, type: Pedestrian, start: {x_m: 41, y_m: 7.4, yaw_deg: 180},

@@ -22,10 +22,10 @@ actors:
   - {name: van_l, type: Truck, shape: van, size_m: [5.0, 2.0, 2.3], start: {x_m: 21.3, y_m: 5.8, yaw_deg: -90}}
   - {name: row_far, type: Car, size_m: [4.3, 1.8, 1.5], start: {x_m: 6, y_m: -17, yaw_deg: 90},
      repeat: {count: 8, offset_m: [2.8, 0]}}
-  - {name: leaving, type: Car, size_m: [4.4, 1.8, 1.5], start: {x_m: 36, y_m: 5.5, yaw_deg: -90},
+  - {name: leaving, type: Car, size_m: [4.4, 1.8, 1.5], start: {x_m: 37.5, y_m: 5.5, yaw_deg: -90},
      segments: [{duration_s: 2}, {duration_s: 2, speed_mps: 1.5, yaw_rate_deg_s: 40}, {duration_s: 4, speed_mps: 2}]}
   - {name: ped_aisle, type: Pedestrian, start: {x_m: 30, y_m: 1.2, yaw_deg: 180}, speed_mps: 1.2}
-  - {name: ped_between, type: Pedestrian, start: {x_m: 14.6, y_m: -9.5, yaw_deg: 90}, speed_mps: 1.0}
+  - {name: ped_between, type: Pedestrian, start: {x_m: 15.45, y_m: -9.5, yaw_deg: 90}, speed_mps: 1.0}  # in the gap between two parked cars
   - {name: ped_pair, type: Pedestrian, start: {x_m: 40, y_m: -2.5, yaw_deg: 170}, speed_mps: 1.1,
      repeat: {count: 2, offset_m: [0.3, 0.8]}}
   - {name: ped_at_lamp, type: Pedestrian, start: {x_m: 19.5, y_m: -11.0, yaw_deg: 0}}

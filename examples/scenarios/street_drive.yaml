@@ -30,16 +30,18 @@ ego:
 actors:
   - {name: car_ahead, type: Car, size_m: [4.4, 1.8, 1.5], start: {x_m: 20, y_m: -1.75, yaw_deg: 0}, speed_mps: 10,
      segments: [{duration_s: 5}, {duration_s: 4, yaw_rate_deg_s: 4}, {duration_s: 3}]}
-  - {name: car_oncoming, type: Car, size_m: [4.6, 1.85, 1.6], start: {x_m: 110, y_m: 12, yaw_deg: 195}, speed_mps: 8}
-  - {name: cyclist, type: Cyclist, start: {x_m: 15, y_m: -4.2, yaw_deg: 0}, speed_mps: 5}
+  # In the left lane, round the bend the other way: straight, the arc (radius 139.7 m), straight.
+  - {name: car_oncoming, type: Car, size_m: [4.6, 1.85, 1.6], start: {x_m: 117.3, y_m: 15.5, yaw_deg: 196}, speed_mps: 8,
+     segments: [{duration_s: 3.75}, {duration_s: 4.9, yaw_rate_deg_s: -3.27}, {duration_s: 3.35}]}
+  - {name: cyclist, type: Cyclist, start: {x_m: 15, y_m: -3.6, yaw_deg: 0}, speed_mps: 5}  # 0.4 m from the parked cars
   - {name: ped_right, type: Pedestrian, start: {x_m: 30, y_m: -7, yaw_deg: 0}, speed_mps: 1.3,
      repeat: {count: 3, offset_m: [18.0, 0.0]}}
   - {name: ped_left, type: Pedestrian, start: {x_m: 45, y_m: 5.5, yaw_deg: 180}, speed_mps: 1.2,
-     repeat: {count: 3, offset_m: [20.0, 1.0]}}
+     repeat: {count: 3, offset_m: [20.0, 1.5]}}
   - {name: parked_right, type: Car, size_m: [4.3, 1.8, 1.5], start: {x_m: 25, y_m: -5.2, yaw_deg: 0},
      repeat: {count: 5, offset_m: [16.0, 0.0]}}
   - {name: parked_left, type: Car, size_m: [4.1, 1.75, 1.45], start: {x_m: 35, y_m: 4.0, yaw_deg: 180},
-     repeat: {count: 4, offset_m: [18.0, 1.2]}}
+     repeat: {count: 3, offset_m: [18.0, 1.2]}}
 
 static:
   - {name: block_r1, x_m: 10, y_m: -16, size_m: [16, 14, 12]}

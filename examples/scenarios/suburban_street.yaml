@@ -17,8 +17,8 @@ actors:
   - {name: car_ahead, type: Car, size_m: [4.5, 1.8, 1.5], start: {x_m: 18, y_m: -1.75, yaw_deg: 0}, speed_mps: 8.5}
   - {name: car_oncoming, type: Car, size_m: [4.3, 1.8, 1.45], start: {x_m: 70, y_m: 1.75, yaw_deg: 180}, speed_mps: 9,
      repeat: {count: 2, offset_m: [25, 0], delay_s: 0}}
-  - {name: cyclist, type: Cyclist, start: {x_m: 12, y_m: -3.6, yaw_deg: 0}, speed_mps: 4.5}
-  - {name: parked_right, type: Car, size_m: [4.3, 1.8, 1.5], start: {x_m: 14, y_m: -4.6, yaw_deg: 0},
+  - {name: cyclist, type: Cyclist, start: {x_m: 12, y_m: -3.3, yaw_deg: 0}, speed_mps: 4.5}  # 0.5 m from the parked cars
+  - {name: parked_right, type: Car, size_m: [4.3, 1.8, 1.5], start: {x_m: 14, y_m: -5.0, yaw_deg: 0},
      repeat: {count: 6, offset_m: [6.5, 0.0]}}
   - {name: van_parked, type: Truck, shape: van, size_m: [5.4, 2.0, 2.5], start: {x_m: 58, y_m: -4.7, yaw_deg: 0}}
   - {name: truck_parked, type: Truck, size_m: [8.5, 2.5, 3.4], start: {x_m: 40, y_m: 4.8, yaw_deg: 180}}
@@ -28,7 +28,7 @@ actors:
      repeat: {count: 3, offset_m: [17.0, 0.0]}}
   - {name: ped_left, type: Pedestrian, start: {x_m: 35, y_m: 7.2, yaw_deg: 180}, speed_mps: 1.2,
      repeat: {count: 2, offset_m: [22.0, 0.0]}}
-  - {name: ped_at_lamp, type: Pedestrian, size_m: [0.6, 0.5, 1.7], start: {x_m: 30.6, y_m: -6.6, yaw_deg: 90}}
+  - {name: ped_at_lamp, type: Pedestrian, size_m: [0.6, 0.5, 1.7], start: {x_m: 31.1, y_m: -6.3, yaw_deg: 90}}
 
 static:
   - {name: house_r, x_m: 8, y_m: -17, size_m: [11, 9, 7], repeat: {count: 6, offset_m: [18, 0]}}

@@ -18,10 +18,10 @@ actors:
   - {name: car_ahead, type: Car, size_m: [4.4, 1.8, 1.5], start: {x_m: 24, y_m: -1.75, yaw_deg: 0}, speed_mps: 9,
      segments: [{duration_s: 4}, {duration_s: 4, yaw_rate_deg_s: 2}]}
   - {name: van_oncoming, type: Truck, shape: van, size_m: [5.6, 2.0, 2.6], start: {x_m: 60, y_m: 1.9, yaw_deg: 180}, speed_mps: 8}
-  - {name: car_oncoming, type: Car, size_m: [4.5, 1.8, 1.5], start: {x_m: 95, y_m: 3.8, yaw_deg: 180}, speed_mps: 10}
-  - {name: cyclist_a, type: Cyclist, start: {x_m: 16, y_m: -3.6, yaw_deg: 0}, speed_mps: 5}
+  - {name: car_oncoming, type: Car, size_m: [4.5, 1.8, 1.5], start: {x_m: 95, y_m: 1.9, yaw_deg: 180}, speed_mps: 10}
+  - {name: cyclist_a, type: Cyclist, start: {x_m: 16, y_m: -3.3, yaw_deg: 0}, speed_mps: 5}  # 0.4 m from the parked cars
   - {name: cyclist_b, type: Cyclist, start: {x_m: 45, y_m: 3.7, yaw_deg: 180}, speed_mps: 4.5}
-  - {name: parked_r, type: Car, size_m: [4.2, 1.8, 1.5], start: {x_m: 12, y_m: -4.7, yaw_deg: 0},
+  - {name: parked_r, type: Car, size_m: [4.2, 1.8, 1.5], start: {x_m: 12, y_m: -4.9, yaw_deg: 0},
      repeat: {count: 5, offset_m: [16, 0]}}
   - {name: parked_l, type: Car, size_m: [4.3, 1.8, 1.5], start: {x_m: 20, y_m: 5.2, yaw_deg: 180},
      repeat: {count: 3, offset_m: [16, 0.6]}}

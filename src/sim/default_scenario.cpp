@@ -82,18 +82,20 @@ actors:
   - {name: car_oncoming, type: Car, size_m: [4.6, 1.85, 1.6],
      start: {x_m: 110, y_m: 1.75, yaw_deg: 180}, speed_mps: 10}
   # Cyclist in the bike lane ahead, same direction as the ego.
-  - {name: cyclist, type: Cyclist, start: {x_m: 12, y_m: -3.4, yaw_deg: 0}, speed_mps: 4}
+  - {name: cyclist, type: Cyclist, start: {x_m: 12, y_m: -3.4, yaw_deg: 0}, speed_mps: 5}  # across before the left turn
   # Parked cars on both kerbs.
   - {name: parked_right_1, type: Car, size_m: [4.3, 1.8, 1.5], start: {x_m: 14, y_m: -5.4, yaw_deg: 0}}
   - {name: parked_right_2, type: Car, size_m: [4.1, 1.75, 1.45], start: {x_m: 20, y_m: -5.4, yaw_deg: 2}}
   - {name: parked_left_1, type: Car, size_m: [4.4, 1.8, 1.5], start: {x_m: 46, y_m: 5.4, yaw_deg: 180}}
   - {name: parked_left_2, type: Car, size_m: [4.0, 1.7, 1.5], start: {x_m: 52, y_m: 5.4, yaw_deg: 181}}
   # Pedestrians on the far crosswalk and sidewalk; one stops half-way.
-  - {name: ped_cross_north, type: Pedestrian, start: {x_m: 41, y_m: -7, yaw_deg: 90}, speed_mps: 1.3}
-  - {name: ped_cross_south, type: Pedestrian, start: {x_m: 41.8, y_m: 7, yaw_deg: -90}, speed_mps: 1.1}
-  - {name: ped_wait, type: Pedestrian, start: {x_m: 40.5, y_m: -6, yaw_deg: 90}, speed_mps: 1.2,
+  # Each crosses a lane when no car is in it.
+  - {name: ped_cross_north, type: Pedestrian, start: {x_m: 41, y_m: -7, yaw_deg: 90}, speed_mps: 1.6}
+  - {name: ped_cross_south, type: Pedestrian, start: {x_m: 41.8, y_m: 7, yaw_deg: -90}, speed_mps: 0.55}
+  - {name: ped_wait, type: Pedestrian, start: {x_m: 40.0, y_m: -6, yaw_deg: 90}, speed_mps: 1.2,
      segments: [{duration_s: 4}, {duration_s: 3, speed_mps: 0}, {duration_s: 3, speed_mps: 1.2}]}
-  - {name: ped_sidewalk, type: Pedestrian, start: {x_m: 26, y_m: -7.5, yaw_deg: 0}, speed_mps: 1.4}
+  # Towards the ego along the near corner's sidewalk, clear of the turning cars.
+  - {name: ped_sidewalk, type: Pedestrian, start: {x_m: 26.5, y_m: -7.0, yaw_deg: 180}, speed_mps: 1.4}
 
 static:
   # Corner buildings (they hide cross traffic) and traffic-light poles.

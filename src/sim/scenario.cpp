@@ -3,10 +3,12 @@
 #include "mot3d/field_error.hpp"
 
 #include "mot3d/angles.hpp"
+#include "mot3d/footprint.hpp"
 #include "mot3d/io/limits.hpp"
 #include "mot3d/strings.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -162,6 +164,47 @@ void validate_motion(const Motion& m, const std::string& field, const std::strin
   }
 }
 
+// Two actors may not stand in one place: a cyclist riding through parked cars or a car
+// through a crowd is a scene no sensor can see, and its clusters merge. Checked at every
+// frame; boxes may touch (overlap under 0.01 square metres). Statics are not checked: a
+// person under a shelter's roof or a tree's crown is inside its box.
+void check_no_overlap(const Scenario& s) {
+  constexpr double kMaxOverlap_m2 = 0.01;
+  struct Placed {
+    std::size_t actor;
+    Box3D box;
+    double radius;  // half the footprint diagonal, metres
+  };
+  std::vector<Placed> here;
+  for (int f = 0; f < s.num_frames(); ++f) {
+    const double t = f / s.frame_rate;
+    here.clear();
+    for (std::size_t i = 0; i < s.actors.size(); ++i) {
+      const Actor& a = s.actors[i];
+      const auto st = motion_state(a.motion, t);
+      if (!st) continue;
+      Box3D b;
+      b.x = st->pose.x, b.y = st->pose.y, b.l = a.l, b.w = a.w, b.h = a.h, b.yaw = st->pose.yaw;
+      here.push_back({i, b, 0.5 * std::hypot(a.l, a.w)});
+    }
+    for (std::size_t i = 0; i < here.size(); ++i)
+      for (std::size_t j = i + 1; j < here.size(); ++j) {
+        const Box3D &a = here[i].box, &b = here[j].box;
+        if (std::hypot(a.x - b.x, a.y - b.y) >= here[i].radius + here[j].radius) continue;
+        std::array<double, 4> ax, ay, bx, by;
+        footprint_corners(a, ax, ay);
+        footprint_corners(b, bx, by);
+        const double area = convex_quad_intersection(ax, ay, bx, by);
+        if (area <= kMaxOverlap_m2) continue;
+        char m[256];
+        std::snprintf(m, sizeof m, "actors %s and %s overlap by %.2f m^2 at t = %.2f s (around x %.1f m, y %.1f m)",
+                      quoted_value(s.actors[here[i].actor].name).c_str(), quoted_value(s.actors[here[j].actor].name).c_str(),
+                      area, t, 0.5 * (a.x + b.x), 0.5 * (a.y + b.y));
+        require(false, "actors." + std::to_string(here[j].actor), m);
+      }
+  }
+}
+
 }  // namespace
 
 void validate(const Scenario& s) {
@@ -174,6 +217,7 @@ void validate(const Scenario& s) {
     validate_shape_size(a.shape, a.l, a.w, a.h, "actors", "actor " + quoted_value(a.name));
     validate_motion(a.motion, "actors", "actor " + a.name);
   }
+  check_no_overlap(s);
   for (const auto& o : s.statics) {
     validate_size(o.l, o.w, o.h, io::limits::kMaxSensorCoordinate_m, "static", "static " + quoted_value(o.name));
     validate_shape_size(o.shape, o.l, o.w, o.h, "static", "static " + quoted_value(o.name));

@@ -112,7 +112,9 @@ void check_shape_size(YamlMap& m, Shape shape, const Eigen::Vector3d& size) {
   m.fail_here(b);
 }
 
-void read_actors(YamlMap& top, Scenario& s) {
+// Returns, per actor, the index of the list item it came from (an item may repeat).
+std::vector<std::size_t> read_actors(YamlMap& top, Scenario& s) {
+  std::vector<std::size_t> item_of;
   const auto list = top.get("actors");
   if (!list.IsSequence()) top.fail("actors", "expected a list");
   for (std::size_t i = 0; i < list.size(); ++i) {
@@ -138,16 +140,18 @@ void read_actors(YamlMap& top, Scenario& s) {
     read_motion(m, a.motion);
     const Repeat rep = read_repeat(m, true);
     m.finish();
-    for (int i = 0; i < rep.count; ++i) {
+    for (int k = 0; k < rep.count; ++k) {
       Actor c = a;
-      if (rep.count > 1) c.name += "_" + std::to_string(i);
-      c.motion.start.x += i * rep.dx;
-      c.motion.start.y += i * rep.dy;
-      c.motion.spawn_time += i * rep.delay;
-      if (std::isfinite(c.motion.despawn_time)) c.motion.despawn_time += i * rep.delay;
+      if (rep.count > 1) c.name += "_" + std::to_string(k);
+      c.motion.start.x += k * rep.dx;
+      c.motion.start.y += k * rep.dy;
+      c.motion.spawn_time += k * rep.delay;
+      if (std::isfinite(c.motion.despawn_time)) c.motion.despawn_time += k * rep.delay;
       s.actors.push_back(c);
+      item_of.push_back(i);
     }
   }
+  return item_of;
 }
 
 void read_statics(YamlMap& top, Scenario& s) {
@@ -259,12 +263,19 @@ Scenario from_root(const YamlReader& r) {
   top.mapping("labels", [&](YamlMap& m) { s.labels.max_range = m.number("max_range_m", s.labels.max_range, kPos); });
   top.mapping("detector", [&](YamlMap& m) { read_detector(m, s.detector); });
   top.mapping("ego", [&](YamlMap& m) { read_motion(m, s.ego); });
-  if (top.has("actors")) read_actors(top, s);
+  std::vector<std::size_t> item_of;
+  if (top.has("actors")) item_of = read_actors(top, s);
   if (top.has("static")) read_statics(top, s);
   top.finish();
   try {
     validate(s);
   } catch (const FieldError& e) {
+    // "actors.K" names the K-th actor: reported at the list item it came from.
+    const std::string prefix = "actors.";
+    if (e.field().rfind(prefix, 0) == 0) {
+      const std::size_t k = std::stoul(e.field().substr(prefix.size()));
+      if (k < item_of.size()) r.fail(top.get("actors")[item_of[k]], item("actors", item_of[k]), e.what());
+    }
     r.fail_field({e.field()}, e.what());
   }
   return s;

@@ -168,6 +168,27 @@ TEST(ScenarioErrors, NameFileAndLine) {
   EXPECT_EQ(error_of(range).rfind("s.yaml:1: key 'lidar.max_range_m': must be > min_range_m", 0), 0u) << error_of(range);
 }
 
+TEST(ScenarioErrors, ActorsMayNotOverlap) {
+  // Two people walking along the kerb into a parked car: the first to touch it is named, at
+  // the line of the list item it was repeated from, with the time and place.
+  const std::string walkers =
+      "name: t\nduration_s: 5\nactors:\n  - {name: parked, type: Car, start: {x_m: 10, y_m: -4, yaw_deg: 0}}\n"
+      "  - {name: walkers, type: Pedestrian, start: {x_m: 3, y_m: -4, yaw_deg: 0}, speed_mps: 1.5,\n"
+      "     repeat: {count: 2, offset_m: [0, 1.0]}}\n";
+  EXPECT_EQ(error_of(walkers), "s.yaml:5: key 'actors[1]': actors 'parked' and 'walkers_0' overlap by 0.06 m^2 at t = 3.10 s "
+                               "(around x 8.8 m, y -4.0 m)");
+  // Side by side touching, nose to tail 0.1 m apart and one gone before the other comes: fine.
+  EXPECT_EQ(error_of("actors:\n  - {name: a, type: Car, start: {x_m: 10, y_m: 0}}\n"
+                     "  - {name: b, type: Car, start: {x_m: 10, y_m: 1.8}}\n"
+                     "  - {name: c, type: Car, start: {x_m: 14.3, y_m: 0}}\n"
+                     "  - {name: d, type: Car, start: {x_m: 10, y_m: 0}, spawn_s: 2, despawn_s: 3}\n"),
+            "s.yaml:5: key 'actors[3]': actors 'a' and 'd' overlap by 7.56 m^2 at t = 2.00 s (around x 10.0 m, y 0.0 m)");  // 4.2 x 1.8 m
+  EXPECT_EQ(error_of("actors:\n  - {name: a, type: Car, start: {x_m: 10, y_m: 0}, despawn_s: 1.9}\n"
+                     "  - {name: b, type: Car, start: {x_m: 14.3, y_m: 0}}\n"
+                     "  - {name: d, type: Car, start: {x_m: 10, y_m: 0}, spawn_s: 2}\n"),
+            "");
+}
+
 TEST(ScenarioErrors, NestedMappingsRejectUnknownKeysToo) {
   // Unknown keys are found after the mapping is read (no destructor throws): deep ones too,
   // and a bad value is reported before an unknown key that follows it.
