@@ -54,6 +54,7 @@ void before(detect::DetectorConfig& c) {
   c.cluster.wheel_max_width_m = 0;
   c.classify.cyclist_min_top_step_m = 0;
   c.classify.cyclist.length_m = {1.2, 2.2};
+  c.classify.car_length_by_profile_m = 0;
 }
 void fragments(detect::DetectorConfig& c) { before(c), c.cluster.fragment_gap_m = 0.8; }
 void top_cut(detect::DetectorConfig& c) { fragments(c), c.classify.top_cut_margin_m = 0.03; }
@@ -68,9 +69,11 @@ void wheels(detect::DetectorConfig& c) { wheel_ahead(c), c.cluster.wheel_max_wid
 void rider_step(detect::DetectorConfig& c) { wheels(c), c.classify.cyclist_min_top_step_m = 0.9; }
 void short_cyclist(detect::DetectorConfig& c) { rider_step(c), c.classify.cyclist.length_m = {1.1, 2.2}; }
 void wide_fragments(detect::DetectorConfig& c) { short_cyclist(c), c.cluster.fragment_gap_m = 1.0; }
+void narrow_15(detect::DetectorConfig& c) { wide_fragments(c), c.classify.car_narrow_along_sight_deg = 15; }
+void roof_step(detect::DetectorConfig& c) { narrow_15(c), c.classify.car_length_by_profile_m = 0.15; }
 using Apply = std::function<void(detect::DetectorConfig&)>;
 Apply after(Apply change) {
-  return [change](detect::DetectorConfig& c) { wide_fragments(c), change(c); };
+  return [change](detect::DetectorConfig& c) { roof_step(c), change(c); };
 }
 
 const std::vector<Variant>& all_variants() {
@@ -89,6 +92,10 @@ const std::vector<Variant>& all_variants() {
       {"+rider_step", rider_step},
       {"+short_cyclist", short_cyclist},
       {"+wide_fragments", wide_fragments},
+      {"+narrow_15", narrow_15},
+      {"+roof_step", roof_step},
+      {"roof step by 0.1 m", after([](detect::DetectorConfig& c) { c.classify.car_length_by_profile_m = 0.1; })},
+      {"roof step by 0.3 m", after([](detect::DetectorConfig& c) { c.classify.car_length_by_profile_m = 0.3; })},
       {"wheels up to 0.05 m", after([](detect::DetectorConfig& c) { c.cluster.wheel_max_width_m = 0.05; })},
       {"wheels up to 0.12 m", after([](detect::DetectorConfig& c) { c.cluster.wheel_max_width_m = 0.12; })},
       {"rider step 0.7 m", after([](detect::DetectorConfig& c) { c.classify.cyclist_min_top_step_m = 0.7; })},
@@ -96,7 +103,7 @@ const std::vector<Variant>& all_variants() {
       {"cyclist from 1.0 m", after([](detect::DetectorConfig& c) { c.classify.cyclist.length_m = {1.0, 2.2}; })},
       {"wheel ahead by 0.15 m", after([](detect::DetectorConfig& c) { c.classify.cyclist_min_depth_step_m = 0.15; })},
       {"wheel ahead by 0.35 m", after([](detect::DetectorConfig& c) { c.classify.cyclist_min_depth_step_m = 0.35; })},
-      {"narrow within 15 deg", after([](detect::DetectorConfig& c) { c.classify.car_narrow_along_sight_deg = 15; })},
+      {"narrow within 45 deg", after([](detect::DetectorConfig& c) { c.classify.car_narrow_along_sight_deg = 45; })},
       {"narrow within 30 deg", after([](detect::DetectorConfig& c) { c.classify.car_narrow_along_sight_deg = 30; })},
       {"fragment gap 0.8", after([](detect::DetectorConfig& c) { c.cluster.fragment_gap_m = 0.8; })},
       {"fragment gap 1.2", after([](detect::DetectorConfig& c) { c.cluster.fragment_gap_m = 1.2; })},
@@ -479,6 +486,12 @@ int main(int argc, char** argv) {
       add(held, results[si][best]);
     }
     print_headline_row("all held out | –", held);
+    std::printf("\nHeld out, counts (found / missed / false): ");
+    for (int k = 0; k < kNumCategories; ++k) {
+      const eval::PrCounts c = held.headline.total(static_cast<Category>(k), kEdges, 40);
+      std::printf("%s%s recall %.3f precision %.3f (%ld / %ld / %ld)", k ? "; " : "", kClass[k], c.recall(), c.precision(), c.tp, c.fn, c.fp);
+    }
+    std::printf("\n");
   }
 
   for (std::size_t vi = 0; vi < chosen.size(); ++vi) {

@@ -42,11 +42,12 @@ detector:
     fov_top_deg: 2.0              # elevation of the highest beam
     beam_step_deg: 0.42           # elevation between beams
     car_length_along_sight: true  # ambiguous car views: length along the line of sight
+    car_length_by_profile_m: 0.15 # ... unless the top steps this much more along the other side (bonnet to roof); 0 = off
     car_min_top_step_m: 0.35      # flat on top over 2.5 m or more: a hedge or wall, not a car; 0 = off
     car_ambiguous_score_factor: 0.6  # score factor of a car view whose heading is a guess; 1 = off
     cyclist_min_depth_step_m: 0.25  # person-sized, torso this far behind the lowest points: a cyclist end on; 0 = off
     cyclist_min_top_step_m: 0.9   # a car face or a person mid-stride whose top steps this much: a cyclist side on; 0 = off
-    car_narrow_along_sight_deg: 45  # cyclist-sized, long side this close to the line of sight: no car; 0 = off
+    car_narrow_along_sight_deg: 15  # cyclist-sized, long side this close to the line of sight: no car; 0 = off
     Car: {length_m: [1.2, 6.5], width_m: [0.0, 2.6], height_m: [1.0, 2.3], prior_lwh_m: [4.3, 1.8, 1.55], full_score_points: 150}
     Pedestrian: {length_m: [0.15, 1.1], width_m: [0.0, 0.9], height_m: [1.0, 2.1], prior_lwh_m: [0.7, 0.6, 1.75], full_score_points: 40}
     Cyclist: {length_m: [1.1, 2.2], width_m: [0.0, 1.0], height_m: [1.3, 2.1], prior_lwh_m: [1.8, 0.6, 1.75], full_score_points: 50}

@@ -35,6 +35,7 @@ DetectorConfig detector_preset_16_32() {
   c.classify.car_narrow_along_sight_deg = 0;
   c.classify.cyclist_min_depth_step_m = 0;
   c.classify.cyclist_min_top_step_m = 0;
+  c.classify.car_length_by_profile_m = 0;
   c.cluster.wheel_max_width_m = 0;
   c.classify.cyclist.length_m = {1.2, 2.2};
   c.classify.car_ambiguous_score_factor = 1;
@@ -108,6 +109,8 @@ void validate(const DetectorConfig& c) {
        "classify.car_ambiguous_score_factor", "classify.car_ambiguous_score_factor must be in (0, 1]");
   need(c.classify.cyclist_min_depth_step_m >= 0 && c.classify.cyclist_min_depth_step_m <= 2, "classify.cyclist_min_depth_step_m",
        "classify.cyclist_min_depth_step_m must be in [0, 2] metres");
+  need(c.classify.car_length_by_profile_m >= 0 && c.classify.car_length_by_profile_m <= 1, "classify.car_length_by_profile_m",
+       "classify.car_length_by_profile_m must be in [0, 1] metres");
   need(c.classify.cyclist_min_top_step_m >= 0 && c.classify.cyclist_min_top_step_m <= 2, "classify.cyclist_min_top_step_m",
        "classify.cyclist_min_top_step_m must be in [0, 2] metres");
   need(c.classify.beam_step_deg >= 0 && c.classify.beam_step_deg <= 10, "classify.beam_step_deg",

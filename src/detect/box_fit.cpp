@@ -67,25 +67,30 @@ ClusterBox fit_box(const pointcloud::PointCloud& cloud, const std::vector<int>& 
   yaw = wrap_angle(yaw);
   if (yaw > kPi / 2) yaw -= kPi;
   if (yaw <= -kPi / 2) yaw += kPi;
-  // Height profile along the final length axis.
+  // Height profiles along the final length and width axes: the highest point of each 0.4 m
+  // slice, max minus min.
   {
-    const double ca = std::cos(yaw), sa = std::sin(yaw);
-    const double slice = 0.4;  // metres
-    const int n = std::max(1, static_cast<int>(std::ceil(std::max(l, 0.05) / slice)));
-    std::vector<double> top(static_cast<std::size_t>(n), -std::numeric_limits<double>::max());
-    std::vector<int> count(static_cast<std::size_t>(n), 0);
     const double cx = c * cu - s * cv, cy = s * cu + c * cv;
-    for (int i : indices) {
-      const auto u = static_cast<std::size_t>(i);
-      const double a = ca * (cloud.x[u] - cx) + sa * (cloud.y[u] - cy) + 0.5 * l;
-      const auto k = static_cast<std::size_t>(std::clamp(static_cast<int>(a / slice), 0, n - 1));
-      top[k] = std::max<double>(top[k], cloud.z[u]);
-      ++count[k];
-    }
-    double lo = std::numeric_limits<double>::max(), hi = -lo;
-    for (std::size_t k = 0; k < top.size(); ++k)
-      if (count[k] >= 2) lo = std::min(lo, top[k]), hi = std::max(hi, top[k]);
-    out.top_step_m = hi >= lo ? hi - lo : 0.0;
+    auto step_along = [&](double angle, double extent) {
+      const double ca = std::cos(angle), sa = std::sin(angle);
+      const double slice = 0.4;  // metres
+      const int n = std::max(1, static_cast<int>(std::ceil(std::max(extent, 0.05) / slice)));
+      std::vector<double> top(static_cast<std::size_t>(n), -std::numeric_limits<double>::max());
+      std::vector<int> count(static_cast<std::size_t>(n), 0);
+      for (int i : indices) {
+        const auto u = static_cast<std::size_t>(i);
+        const double a = ca * (cloud.x[u] - cx) + sa * (cloud.y[u] - cy) + 0.5 * extent;
+        const auto k = static_cast<std::size_t>(std::clamp(static_cast<int>(a / slice), 0, n - 1));
+        top[k] = std::max<double>(top[k], cloud.z[u]);
+        ++count[k];
+      }
+      double lo = std::numeric_limits<double>::max(), hi = -lo;
+      for (std::size_t k = 0; k < top.size(); ++k)
+        if (count[k] >= 2) lo = std::min(lo, top[k]), hi = std::max(hi, top[k]);
+      return hi >= lo ? hi - lo : 0.0;
+    };
+    out.top_step_m = step_along(yaw, l);
+    out.top_step_across_m = step_along(yaw + kPi / 2, w);
   }
   // Depth of a torso's height band behind the lowest points (a wheel under a rider).
   {

@@ -130,7 +130,15 @@ Detection classify_cluster(const ClusterBox& seen, const ClassifyConfig& cfg, Dr
     // length runs along the side nearer the line of sight (cars ahead, behind, oncoming).
     const double along = std::abs(std::cos(b.yaw) * b.x + std::sin(b.yaw) * b.y);   // |l axis . sight|
     const double across = std::abs(-std::sin(b.yaw) * b.x + std::cos(b.yaw) * b.y);  // |w axis . sight|
-    const bool swap = cfg.car_length_along_sight ? across > along : b.w < 1.0;
+    bool swap = cfg.car_length_along_sight ? across > along : b.w < 1.0;
+    // Before that: the side along which the top steps from bonnet or boot to roof is the
+    // length (a car front or back on, as in a parking row, shows the step across its face's
+    // depth). Both sides need two 0.4 m slices for a profile.
+    const double margin = cfg.car_length_by_profile_m;
+    if (margin > 0 && b.w >= 0.8) {
+      if (seen.top_step_across_m > seen.top_step_m + margin) swap = true;
+      else if (seen.top_step_m > seen.top_step_across_m + margin) swap = false;
+    }
     if (swap) {
       std::swap(b.l, b.w);
       b.yaw = wrap_angle(b.yaw + kPi / 2);

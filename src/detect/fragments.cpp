@@ -2,7 +2,7 @@
 // car's roof and bonnet, seen from above, lie r^2 * beam step / height apart (0.3 m at 6 m
 // for an HDL-64), far beyond a neighbour distance that must keep two people 0.3 m apart; the
 // side of a cyclist seen edge on breaks into slivers along the line of sight. Such pieces are
-// merged when the union still fits a car's footprint and they are flat, long, or lined up
+// merged when the union still fits a car's footprint and one is flat or they are lined up
 // along the ray; a car's rear (or front) below its cabin's face, set back by the boot (or
 // bonnet), merges across a larger gap when the two are stacked along the ray and as wide. A
 // bicycle's thin wheel, apart from its rider, takes the rider's pieces along the ray into a
@@ -225,9 +225,11 @@ void merge_fragments(const pointcloud::PointCloud& cloud, std::vector<std::vecto
     if (!p.stacked && !cyclist_parts) {  // stacked faces were told apart from people on the pieces themselves
       if (is_person(A, p.a) || is_person(B, p.b)) continue;
       if ((sliver(A) || sliver(B)) && !p.radial) continue;
+      // Two long faces side by side are not joined: they are two objects (car fronts in a
+      // parking row, a cyclist beside a parked car) more often than one split face, which
+      // the clustering's merge_gap_m already rejoins.
       const bool flat = A.height() < 0.7 || B.height() < 0.7;
-      const bool both_long = A.long_side() >= cfg.cluster.merge_min_extent_m && B.long_side() >= cfg.cluster.merge_min_extent_m;
-      if (!flat && !both_long && !p.radial) continue;
+      if (!flat && !p.radial) continue;
     }
     Extent u = A;
     u.add(B);

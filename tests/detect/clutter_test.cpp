@@ -146,12 +146,12 @@ TEST(Clutter, PersonSeenAsOneFlatFaceIsAPedestrian) {
 }
 
 TEST(Clutter, CyclistSideOnAlongTheLineOfSightIsNoCar) {
-  // The side of a cyclist 7.5 m ahead-right riding away along the road (1.8 m long, 0.2 to
-  // 1.65 m above the road), 15 degrees from the line of sight: by size a partly seen car
+  // The side of a cyclist 7.3 m ahead-right riding away along the road (1.8 m long, 0.2 to
+  // 1.65 m above the road), 10 degrees from the line of sight: by size a partly seen car
   // too, and the car's shape score wins. A car would show its front or back across the ray.
   pointcloud::PointCloud c;
   for (double x = 6.3; x <= 8.1 + 1e-9; x += 0.03)
-    for (double h = 0.2; h <= 1.65 + 1e-9; h += 0.03) c.push_back(float(x), -1.95f, float(kGroundZ + h), 0.5f);
+    for (double h = 0.2; h <= 1.65 + 1e-9; h += 0.03) c.push_back(float(x), -1.3f, float(kGroundZ + h), 0.5f);
   const DetectorConfig cfg = detector_preset_64();
   auto d = detect(c, cfg);
   ASSERT_EQ(d.size(), 1u);
@@ -168,9 +168,6 @@ TEST(Clutter, CyclistSideOnAlongTheLineOfSightIsNoCar) {
   ASSERT_EQ(d.size(), 1u);
   EXPECT_EQ(d[0].category, Category::Car);
 }
-
-// One frame of a scene with `actors` (YAML list items) and nothing else, as the simulator
-// casts it (HDL-64, no noise or dropout: each run the same points).
 
 TEST(Clutter, CyclistFromBehindHasItsWheelNearerThanItsRider) {
   // A cyclist riding away 12 m ahead and one riding towards the sensor 9 m ahead: a thin
@@ -267,6 +264,32 @@ TEST(Clutter, AmbiguousCarViewTakesItsLengthAlongTheLineOfSight) {
   seen.box.x = 12;  // 14 degrees off square: the length grows away from the sensor too
   d = classify_cluster(seen, cfg.classify);
   EXPECT_NEAR(d.box.y, 3 + (4.3 - 1.8) / 2, 1e-9);
+}
+
+TEST(Clutter, AmbiguousCarViewTakesItsLengthAlongItsRoofStep) {
+  // A car in a perpendicular parking row 11.6 m ahead-right, seen front on with a bit of its
+  // side: 1.84 m across its face (x), 1.83 m deep (y). Its top is flat across the face and
+  // steps 0.6 m from bonnet to roof along the depth: its length runs along y, though the
+  // face (28 degrees off the ray) is nearer the line of sight.
+  const DetectorConfig cfg = detector_preset_64();
+  ASSERT_GT(cfg.classify.car_length_by_profile_m, 0);
+  ClusterBox seen;
+  seen.box = {10.2, -5.5, -1, 1.84, 1.83, 1.4, 0};
+  seen.points = 330, seen.range_m = std::hypot(10.2, 5.5);
+  seen.top_step_m = 0.05, seen.top_step_across_m = 0.6;
+  Detection d = classify_cluster(seen, cfg.classify);
+  ASSERT_EQ(d.category, Category::Car);
+  EXPECT_NEAR(std::abs(std::sin(d.box.yaw)), 1, 1e-9);
+  EXPECT_NEAR(d.box.y, -5.5 - (4.3 - 1.83) / 2, 1e-9);  // grown away from the sensor
+  auto off = cfg;
+  off.classify.car_length_by_profile_m = 0;  // the line-of-sight rule alone
+  d = classify_cluster(seen, off.classify);
+  EXPECT_NEAR(std::abs(std::cos(d.box.yaw)), 1, 1e-9);
+  // Profiles within the margin of each other, or a face under 0.8 m deep: the line of sight decides.
+  seen.top_step_m = 0.5;
+  EXPECT_NEAR(std::abs(std::cos(classify_cluster(seen, cfg.classify).box.yaw)), 1, 1e-9);
+  seen.top_step_m = 0.05, seen.box.w = 0.6;
+  EXPECT_NEAR(std::abs(std::cos(classify_cluster(seen, cfg.classify).box.yaw)), 1, 1e-9);
 }
 
 }  // namespace

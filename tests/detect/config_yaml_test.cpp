@@ -32,6 +32,7 @@ void expect_same(const detect::DetectorConfig& a, const detect::DetectorConfig& 
   EXPECT_EQ(a.classify.fov_top_deg, b.classify.fov_top_deg);
   EXPECT_EQ(a.classify.beam_step_deg, b.classify.beam_step_deg);
   EXPECT_EQ(a.classify.car_length_along_sight, b.classify.car_length_along_sight);
+  EXPECT_EQ(a.classify.car_length_by_profile_m, b.classify.car_length_by_profile_m);
   EXPECT_EQ(a.classify.car_min_top_step_m, b.classify.car_min_top_step_m);
   EXPECT_EQ(a.classify.car_narrow_along_sight_deg, b.classify.car_narrow_along_sight_deg);
   EXPECT_EQ(a.classify.cyclist_min_depth_step_m, b.classify.cyclist_min_depth_step_m);

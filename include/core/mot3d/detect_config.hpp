@@ -57,9 +57,9 @@ struct ClusterConfig {
   double merge_min_extent_m = 1.2;   ///< longer than a pedestrian (classify: at most 1.1 m); cyclists side on are not
   /// Fragments of one object (a car's roof and bonnet seen from above, whose scan lines lie
   /// farther apart than the rule; the side of a cyclist seen edge on) merge when their
-  /// bird's-eye gap is at most this and the union still fits the Car window, provided one
-  /// of them is flat (< 0.7 m high), both are long (merge_min_extent_m) or their gap runs
-  /// along the line of sight (within fragment_radial_deg; 0: not by that). 0 turns it off.
+  /// bird's-eye gap is at most this and the union still fits a car's footprint (the Car
+  /// window's length and width), provided one of them is flat (< 0.7 m high) or their gap
+  /// runs along the line of sight (within fragment_radial_deg; 0: not by that). 0 turns it off.
   double fragment_gap_m = 1.0;
   double fragment_radial_deg = 20.0;
   /// Faces of one stepped body seen end on (a car's rear or front below its cabin's, set
@@ -101,6 +101,12 @@ struct ClassifyConfig {
   /// of sight, as for the cars ahead, behind and oncoming that most such views are. Off: the
   /// longer seen side is the length unless the shorter is under 1 m.
   bool car_length_along_sight = true;
+  /// Before that rule: an ambiguous car view at least 0.8 m deep whose height profile steps
+  /// this much more along one seen side than along the other (ClusterBox::top_step_m and
+  /// top_step_across_m: bonnet or boot up to the roof) has its length along that side. Cars
+  /// in a perpendicular parking row, seen front or back on, break the line-of-sight rule. 0
+  /// turns it off.
+  double car_length_by_profile_m = 0.15;
   /// Score factor of such an ambiguous car view (its heading, hence its box, is a guess), so
   /// that whole views rank above it; 1 leaves the score as it is.
   double car_ambiguous_score_factor = 0.6;
@@ -110,7 +116,7 @@ struct ClassifyConfig {
   /// A cluster no longer and wider than a cyclist whose long side lies within this angle of
   /// the line of sight is no car: a car seen that way would show its front or back across the
   /// ray, so it is a cyclist (or a narrow thing) seen from the side ahead of the sensor. 0 turns it off.
-  double car_narrow_along_sight_deg = 45.0;
+  double car_narrow_along_sight_deg = 15.0;
   /// A pedestrian-sized cluster whose torso band lies at least this much farther from the
   /// sensor than its lowest points (ClusterBox::depth_step_m) is a cyclist seen from behind
   /// or ahead, its length along the line of sight. 0 turns it off.

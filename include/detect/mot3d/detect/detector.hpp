@@ -45,6 +45,9 @@ struct ClusterBox {
   /// 2 points or more), max minus min, metres. A car seen from the side steps from bonnet
   /// to cabin; a hedge, a wall or a fence is flat on top. Infinity: not measured (no check).
   double top_step_m = std::numeric_limits<double>::infinity();
+  /// The same along the width: a car seen from ahead or behind steps from its bonnet or
+  /// boot to its roof across the face it shows, along its true length.
+  double top_step_across_m = std::numeric_limits<double>::infinity();
   /// Range of the nearest point 0.7 to 1.2 m above the cluster's lowest point, less that of
   /// the nearest among its lowest 0.35 m (metres). A cyclist seen from behind or ahead has
   /// its wheel nearer the sensor than the rider's torso (0.5 m or more); a person's legs and
