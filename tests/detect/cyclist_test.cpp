@@ -9,11 +9,23 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace mot3d::detect {
 namespace {
 
 constexpr double kGroundZ = -1.73;  // sensor 1.73 m above a flat road
+
+// How many clusters `cloud` falls into, before and after the fragment merge.
+std::pair<std::size_t, std::size_t> clusters_before_after_merge(const pointcloud::PointCloud& cloud, const DetectorConfig& cfg) {
+  const pointcloud::PointCloud kept = preprocess(cloud, cfg);
+  auto clusters = cluster_points(kept, cfg.cluster);
+  const std::size_t before = clusters.size();
+  merge_fragments(kept, clusters, cfg);
+  return {before, clusters.size()};
+}
+
+using Counts = std::pair<std::size_t, std::size_t>;
 
 std::size_t count(const std::vector<Detection>& d, Category c) {
   return static_cast<std::size_t>(std::count_if(d.begin(), d.end(), [c](const Detection& x) { return x.category == c; }));
@@ -44,11 +56,7 @@ TEST(Cyclist, WheelBesideAPersonAcrossTheLineOfSightStaysApart) {
   pointcloud::PointCloud c;
   test::add_visible_box(c, 12, 0, kGroundZ + 0.25, 0.3, 0.5, 1.5, 0, 0.04);
   test::add_visible_box(c, 12, -0.9, kGroundZ + 0.22, 0.5, 0.04, 0.46, 0, 0.04);
-  const pointcloud::PointCloud kept = preprocess(c, cfg);
-  auto clusters = cluster_points(kept, cfg.cluster);
-  ASSERT_EQ(clusters.size(), 2u);
-  merge_fragments(kept, clusters, cfg);
-  EXPECT_EQ(clusters.size(), 2u);
+  EXPECT_EQ(clusters_before_after_merge(c, cfg), Counts(2, 2));
 }
 
 TEST(Cyclist, UnionOfPiecesMustFitACarsFootprint) {
@@ -64,20 +72,12 @@ TEST(Cyclist, UnionOfPiecesMustFitACarsFootprint) {
   pointcloud::PointCloud pair;
   roof(pair, 8, 12.3, -2.6, -0.8, 1.4);
   roof(pair, 8, 12.3, 0.0, 1.8, 1.4);
-  pointcloud::PointCloud kept = preprocess(pair, cfg);
-  auto clusters = cluster_points(kept, cfg.cluster);
-  ASSERT_EQ(clusters.size(), 2u);
-  merge_fragments(kept, clusters, cfg);
-  EXPECT_EQ(clusters.size(), 2u);
+  EXPECT_EQ(clusters_before_after_merge(pair, cfg), Counts(2, 2));
 
   pointcloud::PointCloud one;
   roof(one, 8, 9.0, -0.9, 0.9, 0.9);    // bonnet
   roof(one, 9.9, 11.5, -0.8, 0.8, 1.4);  // roof
-  kept = preprocess(one, cfg);
-  clusters = cluster_points(kept, cfg.cluster);
-  ASSERT_EQ(clusters.size(), 2u);
-  merge_fragments(kept, clusters, cfg);
-  EXPECT_EQ(clusters.size(), 1u);
+  EXPECT_EQ(clusters_before_after_merge(one, cfg), Counts(2, 1));
 }
 
 TEST(Cyclist, RiderHeadAboveTheWheelsSideOn) {
