@@ -55,6 +55,7 @@ void before(detect::DetectorConfig& c) {
   c.classify.cyclist_min_top_step_m = 0;
   c.classify.cyclist.length_m = {1.2, 2.2};
   c.classify.car_length_by_profile_m = 0;
+  c.cluster.min_fragment_points = c.cluster.min_points;
 }
 void fragments(detect::DetectorConfig& c) { before(c), c.cluster.fragment_gap_m = 0.8; }
 void top_cut(detect::DetectorConfig& c) { fragments(c), c.classify.top_cut_margin_m = 0.03; }
@@ -71,9 +72,10 @@ void short_cyclist(detect::DetectorConfig& c) { rider_step(c), c.classify.cyclis
 void wide_fragments(detect::DetectorConfig& c) { short_cyclist(c), c.cluster.fragment_gap_m = 1.0; }
 void narrow_15(detect::DetectorConfig& c) { wide_fragments(c), c.classify.car_narrow_along_sight_deg = 15; }
 void roof_step(detect::DetectorConfig& c) { narrow_15(c), c.classify.car_length_by_profile_m = 0.15; }
+void small_pieces(detect::DetectorConfig& c) { roof_step(c), c.cluster.min_fragment_points = 3; }
 using Apply = std::function<void(detect::DetectorConfig&)>;
 Apply after(Apply change) {
-  return [change](detect::DetectorConfig& c) { roof_step(c), change(c); };
+  return [change](detect::DetectorConfig& c) { small_pieces(c), change(c); };
 }
 
 const std::vector<Variant>& all_variants() {
@@ -94,6 +96,9 @@ const std::vector<Variant>& all_variants() {
       {"+wide_fragments", wide_fragments},
       {"+narrow_15", narrow_15},
       {"+roof_step", roof_step},
+      {"+small_pieces", small_pieces},
+      {"pieces from 2 points", after([](detect::DetectorConfig& c) { c.cluster.min_fragment_points = 2; })},
+      {"pieces from 4 points", after([](detect::DetectorConfig& c) { c.cluster.min_fragment_points = 4; })},
       {"roof step by 0.1 m", after([](detect::DetectorConfig& c) { c.classify.car_length_by_profile_m = 0.1; })},
       {"roof step by 0.3 m", after([](detect::DetectorConfig& c) { c.classify.car_length_by_profile_m = 0.3; })},
       {"wheels up to 0.05 m", after([](detect::DetectorConfig& c) { c.cluster.wheel_max_width_m = 0.05; })},

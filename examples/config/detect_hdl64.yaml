@@ -27,6 +27,7 @@ detector:
     tolerance_per_m: 0.006
     max_tolerance_m: 0.35         # also the kd-tree search radius: the main cost
     min_points: 5
+    min_fragment_points: 3        # smaller pieces may still join a neighbour in the fragment merge
     max_points: 25000
     merge_gap_m: 0.05             # conditional: merge long clusters this much farther apart than tol
     merge_min_extent_m: 1.2       # ... when both are at least this long in x or y

@@ -75,6 +75,8 @@ void validate(const DetectorConfig& c) {
   need(c.cluster.tolerance_per_m >= 0, "cluster.tolerance_per_m", "cluster.tolerance_per_m must be >= 0");
   need(c.cluster.min_points >= 1 && c.cluster.max_points >= c.cluster.min_points, "cluster.min_points",
        "cluster: need 1 <= min_points <= max_points");
+  need(c.cluster.min_fragment_points >= 1 && c.cluster.min_fragment_points <= c.cluster.max_points, "cluster.min_fragment_points",
+       "cluster: need 1 <= min_fragment_points <= max_points");
   need(c.cluster.merge_gap_m >= 0 && c.cluster.merge_gap_m <= 1, "cluster.merge_gap_m", "cluster.merge_gap_m must be in [0, 1] m");
   need(c.cluster.merge_min_extent_m >= 0 && c.cluster.merge_min_extent_m <= 100, "cluster.merge_min_extent_m",
        "cluster.merge_min_extent_m must be in [0, 100] m");

@@ -42,8 +42,15 @@ DetectStages detect_stages(const pointcloud::PointCloud& cloud, const DetectorCo
   t.obstacle_points = obstacles.size();
 
   t0 = std::chrono::steady_clock::now();
-  st.clusters = cluster_points(obstacles, cfg.cluster);
+  // Pieces too small to stand alone (a far cyclist's wheel or head) may still join a
+  // neighbour in the fragment merge; what is still under min_points after it is dropped.
+  ClusterConfig pieces = cfg.cluster;
+  if (cfg.cluster.fragment_gap_m > 0) pieces.min_points = std::min(cfg.cluster.min_points, cfg.cluster.min_fragment_points);
+  st.clusters = cluster_points(obstacles, pieces);
   merge_fragments(obstacles, st.clusters, cfg);
+  st.clusters.erase(std::remove_if(st.clusters.begin(), st.clusters.end(),
+                                   [&](const std::vector<int>& c) { return static_cast<int>(c.size()) < cfg.cluster.min_points; }),
+                    st.clusters.end());
   t.cluster_ms = ms_since(t0);
   t.clusters = st.clusters.size();
 

@@ -107,6 +107,7 @@ void apply_detector(const Fields& F, const YAML::Node& root, detect::DetectorCon
                                   {"tolerance_per_m", F.num(c.tolerance_per_m)},
                                   {"max_tolerance_m", F.num(c.max_tolerance_m)},
                                   {"min_points", F.integer(c.min_points)},
+                                  {"min_fragment_points", F.integer(c.min_fragment_points)},
                                   {"max_points", F.integer(c.max_points)},
                                   {"merge_gap_m", F.num(c.merge_gap_m)},
                                   {"merge_min_extent_m", F.num(c.merge_min_extent_m)},

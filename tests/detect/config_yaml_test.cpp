@@ -21,6 +21,7 @@ void expect_same(const detect::DetectorConfig& a, const detect::DetectorConfig& 
   EXPECT_EQ(a.cluster.tolerance_per_m, b.cluster.tolerance_per_m);
   EXPECT_EQ(a.cluster.max_tolerance_m, b.cluster.max_tolerance_m);
   EXPECT_EQ(a.cluster.min_points, b.cluster.min_points);
+  EXPECT_EQ(a.cluster.min_fragment_points, b.cluster.min_fragment_points);
   EXPECT_EQ(a.cluster.merge_gap_m, b.cluster.merge_gap_m);
   EXPECT_EQ(a.cluster.merge_min_extent_m, b.cluster.merge_min_extent_m);
   EXPECT_EQ(a.cluster.threads, b.cluster.threads);
@@ -78,7 +79,7 @@ void expect_error(const std::string& yaml, const std::string& what) {
 
 TEST(DetectYaml, BadInputNamesFileAndLine) {
   expect_error("detector:\n  cluster:\n    tolerence_m: 0.3\n", "bad.yaml:3: unknown key 'detector.cluster.tolerence_m' (known: fragment_gap_m, fragment_radial_deg, fragment_stacked_gap_m, max_points, max_tolerance_m, "
-               "merge_gap_m, merge_min_extent_m, method, min_points, min_tolerance_m, threads, tolerance_m, tolerance_per_m, wheel_max_width_m)");
+               "merge_gap_m, merge_min_extent_m, method, min_fragment_points, min_points, min_tolerance_m, threads, tolerance_m, tolerance_per_m, wheel_max_width_m)");
   expect_error("detector:\n  cluster: {threads: 1000}\n",
                "bad.yaml:2: key 'detector.cluster.threads': detector.cluster.threads must be in [0, 256]");
   expect_error("detector:\n  ground: {method: flat}\n", "bad.yaml:2: key 'detector.ground.method': ground.method must be ransac_bands or morphological");

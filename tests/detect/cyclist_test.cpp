@@ -1,5 +1,6 @@
 // The stages that find cyclists the size windows give to people or cars: a thin wheel that
-// takes its rider's pieces along the line of sight, the union of two pieces held to an
+// takes its rider's pieces along the line of sight, pieces too small to stand alone that
+// still join it, the union of two pieces held to an
 // object's footprint, a rider's head a metre above the wheels seen side on, and a cyclist
 // seen end on keeping its seen extent along the line of sight.
 #include "mot3d/detect/detector.hpp"
@@ -47,6 +48,24 @@ TEST(Cyclist, WheelTakesItsRidersPiecesEndOn) {
   const auto pieces = detect(c, off);
   EXPECT_EQ(count(pieces, Category::Cyclist), 0u);
   EXPECT_GE(count(pieces, Category::Pedestrian), 1u);
+}
+
+TEST(Cyclist, SmallPiecesJoinTheRiderBeforeTheyAreDropped) {
+  // Riding away 18 m ahead: its wheel and its head are pieces of a few points each, under
+  // min_points; kept for the fragment merge, they make the rider a cyclist. What stays
+  // under min_points after the merge is still dropped.
+  const DetectorConfig cfg = detector_preset_64();
+  ASSERT_LT(cfg.cluster.min_fragment_points, cfg.cluster.min_points);
+  const auto c = test::simulated_scan("  - {name: c, type: Cyclist, start: {x_m: 18, y_m: -1.65, yaw_deg: 0}}\n");
+  const auto d = detect(c, cfg);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].category, Category::Cyclist);
+  auto off = cfg;
+  off.cluster.min_fragment_points = off.cluster.min_points;
+  const auto alone = detect(c, off);
+  EXPECT_EQ(count(alone, Category::Cyclist), 0u);
+  for (const auto& st : {detect_stages(c, cfg), detect_stages(c, off)})
+    for (const auto& cluster : st.clusters) EXPECT_GE(static_cast<int>(cluster.size()), cfg.cluster.min_points);
 }
 
 TEST(Cyclist, WheelBesideAPersonAcrossTheLineOfSightStaysApart) {

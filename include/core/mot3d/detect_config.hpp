@@ -50,6 +50,9 @@ struct ClusterConfig {
   double tolerance_per_m = 0.006;    ///< added per metre of horizontal range
   double max_tolerance_m = 0.35;   ///< also the kd-tree search radius: the main cost
   int min_points = 5;
+  /// Pieces of at least this many points take part in the fragment merge (a far cyclist's
+  /// wheel or head, a few returns each); clusters still need min_points after it. At least 1.
+  int min_fragment_points = 3;
   int max_points = 25000;
   /// conditional: clusters closer than tol + merge_gap_m are merged when both are at least
   /// merge_min_extent_m long in x or y (faces split by voxel quantisation); 0 turns it off

@@ -11,7 +11,7 @@
 //              seed_margin_m, min_cell_points, ransac_iterations,
 //              pmf_cell_m, pmf_max_window_m, pmf_slope, pmf_initial_distance_m, pmf_max_distance_m}
 //     cluster: {method: euclidean | conditional, tolerance_m, min_tolerance_m, tolerance_per_m,
-//               max_tolerance_m, min_points, max_points, merge_gap_m, merge_min_extent_m,
+//               max_tolerance_m, min_points, min_fragment_points, max_points, merge_gap_m, merge_min_extent_m,
 //               fragment_gap_m, fragment_radial_deg, fragment_stacked_gap_m, wheel_max_width_m, threads}
 //     classify:
 //       min_score: 0.15                     # (0, 1]
