@@ -41,22 +41,7 @@ struct Variant {
 // benchmark exists (the detector as it was); each "+" row adds one on top of the row before,
 // and the others try a different value of one setting on the last "+" row. "preset" is
 // detector_preset_64(), which must equal the last "+" row.
-void before(detect::DetectorConfig& c) {
-  c.cluster.fragment_gap_m = 0;
-  c.classify.top_cut_margin_m = 0;
-  c.classify.car_length_along_sight = false;
-  c.classify.cyclist.width_m = {0.2, 1.0};
-  c.classify.car_min_top_step_m = 0;
-  c.cluster.fragment_stacked_gap_m = 0;
-  c.classify.pedestrian.width_m = {0.1, 0.9};
-  c.classify.car_narrow_along_sight_deg = 0;
-  c.classify.cyclist_min_depth_step_m = 0;
-  c.cluster.wheel_max_width_m = 0;
-  c.classify.cyclist_min_top_step_m = 0;
-  c.classify.cyclist.length_m = {1.2, 2.2};
-  c.classify.car_length_by_profile_m = 0;
-  c.cluster.min_fragment_points = c.cluster.min_points;
-}
+void before(detect::DetectorConfig& c) { detect::without_scene_rules(c); }
 void fragments(detect::DetectorConfig& c) { before(c), c.cluster.fragment_gap_m = 0.8; }
 void top_cut(detect::DetectorConfig& c) { fragments(c), c.classify.top_cut_margin_m = 0.03; }
 void sight(detect::DetectorConfig& c) { top_cut(c), c.classify.car_length_along_sight = true; }

@@ -27,21 +27,26 @@ DetectorConfig detector_preset_16_32() {
   c.classify.fov_top_deg = 15.0;  // VLP-16/32 (HDL-32: +10.7; the crop's max_z_m bounds it anyway)
   c.classify.beam_step_deg = 2.0;  // VLP-16 (HDL-32: 1.33; VLP-32: 0.33 to 1)
   // Measured on 64-beam scenes only (bench/RESULTS.md): off here until measured on 16/32 beams.
+  without_scene_rules(c);
+  c.classify.car_ambiguous_score_factor = 1;
+  return c;
+}
+
+void without_scene_rules(DetectorConfig& c) {
   c.cluster.fragment_gap_m = 0;
   c.cluster.fragment_stacked_gap_m = 0;
+  c.cluster.wheel_max_width_m = 0;
+  c.cluster.min_fragment_points = c.cluster.min_points;
   c.classify.top_cut_margin_m = 0;
   c.classify.car_length_along_sight = false;
+  c.classify.car_length_by_profile_m = 0;
   c.classify.car_min_top_step_m = 0;
   c.classify.car_narrow_along_sight_deg = 0;
   c.classify.cyclist_min_depth_step_m = 0;
   c.classify.cyclist_min_top_step_m = 0;
-  c.classify.car_length_by_profile_m = 0;
-  c.cluster.wheel_max_width_m = 0;
   c.classify.cyclist.length_m = {1.2, 2.2};
-  c.classify.car_ambiguous_score_factor = 1;
   c.classify.cyclist.width_m = {0.2, 1.0};
   c.classify.pedestrian.width_m = {0.1, 0.9};
-  return c;
 }
 
 DetectorConfig detector_preset(const std::string& name) {

@@ -231,16 +231,14 @@ void merge_fragments(const pointcloud::PointCloud& cloud, std::vector<std::vecto
       const bool flat = A.height() < 0.7 || B.height() < 0.7;
       if (!flat && !p.radial) continue;
     }
-    Extent u = A;
-    u.add(B);
-    if (u.diagonal() > max_diag || u.height() > max_height) continue;
+    if (both.diagonal() > max_diag || both.height() > max_height) continue;
     std::vector<P2> joined = joined_hull(hull[static_cast<std::size_t>(ra)], hull[static_cast<std::size_t>(rb)]);
     if (!fits(joined, car.length_m[1], car.width_m[1])) continue;
     if (cyclist_parts && !fits(joined, cyc.length_m[1], cyc.width_m[1])) continue;
     const int lo = std::min(ra, rb), hi = std::max(ra, rb);
     hull[static_cast<std::size_t>(lo)] = std::move(joined);
     parent[static_cast<std::size_t>(hi)] = lo;
-    group[static_cast<std::size_t>(lo)] = u;
+    group[static_cast<std::size_t>(lo)] = both;
     has_wheel[static_cast<std::size_t>(lo)] = has_wheel[static_cast<std::size_t>(ra)] || has_wheel[static_cast<std::size_t>(rb)];
   }
   std::vector<std::vector<int>> merged;

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+
 namespace mot3d::io {
 namespace {
 
@@ -75,6 +77,29 @@ void expect_error(const std::string& yaml, const std::string& what) {
   } catch (const ParseError& e) {
     EXPECT_EQ(std::string(e.what()), what);
   }
+}
+
+TEST(DetectPresets, Vlp32KeepsTheSceneRulesOffAndHdl64On) {
+  // The stages chosen on 64-beam scenes: on in hdl64, off in vlp32, and one function turns
+  // them all off (the stage benchmark's "before" row).
+  const detect::DetectorConfig vlp = detect::detector_preset_16_32();
+  detect::DetectorConfig off = vlp;
+  detect::without_scene_rules(off);
+  expect_same(vlp, off);
+  const detect::DetectorConfig hdl = detect::detector_preset_64();
+  EXPECT_GT(hdl.cluster.fragment_gap_m, 0);
+  EXPECT_GT(hdl.cluster.wheel_max_width_m, 0);
+  EXPECT_LT(hdl.cluster.min_fragment_points, hdl.cluster.min_points);
+  EXPECT_GT(hdl.classify.car_length_by_profile_m, 0);
+  EXPECT_GT(hdl.classify.cyclist_min_top_step_m, 0);
+  detect::DetectorConfig hdl_off = hdl;
+  detect::without_scene_rules(hdl_off);
+  EXPECT_EQ(hdl_off.cluster.fragment_gap_m, 0);
+  EXPECT_EQ(hdl_off.cluster.wheel_max_width_m, 0);
+  EXPECT_EQ(hdl_off.cluster.min_fragment_points, hdl_off.cluster.min_points);
+  EXPECT_EQ(hdl_off.classify.car_length_by_profile_m, 0);
+  EXPECT_EQ(hdl_off.classify.cyclist_min_top_step_m, 0);
+  EXPECT_EQ(hdl_off.classify.cyclist.length_m, (std::array<double, 2>{1.2, 2.2}));
 }
 
 TEST(DetectYaml, BadInputNamesFileAndLine) {

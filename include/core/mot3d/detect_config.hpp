@@ -165,6 +165,11 @@ DetectorConfig detector_preset_64();
 /// 16/32-beam sensors (VLP-16/32, HDL-32): rings 1-2 degrees apart, so neighbour distances
 /// grow faster with range and fewer points make a full score.
 DetectorConfig detector_preset_16_32();
+/// Turns off the stages chosen on the 64-beam simulator scenes (fragment merge, stacked faces,
+/// wheels, clutter rules, the car-heading and cyclist rules) and restores the class windows
+/// they widened: the detector as it was before them. The vlp32 preset and the stage benchmark's
+/// "before" row use it; keep it in step when a stage is added.
+void without_scene_rules(DetectorConfig& c);
 /// "hdl64" (also "64") or "vlp32" (also "vlp16", "16", "32").
 DetectorConfig detector_preset(const std::string& name);
 /// Throws mot3d::FieldError naming the first bad field (its YAML key under `detector`).
