@@ -186,16 +186,24 @@ BENCHMARK(BM_RecallPrecision)->ArgsProduct({{0, 1, 2}, {1, 0}})->Iterations(1)->
 
 // --- Odometry: time per frame, and drift on the 120 m drive ---------------------------
 
-// 0: NDT (default: 3 m cells, keyframes), 1: GICP (keyframes), 2: NDT scan to scan (the
-// setting before keyframes).
+// 0: NDT (3 m cells, keyframes), 1: GICP (the default: keyframes, the ground at its coarse
+// leaf), 2: NDT scan to scan (the setting before keyframes), 3: GICP as before the ground was
+// set apart (every point at 1 m voxels).
 detect::OdometryConfig odo_config(int method) {
   detect::OdometryConfig c;
-  c.method = method == 1 ? detect::OdometryMethod::Gicp : detect::OdometryMethod::Ndt;
+  c.method = method == 1 || method == 3 ? detect::OdometryMethod::Gicp : detect::OdometryMethod::Ndt;
   if (method == 2) c.keyframe_distance_m = c.keyframe_angle_deg = 0;
+  if (method == 3) {
+    c.gicp_voxel_leaf_m = 1.0;
+    c.gicp_ground_z_m = -9.9;  // no point lies lower: none is set apart as ground
+  }
   return c;
 }
 
-const char* odo_label(int method) { return method == 0 ? "ndt" : method == 1 ? "gicp" : "ndt, scan to scan"; }
+const char* odo_label(int method) {
+  const char* labels[] = {"ndt", "gicp", "ndt, scan to scan", "gicp, 1 m voxels with the ground"};
+  return labels[method];
+}
 
 void BM_Odometry_Udacity(benchmark::State& st) {
   const auto& frames = udacity_frames();
@@ -210,12 +218,13 @@ void BM_Odometry_Udacity(benchmark::State& st) {
     ++k;
   }
 }
-BENCHMARK(BM_Odometry_Udacity)->DenseRange(0, 1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Odometry_Udacity)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
 
 // Drift on a simulated scene: 0 street_drive (119 m), 1 intersection (brakes to a stop, 8 m),
-// 2 occlusion (stands); end_error_m is the last pose's distance from the truth.
+// 2 occlusion (stands), 3 parking_lot (24 m past rows of cars);
+// end_error_m is the last pose's distance from the truth, max_error_m the largest.
 void BM_OdometryDrift_Sim(benchmark::State& st) {
-  const char* scenes[] = {"street_drive.yaml", "intersection.yaml", "occlusion.yaml"};
+  const char* scenes[] = {"street_drive.yaml", "intersection.yaml", "occlusion.yaml", "parking_lot.yaml"};
   const int method = static_cast<int>(st.range(1));
   st.SetLabel(std::string(scenes[st.range(0)]) + ", " + odo_label(method));
   const auto s = scenario(scenes[st.range(0)]);
@@ -245,7 +254,7 @@ void BM_OdometryDrift_Sim(benchmark::State& st) {
   st.counters["end_error_m"] = std::hypot(est.back().x - tx, est.back().y - ty);
   st.counters["frames"] = static_cast<double>(clouds.size());
   st.counters["ms_per_frame"] = 1000 * seconds / static_cast<double>(clouds.size());
-  if (st.range(0) == 0) {
+  if (st.range(0) == 0 || st.range(0) == 3) {  // the scenes that move far enough for a drift
     const eval::OdometryDrift d = eval::odometry_drift(truth, est);
     st.counters["metres"] = d.distance_m;
     st.counters["drift_m_per_100m"] = d.translation_per_100m;
@@ -253,7 +262,7 @@ void BM_OdometryDrift_Sim(benchmark::State& st) {
     st.counters["max_error_m"] = d.max_translation_error_m;
   }
 }
-BENCHMARK(BM_OdometryDrift_Sim)->ArgsProduct({{0, 1, 2}, {0, 1, 2}})->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_OdometryDrift_Sim)->ArgsProduct({{0, 1, 2, 3}, {0, 1, 2, 3}})->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace
 

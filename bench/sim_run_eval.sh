@@ -9,6 +9,9 @@
 #        --max-occlusion --max-bearing`; 45: the simulator's camera, whose 90 degree view is the
 #        only one labelled, while `mot3d run` tracks all around; 0: no bearing limit)
 #        IOU=0.25  RUN_ARGS="" (extra `mot3d run` arguments, e.g. "--config FILE")
+#        DRIFT=0 (1: the reference's re-averaged track scores, which drift and can drop a track
+#        below its own threshold, docs/eval.md; the counted cars of a scene here are one to a
+#        few tracks, so that drift alone halved sAMOTA on two scenes: 0.974 -> 0.499, 0.89 -> 0.31)
 #
 # Prints a markdown table: per scene and class, sAMOTA in the region / unfiltered; "–" where
 # the region holds no counted object of the class (then its false positives in brackets). The
@@ -22,6 +25,7 @@ range=${MAX_RANGE_M:-40}
 occ=${MAX_OCCLUSION:-1}
 bearing=${MAX_BEARING_DEG:-45}
 iou=${IOU:-0.25}
+drift=${DRIFT:-0}
 [ -x "$mot3d" ] || { echo "sim_run_eval.sh: $mot3d not built (cmake --build build --target mot3d)" >&2; exit 1; }
 if [ $# -eq 0 ]; then set -- "$root"/examples/scenarios/*.yaml; fi
 for s in "$@"; do [ -f "$s" ] || { echo "sim_run_eval.sh: $s: no such scenario" >&2; exit 1; }; done
@@ -31,8 +35,10 @@ trap 'rm -rf "$tmp"' EXIT
 # Prints "class sAMOTA FP" per class from `mot3d eval --json`, sAMOTA "-" when the class has
 # no counted ground truth (then sAMOTA is undefined).
 score() {
+  local avg=(--no-drift)
+  [ "$drift" = 1 ] && avg=()
   "$mot3d" eval --gt "$tmp/sim/label_02" --results "$tmp/run/tracks" --category all --iou "$iou" \
-    --quiet --json "$tmp/eval.json" "$@"
+    --quiet --json "$tmp/eval.json" "${avg[@]}" "$@"
   python3 -c '
 import json, sys
 for c in json.load(open(sys.argv[1]))["classes"]:
@@ -40,7 +46,7 @@ for c in json.load(open(sys.argv[1]))["classes"]:
     print(c["class"].capitalize(), "%.3f" % c["sAMOTA"] if counted else "-", c["FP"])' "$tmp/eval.json"
 }
 
-echo "\`mot3d run\` on the simulator scenes, frames 0-$((frames - 1)), IoU $iou: sAMOTA within ${range} m, occlusion <= $occ and ${bearing} degrees of the camera's axis (0: any) / unfiltered"
+echo "\`mot3d run\` on the simulator scenes, frames 0-$((frames - 1)), IoU $iou: sAMOTA within ${range} m, occlusion <= $occ and ${bearing} degrees of the camera's axis (0: any) / unfiltered; track scores $([ "$drift" = 1 ] && echo "re-averaged as the reference (drift)" || echo "averaged once (--no-drift)")"
 echo
 echo "| scene | Car | Pedestrian | Cyclist |"
 echo "|---|---|---|---|"

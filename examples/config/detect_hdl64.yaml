@@ -54,9 +54,12 @@ detector:
     Cyclist: {length_m: [1.1, 2.2], width_m: [0.0, 1.0], height_m: [1.3, 2.1], prior_lwh_m: [1.8, 0.6, 1.75], full_score_points: 50}
 odometry:
   method: gicp                    # gicp | ndt (measured in bench/RESULTS.md)
-  voxel_leaf_m: 1.0
   min_range_m: 3.0
   max_range_m: 60.0
+  ndt_voxel_leaf_m: 1.0           # NDT: every point
+  gicp_voxel_leaf_m: 0.6          # GICP: above the ground; coarser grids alias with parking rows
+  gicp_ground_z_m: -1.2           # sensor frame; lower is ground, whose rings move with the sensor
+  gicp_ground_voxel_leaf_m: 2.0   # the ground at a leaf spanning several rings (0: left out)
   ndt_resolution_m: 3.0
   ndt_step_m: 0.3
   gicp_max_correspondence_m: 1.5

@@ -73,7 +73,7 @@ def test_cpp_errors_keep_their_message(trk):
     trk.step(b, [0.5], ["Car"], 0, 1.0)
     with pytest.raises(ValueError, match=r"frames must be strictly increasing: frame 1"):  # C++'s message
         trk.step(b, [0.5], ["Car"], 1, 1.0)
-    with pytest.raises(ValueError, match=r"\(kitti, ground, seed or nuscenes\)"):
+    with pytest.raises(ValueError, match=r"\(kitti, ground, seed, nuscenes or lidar\)"):
         mot3d.TrackerConfig.preset("fast")
     with pytest.raises(ValueError, match=r"no_such_file\.txt: detection file or folder not found"):
         mot3d.io.read_kitti_detections("/nonexistent/no_such_file.txt")

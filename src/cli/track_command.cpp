@@ -175,7 +175,7 @@ void add_track_command(CLI::App& app) {
   cmd->add_option("--poses", o->poses, "Ego pose folder (SSSS.txt: frame time x y z yaw)")->check(kFileOrFolder);
   cmd->add_option("--config", o->config, "YAML configuration (see examples/config)")->check(kFile);
   auto* preset_opt =
-      cmd->add_option("--preset", o->preset, "kitti, ground, seed or nuscenes (ignored with --config); default: "
+      cmd->add_option("--preset", o->preset, "kitti, ground, seed, nuscenes or lidar (ignored with --config); default: "
                       "kitti, ground with --poses, nuscenes for --format nuscenes");
   cmd->add_option("--sequences", o->sequences, "Comma-separated sequence names (default: all)");
   cmd->add_option("--solver", o->solver, "hungarian or greedy");

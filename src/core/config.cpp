@@ -145,12 +145,19 @@ TrackerConfig nuscenes_preset() {
   return t;
 }
 
+TrackerConfig lidar_preset() {
+  TrackerConfig t = ground_preset();
+  for (auto& c : t.classes) c.score = ReportScore::Product;
+  return t;
+}
+
 TrackerConfig preset(const std::string& name) {
   if (name == "kitti") return kitti_preset();
   if (name == "ground") return ground_preset();
   if (name == "seed") return seed_preset();
   if (name == "nuscenes") return nuscenes_preset();
-  throw std::invalid_argument("unknown preset " + quoted_value(name) + " (kitti, ground, seed or nuscenes)");
+  if (name == "lidar") return lidar_preset();
+  throw std::invalid_argument("unknown preset " + quoted_value(name) + " (kitti, ground, seed, nuscenes or lidar)");
 }
 
 std::string default_preset_name(bool with_ego_poses) { return with_ego_poses ? "ground" : "kitti"; }

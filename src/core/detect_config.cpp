@@ -3,6 +3,7 @@
 #include "mot3d/field_error.hpp"
 #include "mot3d/strings.hpp"
 
+#include <cmath>
 #include <stdexcept>
 #include <utility>
 
@@ -130,8 +131,13 @@ void validate(const OdometryConfig& c) {
   auto need = [](bool ok, const std::string& field, const char* what) {
     if (!ok) throw FieldError("odometry." + field, std::string("odometry.") + what);
   };
-  need(c.voxel_leaf_m > 0, "voxel_leaf_m", "voxel_leaf_m must be > 0");
+  need(c.ndt_voxel_leaf_m > 0, "ndt_voxel_leaf_m", "ndt_voxel_leaf_m must be > 0");
+  need(c.gicp_voxel_leaf_m > 0, "gicp_voxel_leaf_m", "gicp_voxel_leaf_m must be > 0");
   need(c.max_range_m > c.min_range_m && c.min_range_m >= 0, "max_range_m", "need 0 <= min_range_m < max_range_m");
+  need(std::isfinite(c.gicp_ground_z_m) && c.gicp_ground_z_m > -10 && c.gicp_ground_z_m < 10, "gicp_ground_z_m",
+       "gicp_ground_z_m must be in (-10, 10) m");
+  need(c.gicp_ground_voxel_leaf_m >= 0, "gicp_ground_voxel_leaf_m",
+       "gicp_ground_voxel_leaf_m must be >= 0 (0: the ground left out)");
   need(c.ndt_resolution_m > 0, "ndt_resolution_m", "ndt_resolution_m must be > 0");
   need(c.ndt_step_m > 0, "ndt_step_m", "ndt_step_m must be > 0");
   need(c.gicp_max_correspondence_m > 0, "gicp_max_correspondence_m", "gicp_max_correspondence_m must be > 0");

@@ -215,11 +215,11 @@ std::string tracker_config_reference() {
       "Generated from the field table (include/core/mot3d/config_fields.hpp) by `mot3d track --config-reference`;\n"
       "do not edit by hand (the test `TrackCli.ConfigReferenceInDocsIsCurrent` fails when it is stale).\n\n"
       "A configuration file (`mot3d track --config`, `mot3d run --tracker-config`, examples/config/*.yaml) sets\n"
-      "any of these keys; the others keep the values of its `preset` (kitti, ground, seed or nuscenes; default\n"
+      "any of these keys; the others keep the values of its `preset` (kitti, ground, seed, nuscenes or lidar; default\n"
       "kitti). `mot3d track --set KEY=VALUE` sets one key after the file and the preset; an unknown key or a\n"
       "value out of bounds is an error naming it (and, in a file, its line).\n\n"
       "## Global keys\n\n| key | values | unit | meaning |\n|---|---|---|---|\n"
-      "| `preset` | kitti, ground, seed, nuscenes |  | the values every other key starts from |\n";
+      "| `preset` | kitti, ground, seed, nuscenes, lidar |  | the values every other key starts from |\n";
   auto row = [](const ConfigField& f) {
     return "| `" + std::string(f.key) + "` | " + values_of(f) + " | " + std::string(f.unit) + " | " +
            std::string(f.meaning) + " |\n";

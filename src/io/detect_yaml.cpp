@@ -147,9 +147,12 @@ void apply_odometry(const Fields& F, const YAML::Node& n, detect::OdometryConfig
                              else if (s == "gicp") o.method = detect::OdometryMethod::Gicp;
                              else r.fail(v, key, "odometry.method must be ndt or gicp");
                            }},
-                          {"voxel_leaf_m", F.num(o.voxel_leaf_m)},
                           {"min_range_m", F.num(o.min_range_m)},
                           {"max_range_m", F.num(o.max_range_m)},
+                          {"ndt_voxel_leaf_m", F.num(o.ndt_voxel_leaf_m)},
+                          {"gicp_voxel_leaf_m", F.num(o.gicp_voxel_leaf_m)},
+                          {"gicp_ground_z_m", F.num(o.gicp_ground_z_m)},
+                          {"gicp_ground_voxel_leaf_m", F.num(o.gicp_ground_voxel_leaf_m)},
                           {"ndt_resolution_m", F.num(o.ndt_resolution_m)},
                           {"ndt_step_m", F.num(o.ndt_step_m)},
                           {"gicp_max_correspondence_m", F.num(o.gicp_max_correspondence_m)},

@@ -57,15 +57,19 @@ TEST(DetectYaml, ExampleFilesAreThePresets) {
   EXPECT_EQ(o.ndt_resolution_m, d.ndt_resolution_m);
   EXPECT_EQ(o.keyframe_distance_m, d.keyframe_distance_m);
   EXPECT_EQ(o.keyframe_angle_deg, d.keyframe_angle_deg);
+  EXPECT_EQ(o.ndt_voxel_leaf_m, d.ndt_voxel_leaf_m);
+  EXPECT_EQ(o.gicp_voxel_leaf_m, d.gicp_voxel_leaf_m);
+  EXPECT_EQ(o.gicp_ground_z_m, d.gicp_ground_z_m);
+  EXPECT_EQ(o.gicp_ground_voxel_leaf_m, d.gicp_ground_voxel_leaf_m);
 }
 
 TEST(DetectYaml, OverridesOnTopOfAPreset) {
   const auto c = apply_detect_config_yaml({}, "detector:\n  preset: vlp32\n  cluster: {method: euclidean}\n"
-                                              "odometry: {method: ndt, voxel_leaf_m: 0.4, keyframe_distance_m: 0}\n", "t.yaml");
+                                              "odometry: {method: ndt, ndt_voxel_leaf_m: 0.4, keyframe_distance_m: 0}\n", "t.yaml");
   EXPECT_EQ(c.detector.cluster.method, detect::ClusterMethod::Euclidean);
   EXPECT_EQ(c.detector.cluster.min_tolerance_m, 0.2);  // from the preset
   EXPECT_EQ(c.odometry.method, detect::OdometryMethod::Ndt);
-  EXPECT_EQ(c.odometry.voxel_leaf_m, 0.4);
+  EXPECT_EQ(c.odometry.ndt_voxel_leaf_m, 0.4);
   EXPECT_EQ(c.odometry.keyframe_distance_m, 0.0);
   EXPECT_EQ(c.odometry.keyframe_angle_deg, 10.0);  // from the defaults
 }
@@ -115,8 +119,12 @@ TEST(DetectYaml, BadInputNamesFileAndLine) {
                "bad.yaml:2: key 'detector.ground.band_edges_m': detector.ground.band_edges_m must increase");
   expect_error("detector:\n  crop:\n    min_range_m: 1\n    max_range_m: 0.5\n",
                "bad.yaml:4: key 'detector.crop.max_range_m': detector.crop: need 0 <= min_range_m < max_range_m");
-  expect_error("odometry:\n  voxel_leaf_m: 0.5\n  ndt_step_m: 0\n",
+  expect_error("odometry:\n  gicp_voxel_leaf_m: 0.5\n  ndt_step_m: 0\n",
                "bad.yaml:3: key 'odometry.ndt_step_m': odometry.ndt_step_m must be > 0");
+  expect_error("odometry: {gicp_ground_z_m: -40}\n",
+               "bad.yaml:1: key 'odometry.gicp_ground_z_m': odometry.gicp_ground_z_m must be in (-10, 10) m");
+  expect_error("odometry: {gicp_ground_voxel_leaf_m: -1}\n",
+               "bad.yaml:1: key 'odometry.gicp_ground_voxel_leaf_m': odometry.gicp_ground_voxel_leaf_m must be >= 0 (0: the ground left out)");
   expect_error("odometry: {keyframe_angle_deg: 200}\n",
                "bad.yaml:1: key 'odometry.keyframe_angle_deg': odometry.keyframe_angle_deg must be in [0, 180] degrees");
   expect_error("tracker: {}\n", "bad.yaml:1: unknown key 'tracker' (known: detector, odometry)");

@@ -52,6 +52,26 @@ TEST(OdometryDrift, StandingEgoAmongPassingTrafficStaysPut) {
   EXPECT_LT(worst_m, 0.1);
 }
 
+// The parking lot: rows of cars 2.7 m apart and open ground. Measured, largest error over the
+// 24 m drive (bench/RESULTS.md, Odometry): 0.30 m with the defaults; 19.4 m with the ground
+// kept and 1 m voxels (the ground's rings, which travel with the sensor, held it still), 1.1 m
+// without the ground at 1 m voxels (the rows alias with the grid).
+TEST(OdometryDrift, ParkingRowsAndOpenGroundDoNotHoldTheSensorStill) {
+  const sim::Scenario s = sim::load_scenario(std::string(MOT3D_SOURCE_DIR) + "/examples/scenarios/parking_lot.yaml");
+  const sim::Simulator sim(s, s.seed);
+  LidarOdometry odo{OdometryConfig{}};
+  std::vector<EgoPose> truth, estimate;
+  for (int f = 0; f < sim.num_frames(); ++f) {
+    const sim::SimFrame fr = sim.frame(f, true);
+    truth.push_back(fr.ego);
+    estimate.push_back(to_ego_pose(odo.add_scan(pointcloud::from_xyzi(fr.scan.points))));
+  }
+  const eval::OdometryDrift d = eval::odometry_drift(truth, estimate);
+  std::cout << "[ parking_lot ] " << d.distance_m << " m: largest error " << d.max_translation_error_m << " m\n";
+  EXPECT_GT(d.distance_m, 20.0);
+  EXPECT_LT(d.max_translation_error_m, 0.5);
+}
+
 TEST(OdometryDrift, MetricOnAKnownOffset) {
   // Truth: 100 m straight. Estimate: 2 m short and 1 degree off at the end.
   std::vector<EgoPose> truth, est;

@@ -101,7 +101,7 @@ TEST(RunCli, SameFilesAsDetectThenTrackThenRender) {
             0)
       << slurp(dir + "/detect.log");
   ASSERT_EQ(run_mot3d("track --detections '" + sep + "/detection' --calib '" + calib + "' --poses '" + run +
-                          "/poses' --output '" + sep + "/tracks' --export-states '" + sep + "/states' --quiet",
+                          "/poses' --preset lidar --output '" + sep + "/tracks' --export-states '" + sep + "/states' --quiet",
                       dir + "/track.log"),
             0)
       << slurp(dir + "/track.log");

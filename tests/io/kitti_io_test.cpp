@@ -217,7 +217,7 @@ TEST(ConfigYaml, DumpRoundTrips) {
 }
 
 TEST(ConfigYaml, ShippedExamplesLoad) {
-  for (const char* f : {"kitti.yaml", "ground.yaml", "seed.yaml", "nuscenes.yaml", "kitti_train_tuned.yaml"})
+  for (const char* f : {"kitti.yaml", "ground.yaml", "seed.yaml", "nuscenes.yaml", "lidar.yaml", "kitti_train_tuned.yaml"})
     EXPECT_NO_THROW(load_tracker_config(std::string(MOT3D_SOURCE_DIR) + "/examples/config/" + f)) << f;
   EXPECT_EQ(tracker_config_to_yaml(load_tracker_config(std::string(MOT3D_SOURCE_DIR) + "/examples/config/kitti.yaml")),
             tracker_config_to_yaml(kitti_preset()));
@@ -227,6 +227,9 @@ TEST(ConfigYaml, ShippedExamplesLoad) {
             tracker_config_to_yaml(seed_preset()));
   EXPECT_EQ(tracker_config_to_yaml(load_tracker_config(std::string(MOT3D_SOURCE_DIR) + "/examples/config/nuscenes.yaml")),
             tracker_config_to_yaml(nuscenes_preset()));
+  EXPECT_EQ(tracker_config_to_yaml(load_tracker_config(std::string(MOT3D_SOURCE_DIR) + "/examples/config/lidar.yaml")),
+            tracker_config_to_yaml(lidar_preset()));
+  EXPECT_NE(tracker_config_to_yaml(lidar_preset()), tracker_config_to_yaml(ground_preset()));
 }
 
 TEST(ConfigYaml, SeedFieldsRoundTripAndBadValues) {

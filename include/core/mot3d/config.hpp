@@ -208,7 +208,14 @@ TrackerConfig nuscenes_preset();
 /// sum size affinity, recursive size update, mean-velocity re-identification, greedy LAP,
 /// gate -6.5, termination constant 0.6, detection score, no sensor-frame random walk.
 TrackerConfig seed_preset();
-/// Preset by name ("kitti", "ground", "seed" or "nuscenes"); throws std::invalid_argument otherwise.
+/// `mot3d run`'s tracker on the detections of the point-cloud detector (mot3d::detect):
+/// ground_preset() with every class reporting detection score x tracklet confidence. That
+/// detector's score grades one frame's shape and point count; the confidence adds how long
+/// the tracklet has held, so that short tracks on clutter and half-seen objects rank below
+/// long ones (leave one scene out on the simulator scenes picks it in every fold,
+/// bench/RESULTS.md).
+TrackerConfig lidar_preset();
+/// Preset by name ("kitti", "ground", "seed", "nuscenes" or "lidar"); throws std::invalid_argument otherwise.
 TrackerConfig preset(const std::string& name);
 /// The preset used when none is named: "ground" when the sequences come with ego poses (the
 /// filters then run in a world frame), else "kitti".

@@ -26,8 +26,9 @@
 //       cyclist_min_top_step_m              # a head a metre above the wheels: a cyclist side on
 //       Car | Pedestrian | Cyclist: {length_m: [min, max], width_m: [min, max],
 //                                    height_m: [min, max], prior_lwh_m: [l, w, h], full_score_points}
-//   odometry: {method: ndt | gicp, voxel_leaf_m, min_range_m, max_range_m, ndt_resolution_m,
-//              ndt_step_m, gicp_max_correspondence_m, max_iterations, epsilon_m, constant_velocity_guess,
+//   odometry: {method: ndt | gicp, min_range_m, max_range_m, ndt_voxel_leaf_m, gicp_voxel_leaf_m,
+//              gicp_ground_z_m, gicp_ground_voxel_leaf_m, ndt_resolution_m, ndt_step_m,
+//              gicp_max_correspondence_m, max_iterations, epsilon_m, constant_velocity_guess,
 //              keyframe_distance_m, keyframe_angle_deg}
 #pragma once
 

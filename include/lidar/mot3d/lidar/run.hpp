@@ -94,7 +94,7 @@ struct RunRequest {
   std::string sequence;                   ///< empty: io::cloud_sequence_name(points)
   detect::DetectorConfig detector;
   detect::OdometryConfig odometry;
-  TrackerConfig tracker = ground_preset();
+  TrackerConfig tracker = lidar_preset();
   double frame_rate = 10;
   RunSink* sink = nullptr;                ///< rendering; null: none
   StageProgress progress;
