@@ -12,9 +12,9 @@
 namespace mot3d::detect {
 namespace {
 
-
-TEST(OdometryDrift, StreetDriveStaysUnderTheBound) {
-  const sim::Scenario s = sim::load_scenario(std::string(MOT3D_SOURCE_DIR) + "/examples/scenarios/street_drive.yaml");
+// The default odometry over every frame of a bundled scene, against the simulator's poses.
+eval::OdometryDrift drift_on(const std::string& scenario_file) {
+  const sim::Scenario s = sim::load_scenario(std::string(MOT3D_SOURCE_DIR) + "/examples/scenarios/" + scenario_file);
   const sim::Simulator sim(s, s.seed);
   LidarOdometry odo{OdometryConfig{}};
   std::vector<EgoPose> truth, estimate;
@@ -23,20 +23,25 @@ TEST(OdometryDrift, StreetDriveStaysUnderTheBound) {
     truth.push_back(fr.ego);
     estimate.push_back(to_ego_pose(odo.add_scan(pointcloud::from_xyzi(fr.scan.points))));
   }
-  const eval::OdometryDrift d = eval::odometry_drift(truth, estimate);
+  return eval::odometry_drift(truth, estimate);
+}
+
+TEST(OdometryDrift, StreetDriveStaysUnderTheBound) {
+  const eval::OdometryDrift d = drift_on("street_drive.yaml");
   std::cout << "[ street_drive ] " << d.distance_m << " m: translation drift " << d.translation_per_100m
             << " m/100 m, heading drift " << d.heading_per_100m_deg << " deg/100 m, max error "
             << d.max_translation_error_m << " m\n";
   EXPECT_GT(d.distance_m, 100.0);
-  // Measured (bench/RESULTS.md): GICP with keyframes (the default) 0.013 m and 0.058 deg per
-  // 100 m; NDT with keyframes 0.14 m, 0.066 deg; scan to scan GICP 1.75 m, 0.55 deg. The bounds
+  // Measured (bench/RESULTS.md): GICP with keyframes (the default) 0.040 m and 0.008 deg per
+  // 100 m; NDT with keyframes 0.23 m, 0.055 deg; scan to scan GICP 1.75 m, 0.55 deg. The bounds
   // fail on scan-to-scan GICP, a frame or sign error, or a registration that stops converging.
   EXPECT_LT(d.translation_per_100m, 0.25);
   EXPECT_LT(d.heading_per_100m_deg, 0.2);
 }
 
 // The occlusion scene: the ego stands while a truck and cars pass close by. Measured, largest
-// error: GICP with keyframes (the default) 1.4 mm; NDT with keyframes 0.43 m (while the truck
+// error: GICP with keyframes (the default) 19 mm (1.4 mm with every point at 1 m voxels, the
+// ground's rings holding it); NDT with keyframes 0.43 m (while the truck
 // fills much of the view); scan to scan GICP 2.3 m, NDT 43 m.
 TEST(OdometryDrift, StandingEgoAmongPassingTrafficStaysPut) {
   const sim::Scenario s = sim::load_scenario(std::string(MOT3D_SOURCE_DIR) + "/examples/scenarios/occlusion.yaml");
@@ -53,20 +58,11 @@ TEST(OdometryDrift, StandingEgoAmongPassingTrafficStaysPut) {
 }
 
 // The parking lot: rows of cars 2.7 m apart and open ground. Measured, largest error over the
-// 24 m drive (bench/RESULTS.md, Odometry): 0.30 m with the defaults; 19.4 m with the ground
-// kept and 1 m voxels (the ground's rings, which travel with the sensor, held it still), 1.1 m
+// 24 m drive (bench/RESULTS.md, Odometry): 0.22 m with the defaults; 19.4 m with every point
+// at 1 m voxels (the ground's rings, which travel with the sensor, held it still), 1.1 m
 // without the ground at 1 m voxels (the rows alias with the grid).
 TEST(OdometryDrift, ParkingRowsAndOpenGroundDoNotHoldTheSensorStill) {
-  const sim::Scenario s = sim::load_scenario(std::string(MOT3D_SOURCE_DIR) + "/examples/scenarios/parking_lot.yaml");
-  const sim::Simulator sim(s, s.seed);
-  LidarOdometry odo{OdometryConfig{}};
-  std::vector<EgoPose> truth, estimate;
-  for (int f = 0; f < sim.num_frames(); ++f) {
-    const sim::SimFrame fr = sim.frame(f, true);
-    truth.push_back(fr.ego);
-    estimate.push_back(to_ego_pose(odo.add_scan(pointcloud::from_xyzi(fr.scan.points))));
-  }
-  const eval::OdometryDrift d = eval::odometry_drift(truth, estimate);
+  const eval::OdometryDrift d = drift_on("parking_lot.yaml");
   std::cout << "[ parking_lot ] " << d.distance_m << " m: largest error " << d.max_translation_error_m << " m\n";
   EXPECT_GT(d.distance_m, 20.0);
   EXPECT_LT(d.max_translation_error_m, 0.5);
