@@ -138,6 +138,12 @@ TEST(MetricPlots, LegendGoesWhereItHidesTheLeastData) {
   bars.series[0].y = {0.1, 0.5, 0.9};
   EXPECT_EQ(legend_corner(bars, 0.35, 0.3), LegendCorner::TopLeft);
   EXPECT_EQ(legend_corner(Plot{}, 0.4, 0.3), LegendCorner::TopRight);  // no data
+  // A third curve level at 0.2 fills the bottom left too: every corner holds data (as in the
+  // results figure's panel b), so the legend goes beside the plot instead of over a curve.
+  Plot full = p;
+  full.series.push_back({"AssA", high.x, std::vector<double>(high.x.size(), 0.2), palette_color(2), false});
+  EXPECT_EQ(legend_corner(full, 0.4, 0.3), LegendCorner::Outside);
+  EXPECT_EQ(legend_corner(full, 0.4, 0.15), LegendCorner::BottomLeft) << "a shorter box fits under 0.2";
 }
 
 }  // namespace

@@ -112,8 +112,10 @@ vtkSmartPointer<vtkChartXY> make_chart(const Plot& plot, double k, double width_
   const double box_w = std::min(1.0, (0.55 * static_cast<double>(longest) + 3.5) * font_px / area_w);
   const double box_h = std::min(1.0, (1.3 * static_cast<double>(plot.series.size()) + 1.0) * font_px / area_h);
   const LegendCorner corner = legend_corner(plot, box_w, box_h);
-  const bool right = corner == LegendCorner::TopRight || corner == LegendCorner::BottomRight;
-  const bool top = corner == LegendCorner::TopRight || corner == LegendCorner::TopLeft;
+  const bool outside = corner == LegendCorner::Outside;
+  legend->SetInline(!outside);  // not inline: the chart narrows its plot area for the legend
+  const bool right = outside || corner == LegendCorner::TopRight || corner == LegendCorner::BottomRight;
+  const bool top = outside || corner == LegendCorner::TopRight || corner == LegendCorner::TopLeft;
   legend->SetHorizontalAlignment(right ? vtkChartLegend::RIGHT : vtkChartLegend::LEFT);
   legend->SetVerticalAlignment(top ? vtkChartLegend::TOP : vtkChartLegend::BOTTOM);
   return chart;

@@ -58,7 +58,7 @@ LegendCorner legend_corner(const Plot& plot, double box_w, double box_h) {
     for (const auto& [u, v] : samples) n += u >= ua && u <= ub && v >= va && v <= vb;
     if (n < fewest) fewest = n, best = c;
   }
-  return best;
+  return fewest == 0 ? best : LegendCorner::Outside;
 }
 
 MetricPlot metric_plot_from_string(const std::string& s) {

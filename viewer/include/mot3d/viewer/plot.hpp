@@ -32,10 +32,11 @@ struct Plot {
   bool legend = true;
 };
 
-/// Where the legend goes: the corner of the plot area whose legend-sized box, `box_w` by
-/// `box_h` (fractions of the axis spans), covers the fewest curve or bar samples, so that
-/// the legend hides as little data as possible; ties in this order (top right first).
-enum class LegendCorner { TopRight, TopLeft, BottomRight, BottomLeft };
+/// Where the legend goes: a corner of the plot area whose legend-sized box, `box_w` by
+/// `box_h` (fractions of the axis spans), covers no curve or bar sample, in this order (top
+/// right first); when every corner holds data, Outside: beside the plot area, on the right,
+/// which the chart narrows to make room, so that the legend hides no data.
+enum class LegendCorner { TopRight, TopLeft, BottomRight, BottomLeft, Outside };
 LegendCorner legend_corner(const Plot& plot, double box_w, double box_h);
 
 /// Okabe & Ito's colour-blind-safe palette (blue, orange, green, vermillion, sky blue,
