@@ -11,7 +11,7 @@
 #        IOU=0.25  RUN_ARGS="" (extra `mot3d run` arguments, e.g. "--config FILE")
 #        DRIFT=0 (1: the reference's re-averaged track scores, which drift and can drop a track
 #        below its own threshold, docs/eval.md; the counted cars of a scene here are one to a
-#        few tracks, so that drift alone halved sAMOTA on two scenes: 0.974 -> 0.499, 0.89 -> 0.31)
+#        few tracks, so that drift alone halves sAMOTA on some: crowded crossing 0.975 -> 0.500)
 #
 # Prints a markdown table: per scene and class, sAMOTA in the region / unfiltered; "–" where
 # the region holds no counted object of the class (then its false positives in brackets). The
