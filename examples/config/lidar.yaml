@@ -1,12 +1,15 @@
 # Point-cloud preset, the default of `mot3d run`: the ground preset with every class reporting
 # detection score x tracklet confidence (the point-cloud detector's score grades one frame; the
-# confidence adds how long the tracklet has held). Same as --preset lidar.
+# confidence adds how long the tracklet has held), and the Pedestrian/Cyclist class handover
+# (a person-sized detection near a confirmed tracklet of the other class takes its class).
+# Same as --preset lidar.
 preset: lidar
 solver: greedy
 termination: seed
 history_length: 32
 max_dt: 10
 predict_dt: 0                     # s; 0: one frame period (1 / --frame-rate)
+class_handover_m: 1               # m; 0: off
 report_prediction: true
 output:
   skip_newborn: true

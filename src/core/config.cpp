@@ -148,6 +148,7 @@ TrackerConfig nuscenes_preset() {
 TrackerConfig lidar_preset() {
   TrackerConfig t = ground_preset();
   for (auto& c : t.classes) c.score = ReportScore::Product;
+  t.class_handover_m = 1.0;
   return t;
 }
 

@@ -62,6 +62,10 @@ const std::vector<ConfigField>& all_fields() {
       {"detection_nms_iou", G, in_right_open(0, 1), "",
        "drop the lower-scored of two same-class detections whose bird's-eye IoU exceeds this; 0: off",
        MOT3D_GLOBAL(detection_nms_iou)},
+      {"class_handover_m", G, in_closed(0, 10), "m",
+       "a Pedestrian or Cyclist detection this close to a high tracklet of the other class, and to none of its own, "
+       "takes that class; 0: off",
+       MOT3D_GLOBAL(class_handover_m)},
       {"report_prediction", G, kNone, "", "report each tracklet's prediction predict_dt ahead",
        MOT3D_GLOBAL(report_prediction)},
       {"output.skip_newborn", G, kNone, "", "do not report a tracklet born this frame", MOT3D_GLOBAL(output.skip_newborn)},

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -131,6 +132,7 @@ struct Tracker::Impl {
                                                                           : MotionModelKind::CV;
   }
 
+  void hand_over_classes(std::vector<Detection>& dets) const;
   void process_class(Category c, std::int64_t frame, double time, const std::vector<Detection>& dets,
                      const std::vector<int>& det_ids, FrameTrace* trace);
   FrameResult report(std::int64_t frame, double time, const std::optional<EgoPose>& pose) const;
@@ -175,7 +177,6 @@ FrameResult Tracker::step(std::int64_t frame, double time, const std::vector<Det
       if (d.velocity) d.velocity = turn * *d.velocity;  // a ground velocity: rotated, not offset
     }
   }
-  const std::vector<Detection>& world = ego_pose ? m.world : detections;
 
   for (int c = 0; c < kNumCategories; ++c) {
     ClassConfig cc = m.cfg.classes[static_cast<std::size_t>(c)];
@@ -197,6 +198,11 @@ FrameResult Tracker::step(std::int64_t frame, double time, const std::vector<Det
     t.predicted = t.tail.predicted(dt, m.of(t.category).process);
     t.predicted_dt = dt;
   }
+  if (m.cfg.class_handover_m > 0) {
+    if (!ego_pose) m.world.assign(detections.begin(), detections.end());
+    m.hand_over_classes(m.world);
+  }
+  const std::vector<Detection>& world = ego_pose || m.cfg.class_handover_m > 0 ? m.world : detections;
   for (int ci = 0; ci < kNumCategories; ++ci) {
     const Category c = static_cast<Category>(ci);
     std::vector<int>& ids = m.class_ids;
@@ -225,6 +231,24 @@ FrameResult Tracker::step(std::int64_t frame, double time, const std::vector<Det
   m.last_time = time;
   m.last_frame = frame;
   return m.report(frame, time, ego_pose);
+}
+
+// A person-sized detection near a confirmed tracklet of the other small class, and near none
+// of its own, takes that tracklet's class (TrackerConfig::class_handover_m).
+void Tracker::Impl::hand_over_classes(std::vector<Detection>& dets) const {
+  const double r = cfg.class_handover_m;
+  const auto small = [](Category c) { return c == Category::Pedestrian || c == Category::Cyclist; };
+  for (Detection& d : dets) {
+    if (!small(d.category)) continue;
+    double own = std::numeric_limits<double>::infinity(), other = own;
+    for (const Tracklet& t : tracks) {
+      if (!small(t.category)) continue;
+      const double dist = std::hypot(d.box.x - t.predicted.x()(0), d.box.y - t.predicted.x()(1));
+      if (t.category == d.category) own = std::min(own, dist);
+      else if (t.confidence > of(t.category).tau_c) other = std::min(other, dist);
+    }
+    if (other <= r && own > r) d.category = d.category == Category::Pedestrian ? Category::Cyclist : Category::Pedestrian;
+  }
 }
 
 void Tracker::Impl::process_class(Category c, std::int64_t frame, double time,

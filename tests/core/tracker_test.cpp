@@ -420,3 +420,59 @@ TEST(TrackerScenario, FootprintGateKeepsAPedestrianOffItsNeighboursDetection) {
   EXPECT_EQ(ground_preset().of(Category::Pedestrian).footprint_gate_speed, 3.0);
   EXPECT_EQ(seed_preset().of(Category::Pedestrian).footprint_gate_speed, 0.0);
 }
+
+TEST(TrackerScenario, ClassHandoverKeepsACyclistSeenAsAPersonOnItsTrack) {
+  // A cyclist rides +x at 4 m/s for 1 s; in frames 11-13 the detector calls it a Pedestrian
+  // (end on, far), then a Cyclist again. With the handover (lidar) the Cyclist track takes
+  // those detections and keeps its id; without it (ground) it misses them and a Pedestrian
+  // track is born. A Pedestrian detection beside a Pedestrian track stays a Pedestrian.
+  auto small = [](Category c, double x, double y) {
+    Detection d;
+    d.category = c;
+    d.box = {x, y, 0.9, 1.8, 0.6, 1.7, 0.0};
+    d.score = 0.8;
+    return d;
+  };
+  struct Outcome {
+    bool cyclist_track_associated_throughout = true;
+    std::set<std::int64_t> cyclist_ids;
+    int pedestrian_reports = 0;
+  };
+  auto ride = [&](const TrackerConfig& cfg) {
+    Tracker tracker(cfg);
+    Outcome out;
+    for (int f = 0; f <= 16; ++f) {
+      const bool as_person = f >= 11 && f <= 13;
+      const FrameResult r = tracker.step(f, f * kDt, {small(as_person ? Category::Pedestrian : Category::Cyclist, 0.4 * f, 0.0)},
+                                         EgoPose{});
+      bool associated = false;
+      for (const auto& t : r.tracks) {
+        if (t.category == Category::Cyclist) {
+          out.cyclist_ids.insert(t.id);
+          associated = associated || t.associated;
+        }
+        if (t.category == Category::Pedestrian) ++out.pedestrian_reports;
+      }
+      if (f >= 2 && !associated) out.cyclist_track_associated_throughout = false;
+    }
+    return out;
+  };
+  const Outcome with = ride(lidar_preset()), without = ride(ground_preset());
+  EXPECT_TRUE(with.cyclist_track_associated_throughout);
+  EXPECT_EQ(with.cyclist_ids.size(), 1u);
+  EXPECT_EQ(with.pedestrian_reports, 0);
+  EXPECT_FALSE(without.cyclist_track_associated_throughout) << "ground has no handover";
+  EXPECT_EQ(ground_preset().class_handover_m, 0.0);
+
+  // Own class first: a Pedestrian track walking beside the cyclist keeps its detections.
+  TrackerConfig cfg = lidar_preset();
+  Tracker tracker(cfg);
+  for (int f = 0; f <= 15; ++f) {
+    const FrameResult r = tracker.step(
+        f, f * kDt, {small(Category::Cyclist, 0.4 * f, 0.0), small(Category::Pedestrian, 0.4 * f, 0.8)}, EgoPose{});
+    if (f < 3) continue;
+    int associated_people = 0;
+    for (const auto& t : r.tracks) associated_people += t.category == Category::Pedestrian && t.associated;
+    EXPECT_EQ(associated_people, 1) << "frame " << f;
+  }
+}

@@ -179,6 +179,12 @@ struct TrackerConfig {
   /// bird's-eye footprints overlap with IoU above this, the lower-scored one is dropped
   /// (greedy, by score). 0 = off (every preset).
   double detection_nms_iou = 0.0;
+  /// Metres. A Pedestrian or Cyclist detection whose centre lies this close to the predicted
+  /// position of a high-confidence tracklet of the other of those two classes, and to none of
+  /// its own class, is associated as that tracklet's class: one frame's shape cannot tell a
+  /// cyclist end on from a person, the tracklet's history can. 0 = off (every preset but
+  /// lidar).
+  double class_handover_m = 0.0;
 
   /// Category::Unknown has no configuration (it is never tracked): std::invalid_argument.
   const ClassConfig& of(Category c) const { return classes[index_of(c)]; }
@@ -209,11 +215,12 @@ TrackerConfig nuscenes_preset();
 /// gate -6.5, termination constant 0.6, detection score, no sensor-frame random walk.
 TrackerConfig seed_preset();
 /// `mot3d run`'s tracker on the detections of the point-cloud detector (mot3d::detect):
-/// ground_preset() with every class reporting detection score x tracklet confidence. That
+/// ground_preset() with every class reporting detection score x tracklet confidence, and the
+/// Pedestrian/Cyclist class handover at 1 m (TrackerConfig::class_handover_m). That
 /// detector's score grades one frame's shape and point count; the confidence adds how long
 /// the tracklet has held, so that short tracks on clutter and half-seen objects rank below
-/// long ones (leave one scene out on the simulator scenes picks it in every fold,
-/// bench/RESULTS.md).
+/// long ones; and its class for a cyclist end on is often Pedestrian, which the tracklet's
+/// history corrects (leave one scene out on the simulator scenes, bench/RESULTS.md).
 TrackerConfig lidar_preset();
 /// Preset by name ("kitti", "ground", "seed", "nuscenes" or "lidar"); throws std::invalid_argument otherwise.
 TrackerConfig preset(const std::string& name);
