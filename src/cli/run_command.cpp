@@ -164,7 +164,7 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--config", o->config, "Detector and odometry YAML (examples/config/detect_hdl64.yaml)")->check(kFile);
   cmd->add_option("--preset", o->preset, "Detector preset hdl64 or vlp32; a --config file's preset wins")
       ->capture_default_str();
-  cmd->add_option("--tracker-config", o->tracker_config, "Tracker YAML (default: the lidar preset: ground with detection score x confidence)")
+  cmd->add_option("--tracker-config", o->tracker_config, "Tracker YAML (default: the lidar preset: ground with detection score x confidence and the Pedestrian/Cyclist class handover)")
       ->check(kFile);
   cmd->add_option("--frame-rate", o->frame_rate, "Frames per second of the clouds")->capture_default_str();
   cmd->add_flag("--no-render", o->no_render, "Stop after the state export");
