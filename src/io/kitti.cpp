@@ -258,9 +258,13 @@ std::optional<Box2D> project_to_image(const CameraBox& b, const KittiCalib& cali
 std::string format_kitti_detection(const KittiDetection& d) {
   const CameraBox c = ground_to_camera(d.detection.box);
   const Box2D ib = d.detection.image_box.value_or(Box2D{});
+  // A rotation within half the last digit of -pi prints as +pi: "-3.1416" reads back as a
+  // heading just beyond -pi, which wraps and prints "3.1416", so a file written from what was
+  // read would differ from the one read (`mot3d run` against its stages rerun one by one).
+  const double ry = c.ry < -3.14155 ? c.ry + 2 * kPi : c.ry;
   return format_text("%d,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f", d.frame,
                      kitti_type_id(d.detection.category), ib.x1, ib.y1, ib.x2, ib.y2, d.detection.score, c.h, c.w,
-                     c.l, c.x, c.y, c.z, c.ry, observation_angle(c));
+                     c.l, c.x, c.y, c.z, ry, observation_angle(c));
 }
 
 KittiDetection as_written(const KittiDetection& d) {

@@ -92,6 +92,23 @@ TEST(KittiTracking, BadInputNamesFileAndLine) {
   EXPECT_TRUE(parse_kitti_tracking("", "empty.txt").empty());  // an empty sequence is valid
 }
 
+// `mot3d run` tracks what a detection file would hold (as_written) and writes the file from
+// it: the file must then read back as exactly that. A rotation printed as "-3.1416" read back
+// beyond -pi, wrapped and printed as "3.1416" (found on the crowded crossing: a pedestrian's
+// heading 7e-6 rad apart between `mot3d run` and its stages rerun).
+TEST(KittiDetections, AsWrittenIsWhatItsFileReadsBack) {
+  for (int k = -200; k <= 200; ++k) {
+    KittiDetection d;
+    d.frame = 3;
+    d.detection.category = Category::Pedestrian;
+    d.detection.score = 0.5;
+    d.detection.box = {10.0, 2.0, 0.9, 0.7, 0.6, 1.7, kPi / 2 + k * 1e-6};  // ry = -yaw - pi/2 near -pi
+    const KittiDetection once = as_written(d), twice = as_written(once);
+    EXPECT_EQ(format_kitti_detection(twice), format_kitti_detection(once)) << "k " << k;
+    EXPECT_EQ(twice.detection.box.yaw, once.detection.box.yaw) << "k " << k;
+  }
+}
+
 TEST(KittiDetections, ParsesIntoTheGroundFrame) {
   const auto d = parse_kitti_detections("0,2,298.3,165.2,458.2,293.4,8.2981,1.9605,1.8137,4.7549,-4.5720,1.8435,13.5308,-2.1125,-1.7867\n", "d");
   ASSERT_EQ(d.size(), 1u);
