@@ -19,20 +19,16 @@ pcl::PointCloud<pcl::PointXYZ>::Ptr prepare(const pointcloud::PointCloud& scan, 
   pointcloud::CropBox box;
   box.min_range_m = static_cast<float>(cfg.min_range_m);
   box.max_range_m = static_cast<float>(cfg.max_range_m);
-  const pointcloud::PointCloud cropped = pointcloud::crop(scan, box);
   if (cfg.method == OdometryMethod::Ndt)  // its cells average the rings
-    return to_pcl(pointcloud::voxel_downsample(cropped, static_cast<float>(cfg.ndt_voxel_leaf_m)));
+    return to_pcl(pointcloud::voxel_downsample(pointcloud::crop(scan, box), static_cast<float>(cfg.ndt_voxel_leaf_m)));
   // GICP: above the ground height at the fine leaf; the ground below it at the coarse one,
   // whose cells span several scan rings, so that it fixes height, roll and pitch without the
   // rings (which travel with the sensor) holding the registration still.
-  pointcloud::CropBox above, below;
-  above.min_z_m = static_cast<float>(cfg.gicp_ground_z_m);
-  below.max_z_m = static_cast<float>(cfg.gicp_ground_z_m);
-  pointcloud::PointCloud kept =
-      pointcloud::voxel_downsample(pointcloud::crop(cropped, above), static_cast<float>(cfg.gicp_voxel_leaf_m));
+  const pointcloud::HeightSplit split = pointcloud::crop_split(scan, box, static_cast<float>(cfg.gicp_ground_z_m));
+  pointcloud::PointCloud kept = pointcloud::voxel_downsample(split.above, static_cast<float>(cfg.gicp_voxel_leaf_m));
   if (cfg.gicp_ground_voxel_leaf_m > 0) {
     const pointcloud::PointCloud ground =
-        pointcloud::voxel_downsample(pointcloud::crop(cropped, below), static_cast<float>(cfg.gicp_ground_voxel_leaf_m));
+        pointcloud::voxel_downsample(split.below, static_cast<float>(cfg.gicp_ground_voxel_leaf_m));
     for (std::size_t i = 0; i < ground.size(); ++i) kept.push_back(ground.x[i], ground.y[i], ground.z[i], ground.intensity[i]);
   }
   return to_pcl(kept);

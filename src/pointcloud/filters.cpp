@@ -104,6 +104,22 @@ PointCloud crop(const PointCloud& cloud, const CropBox& box) {
   return out;
 }
 
+HeightSplit crop_split(const PointCloud& cloud, const CropBox& box, float split_z_m) {
+  HeightSplit out;
+  for (PointCloud* part : {&out.above, &out.below}) {
+    part->has_intensity = cloud.has_intensity;
+    part->dropped_non_finite = cloud.dropped_non_finite;
+  }
+  const float r2min = box.min_range_m * box.min_range_m;
+  const float r2max = box.max_range_m * box.max_range_m;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const float r2 = cloud.x[i] * cloud.x[i] + cloud.y[i] * cloud.y[i];
+    if (r2 < r2min || r2 > r2max || cloud.z[i] < box.min_z_m || cloud.z[i] > box.max_z_m) continue;
+    (cloud.z[i] >= split_z_m ? out.above : out.below).push_back(cloud.x[i], cloud.y[i], cloud.z[i], cloud.intensity[i]);
+  }
+  return out;
+}
+
 void transform(PointCloud& cloud, const Eigen::Isometry3d& T) {
   if (T.isApprox(Eigen::Isometry3d::Identity(), 0.0)) return;
   const Eigen::Matrix3f R = T.linear().cast<float>();

@@ -283,6 +283,31 @@ TEST(PointCloudFilters, CropByRangeAndHeight) {
   EXPECT_FLOAT_EQ(k.z[0], 0.0f);
 }
 
+TEST(PointCloudFilters, CropSplitIsTheCropCutAtOneHeight) {
+  PointCloud c;
+  c.push_back(3, 4, -1.5f, 7);   // range 5, ground
+  c.push_back(3, 4, -1.2f, 8);   // on the cut: above
+  c.push_back(3, 4, 0.5f, 9);    // range 5, structure
+  c.push_back(1, 0, 0.5f, 1);    // range 1: cropped
+  c.push_back(0, -6, -1.4f, 2);  // range 6, ground
+  c.push_back(3, 4, 9, 3);       // too high
+  c.has_intensity = true;
+  CropBox box;
+  box.min_range_m = 2;
+  box.max_range_m = 8;
+  box.max_z_m = 2;
+  const HeightSplit s = crop_split(c, box, -1.2f);
+  ASSERT_EQ(s.above.size(), 2u);
+  ASSERT_EQ(s.below.size(), 2u);
+  EXPECT_FLOAT_EQ(s.above.z[0], -1.2f);
+  EXPECT_FLOAT_EQ(s.above.intensity[1], 9.0f);
+  EXPECT_FLOAT_EQ(s.below.y[1], -6.0f);
+  EXPECT_FLOAT_EQ(s.below.intensity[0], 7.0f);
+  EXPECT_TRUE(s.above.has_intensity && s.below.has_intensity);
+  // Together they are crop()'s points.
+  EXPECT_EQ(s.above.size() + s.below.size(), crop(c, box).size());
+}
+
 TEST(PointCloudRealData, UdacityFrameReads) {
   MOT3D_REQUIRE_SHARED("data/lidar_pcd/udacity_data_1/0000000000.pcd");
   const PointCloud c = read_point_cloud(test::shared_path("data/lidar_pcd/udacity_data_1/0000000000.pcd"));

@@ -63,6 +63,13 @@ struct CropBox {
 };
 PointCloud crop(const PointCloud& cloud, const CropBox& box);
 
+/// crop() into two clouds in one pass: the kept points with z >= split_z_m (metres) go to
+/// `above`, the rest to `below` (e.g. a registration's structure and its ground).
+struct HeightSplit {
+  PointCloud above, below;
+};
+HeightSplit crop_split(const PointCloud& cloud, const CropBox& box, float split_z_m);
+
 /// Moves every point by `to_from_cloud` (e.g. io::scene_from_sensor); identity: untouched.
 void transform(PointCloud& cloud, const Eigen::Isometry3d& to_from_cloud);
 
