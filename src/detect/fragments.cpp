@@ -203,43 +203,44 @@ void merge_fragments(const pointcloud::PointCloud& cloud, std::vector<std::vecto
     for (int k : {p.a, p.b})
       if (hull[static_cast<std::size_t>(k)].empty()) hull[static_cast<std::size_t>(k)] = hull_of(cloud, clusters[static_cast<std::size_t>(k)]);
   // Twice: a rider's pieces join each other once a wheel has joined one of them.
-  for (int pass = 0; pass < 2; ++pass)
-  for (const Pair& p : pairs) {
-    const int ra = root(parent, p.a), rb = root(parent, p.b);
-    if (ra == rb) continue;
-    const Extent &A = group[static_cast<std::size_t>(ra)], &B = group[static_cast<std::size_t>(rb)];
-    Extent both = A;
-    both.add(B);
-    // A wheel and the rest of a bicycle and its rider: the union no larger than a cyclist.
-    const bool cyclist_parts = (has_wheel[static_cast<std::size_t>(ra)] || has_wheel[static_cast<std::size_t>(rb)]) &&
-                               p.radial && p.d <= gap && both.diagonal() <= cyclist_diag && both.height() <= cyclist_height;
-    if (pass == 1 && !cyclist_parts) continue;
-    // A person-sized piece (tall, at most a pedestrian long) joins only along the line of
-    // sight, and only when it is a sliver across it (a face seen edge on; a person's front
-    // is wider): people beside a car or each other stay apart.
-    const double person = cfg.classify.pedestrian.length_m[1];
-    auto is_person = [&](const Extent& e, int piece) {
-      return e.height() >= 1.0 && e.long_side() <= person && across[static_cast<std::size_t>(piece)] > 0.3;
-    };
-    auto sliver = [&](const Extent& e) { return e.height() >= 1.0 && e.long_side() <= person; };
-    if (!p.stacked && !cyclist_parts) {  // stacked faces were told apart from people on the pieces themselves
-      if (is_person(A, p.a) || is_person(B, p.b)) continue;
-      if ((sliver(A) || sliver(B)) && !p.radial) continue;
-      // Two long faces side by side are not joined: they are two objects (car fronts in a
-      // parking row, a cyclist beside a parked car) more often than one split face, which
-      // the clustering's merge_gap_m already rejoins.
-      const bool flat = A.height() < 0.7 || B.height() < 0.7;
-      if (!flat && !p.radial) continue;
+  for (int pass = 0; pass < 2; ++pass) {
+    for (const Pair& p : pairs) {
+      const int ra = root(parent, p.a), rb = root(parent, p.b);
+      if (ra == rb) continue;
+      const Extent &A = group[static_cast<std::size_t>(ra)], &B = group[static_cast<std::size_t>(rb)];
+      Extent both = A;
+      both.add(B);
+      // A wheel and the rest of a bicycle and its rider: the union no larger than a cyclist.
+      const bool cyclist_parts = (has_wheel[static_cast<std::size_t>(ra)] || has_wheel[static_cast<std::size_t>(rb)]) &&
+                                 p.radial && p.d <= gap && both.diagonal() <= cyclist_diag && both.height() <= cyclist_height;
+      if (pass == 1 && !cyclist_parts) continue;
+      // A person-sized piece (tall, at most a pedestrian long) joins only along the line of
+      // sight, and only when it is a sliver across it (a face seen edge on; a person's front
+      // is wider): people beside a car or each other stay apart.
+      const double person = cfg.classify.pedestrian.length_m[1];
+      auto is_person = [&](const Extent& e, int piece) {
+        return e.height() >= 1.0 && e.long_side() <= person && across[static_cast<std::size_t>(piece)] > 0.3;
+      };
+      auto sliver = [&](const Extent& e) { return e.height() >= 1.0 && e.long_side() <= person; };
+      if (!p.stacked && !cyclist_parts) {  // stacked faces were told apart from people on the pieces themselves
+        if (is_person(A, p.a) || is_person(B, p.b)) continue;
+        if ((sliver(A) || sliver(B)) && !p.radial) continue;
+        // Two long faces side by side are not joined: they are two objects (car fronts in a
+        // parking row, a cyclist beside a parked car) more often than one split face, which
+        // the clustering's merge_gap_m already rejoins.
+        const bool flat = A.height() < 0.7 || B.height() < 0.7;
+        if (!flat && !p.radial) continue;
+      }
+      if (both.diagonal() > max_diag || both.height() > max_height) continue;
+      std::vector<P2> joined = joined_hull(hull[static_cast<std::size_t>(ra)], hull[static_cast<std::size_t>(rb)]);
+      if (!fits(joined, car.length_m[1], car.width_m[1])) continue;
+      if (cyclist_parts && !fits(joined, cyc.length_m[1], cyc.width_m[1])) continue;
+      const int lo = std::min(ra, rb), hi = std::max(ra, rb);
+      hull[static_cast<std::size_t>(lo)] = std::move(joined);
+      parent[static_cast<std::size_t>(hi)] = lo;
+      group[static_cast<std::size_t>(lo)] = both;
+      has_wheel[static_cast<std::size_t>(lo)] = has_wheel[static_cast<std::size_t>(ra)] || has_wheel[static_cast<std::size_t>(rb)];
     }
-    if (both.diagonal() > max_diag || both.height() > max_height) continue;
-    std::vector<P2> joined = joined_hull(hull[static_cast<std::size_t>(ra)], hull[static_cast<std::size_t>(rb)]);
-    if (!fits(joined, car.length_m[1], car.width_m[1])) continue;
-    if (cyclist_parts && !fits(joined, cyc.length_m[1], cyc.width_m[1])) continue;
-    const int lo = std::min(ra, rb), hi = std::max(ra, rb);
-    hull[static_cast<std::size_t>(lo)] = std::move(joined);
-    parent[static_cast<std::size_t>(hi)] = lo;
-    group[static_cast<std::size_t>(lo)] = both;
-    has_wheel[static_cast<std::size_t>(lo)] = has_wheel[static_cast<std::size_t>(ra)] || has_wheel[static_cast<std::size_t>(rb)];
   }
   std::vector<std::vector<int>> merged;
   std::vector<int> slot(clusters.size(), -1);
