@@ -41,6 +41,38 @@ void expect_no_overlap(const FrameDrawing& d, const std::string& what, double mi
   }
 }
 
+// The pixel rectangle that HUD text `t` of `d` covers in its view.
+PixelRect rect_of(FrameDrawing d, const HudText& t) {
+  const View& v = d.views[t.view];
+  d.hud = {t};
+  d.color_bar.reset();
+  d.hidden_count_hud.reset();
+  return hud_rects(d, t.view, d.width * (v.viewport.x1 - v.viewport.x0), d.height * (v.viewport.y1 - v.viewport.y0))
+      .front();
+}
+
+// Labels (the HUD entries from `hud_before` on, once laid out) keep a font size across and
+// half a font size above or below from the HUD, the legend and the colour bar: closer, a
+// label beside a legend line reads as part of it.
+void expect_clear_of_hud(FrameDrawing d, std::size_t hud_before, const std::string& what) {
+  std::vector<HudText> labels(d.hud.begin() + static_cast<std::ptrdiff_t>(hud_before), d.hud.end());
+  d.hud.resize(hud_before);
+  for (std::size_t v = 0; v < d.views.size(); ++v) {
+    const double vw = d.width * (d.views[v].viewport.x1 - d.views[v].viewport.x0);
+    const double vh = d.height * (d.views[v].viewport.y1 - d.views[v].viewport.y0);
+    const std::vector<PixelRect> hud = hud_rects(d, v, vw, vh);
+    for (const HudText& l : labels) {
+      if (l.view != v) continue;
+      const PixelRect r = rect_of(d, l);
+      const double hx = 1.0 * l.font_px - 1e-6, hy = 0.5 * l.font_px - 1e-6;
+      for (const PixelRect& h : hud)
+        EXPECT_FALSE(h.intersects({r.x0 - hx, r.y0 - hy, r.x1 + hx, r.y1 + hy}))
+            << what << " view " << v << ": label '" << l.text << "' crowds the HUD at [" << h.x0 << ", " << h.y0 << ", "
+            << h.x1 << ", " << h.y1 << "]";
+    }
+  }
+}
+
 TEST(LabelLayout, DenseFramesAtEverySizeHaveNoOverlap) {
   const FrameInput in = test::dense_frame(160);
   const Size sizes[] = {{3840, 2160, std::nullopt, "4K"},
@@ -62,11 +94,13 @@ TEST(LabelLayout, DenseFramesAtEverySizeHaveNoOverlap) {
       ASSERT_FALSE(d.scene.labels.empty());
       int smallest_font = 1000;
       for (const Label& l : d.scene.labels) smallest_font = std::min(smallest_font, l.font_px);
+      const std::size_t hud_before = d.hud.size();
       const LayoutStats st = LabelLayout().layout(d);
       const std::string what = std::string(s.name) + "/" + name_in(view_mode_names(), mode);
       EXPECT_TRUE(d.scene.labels.empty()) << what << ": every label placed or dropped";
       EXPECT_GE(st.placed, 8) << what;
       expect_no_overlap(d, what, 0.3 * smallest_font - 1e-9);
+      expect_clear_of_hud(d, hud_before, what);
       if (st.hidden > 0 && !s.dpi) {
         EXPECT_NE(d.hud.front().text.find(std::to_string(st.hidden) + " label"), std::string::npos)
             << what << ": the HUD says how many are hidden: " << d.hud.front().text;
@@ -196,6 +230,39 @@ TEST(LabelLayout, LabelsKeepTheirPlaceFromFrameToFrame) {
   for (const auto& [id, off] : a)
     if (b.count(id) && std::abs(b.at(id).first - off.first) < 1.5 && std::abs(b.at(id).second - off.second) < 1.5) ++kept;
   EXPECT_GE(kept, static_cast<int>(0.9 * a.size())) << "labels jump between frames";
+}
+
+// A label is not put over another labelled box while there is room elsewhere: there it
+// reads as that box's label. Box B stands just beyond box A, where A's label would go first.
+TEST(LabelLayout, ALabelCoversNoOtherBoxWhenThereIsRoom) {
+  FrameDrawing d;
+  d.width = d.height = 800;
+  View bev;
+  bev.camera.parallel_scale_m = 20;  // 20 px per metre, +x up the screen
+  d.views = {bev};
+  auto label = [](const char* text, double x_m, std::int64_t key) {
+    Label l({x_m, 0, 0}, text, {255, 255, 255}, 14);
+    l.box = Box3D{x_m, 0, 0, 4.0, 2.0, 1.5, 0.0};
+    l.key = key;
+    return l;
+  };
+  d.scene.labels = {label("1 Car 0.90", 0.0, 1), label("2 Car 0.80", 4.5, 2)};
+  const Camera& cam = d.views[0].camera;
+  const auto b = project_to_view(cam, {6.5, 1, 0}, 800, 800), b2 = project_to_view(cam, {2.5, -1, 0}, 800, 800);
+  const PixelRect box_b{b->x(), b->y(), b2->x(), b2->y()};
+  // Where A's label goes first (above A, 3 px off its top edge at x = 2 m): over B.
+  const auto [w, h] = text_extent_px("1 Car 0.90", 14);
+  const auto top_a = project_to_view(cam, {2.0, 0, 0}, 800, 800);
+  ASSERT_TRUE(box_b.intersects({top_a->x() - 0.5 * w, top_a->y() - 3 - h, top_a->x() + 0.5 * w, top_a->y() - 3}));
+  const LayoutStats st = LabelLayout().layout(d);
+  ASSERT_EQ(st.placed, 2);
+  for (const HudText& t : d.hud) {
+    if (t.text != "1 Car 0.90") continue;
+    const PixelRect r = rect_of(d, t);
+    EXPECT_FALSE(r.intersects(box_b)) << "label of A at [" << r.x0 << ", " << r.y0 << ", " << r.x1 << ", " << r.y1 << "]";
+    const auto bottom_a = project_to_view(cam, {-2.0, 0, 0}, 800, 800);
+    EXPECT_NEAR(r.y0, bottom_a->y() + 3, 3.0) << "A's label goes below A instead";
+  }
 }
 
 TEST(LabelLayout, ProjectionMatchesTheBirdsEyeCamera) {

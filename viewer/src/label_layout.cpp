@@ -26,6 +26,9 @@ constexpr double kGapPx = 3;           // between a label and its box
 // Between two texts on the same line, in font sizes: less, and "0.63" and "2 Car" beside it
 // read as "0.632 Car" (seen in a paper-size figure).
 constexpr double kWordGap = 0.3;
+// Between a label and the HUD, the legend or the colour bar, in font sizes: a label beside a
+// legend line read as part of it ("... tracklet (dashed)17 Car 0.52", seen on a real frame).
+constexpr double kHudGapAcross = 1.0, kHudGapAbove = 0.5;
 
 }  // namespace
 
@@ -117,6 +120,29 @@ Eigen::Vector2d clamp_to(const Eigen::Vector2d& p, const PixelRect& r) {
   return {std::clamp(p.x(), r.x0, r.x1), std::clamp(p.y(), r.y0, r.y1)};
 }
 
+// The pixel rectangle around what `l` labels: its box's 8 corners projected, or its anchor.
+std::optional<PixelRect> outline_in_view(const Label& l, const Camera& camera, double vw, double vh) {
+  std::optional<PixelRect> around;
+  auto add = [&](const Eigen::Vector3d& p) {
+    const auto s = project_to_view(camera, p, vw, vh);
+    if (!s) return;
+    if (!around) around = PixelRect{s->x(), s->y(), s->x(), s->y()};
+    around->x0 = std::min(around->x0, s->x()), around->x1 = std::max(around->x1, s->x());
+    around->y0 = std::min(around->y0, s->y()), around->y1 = std::max(around->y1, s->y());
+  };
+  if (!l.box) {
+    add(l.position);
+    return around;
+  }
+  const double c = std::cos(l.box->yaw), s = std::sin(l.box->yaw);
+  for (int k = 0; k < 8; ++k) {
+    const double u = (k & 1 ? 0.5 : -0.5) * l.box->l, w = (k & 2 ? 0.5 : -0.5) * l.box->w;
+    const double z = (k & 4 ? 0.5 : -0.5) * l.box->h;
+    add({l.box->x + c * u - s * w, l.box->y + s * u + c * w, l.box->z + z});
+  }
+  return around;
+}
+
 constexpr int kDirections = 8;  // above, below, right, left, then the four corners
 constexpr int kRings = 4;       // ring 0 touches the box; rings 1.. are moved out, with a leader
 constexpr double kMinLeaderPx = 4;  // a shorter line would only be noise beside its box
@@ -156,6 +182,7 @@ LayoutStats LabelLayout::layout(FrameDrawing& d) {
     // A margin at the edges: FreeType's glyphs may reach a pixel beyond the text's box.
     const PixelRect frame{kPadPx, kPadPx, vw - kPadPx, vh - kPadPx};
     std::vector<PixelRect> taken = hud_rects(d, v, vw, vh);
+    const std::size_t hud_count = taken.size();  // taken[0, hud_count): the HUD; then labels
     std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> leaders;  // pixels, for the labels after
     const Eigen::Vector3d look = (view.camera.focal_point - view.camera.position).normalized();
 
@@ -169,29 +196,17 @@ LayoutStats LabelLayout::layout(FrameDrawing& d) {
     std::stable_sort(order.begin(), order.end(),
                      [&](std::size_t a, std::size_t b) { return d.scene.labels[a].priority > d.scene.labels[b].priority; });
 
+    // The outlines of every labelled box in this view: a label goes first where it covers
+    // none but its own, so that it is not read as another box's.
+    std::vector<std::pair<std::size_t, PixelRect>> outlines;
+    for (std::size_t i : order)
+      if (d.scene.labels[i].box)
+        if (const auto o = outline_in_view(d.scene.labels[i], view.camera, vw, vh)) outlines.emplace_back(i, *o);
+
     for (std::size_t i : order) {
       const Label& l = d.scene.labels[i];
-      // The outline it labels: the box's 8 corners projected, or its anchor point.
-      std::optional<PixelRect> around;
-      auto add = [&](const Eigen::Vector3d& p) {
-        const auto s = project_to_view(view.camera, p, vw, vh);
-        if (!s) return;
-        if (!around) around = PixelRect{s->x(), s->y(), s->x(), s->y()};
-        around->x0 = std::min(around->x0, s->x()), around->x1 = std::max(around->x1, s->x());
-        around->y0 = std::min(around->y0, s->y()), around->y1 = std::max(around->y1, s->y());
-      };
-      Eigen::Vector3d centre = l.position;
-      if (l.box) {
-        centre = {l.box->x, l.box->y, l.box->z};
-        const double c = std::cos(l.box->yaw), s = std::sin(l.box->yaw);
-        for (int k = 0; k < 8; ++k) {
-          const double u = (k & 1 ? 0.5 : -0.5) * l.box->l, w = (k & 2 ? 0.5 : -0.5) * l.box->w;
-          const double z = (k & 4 ? 0.5 : -0.5) * l.box->h;
-          add({l.box->x + c * u - s * w, l.box->y + s * u + c * w, l.box->z + z});
-        }
-      } else {
-        add(l.position);
-      }
+      const Eigen::Vector3d centre = l.box ? Eigen::Vector3d(l.box->x, l.box->y, l.box->z) : l.position;
+      const std::optional<PixelRect> around = outline_in_view(l, view.camera, vw, vh);
       // What lies outside the view gets no label in it.
       if (!around || !(around->x1 >= 0 && around->x0 <= vw && around->y1 >= 0 && around->y0 <= vh)) continue;
       const auto [w, h] = text_extent_px(l.text, l.font_px);
@@ -212,53 +227,78 @@ LayoutStats LabelLayout::layout(FrameDrawing& d) {
       const auto memory = l.key >= 0 ? last_.find({v, l.key}) : last_.end();
       if (memory != last_.end() && memory->second < static_cast<int>(tries.size()))
         std::rotate(tries.begin(), tries.begin() + memory->second, tries.begin() + memory->second + 1);
-      bool done = false;
-      for (int k : tries) {
-        const int ring = k / kDirections, dir = k % kDirections;
-        const Eigen::Vector2d corner =
-            at[dir] + ring * Eigen::Vector2d(out[dir].x() * (0.5 * w + kGapPx), out[dir].y() * (h + kGapPx));
-        const PixelRect cand{corner.x(), corner.y(), corner.x() + w, corner.y() + h};
-        if (!cand.inside(frame)) continue;
-        const double sep = kWordGap * l.font_px;
-        const PixelRect spaced{cand.x0 - sep, cand.y0, cand.x1 + sep, cand.y1};
-        if (std::any_of(taken.begin(), taken.end(), [&](const PixelRect& t) { return t.intersects(spaced); })) continue;
-        if (std::any_of(leaders.begin(), leaders.end(),
-                        [&](const auto& s) { return segment_crosses(s.first, s.second, cand); }))
-          continue;
-        // Moved out: a leader from the label's nearest point to the box's outline, crossing
-        // no other text.
+      struct Place {
+        int k;
+        PixelRect rect;
         std::optional<std::pair<Eigen::Vector2d, Eigen::Vector2d>> leader;
-        if (ring > 0) {
-          const Eigen::Vector2d from = clamp_to({cx, cy}, cand), to = clamp_to(from, r);
-          if ((to - from).norm() >= kMinLeaderPx) {
-            if (std::any_of(taken.begin(), taken.end(), [&](const PixelRect& t) { return segment_crosses(from, to, t); }))
-              continue;
-            leader.emplace(from, to);
+      };
+      // The first free place in `tries`; with `avoid_outlines`, only beside the box (ring 0) and
+      // where it covers no other labelled box either, so that it is not read as that box's
+      // label. Moving out for that would be worse: in a chase view the leader then ends far
+      // off, beside another box.
+      auto find_place = [&](bool avoid_outlines) -> std::optional<Place> {
+        for (int k : tries) {
+          const int ring = k / kDirections, dir = k % kDirections;
+          if (avoid_outlines && ring > 0) continue;
+          const Eigen::Vector2d corner =
+              at[dir] + ring * Eigen::Vector2d(out[dir].x() * (0.5 * w + kGapPx), out[dir].y() * (h + kGapPx));
+          const PixelRect cand{corner.x(), corner.y(), corner.x() + w, corner.y() + h};
+          if (!cand.inside(frame)) continue;
+          const double sep = kWordGap * l.font_px;
+          const PixelRect spaced{cand.x0 - sep, cand.y0, cand.x1 + sep, cand.y1};
+          const double hx = kHudGapAcross * l.font_px, hy = kHudGapAbove * l.font_px;
+          const PixelRect clear_of_hud{cand.x0 - hx, cand.y0 - hy, cand.x1 + hx, cand.y1 + hy};
+          bool blocked = false;
+          for (std::size_t j = 0; j < taken.size() && !blocked; ++j)
+            blocked = taken[j].intersects(j < hud_count ? clear_of_hud : spaced);
+          if (blocked) continue;
+          if (avoid_outlines && std::any_of(outlines.begin(), outlines.end(), [&](const auto& o) {
+                return o.first != i && o.second.intersects(cand);
+              }))
+            continue;
+          if (std::any_of(leaders.begin(), leaders.end(),
+                          [&](const auto& s) { return segment_crosses(s.first, s.second, cand); }))
+            continue;
+          // Moved out: a leader from the label's nearest point to the box's outline, crossing
+          // no other text.
+          Place p{k, cand, std::nullopt};
+          if (ring > 0) {
+            const Eigen::Vector2d from = clamp_to({cx, cy}, cand), to = clamp_to(from, r);
+            if ((to - from).norm() >= kMinLeaderPx) {
+              if (std::any_of(taken.begin(), taken.end(), [&](const PixelRect& t) { return segment_crosses(from, to, t); }))
+                continue;
+              p.leader.emplace(from, to);
+            }
           }
+          return p;
         }
-        taken.push_back(cand);
-        if (l.key >= 0) last_[{v, l.key}] = k;
-        if (leader) {
-          leaders.push_back(*leader);
-          const double depth = std::max((centre - view.camera.position).dot(look), view.camera.near_m);
-          view.leader_lines.add_segment(unproject_from_view(view.camera, leader->first, depth, vw, vh),
-                                        unproject_from_view(view.camera, leader->second, depth, vw, vh), l.color);
-          ++stats.led;
-        }
-        // Drawn as HUD text, top-left at the rectangle's corner inside the padding.
-        HudText t;
-        t.text = l.text;
-        t.x = (cand.x0 + kPadPx) / vw;
-        t.y = (cand.y0 + 0.5 * kPadPx) / vh;
-        t.color = l.color;
-        t.font_px = l.font_px;
-        t.view = v;
-        placed_text.push_back(t);
-        ++stats.placed;
-        done = true;
-        break;
+        return std::nullopt;
+      };
+      std::optional<Place> place = find_place(true);
+      if (!place) place = find_place(false);
+      if (!place) {
+        ++stats.hidden;
+        continue;
       }
-      if (!done) ++stats.hidden;
+      taken.push_back(place->rect);
+      if (l.key >= 0) last_[{v, l.key}] = place->k;
+      if (place->leader) {
+        leaders.push_back(*place->leader);
+        const double depth = std::max((centre - view.camera.position).dot(look), view.camera.near_m);
+        view.leader_lines.add_segment(unproject_from_view(view.camera, place->leader->first, depth, vw, vh),
+                                      unproject_from_view(view.camera, place->leader->second, depth, vw, vh), l.color);
+        ++stats.led;
+      }
+      // Drawn as HUD text, top-left at the rectangle's corner inside the padding.
+      HudText t;
+      t.text = l.text;
+      t.x = (place->rect.x0 + kPadPx) / vw;
+      t.y = (place->rect.y0 + 0.5 * kPadPx) / vh;
+      t.color = l.color;
+      t.font_px = l.font_px;
+      t.view = v;
+      placed_text.push_back(t);
+      ++stats.placed;
     }
   }
   d.scene.labels.clear();
