@@ -195,7 +195,7 @@ detect::OdometryConfig odo_config(int method) {
   if (method == 2) c.keyframe_distance_m = c.keyframe_angle_deg = 0;
   if (method == 3) {
     c.gicp_voxel_leaf_m = 1.0;
-    c.gicp_ground_z_m = -9.9;  // no point lies lower: none is set apart as ground
+    c.gicp_ground_margin_m = -9.9;  // no point lies that far below the ground: none is set apart
   }
   return c;
 }

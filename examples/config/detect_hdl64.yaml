@@ -58,7 +58,7 @@ odometry:
   max_range_m: 60.0
   ndt_voxel_leaf_m: 1.0           # NDT: every point
   gicp_voxel_leaf_m: 0.6          # GICP: above the ground; coarser grids alias with parking rows
-  gicp_ground_z_m: -1.2           # sensor frame; lower is ground, whose rings move with the sensor
+  gicp_ground_margin_m: 0.5       # less high above the scan's ground level is ground, whose rings move with the sensor
   gicp_ground_voxel_leaf_m: 2.0   # the ground at a leaf spanning several rings (0: left out)
   ndt_resolution_m: 3.0
   ndt_step_m: 0.3

@@ -134,8 +134,8 @@ void validate(const OdometryConfig& c) {
   need(c.ndt_voxel_leaf_m > 0, "ndt_voxel_leaf_m", "ndt_voxel_leaf_m must be > 0");
   need(c.gicp_voxel_leaf_m > 0, "gicp_voxel_leaf_m", "gicp_voxel_leaf_m must be > 0");
   need(c.max_range_m > c.min_range_m && c.min_range_m >= 0, "max_range_m", "need 0 <= min_range_m < max_range_m");
-  need(std::isfinite(c.gicp_ground_z_m) && c.gicp_ground_z_m > -10 && c.gicp_ground_z_m < 10, "gicp_ground_z_m",
-       "gicp_ground_z_m must be in (-10, 10) m");
+  need(std::isfinite(c.gicp_ground_margin_m) && c.gicp_ground_margin_m > -10 && c.gicp_ground_margin_m < 10,
+       "gicp_ground_margin_m", "gicp_ground_margin_m must be in (-10, 10) m");
   need(c.gicp_ground_voxel_leaf_m >= 0, "gicp_ground_voxel_leaf_m",
        "gicp_ground_voxel_leaf_m must be >= 0 (0: the ground left out)");
   need(c.ndt_resolution_m > 0, "ndt_resolution_m", "ndt_resolution_m must be > 0");

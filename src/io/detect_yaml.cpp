@@ -151,7 +151,7 @@ void apply_odometry(const Fields& F, const YAML::Node& n, detect::OdometryConfig
                           {"max_range_m", F.num(o.max_range_m)},
                           {"ndt_voxel_leaf_m", F.num(o.ndt_voxel_leaf_m)},
                           {"gicp_voxel_leaf_m", F.num(o.gicp_voxel_leaf_m)},
-                          {"gicp_ground_z_m", F.num(o.gicp_ground_z_m)},
+                          {"gicp_ground_margin_m", F.num(o.gicp_ground_margin_m)},
                           {"gicp_ground_voxel_leaf_m", F.num(o.gicp_ground_voxel_leaf_m)},
                           {"ndt_resolution_m", F.num(o.ndt_resolution_m)},
                           {"ndt_step_m", F.num(o.ndt_step_m)},

@@ -59,7 +59,7 @@ TEST(DetectYaml, ExampleFilesAreThePresets) {
   EXPECT_EQ(o.keyframe_angle_deg, d.keyframe_angle_deg);
   EXPECT_EQ(o.ndt_voxel_leaf_m, d.ndt_voxel_leaf_m);
   EXPECT_EQ(o.gicp_voxel_leaf_m, d.gicp_voxel_leaf_m);
-  EXPECT_EQ(o.gicp_ground_z_m, d.gicp_ground_z_m);
+  EXPECT_EQ(o.gicp_ground_margin_m, d.gicp_ground_margin_m);
   EXPECT_EQ(o.gicp_ground_voxel_leaf_m, d.gicp_ground_voxel_leaf_m);
 }
 
@@ -121,8 +121,8 @@ TEST(DetectYaml, BadInputNamesFileAndLine) {
                "bad.yaml:4: key 'detector.crop.max_range_m': detector.crop: need 0 <= min_range_m < max_range_m");
   expect_error("odometry:\n  gicp_voxel_leaf_m: 0.5\n  ndt_step_m: 0\n",
                "bad.yaml:3: key 'odometry.ndt_step_m': odometry.ndt_step_m must be > 0");
-  expect_error("odometry: {gicp_ground_z_m: -40}\n",
-               "bad.yaml:1: key 'odometry.gicp_ground_z_m': odometry.gicp_ground_z_m must be in (-10, 10) m");
+  expect_error("odometry: {gicp_ground_margin_m: -40}\n",
+               "bad.yaml:1: key 'odometry.gicp_ground_margin_m': odometry.gicp_ground_margin_m must be in (-10, 10) m");
   expect_error("odometry: {gicp_ground_voxel_leaf_m: -1}\n",
                "bad.yaml:1: key 'odometry.gicp_ground_voxel_leaf_m': odometry.gicp_ground_voxel_leaf_m must be >= 0 (0: the ground left out)");
   expect_error("odometry: {keyframe_angle_deg: 200}\n",

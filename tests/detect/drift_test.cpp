@@ -13,10 +13,13 @@ namespace mot3d::detect {
 namespace {
 
 // The default odometry over every frame of a bundled scene, against the simulator's poses.
-eval::OdometryDrift drift_on(const std::string& scenario_file) {
-  const sim::Scenario s = sim::load_scenario(std::string(MOT3D_SOURCE_DIR) + "/examples/scenarios/" + scenario_file);
+// lidar_height_m: the scenario's mount (<= 0) or this many metres above the road.
+eval::OdometryDrift drift_on(const std::string& scenario_file, double lidar_height_m = 0,
+                             const OdometryConfig& cfg = OdometryConfig{}) {
+  sim::Scenario s = sim::load_scenario(std::string(MOT3D_SOURCE_DIR) + "/examples/scenarios/" + scenario_file);
+  if (lidar_height_m > 0) s.lidar.height = lidar_height_m;
   const sim::Simulator sim(s, s.seed);
-  LidarOdometry odo{OdometryConfig{}};
+  LidarOdometry odo{cfg};
   std::vector<EgoPose> truth, estimate;
   for (int f = 0; f < sim.num_frames(); ++f) {
     const sim::SimFrame fr = sim.frame(f, true);
@@ -32,7 +35,7 @@ TEST(OdometryDrift, StreetDriveStaysUnderTheBound) {
             << " m/100 m, heading drift " << d.heading_per_100m_deg << " deg/100 m, max error "
             << d.max_translation_error_m << " m\n";
   EXPECT_GT(d.distance_m, 100.0);
-  // Measured (bench/RESULTS.md): GICP with keyframes (the default) 0.040 m and 0.008 deg per
+  // Measured (bench/RESULTS.md): GICP with keyframes (the default) 0.061 m and 0.015 deg per
   // 100 m; NDT with keyframes 0.23 m, 0.055 deg; scan to scan GICP 1.75 m, 0.55 deg. The bounds
   // fail on scan-to-scan GICP, a frame or sign error, or a registration that stops converging.
   EXPECT_LT(d.translation_per_100m, 0.25);
@@ -40,7 +43,7 @@ TEST(OdometryDrift, StreetDriveStaysUnderTheBound) {
 }
 
 // The occlusion scene: the ego stands while a truck and cars pass close by. Measured, largest
-// error: GICP with keyframes (the default) 19 mm (1.4 mm with every point at 1 m voxels, the
+// error: GICP with keyframes (the default) 30 mm (1.4 mm with every point at 1 m voxels, the
 // ground's rings holding it); NDT with keyframes 0.43 m (while the truck
 // fills much of the view); scan to scan GICP 2.3 m, NDT 43 m.
 TEST(OdometryDrift, StandingEgoAmongPassingTrafficStaysPut) {
@@ -58,7 +61,7 @@ TEST(OdometryDrift, StandingEgoAmongPassingTrafficStaysPut) {
 }
 
 // The parking lot: rows of cars 2.7 m apart and open ground. Measured, largest error over the
-// 24 m drive (bench/RESULTS.md, Odometry): 0.22 m with the defaults; 19.4 m with every point
+// 24 m drive (bench/RESULTS.md, Odometry): 0.36 m with the defaults; 19.4 m with every point
 // at 1 m voxels (the ground's rings, which travel with the sensor, held it still), 1.1 m
 // without the ground at 1 m voxels (the rows alias with the grid).
 TEST(OdometryDrift, ParkingRowsAndOpenGroundDoNotHoldTheSensorStill) {
@@ -66,6 +69,26 @@ TEST(OdometryDrift, ParkingRowsAndOpenGroundDoNotHoldTheSensorStill) {
   std::cout << "[ parking_lot ] " << d.distance_m << " m: largest error " << d.max_translation_error_m << " m\n";
   EXPECT_GT(d.distance_m, 20.0);
   EXPECT_LT(d.max_translation_error_m, 0.5);
+}
+
+// The ground is found in each scan, not assumed 1.73 m below the sensor. With a cut fixed
+// 1.2 m below the sensor, a tall mount sets the lower part of every car apart as ground, at the
+// coarse leaf. Measured on the parking lot, largest error with the level found / with the cut
+// 1.2 m below the sensor: 2.0 m mount 0.12 / 0.35 m, 2.6 m 0.19 / 0.28 m, 3.0 m 0.12 / 3.35 m.
+// The registration there swings with centimetres of the cut (0.22-0.36 m at 1.73 m), hence
+// three mounts. Below 1.5 m both fail there (docs/detect.md, Limits).
+TEST(OdometryDrift, TheGroundIsMeasuredInTheScanNotAssumed) {
+  for (double mount_m : {2.0, 2.6, 3.0}) {
+    const eval::OdometryDrift d = drift_on("parking_lot.yaml", mount_m);
+    std::cout << "[ parking_lot, LiDAR " << mount_m << " m high ] largest error " << d.max_translation_error_m << " m\n";
+    EXPECT_LT(d.max_translation_error_m, 0.3) << "mount " << mount_m << " m";
+  }
+  OdometryConfig fixed_cut;
+  fixed_cut.gicp_ground_margin_m = 3.0 - 1.2;  // the ground 3.0 m down: the cut 1.2 m below the sensor
+  const eval::OdometryDrift fixed = drift_on("parking_lot.yaml", 3.0, fixed_cut);
+  std::cout << "[ parking_lot, LiDAR 3.0 m high, cut 1.2 m below it ] largest error " << fixed.max_translation_error_m
+            << " m\n";
+  EXPECT_GT(fixed.max_translation_error_m, 0.5) << "the scene no longer shows what finding the ground prevents";
 }
 
 TEST(OdometryDrift, MetricOnAKnownOffset) {

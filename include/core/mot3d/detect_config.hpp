@@ -147,16 +147,17 @@ struct OdometryConfig {
   double min_range_m = 3.0;
   /// NDT: every point of both scans at this leaf (at 0.6 m NDT lost the street drive).
   double ndt_voxel_leaf_m = 1.0;
-  /// GICP: points above gicp_ground_z_m at this leaf. Coarser grids alias with regular
+  /// GICP: points above the ground (gicp_ground_margin_m) at this leaf. Coarser grids alias with regular
   /// structure (a parking row's cars 2.7 m apart, a row of trees): 0.6 m has the smallest
   /// worst-case error over the simulator scenes (bench/RESULTS.md, Odometry).
   double gicp_voxel_leaf_m = 0.6;
-  /// GICP: points lower than this in the sensor frame (metres, z up) are the ground, voxelised
-  /// at gicp_ground_voxel_leaf_m. At the fine leaf the ground's scan rings, which travel with
-  /// the sensor, hold the registration still where little else stands (a parking lot: 19 m
-  /// short after 24 m); NDT's cells already average them. -1.2: 0.5 m above the road under a
-  /// 1.73 m sensor.
-  double gicp_ground_z_m = -1.2;
+  /// GICP: points less than this (metres) above the scan's ground level are the ground,
+  /// voxelised at gicp_ground_voxel_leaf_m. The level is measured in each scan (the 10th
+  /// percentile of height between min_range_m and 20 m), so any mount height works. At the
+  /// fine leaf the ground's scan rings, which travel with the sensor, hold the registration
+  /// still where little else stands (a parking lot: 19 m short after 24 m); NDT's cells
+  /// already average them.
+  double gicp_ground_margin_m = 0.5;
   /// GICP: the ground's leaf. Cells spanning several rings keep its hold on height, roll and
   /// pitch without the rings' pull (1.5 m aliased again on the parking lot). 0: left out.
   double gicp_ground_voxel_leaf_m = 2.0;
