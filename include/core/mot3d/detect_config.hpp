@@ -147,13 +147,13 @@ struct OdometryConfig {
   double min_range_m = 3.0;
   /// NDT: every point of both scans at this leaf (at 0.6 m NDT lost the street drive).
   double ndt_voxel_leaf_m = 1.0;
-  /// GICP: points above the ground (gicp_ground_margin_m) at this leaf. Coarser grids alias with regular
-  /// structure (a parking row's cars 2.7 m apart, a row of trees): 0.6 m has the smallest
-  /// worst-case error over the simulator scenes (bench/RESULTS.md, Odometry).
+  /// GICP: points above the ground (gicp_ground_margin_m) at this leaf. Coarser grids alias
+  /// with regular structure (a parking row's cars 2.7 m apart, a row of trees): 0.6 m has the
+  /// smallest worst-case error over the simulator scenes (bench/RESULTS.md, Odometry).
   double gicp_voxel_leaf_m = 0.6;
   /// GICP: points less than this (metres) above the scan's ground level are the ground,
-  /// voxelised at gicp_ground_voxel_leaf_m. The level is measured in each scan (the 10th
-  /// percentile of height between min_range_m and 20 m), so any mount height works. At the
+  /// voxelised at gicp_ground_voxel_leaf_m. The level is measured in each scan (the most common
+  /// height between min_range_m and 20 m, 0.1 m bins), so no mount height is assumed. At the
   /// fine leaf the ground's scan rings, which travel with the sensor, hold the registration
   /// still where little else stands (a parking lot: 19 m short after 24 m); NDT's cells
   /// already average them.
