@@ -6,7 +6,7 @@ detector:
   voxel_leaf_m: 0.1               # below the smallest neighbour distance, or near objects split
   ground:
     method: ransac_bands          # ransac_bands | morphological (measured in docs/detect.md)
-    sensor_height_m: 1.73
+    sensor_height_m: 0            # m above the road; 0: measured in each frame
     sectors: 16                   # azimuth sectors of 22.5 degrees
     band_edges_m: [0, 6, 12, 18, 26, 36, 50, 80]
     distance_threshold_m: 0.2     # kerbs (15 cm) stay ground

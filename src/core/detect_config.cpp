@@ -64,6 +64,8 @@ void validate(const DetectorConfig& c) {
        "crop: need 0 <= min_range_m < max_range_m");
   need(c.crop.max_z_m > c.crop.min_z_m, "crop.max_z_m", "crop: need min_z_m < max_z_m");
   need(c.voxel_leaf_m >= 0 && c.voxel_leaf_m <= 2, "voxel_leaf_m", "voxel_leaf_m must be in [0, 2] m");
+  need(c.ground.sensor_height_m >= 0 && c.ground.sensor_height_m <= 10, "ground.sensor_height_m",
+       "ground.sensor_height_m must be in [0, 10] m (0: measured in each frame)");
   need(c.ground.sectors >= 1 && c.ground.sectors <= 360, "ground.sectors", "ground.sectors must be in [1, 360]");
   need(c.ground.band_edges_m.size() >= 2, "ground.band_edges_m", "ground.band_edges_m needs at least two edges");
   for (std::size_t i = 1; i < c.ground.band_edges_m.size(); ++i)

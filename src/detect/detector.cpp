@@ -22,8 +22,12 @@ pointcloud::PointCloud preprocess(const pointcloud::PointCloud& cloud, const Det
   return pointcloud::voxel_downsample(pointcloud::crop(cloud, box), static_cast<float>(cfg.voxel_leaf_m));
 }
 
-DetectStages detect_stages(const pointcloud::PointCloud& cloud, const DetectorConfig& cfg) {
+DetectStages detect_stages(const pointcloud::PointCloud& cloud, const DetectorConfig& config) {
   DetectStages st;
+  // The ground seed and the wheel rule use the sensor's height: measured on the whole scan
+  // unless it is set.
+  DetectorConfig cfg = config;
+  cfg.ground.sensor_height_m = st.sensor_height_m = sensor_height_for(cloud, config.ground);
   DetectTimings& t = st.timings;
   t.input_points = cloud.size();
   auto t0 = std::chrono::steady_clock::now();

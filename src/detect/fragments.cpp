@@ -113,6 +113,8 @@ void merge_fragments(const pointcloud::PointCloud& cloud, std::vector<std::vecto
   std::vector<double> range(clusters.size(), 0);  // of the box centre, metres
   // A bicycle's wheel: a thin, low piece that the neighbour rule leaves apart from its rider.
   const double wheel_width = cfg.cluster.wheel_max_width_m;
+  const double sensor_height_m =
+      cfg.ground.sensor_height_m > 0 ? cfg.ground.sensor_height_m : GroundConfig::kFallbackSensorHeightM;
   std::vector<char> wheel(clusters.size(), 0);
   const ClassShape& cyc = cfg.classify.cyclist;
   const double cyclist_diag = std::hypot(cyc.length_m[1], cyc.width_m[1]);
@@ -138,7 +140,7 @@ void merge_fragments(const pointcloud::PointCloud& cloud, std::vector<std::vecto
     // of returns (a pole's or a leg's edge) lies within one.
     wheel[k] = wheel_width > 0 && clusters[k].size() <= 300 && ext[k].height() >= 0.3 && ext[k].height() <= 0.8 &&
                ext[k].long_side() > cfg.voxel_leaf_m && ext[k].long_side() <= 0.9 &&
-               ext[k].z0 <= -cfg.ground.sensor_height_m + 0.45 &&
+               ext[k].z0 <= -sensor_height_m + 0.45 &&
                thickness(hull_of(cloud, clusters[k])) <= wheel_width;
   }
   struct Pair {

@@ -4,50 +4,19 @@
 #include "mot3d/detect/odometry.hpp"
 
 #include "mot3d/angles.hpp"
+#include "mot3d/detect/detector.hpp"
 #include "pcl_cloud.hpp"
 
 #include <pcl/registration/gicp.h>
 #include <pcl/registration/ndt.h>
 
-#include <algorithm>
-#include <array>
 #include <cmath>
-#include <vector>
+#include <limits>
+#include <optional>
 
 namespace mot3d::detect {
 
 namespace {
-
-// The ground's height in a scan (metres, sensor frame): the most common height, in 0.1 m bins
-// from 6 m below the sensor to its height, of about 8192 points strided over the scan that lie
-// between min_range_m and 20 m, where the road holds more returns than anything else whatever
-// the mount; refined to the mean of the samples within a bin of it. A percentile would follow
-// a tilted or sloping road's low side, or a busy scene's objects. 0 when nothing lies there.
-float ground_level(const pointcloud::PointCloud& scan, const OdometryConfig& cfg) {
-  constexpr float kNearM = 20.0f, kBinM = 0.1f, kLowestM = -6.0f;
-  constexpr int kBins = 60;
-  constexpr std::size_t kSamples = 8192;
-  const float r2min = static_cast<float>(cfg.min_range_m * cfg.min_range_m), r2max = kNearM * kNearM;
-  std::vector<float> z;
-  z.reserve(kSamples + 1);
-  std::array<int, kBins> count{};
-  const std::size_t stride = std::max<std::size_t>(1, scan.size() / kSamples);
-  for (std::size_t i = 0; i < scan.size(); i += stride) {
-    const float r2 = scan.x[i] * scan.x[i] + scan.y[i] * scan.y[i];
-    const float bin = (scan.z[i] - kLowestM) / kBinM;
-    if (r2 < r2min || r2 > r2max || !(bin >= 0 && bin < kBins)) continue;
-    z.push_back(scan.z[i]);
-    ++count[static_cast<std::size_t>(bin)];
-  }
-  if (z.empty()) return 0.0f;
-  const auto top = std::max_element(count.begin(), count.end()) - count.begin();
-  const float centre = kLowestM + (static_cast<float>(top) + 0.5f) * kBinM;
-  double sum = 0;
-  int n = 0;
-  for (float v : z)
-    if (std::abs(v - centre) <= kBinM) sum += v, ++n;
-  return static_cast<float>(sum / n);
-}
 
 pcl::PointCloud<pcl::PointXYZ>::Ptr prepare(const pointcloud::PointCloud& scan, const OdometryConfig& cfg) {
   pointcloud::CropBox box;
@@ -58,7 +27,10 @@ pcl::PointCloud<pcl::PointXYZ>::Ptr prepare(const pointcloud::PointCloud& scan, 
   // GICP: above the ground height at the fine leaf; the ground below it at the coarse one,
   // whose cells span several scan rings, so that it fixes height, roll and pitch without the
   // rings (which travel with the sensor) holding the registration still.
-  const float ground_cut_m = ground_level(scan, cfg) + static_cast<float>(cfg.gicp_ground_margin_m);
+  // The ground's level measured in this scan; with none, nothing is set apart as ground.
+  const std::optional<double> height = measured_sensor_height(scan);
+  const float ground_cut_m =
+      height ? static_cast<float>(cfg.gicp_ground_margin_m - *height) : -std::numeric_limits<float>::infinity();
   const pointcloud::HeightSplit split = pointcloud::crop_split(scan, box, ground_cut_m);
   pointcloud::PointCloud kept = pointcloud::voxel_downsample(split.above, static_cast<float>(cfg.gicp_voxel_leaf_m));
   if (cfg.gicp_ground_voxel_leaf_m > 0) {

@@ -152,7 +152,8 @@ TEST(Clutter, CyclistSideOnAlongTheLineOfSightIsNoCar) {
   pointcloud::PointCloud c;
   for (double x = 6.3; x <= 8.1 + 1e-9; x += 0.03)
     for (double h = 0.2; h <= 1.65 + 1e-9; h += 0.03) c.push_back(float(x), -1.3f, float(kGroundZ + h), 0.5f);
-  const DetectorConfig cfg = detector_preset_64();
+  DetectorConfig cfg = detector_preset_64();
+  cfg.ground.sensor_height_m = -kGroundZ;  // the face alone: no road to measure the height on
   auto d = detect(c, cfg);
   ASSERT_EQ(d.size(), 1u);
   EXPECT_EQ(d[0].category, Category::Cyclist);

@@ -24,7 +24,14 @@ struct CropConfig {
 
 struct GroundConfig {
   GroundMethod method = GroundMethod::RansacBands;
-  double sensor_height_m = 1.73;     ///< LiDAR above the road; seeds the innermost band
+  /// LiDAR above the road (metres); seeds the innermost band and places a wheel's foot. 0:
+  /// measured in each frame (measured_sensor_height in mot3d/detect/detector.hpp), so that a
+  /// mount other than KITTI's needs no setting. Set it for a cloud with no road returns (a
+  /// synthetic object alone), whose most common height is no road.
+  double sensor_height_m = 0;
+  /// Where no scan measures it (a cloud with nothing 3-20 m away, fragments merged alone):
+  /// KITTI's mount.
+  static constexpr double kFallbackSensorHeightM = 1.73;
   // RANSAC plane per sector x range band.
   int sectors = 16;                  ///< azimuth sectors of 360/sectors degrees
   std::vector<double> band_edges_m = {0, 6, 12, 18, 26, 36, 50, 80};  ///< horizontal range band edges
@@ -153,7 +160,7 @@ struct OdometryConfig {
   double gicp_voxel_leaf_m = 0.6;
   /// GICP: points less than this (metres) above the scan's ground level are the ground,
   /// voxelised at gicp_ground_voxel_leaf_m. The level is measured in each scan (the most common
-  /// height between min_range_m and 20 m, 0.1 m bins), so no mount height is assumed. At the
+  /// height 3-20 m away, 0.1 m bins: measured_sensor_height), so no mount is assumed. At the
   /// fine leaf the ground's scan rings, which travel with the sensor, hold the registration
   /// still where little else stands (a parking lot: 19 m short after 24 m); NDT's cells
   /// already average them.

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <vector>
 
 namespace mot3d::detect {
@@ -17,14 +18,29 @@ namespace mot3d::detect {
 /// Crop (range, height) then voxel grid: io's filters, the ones the renderer uses.
 pointcloud::PointCloud preprocess(const pointcloud::PointCloud& cloud, const DetectorConfig& cfg);
 
-/// 1 for ground points, 0 for the rest (same order as `cloud`).
+/// 1 for ground points, 0 for the rest (same order as `cloud`). With cfg.sensor_height_m 0,
+/// the height is measured on `cloud`.
 std::vector<std::uint8_t> classify_ground(const pointcloud::PointCloud& cloud, const GroundConfig& cfg);
+
+/// The LiDAR's height above the road in one scan (metres, > 0): minus the most common height
+/// (0.1 m bins from 6 m below the sensor to its height, refined to the mean within a bin) of
+/// about 8192 points strided over the scan that lie 3-20 m away, where the road holds more
+/// returns than anything else whatever the mount. A low percentile would follow a tilted or
+/// sloping road's low side. nullopt when no point lies there, or the level is not below the
+/// sensor.
+std::optional<double> measured_sensor_height(const pointcloud::PointCloud& scan);
+
+/// What a frame uses for the height: cfg.sensor_height_m when set, else the scan's measured
+/// one, else GroundConfig::kFallbackSensorHeightM (a scan with nothing 3-20 m away).
+double sensor_height_for(const pointcloud::PointCloud& scan, const GroundConfig& cfg);
 
 /// Point indices of each cluster (clusters below min_points or above max_points dropped).
 std::vector<std::vector<int>> cluster_points(const pointcloud::PointCloud& cloud, const ClusterConfig& cfg);
 
 /// Merges the fragments of one object (cfg.cluster.fragment_gap_m; nothing when 0), in the
-/// order of their first cluster; each merged cluster's indices sorted.
+/// order of their first cluster; each merged cluster's indices sorted. A wheel stands on the
+/// road cfg.ground.sensor_height_m below the sensor (detect_stages sets it for the frame; 0
+/// here: GroundConfig::kFallbackSensorHeightM).
 void merge_fragments(const pointcloud::PointCloud& cloud, std::vector<std::vector<int>>& clusters, const DetectorConfig& cfg);
 
 /// Whether a cluster's highest point (at `top_z_m`, sensor frame, horizontal range
@@ -93,6 +109,7 @@ struct DetectStages {
   std::vector<std::vector<int>> clusters;  ///< indices into `obstacles`
   std::vector<Detection> per_cluster;
   std::vector<DropRule> dropped_by;        ///< per cluster: what dropped it, DropRule::None if nothing
+  double sensor_height_m = 0;              ///< what this frame used (sensor_height_for)
   DetectTimings timings;
 };
 DetectStages detect_stages(const pointcloud::PointCloud& cloud, const DetectorConfig& cfg);
