@@ -196,17 +196,19 @@ LayoutStats LabelLayout::layout(FrameDrawing& d) {
     std::stable_sort(order.begin(), order.end(),
                      [&](std::size_t a, std::size_t b) { return d.scene.labels[a].priority > d.scene.labels[b].priority; });
 
-    // The outlines of every labelled box in this view: a label goes first where it covers
-    // none but its own, so that it is not read as another box's.
-    std::vector<std::pair<std::size_t, PixelRect>> outlines;
-    for (std::size_t i : order)
-      if (d.scene.labels[i].box)
-        if (const auto o = outline_in_view(d.scene.labels[i], view.camera, vw, vh)) outlines.emplace_back(i, *o);
+    // What each label of this view labels, projected once: a label goes first where it covers
+    // no other labelled box, so that it is not read as that box's.
+    std::vector<std::optional<PixelRect>> outline(d.scene.labels.size());
+    std::vector<std::pair<std::size_t, PixelRect>> outlines;  // those of boxes
+    for (std::size_t i : order) {
+      outline[i] = outline_in_view(d.scene.labels[i], view.camera, vw, vh);
+      if (d.scene.labels[i].box && outline[i]) outlines.emplace_back(i, *outline[i]);
+    }
 
     for (std::size_t i : order) {
       const Label& l = d.scene.labels[i];
       const Eigen::Vector3d centre = l.box ? Eigen::Vector3d(l.box->x, l.box->y, l.box->z) : l.position;
-      const std::optional<PixelRect> around = outline_in_view(l, view.camera, vw, vh);
+      const std::optional<PixelRect>& around = outline[i];
       // What lies outside the view gets no label in it.
       if (!around || !(around->x1 >= 0 && around->x0 <= vw && around->y1 >= 0 && around->y0 <= vh)) continue;
       const auto [w, h] = text_extent_px(l.text, l.font_px);
