@@ -14,8 +14,9 @@
 #        few tracks, so that drift alone halves sAMOTA on some: crowded crossing 0.975 -> 0.500)
 #
 # Prints a markdown table: per scene and class, sAMOTA in the region / unfiltered; "–" where
-# the region holds no counted object of the class (then its false positives in brackets). The
-# last row is the mean over the scenes where the class is counted. Each scene is simulated into
+# the region holds no counted object of the class (then its false positives in brackets); and
+# the odometry's largest position error against the simulator's poses (metres, in the first
+# pose's frame). The last row is the mean over the scenes where the class is counted. Each scene is simulated into
 # a temporary folder (about 125 MB for 80 frames), run, scored and removed.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -48,8 +49,8 @@ for c in json.load(open(sys.argv[1]))["classes"]:
 
 echo "\`mot3d run\` on the simulator scenes, frames 0-$((frames - 1)), IoU $iou: sAMOTA within ${range} m, occlusion <= $occ and ${bearing} degrees of the camera's axis (0: any) / unfiltered; track scores $([ "$drift" = 1 ] && echo "re-averaged as the reference (drift)" || echo "averaged once (--no-drift)")"
 echo
-echo "| scene | Car | Pedestrian | Cyclist |"
-echo "|---|---|---|---|"
+echo "| scene | Car | Pedestrian | Cyclist | odometry, largest error (m) |"
+echo "|---|---|---|---|---|"
 declare -A sum count
 for scenario in "$@"; do
   name=$(basename "$scenario" .yaml)
@@ -75,10 +76,17 @@ for scenario in "$@"; do
     [ "$a" = "-" ] && a="–"
     row="$row $cell / $a |"
   done
-  echo "$row"
+  odo=$(python3 -c '
+import math, sys
+def load(f): return [tuple(map(float, l.split()[2:6])) for l in open(f) if not l.startswith("#")]
+run, sim = load(sys.argv[1]), load(sys.argv[2])
+o = sim[0]; c, s = math.cos(-o[3]), math.sin(-o[3])
+def rel(p): return (c * (p[0] - o[0]) - s * (p[1] - o[1]), s * (p[0] - o[0]) + c * (p[1] - o[1]))
+print("%.3f" % max(math.hypot(r[0] - t[0], r[1] - t[1]) for r, t in zip(run, map(rel, sim))))' "$tmp/run/poses/0000.txt" "$tmp/sim/poses/0000.txt")
+  echo "$row $odo |"
 done
 row="| **mean (region)** |"
 for cls in Car Pedestrian Cyclist; do
   row="$row $(awk -v s="${sum[$cls]:-0}" -v c="${count[$cls]:-0}" 'BEGIN { if (c) printf "**%.3f** (%d scenes)", s / c, c; else print "–" }') |"
 done
-echo "$row"
+echo "$row |"

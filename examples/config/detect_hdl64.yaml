@@ -60,6 +60,7 @@ odometry:
   gicp_voxel_leaf_m: 0.6          # GICP: above the ground; coarser grids alias with parking rows
   gicp_ground_margin_m: 0.5       # less high above the scan's ground level is ground, whose rings move with the sensor
   gicp_ground_voxel_leaf_m: 2.0   # the ground at a leaf spanning several rings (0: left out)
+  object_margin_m: 0.3            # points on detected objects, or this near them, left out (negative: kept)
   ndt_resolution_m: 3.0
   ndt_step_m: 0.3
   gicp_max_correspondence_m: 1.5

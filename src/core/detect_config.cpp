@@ -140,6 +140,8 @@ void validate(const OdometryConfig& c) {
        "gicp_ground_margin_m", "gicp_ground_margin_m must be in (-10, 10) m");
   need(c.gicp_ground_voxel_leaf_m >= 0, "gicp_ground_voxel_leaf_m",
        "gicp_ground_voxel_leaf_m must be >= 0 (0: the ground left out)");
+  need(c.object_margin_m >= -1 && c.object_margin_m <= 5, "object_margin_m",
+       "object_margin_m must be in [-1, 5] m (negative: objects' points kept)");
   need(c.ndt_resolution_m > 0, "ndt_resolution_m", "ndt_resolution_m must be > 0");
   need(c.ndt_step_m > 0, "ndt_step_m", "ndt_step_m must be > 0");
   need(c.gicp_max_correspondence_m > 0, "gicp_max_correspondence_m", "gicp_max_correspondence_m must be > 0");

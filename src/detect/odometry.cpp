@@ -10,6 +10,7 @@
 #include <pcl/registration/gicp.h>
 #include <pcl/registration/ndt.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -18,12 +19,41 @@ namespace mot3d::detect {
 
 namespace {
 
-pcl::PointCloud<pcl::PointXYZ>::Ptr prepare(const pointcloud::PointCloud& scan, const OdometryConfig& cfg) {
+// Appends to `out` the points of `in` outside every object's footprint grown by margin_m
+// (a column: any height). Before the voxel grid: cells cut by a footprint's edge keep the
+// centroid of their outside points (dropping whole centroids let a standing ego creep 0.1 m).
+void append_off_objects(const pointcloud::PointCloud& in, const std::vector<Box3D>& objects, double margin_m,
+                        pointcloud::PointCloud& out) {
+  struct Footprint {
+    double x, y, c, s, half_l, half_w, reach2;
+  };
+  std::vector<Footprint> f;
+  if (margin_m >= 0)
+    for (const Box3D& b : objects) {
+      const double hl = 0.5 * b.l + margin_m, hw = 0.5 * b.w + margin_m;
+      f.push_back({b.x, b.y, std::cos(b.yaw), std::sin(b.yaw), hl, hw, hl * hl + hw * hw});
+    }
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    const double px = in.x[i], py = in.y[i];
+    const bool on_object = std::any_of(f.begin(), f.end(), [&](const Footprint& o) {
+      const double dx = px - o.x, dy = py - o.y;
+      if (dx * dx + dy * dy > o.reach2) return false;
+      return std::abs(o.c * dx + o.s * dy) <= o.half_l && std::abs(-o.s * dx + o.c * dy) <= o.half_w;
+    });
+    if (!on_object) out.push_back(in.x[i], in.y[i], in.z[i], in.intensity[i]);
+  }
+}
+
+pcl::PointCloud<pcl::PointXYZ>::Ptr prepare(const pointcloud::PointCloud& scan, const std::vector<Box3D>& objects,
+                                            const OdometryConfig& cfg) {
   pointcloud::CropBox box;
   box.min_range_m = static_cast<float>(cfg.min_range_m);
   box.max_range_m = static_cast<float>(cfg.max_range_m);
-  if (cfg.method == OdometryMethod::Ndt)  // its cells average the rings
-    return to_pcl(pointcloud::voxel_downsample(pointcloud::crop(scan, box), static_cast<float>(cfg.ndt_voxel_leaf_m)));
+  pointcloud::PointCloud kept;
+  if (cfg.method == OdometryMethod::Ndt) {  // its cells average the rings
+    append_off_objects(pointcloud::crop(scan, box), objects, cfg.object_margin_m, kept);
+    return to_pcl(pointcloud::voxel_downsample(kept, static_cast<float>(cfg.ndt_voxel_leaf_m)));
+  }
   // GICP: above the ground height at the fine leaf; the ground below it at the coarse one,
   // whose cells span several scan rings, so that it fixes height, roll and pitch without the
   // rings (which travel with the sensor) holding the registration still.
@@ -32,10 +62,13 @@ pcl::PointCloud<pcl::PointXYZ>::Ptr prepare(const pointcloud::PointCloud& scan, 
   const float ground_cut_m =
       height ? static_cast<float>(cfg.gicp_ground_margin_m - *height) : -std::numeric_limits<float>::infinity();
   const pointcloud::HeightSplit split = pointcloud::crop_split(scan, box, ground_cut_m);
-  pointcloud::PointCloud kept = pointcloud::voxel_downsample(split.above, static_cast<float>(cfg.gicp_voxel_leaf_m));
+  pointcloud::PointCloud part;
+  append_off_objects(split.above, objects, cfg.object_margin_m, part);
+  kept = pointcloud::voxel_downsample(part, static_cast<float>(cfg.gicp_voxel_leaf_m));
   if (cfg.gicp_ground_voxel_leaf_m > 0) {
-    const pointcloud::PointCloud ground =
-        pointcloud::voxel_downsample(split.below, static_cast<float>(cfg.gicp_ground_voxel_leaf_m));
+    part = {};
+    append_off_objects(split.below, objects, cfg.object_margin_m, part);
+    const pointcloud::PointCloud ground = pointcloud::voxel_downsample(part, static_cast<float>(cfg.gicp_ground_voxel_leaf_m));
     for (std::size_t i = 0; i < ground.size(); ++i) kept.push_back(ground.x[i], ground.y[i], ground.z[i], ground.intensity[i]);
   }
   return to_pcl(kept);
@@ -126,8 +159,8 @@ struct LidarOdometry::Impl {
 LidarOdometry::LidarOdometry(const OdometryConfig& cfg) : cfg_(cfg), impl_(std::make_unique<Impl>(cfg)) { validate(cfg_); }
 LidarOdometry::~LidarOdometry() = default;
 
-Eigen::Isometry3d LidarOdometry::add_scan(const pointcloud::PointCloud& scan) {
-  auto current = prepare(scan, cfg_);
+Eigen::Isometry3d LidarOdometry::add_scan(const pointcloud::PointCloud& scan, const std::vector<Box3D>& objects) {
+  auto current = prepare(scan, objects, cfg_);
   if (scans_++ == 0) {
     impl_->registration.set_target(current);
     converged_ = false;
@@ -157,8 +190,8 @@ Eigen::Isometry3d LidarOdometry::register_scans(const pointcloud::PointCloud& ta
                                                 bool* converged) {
   validate(cfg);
   Registration r(cfg);
-  r.set_target(prepare(target, cfg));
-  return r.align(prepare(source, cfg), guess, converged);
+  r.set_target(prepare(target, {}, cfg));
+  return r.align(prepare(source, {}, cfg), guess, converged);
 }
 
 }  // namespace mot3d::detect

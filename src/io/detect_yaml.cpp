@@ -153,6 +153,7 @@ void apply_odometry(const Fields& F, const YAML::Node& n, detect::OdometryConfig
                           {"gicp_voxel_leaf_m", F.num(o.gicp_voxel_leaf_m)},
                           {"gicp_ground_margin_m", F.num(o.gicp_ground_margin_m)},
                           {"gicp_ground_voxel_leaf_m", F.num(o.gicp_ground_voxel_leaf_m)},
+                          {"object_margin_m", F.num(o.object_margin_m)},
                           {"ndt_resolution_m", F.num(o.ndt_resolution_m)},
                           {"ndt_step_m", F.num(o.ndt_step_m)},
                           {"gicp_max_correspondence_m", F.num(o.gicp_max_correspondence_m)},

@@ -62,7 +62,9 @@ DetectResult detect_frames(const DetectRequest& rq, const std::function<void(Det
     });
     if (odometry) {
       t0 = std::chrono::steady_clock::now();
-      const Eigen::Isometry3d world_from_velo = odometry->add_scan(*cloud);
+      std::vector<Box3D> objects;
+      for (const Detection& d : dets) objects.push_back(d.box);
+      const Eigen::Isometry3d world_from_velo = odometry->add_scan(*cloud, objects);
       res.odometry_ms.push_back(ms_since(t0));
       out.pose = io::as_written(
           io::StampedPose{frame / rq.frame_rate, detect::to_ego_pose(io::pose_in_tracking_frame(world_from_velo, G))});

@@ -61,6 +61,7 @@ TEST(DetectYaml, ExampleFilesAreThePresets) {
   EXPECT_EQ(o.gicp_voxel_leaf_m, d.gicp_voxel_leaf_m);
   EXPECT_EQ(o.gicp_ground_margin_m, d.gicp_ground_margin_m);
   EXPECT_EQ(o.gicp_ground_voxel_leaf_m, d.gicp_ground_voxel_leaf_m);
+  EXPECT_EQ(o.object_margin_m, d.object_margin_m);
 }
 
 TEST(DetectYaml, OverridesOnTopOfAPreset) {
@@ -68,6 +69,7 @@ TEST(DetectYaml, OverridesOnTopOfAPreset) {
                                               "odometry: {method: ndt, ndt_voxel_leaf_m: 0.4, keyframe_distance_m: 0}\n", "t.yaml");
   EXPECT_EQ(c.detector.cluster.method, detect::ClusterMethod::Euclidean);
   EXPECT_EQ(c.detector.cluster.min_tolerance_m, 0.2);  // from the preset
+  EXPECT_EQ(apply_detect_config_yaml({}, "odometry: {object_margin_m: -1}\n", "t.yaml").odometry.object_margin_m, -1);
   EXPECT_EQ(c.odometry.method, detect::OdometryMethod::Ndt);
   EXPECT_EQ(c.odometry.ndt_voxel_leaf_m, 0.4);
   EXPECT_EQ(c.odometry.keyframe_distance_m, 0.0);
@@ -125,6 +127,10 @@ TEST(DetectYaml, BadInputNamesFileAndLine) {
                "bad.yaml:1: key 'odometry.gicp_ground_margin_m': odometry.gicp_ground_margin_m must be in (-10, 10) m");
   expect_error("odometry: {gicp_ground_voxel_leaf_m: -1}\n",
                "bad.yaml:1: key 'odometry.gicp_ground_voxel_leaf_m': odometry.gicp_ground_voxel_leaf_m must be >= 0 (0: the ground left out)");
+  expect_error("odometry: {object_margin_m: 9}\n",
+               "bad.yaml:1: key 'odometry.object_margin_m': odometry.object_margin_m must be in [-1, 5] m (negative: objects' points kept)");
+  expect_error("odometry: {object_margin_m: .nan}\n",
+               "bad.yaml:1: key 'odometry.object_margin_m': expected a number, not '.nan'");
   expect_error("odometry: {keyframe_angle_deg: 200}\n",
                "bad.yaml:1: key 'odometry.keyframe_angle_deg': odometry.keyframe_angle_deg must be in [0, 180] degrees");
   expect_error("tracker: {}\n", "bad.yaml:1: unknown key 'tracker' (known: detector, odometry)");

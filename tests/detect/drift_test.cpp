@@ -1,4 +1,5 @@
 // LiDAR odometry on the simulator, where the true poses are known: drift over a 120 m drive.
+#include "mot3d/detect/detector.hpp"
 #include "mot3d/detect/odometry.hpp"
 #include "mot3d/eval/odometry_drift.hpp"
 #include "mot3d/pointcloud/interleaved.hpp"
@@ -14,17 +15,23 @@ namespace {
 
 // The default odometry over every frame of a bundled scene, against the simulator's poses.
 // lidar_height_m: the scenario's mount (<= 0) or this many metres above the road.
+// with_detections: each scan's detections (the default detector) are given, as `mot3d run` does.
 eval::OdometryDrift drift_on(const std::string& scenario_file, double lidar_height_m = 0,
-                             const OdometryConfig& cfg = OdometryConfig{}) {
+                             const OdometryConfig& cfg = OdometryConfig{}, bool with_detections = false) {
   sim::Scenario s = sim::load_scenario(std::string(MOT3D_SOURCE_DIR) + "/examples/scenarios/" + scenario_file);
   if (lidar_height_m > 0) s.lidar.height = lidar_height_m;
   const sim::Simulator sim(s, s.seed);
   LidarOdometry odo{cfg};
+  const DetectorConfig detector = detector_preset_64();
   std::vector<EgoPose> truth, estimate;
   for (int f = 0; f < sim.num_frames(); ++f) {
     const sim::SimFrame fr = sim.frame(f, true);
     truth.push_back(fr.ego);
-    estimate.push_back(to_ego_pose(odo.add_scan(pointcloud::from_xyzi(fr.scan.points))));
+    const pointcloud::PointCloud scan = pointcloud::from_xyzi(fr.scan.points);
+    std::vector<Box3D> objects;
+    if (with_detections)
+      for (const Detection& d : detect(scan, detector)) objects.push_back(d.box);
+    estimate.push_back(to_ego_pose(odo.add_scan(scan, objects)));
   }
   return eval::odometry_drift(truth, estimate);
 }
@@ -61,7 +68,8 @@ TEST(OdometryDrift, StandingEgoAmongPassingTrafficStaysPut) {
 }
 
 // The parking lot: rows of cars 2.7 m apart and open ground. Measured, largest error over the
-// 24 m drive (bench/RESULTS.md, Odometry): 0.36 m with the defaults; 19.4 m with every point
+// 24 m drive (bench/RESULTS.md, Odometry): 0.36 m with the defaults and no detections given
+// (0.035 m with them, below); 19.4 m with every point
 // at 1 m voxels (the ground's rings, which travel with the sensor, held it still), 1.1 m
 // without the ground at 1 m voxels (the rows alias with the grid).
 TEST(OdometryDrift, ParkingRowsAndOpenGroundDoNotHoldTheSensorStill) {
@@ -69,6 +77,20 @@ TEST(OdometryDrift, ParkingRowsAndOpenGroundDoNotHoldTheSensorStill) {
   std::cout << "[ parking_lot ] " << d.distance_m << " m: largest error " << d.max_translation_error_m << " m\n";
   EXPECT_GT(d.distance_m, 20.0);
   EXPECT_LT(d.max_translation_error_m, 0.5);
+}
+
+// Given the scan's detections, the odometry leaves their points out: the car leaving its space
+// no longer pulls the registration with it. Measured, largest error on the parking lot: 0.035 m
+// with them (margin 0.3 m, the default), 0.36 m without; margin 0 m 0.051 m, 1 m 0.115 m.
+TEST(OdometryDrift, DetectedObjectsAreLeftOutOfTheRegistration) {
+  const eval::OdometryDrift with = drift_on("parking_lot.yaml", 0, OdometryConfig{}, true);
+  OdometryConfig keep;
+  keep.object_margin_m = -1;  // their points kept although they are given
+  const eval::OdometryDrift kept = drift_on("parking_lot.yaml", 0, keep, true);
+  std::cout << "[ parking_lot ] largest error with the detections left out " << with.max_translation_error_m
+            << " m, kept " << kept.max_translation_error_m << " m\n";
+  EXPECT_LT(with.max_translation_error_m, 0.1);
+  EXPECT_GT(kept.max_translation_error_m, 0.2) << "the scene no longer shows what leaving objects out prevents";
 }
 
 // The ground is found in each scan, not assumed 1.73 m below the sensor. With a cut fixed

@@ -168,6 +168,11 @@ struct OdometryConfig {
   /// GICP: the ground's leaf. Cells spanning several rings keep its hold on height, roll and
   /// pitch without the rings' pull (1.5 m aliased again on the parking lot). 0: left out.
   double gicp_ground_voxel_leaf_m = 2.0;
+  /// Points on detected objects are left out of the registration: inside an object's box
+  /// footprint (any class) or within this many metres of it. Objects may move, and one that
+  /// moves with the ego holds the registration to it; on the simulator scenes this halved the
+  /// worst-case error (bench/RESULTS.md). Negative (down to -1): every point is kept.
+  double object_margin_m = 0.3;
   double ndt_resolution_m = 3.0;
   double ndt_step_m = 0.3;
   double gicp_max_correspondence_m = 1.5;

@@ -11,6 +11,7 @@
 
 #include <Eigen/Geometry>
 #include <memory>
+#include <vector>
 
 namespace mot3d::detect {
 
@@ -26,7 +27,9 @@ class LidarOdometry {
 
   /// Adds the next scan; returns world <- sensor for it. The first scan is the identity.
   /// A scan with too few points to register keeps the constant-velocity prediction.
-  Eigen::Isometry3d add_scan(const pointcloud::PointCloud& scan);
+  /// `objects`: boxes of what was detected in this scan, in its frame (detect()'s output);
+  /// their points are left out (OdometryConfig::object_margin_m), for objects may move.
+  Eigen::Isometry3d add_scan(const pointcloud::PointCloud& scan, const std::vector<Box3D>& objects = {});
   /// Motion of the last scan relative to the one before: previous <- current.
   const Eigen::Isometry3d& last_motion() const { return motion_; }
   /// Whether the last registration converged (false for the first scan).

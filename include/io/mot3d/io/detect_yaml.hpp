@@ -27,7 +27,7 @@
 //       Car | Pedestrian | Cyclist: {length_m: [min, max], width_m: [min, max],
 //                                    height_m: [min, max], prior_lwh_m: [l, w, h], full_score_points}
 //   odometry: {method: ndt | gicp, min_range_m, max_range_m, ndt_voxel_leaf_m, gicp_voxel_leaf_m,
-//              gicp_ground_margin_m, gicp_ground_voxel_leaf_m, ndt_resolution_m, ndt_step_m,
+//              gicp_ground_margin_m, gicp_ground_voxel_leaf_m, object_margin_m, ndt_resolution_m, ndt_step_m,
 //              gicp_max_correspondence_m, max_iterations, epsilon_m, constant_velocity_guess,
 //              keyframe_distance_m, keyframe_angle_deg}
 #pragma once
