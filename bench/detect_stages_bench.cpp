@@ -58,9 +58,10 @@ void wide_fragments(detect::DetectorConfig& c) { short_cyclist(c), c.cluster.fra
 void narrow_15(detect::DetectorConfig& c) { wide_fragments(c), c.classify.car_narrow_along_sight_deg = 15; }
 void roof_step(detect::DetectorConfig& c) { narrow_15(c), c.classify.car_length_by_profile_m = 0.15; }
 void small_pieces(detect::DetectorConfig& c) { roof_step(c), c.cluster.min_fragment_points = 3; }
+void overlap(detect::DetectorConfig& c) { small_pieces(c), c.classify.car_overlap_min_points = 6; }
 using Apply = std::function<void(detect::DetectorConfig&)>;
 Apply after(Apply change) {
-  return [change](detect::DetectorConfig& c) { small_pieces(c), change(c); };
+  return [change](detect::DetectorConfig& c) { overlap(c), change(c); };
 }
 
 const std::vector<Variant>& all_variants() {
@@ -82,6 +83,7 @@ const std::vector<Variant>& all_variants() {
       {"+narrow_15", narrow_15},
       {"+roof_step", roof_step},
       {"+small_pieces", small_pieces},
+      {"+overlap", overlap},
       {"pieces from 2 points", after([](detect::DetectorConfig& c) { c.cluster.min_fragment_points = 2; })},
       {"pieces from 4 points", after([](detect::DetectorConfig& c) { c.cluster.min_fragment_points = 4; })},
       {"roof step by 0.1 m", after([](detect::DetectorConfig& c) { c.classify.car_length_by_profile_m = 0.1; })},
@@ -104,6 +106,8 @@ const std::vector<Variant>& all_variants() {
       {"step 0.2", after([](detect::DetectorConfig& c) { c.classify.car_min_top_step_m = 0.2; })},
       {"car height from 0.8 m", after([](detect::DetectorConfig& c) { c.classify.car.height_m = {0.8, 2.3}; })},
       {"pedestrian width from 0.05 m", after([](detect::DetectorConfig& c) { c.classify.pedestrian.width_m = {0.05, 0.9}; })},
+      {"overlap from 3 points", after([](detect::DetectorConfig& c) { c.classify.car_overlap_min_points = 3; })},
+      {"overlap shrink 0.2 m", after([](detect::DetectorConfig& c) { c.classify.car_overlap_shrink_m = 0.2; })},
       {"preset", [](detect::DetectorConfig&) {}},
   };
   return v;

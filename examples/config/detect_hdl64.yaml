@@ -44,6 +44,8 @@ detector:
     beam_step_deg: 0.42           # elevation between beams
     car_length_along_sight: true  # ambiguous car views: length along the line of sight
     car_length_by_profile_m: 0.15 # ... unless the top steps this much more along the other side (bonnet to roof); 0 = off
+    car_overlap_min_points: 6     # ... turned the other way when its box, shrunk by
+    car_overlap_shrink_m: 0.4     #     car_overlap_shrink_m, holds this many points of other clusters and that one none; 0 = off
     car_min_top_step_m: 0.35      # flat on top over 2.5 m or more: a hedge or wall, not a car; 0 = off
     car_ambiguous_score_factor: 0.6  # score factor of a car view whose heading is a guess; 1 = off
     cyclist_min_depth_step_m: 0.25  # person-sized, torso this far behind the lowest points: a cyclist end on; 0 = off

@@ -41,6 +41,7 @@ void without_scene_rules(DetectorConfig& c) {
   c.classify.top_cut_margin_m = 0;
   c.classify.car_length_along_sight = false;
   c.classify.car_length_by_profile_m = 0;
+  c.classify.car_overlap_min_points = 0;
   c.classify.car_min_top_step_m = 0;
   c.classify.car_narrow_along_sight_deg = 0;
   c.classify.cyclist_min_depth_step_m = 0;
@@ -123,6 +124,10 @@ void validate(const DetectorConfig& c) {
        "classify.car_length_by_profile_m must be in [0, 1] metres");
   need(c.classify.cyclist_min_top_step_m >= 0 && c.classify.cyclist_min_top_step_m <= 2, "classify.cyclist_min_top_step_m",
        "classify.cyclist_min_top_step_m must be in [0, 2] metres");
+  need(c.classify.car_overlap_min_points >= 0 && c.classify.car_overlap_min_points <= 1000000, "classify.car_overlap_min_points",
+       "classify.car_overlap_min_points must be in [0, 1000000] (0: off)");
+  need(c.classify.car_overlap_shrink_m >= 0 && c.classify.car_overlap_shrink_m <= 1, "classify.car_overlap_shrink_m",
+       "classify.car_overlap_shrink_m must be in [0, 1] metres");
   need(c.classify.beam_step_deg >= 0 && c.classify.beam_step_deg <= 10, "classify.beam_step_deg",
        "classify.beam_step_deg must be in [0, 10] degrees");
   need(c.classify.fov_top_deg > -30 && c.classify.fov_top_deg < 60, "classify.fov_top_deg",

@@ -69,7 +69,9 @@ bool surely_unknown(double extent_x_m, double extent_y_m, double height_m, const
   return true;
 }
 
-Detection classify_cluster(const ClusterBox& seen, const ClassifyConfig& cfg, DropRule* dropped_by) {
+Detection classify_cluster(const ClusterBox& seen, const ClassifyConfig& cfg, DropRule* dropped_by,
+                           std::optional<Box3D>* other_reading) {
+  if (other_reading) other_reading->reset();
   Detection d;
   d.box = seen.box;
   auto drop = [&](DropRule why) {
@@ -139,10 +141,18 @@ Detection classify_cluster(const ClusterBox& seen, const ClassifyConfig& cfg, Dr
       if (seen.top_step_across_m > seen.top_step_m + margin) swap = true;
       else if (seen.top_step_m > seen.top_step_across_m + margin) swap = false;
     }
-    if (swap) {
-      std::swap(b.l, b.w);
-      b.yaw = wrap_angle(b.yaw + kPi / 2);
-      if (b.yaw > kPi / 2) b.yaw -= kPi;
+    const auto turn = [](Box3D& x) {
+      std::swap(x.l, x.w);
+      x.yaw = wrap_angle(x.yaw + kPi / 2);
+      if (x.yaw > kPi / 2) x.yaw -= kPi;
+    };
+    Box3D other = b;
+    turn(swap ? b : other);
+    if (other_reading) {
+      const double ox = std::cos(other.yaw), oy = std::sin(other.yaw);
+      grow(other, other.l, pick->shape->prior_lwh_m[0], ox, oy);
+      grow(other, other.w, pick->shape->prior_lwh_m[1], -oy, ox);
+      *other_reading = other;
     }
   }
   if (cyclist_end_on) {  // its length runs along the line of sight

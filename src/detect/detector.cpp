@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 namespace mot3d::detect {
 
@@ -21,6 +22,50 @@ pointcloud::PointCloud preprocess(const pointcloud::PointCloud& cloud, const Det
   box.max_z_m = static_cast<float>(cfg.crop.max_z_m);
   return pointcloud::voxel_downsample(pointcloud::crop(cloud, box), static_cast<float>(cfg.voxel_leaf_m));
 }
+
+namespace {
+
+// Points of `obstacles` not owned by cluster `self` inside box `b`, its footprint shrunk by
+// `shrink_m` on every side (the completed size is a prior, real cars differ), at its heights.
+int foreign_points_inside(const Box3D& b, double shrink_m, const pointcloud::PointCloud& obstacles,
+                          const std::vector<int>& owner, int self) {
+  const double c = std::cos(b.yaw), s = std::sin(b.yaw);
+  const double hl = 0.5 * b.l - shrink_m, hw = 0.5 * b.w - shrink_m, hh = 0.5 * b.h;
+  if (hl <= 0 || hw <= 0) return 0;
+  const double reach2 = hl * hl + hw * hw;
+  int n = 0;
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    if (owner[i] == self) continue;
+    const double dx = obstacles.x[i] - b.x, dy = obstacles.y[i] - b.y;
+    if (dx * dx + dy * dy > reach2 || std::abs(obstacles.z[i] - b.z) > hh) continue;
+    if (std::abs(c * dx + s * dy) <= hl && std::abs(-s * dx + c * dy) <= hw) ++n;
+  }
+  return n;
+}
+
+// ClassifyConfig::car_overlap_min_points: an ambiguous car whose box takes in another object's
+// points, and whose other reading takes in none, is turned to that reading.
+void take_readings_that_overlap_nothing(DetectStages& st, const std::vector<std::optional<Box3D>>& other_reading,
+                                        const ClassifyConfig& cfg) {
+  if (cfg.car_overlap_min_points <= 0) return;
+  std::vector<int> owner;
+  for (std::size_t k = 0; k < st.clusters.size(); ++k) {
+    Detection& d = st.per_cluster[k];
+    if (!other_reading[k] || d.category != Category::Car) continue;
+    if (owner.empty()) {  // built once, for the first ambiguous car
+      owner.assign(st.obstacles.size(), -1);
+      for (std::size_t j = 0; j < st.clusters.size(); ++j)
+        for (int i : st.clusters[j]) owner[static_cast<std::size_t>(i)] = static_cast<int>(j);
+    }
+    const int self = static_cast<int>(k);
+    if (foreign_points_inside(d.box, cfg.car_overlap_shrink_m, st.obstacles, owner, self) < cfg.car_overlap_min_points)
+      continue;
+    if (foreign_points_inside(*other_reading[k], cfg.car_overlap_shrink_m, st.obstacles, owner, self) == 0)
+      d.box = *other_reading[k];
+  }
+}
+
+}  // namespace
 
 DetectStages detect_stages(const pointcloud::PointCloud& cloud, const DetectorConfig& config) {
   DetectStages st;
@@ -60,6 +105,7 @@ DetectStages detect_stages(const pointcloud::PointCloud& cloud, const DetectorCo
 
   t0 = std::chrono::steady_clock::now();
   st.per_cluster.resize(st.clusters.size());
+  std::vector<std::optional<Box3D>> other_reading(st.clusters.size());
   st.dropped_by.assign(st.clusters.size(), DropRule::None);
   for (std::size_t k = 0; k < st.clusters.size(); ++k) {
     const auto& c = st.clusters[k];
@@ -83,8 +129,10 @@ DetectStages detect_stages(const pointcloud::PointCloud& cloud, const DetectorCo
       st.dropped_by[k] = DropRule::TopCut;
       continue;
     }
-    st.per_cluster[k] = classify_cluster(fit_box(obstacles, c, cfg.ground.distance_threshold_m), cfg.classify, &st.dropped_by[k]);
+    st.per_cluster[k] = classify_cluster(fit_box(obstacles, c, cfg.ground.distance_threshold_m), cfg.classify, &st.dropped_by[k],
+                                         &other_reading[k]);
   }
+  take_readings_that_overlap_nothing(st, other_reading, cfg.classify);
   t.boxes_ms = ms_since(t0);
   return st;
 }

@@ -126,6 +126,8 @@ void apply_detector(const Fields& F, const YAML::Node& root, detect::DetectorCon
                {"beam_step_deg", F.num(k.beam_step_deg)},
                {"car_length_along_sight", F.flag(k.car_length_along_sight)},
                {"car_length_by_profile_m", F.num(k.car_length_by_profile_m)},
+               {"car_overlap_min_points", F.integer(k.car_overlap_min_points)},
+               {"car_overlap_shrink_m", F.num(k.car_overlap_shrink_m)},
                {"car_min_top_step_m", F.num(k.car_min_top_step_m)},
                {"car_narrow_along_sight_deg", F.num(k.car_narrow_along_sight_deg)},
                {"car_ambiguous_score_factor", F.num(k.car_ambiguous_score_factor)},

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <random>
 #include <set>
 
@@ -293,6 +294,48 @@ TEST(DetectStages, PartlySeenCarIsCompletedAwayFromTheSensor) {
   EXPECT_NEAR(d.box.l, cfg.classify.car.prior_lwh_m[0], 1e-9);
   EXPECT_LT(axis_error_deg(d.box.yaw, 0), 1e-6);  // along the line of sight
   EXPECT_GT(d.box.x, 11.5);                        // grown to the far side
+}
+
+TEST(DetectStages, AnAmbiguousCarViewGivesBothReadings) {
+  const DetectorConfig cfg = detector_preset_64();
+  ClusterBox rear;  // the back of a car 10 m ahead: its heading is a guess
+  rear.box = {10, 0, -1, 1.8, 0.3, 1.5, kPi / 2};
+  rear.points = 300, rear.range_m = 10;
+  std::optional<Box3D> other;
+  const Detection d = classify_cluster(rear, cfg.classify, nullptr, &other);
+  ASSERT_EQ(d.category, Category::Car);
+  ASSERT_TRUE(other.has_value());
+  EXPECT_LT(axis_error_deg(other->yaw, d.box.yaw + kPi / 2), 1e-6);  // turned a quarter
+  EXPECT_NEAR(other->l, cfg.classify.car.prior_lwh_m[0], 1e-9);
+  EXPECT_NEAR(other->w, cfg.classify.car.prior_lwh_m[1], 1e-9);
+  ClusterBox side = rear;  // a whole side: no guess
+  side.box = {10, 0, -1, 4.4, 0.3, 1.5, 0};
+  classify_cluster(side, cfg.classify, nullptr, &other);
+  EXPECT_FALSE(other.has_value());
+}
+
+// A perpendicular parking row on the left, seen from the lane: the first car shows only its
+// front (1.8 m along the lane, the line-of-sight rule's length), the next car 3.2 m on its
+// front and its side. Read along the lane, the first box would take in the next car's side;
+// read across, it holds nothing else.
+TEST(DetectStages, ACarBoxDoesNotTakeInTheNextCarOfTheRow) {
+  pointcloud::PointCloud c;
+  test::add_ground(c, 30, 0.2, flat);
+  test::add_visible_box(c, 15.0, 5.15, kGroundZ, 1.8, 0.3, 1.4, 0, 0.05);          // the front it shows
+  test::add_visible_box(c, 18.2, 7.15, kGroundZ, 4.3, 1.8, 1.4, kPi / 2, 0.05);    // the next car
+  auto first_car = [&](const DetectorConfig& cfg) {
+    for (const Detection& d : detect(c, cfg))
+      if (d.category == Category::Car && std::abs(d.box.x - 15) < 1.5 && d.box.y < 7.6) return d.box;
+    ADD_FAILURE() << "the first car is not detected";
+    return Box3D{};
+  };
+  DetectorConfig cfg = detector_preset_64();
+  const Box3D turned = first_car(cfg);
+  EXPECT_LT(axis_error_deg(turned.yaw, kPi / 2), 5.0) << "its length runs into its space";
+  EXPECT_NEAR(turned.y, 5.0 + 0.5 * cfg.classify.car.prior_lwh_m[0], 0.3);
+  cfg.classify.car_overlap_min_points = 0;  // the rule off
+  const Box3D along = first_car(cfg);
+  EXPECT_LT(axis_error_deg(along.yaw, 0), 5.0) << "the scene no longer shows what the rule mends";
 }
 
 }  // namespace

@@ -117,6 +117,14 @@ struct ClassifyConfig {
   /// in a perpendicular parking row, seen front or back on, break the line-of-sight rule. 0
   /// turns it off.
   double car_length_by_profile_m = 0.15;
+  /// Two objects do not overlap: an ambiguous car view whose completed box, shrunk by
+  /// car_overlap_shrink_m on every side, holds at least car_overlap_min_points points of other
+  /// clusters (at the box's heights) while the box completed with its length along the other
+  /// seen side holds none takes that other reading. A front of a perpendicular parking row,
+  /// seen from the lane along the line of sight, otherwise reaches into the next car of the row.
+  /// 0 points turns it off.
+  int car_overlap_min_points = 6;
+  double car_overlap_shrink_m = 0.4;
   /// Score factor of such an ambiguous car view (its heading, hence its box, is a guess), so
   /// that whole views rank above it; 1 leaves the score as it is.
   double car_ambiguous_score_factor = 0.6;

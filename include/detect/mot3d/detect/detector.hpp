@@ -86,7 +86,10 @@ enum class DropRule {
 /// are completed (the box grows away from the sensor, the side it cannot see).
 /// Returns a detection with Category::Unknown when nothing fits (to be dropped), and then
 /// tells why in `dropped_by` when given.
-Detection classify_cluster(const ClusterBox& seen, const ClassifyConfig& cfg, DropRule* dropped_by = nullptr);
+/// `other_reading`, when given: for a car view whose heading is a guess, the box completed
+/// with its length along the other seen side (reset otherwise).
+Detection classify_cluster(const ClusterBox& seen, const ClassifyConfig& cfg, DropRule* dropped_by = nullptr,
+                           std::optional<Box3D>* other_reading = nullptr);
 
 /// Exact shortcut before fit_box: true when the cluster's axis-aligned extents (metres)
 /// already rule out every class, so that classify_cluster(fit_box(...)) would give Unknown.

@@ -19,6 +19,7 @@
 //       top_cut_margin_m, fov_top_deg, beam_step_deg   # drop clusters cut by the top of the view
 //       car_length_along_sight: false       # ambiguous car views: length along the line of sight
 //       car_length_by_profile_m             # ... or along the side whose top steps more (bonnet to roof)
+//       car_overlap_min_points, car_overlap_shrink_m  # ... or the other way when that one overlaps others
 //       car_min_top_step_m                  # flat-topped clusters (hedges, walls) are no car
 //       car_narrow_along_sight_deg          # cyclist-sized clusters along the line of sight are no car
 //       car_ambiguous_score_factor          # score factor of a car view whose heading is a guess
