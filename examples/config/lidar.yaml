@@ -37,6 +37,7 @@ classes:
     position_giou_min: -0.5
     footprint_gate_speed: 3
     size_window: 15
+    confidence_window: 10
     termination_constant: 0.59999999999999998
     birth_confidence_factor: 0.90000000000000002
     min_report_confidence: 0
@@ -67,6 +68,7 @@ classes:
     position_giou_min: -0.5
     footprint_gate_speed: 3
     size_window: 15
+    confidence_window: 0
     termination_constant: 0.59999999999999998
     birth_confidence_factor: 0.90000000000000002
     min_report_confidence: 0
@@ -97,6 +99,7 @@ classes:
     position_giou_min: -0.5
     footprint_gate_speed: 3
     size_window: 15
+    confidence_window: 0
     termination_constant: 0.59999999999999998
     birth_confidence_factor: 0.90000000000000002
     min_report_confidence: 0

@@ -28,6 +28,7 @@ classes:
     position_giou_min: -0.5
     footprint_gate_speed: 3
     size_window: 5
+    confidence_window: 0
     termination_constant: 0.050000000000000003
     birth_confidence_factor: 0.90000000000000002
     min_report_confidence: 0
@@ -47,6 +48,7 @@ classes:
     position_giou_min: -0.5
     footprint_gate_speed: 3
     size_window: 5
+    confidence_window: 0
     termination_constant: 0.050000000000000003
     birth_confidence_factor: 0.90000000000000002
     min_report_confidence: 0
@@ -66,6 +68,7 @@ classes:
     position_giou_min: -0.5
     footprint_gate_speed: 3
     size_window: 5
+    confidence_window: 0
     termination_constant: 0.050000000000000003
     birth_confidence_factor: 0.90000000000000002
     min_report_confidence: 0

@@ -34,6 +34,7 @@ classes:
     position_giou_min: -0.5
     footprint_gate_speed: 0
     size_window: 15
+    confidence_window: 0
     termination_constant: 0.59999999999999998
     birth_confidence_factor: 0.90000000000000002
     min_report_confidence: 0
@@ -64,6 +65,7 @@ classes:
     position_giou_min: -0.5
     footprint_gate_speed: 0
     size_window: 15
+    confidence_window: 0
     termination_constant: 0.59999999999999998
     birth_confidence_factor: 0.90000000000000002
     min_report_confidence: 0
@@ -94,6 +96,7 @@ classes:
     position_giou_min: -0.5
     footprint_gate_speed: 0
     size_window: 15
+    confidence_window: 0
     termination_constant: 0.59999999999999998
     birth_confidence_factor: 0.90000000000000002
     min_report_confidence: 0

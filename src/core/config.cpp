@@ -149,6 +149,9 @@ TrackerConfig lidar_preset() {
   TrackerConfig t = ground_preset();
   for (auto& c : t.classes) c.score = ReportScore::Product;
   t.class_handover_m = 1.0;
+  // Chosen by leave one scene out on the simulator scenes (bench/RESULTS.md): 10 for Car in
+  // every fold; a window lowers Pedestrian and Cyclist.
+  t.of(Category::Car).confidence_window = 10;
   return t;
 }
 

@@ -76,6 +76,7 @@ void apply_extension(Tracklet& t, const Detection& d, int det_index, const Affin
   }
   t.sum_score += d.score;
   t.sum_exp_affinity += std::exp(a.total());
+  t.recent_exp_affinity.push(std::exp(a.total()));
   ++t.num_associated;
   t.last_score = d.score;
   t.associated_now = true;
@@ -96,6 +97,8 @@ void merge_into(Tracklet& into, Tracklet& other) {
   merged.head_size = first.head_size;
   merged.num_associated = first.num_associated + later.num_associated;
   merged.sum_exp_affinity = first.sum_exp_affinity + later.sum_exp_affinity;
+  merged.recent_exp_affinity = first.recent_exp_affinity;
+  merged.recent_exp_affinity.append(later.recent_exp_affinity);
   merged.sum_score = first.sum_score + later.sum_score;
   merged.rate_sum = first.rate_sum + later.rate_sum;  // later's birth state adds zero rates
   merged.rate_count = first.rate_count + later.rate_count + 1;
@@ -221,7 +224,7 @@ FrameResult Tracker::step(std::int64_t frame, double time, const std::vector<Det
   for (auto& t : m.tracks) {
     const ClassConfig& cc = m.cfg.of(t.category);
     t.confidence = t.born_now ? cc.birth_confidence_factor * cc.tau_c
-                              : tracklet_confidence(t.sum_exp_affinity, t.num_associated, t.missed(frame), cc.beta);
+                              : tracklet_confidence(t, t.missed(frame), cc.beta, cc.confidence_window);
   }
   // predict_dt kOneFramePeriod, unresolved (no frame rate given): the time since the last step.
   m.predict_horizon = m.cfg.predict_dt != TrackerConfig::kOneFramePeriod ? m.cfg.predict_dt

@@ -26,6 +26,7 @@ Tracklet::Tracklet(std::int64_t id_, Category category_, const Detection& det, s
       head_size(det.box.l, det.box.w, det.box.h),
       size(head_size),
       sizes(static_cast<std::size_t>(cfg.size_window)),
+      recent_exp_affinity(static_cast<std::size_t>(std::max(cfg.confidence_window, 1))),
       history(static_cast<std::size_t>(history_length)),
       confidence(cfg.birth_confidence_factor * cfg.tau_c),
       last_score(det.score),
@@ -59,6 +60,17 @@ motion::StateVec Tracklet::mean_rates() const {
 double tracklet_confidence(double sum_exp_affinity, int L, int W, double beta) {
   if (L <= 0) return 0;
   const double c = (sum_exp_affinity / L) * std::exp(-beta * std::max(W, 0) / static_cast<double>(L));
+  return std::clamp(c, 0.0, 1.0);
+}
+
+double tracklet_confidence(const Tracklet& t, int W, double beta, int window) {
+  const int L = t.num_associated;
+  const std::size_t n = t.recent_exp_affinity.size();
+  if (window <= 0 || L <= window || n < static_cast<std::size_t>(window))
+    return tracklet_confidence(t.sum_exp_affinity, L, W, beta);
+  double recent = 0;
+  for (std::size_t i = n - static_cast<std::size_t>(window); i < n; ++i) recent += t.recent_exp_affinity[i];
+  const double c = (recent / window) * std::exp(-beta * std::max(W, 0) / static_cast<double>(L));
   return std::clamp(c, 0.0, 1.0);
 }
 

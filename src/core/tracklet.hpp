@@ -32,6 +32,7 @@ struct Tracklet {
   BoundedHistory<HistoryEntry> history;
   int num_associated = 1;       ///< L
   double sum_exp_affinity = 0;  ///< sum of exp(affinity) over associations after birth
+  BoundedHistory<double> recent_exp_affinity;  ///< the last ClassConfig::confidence_window of them
   double confidence = 0;
   double last_score = 0;        ///< score of the last associated detection
   double sum_score = 0;         ///< sum of the associated detections' scores
@@ -63,5 +64,8 @@ motion::MeasVec measurement_of(const Box3D& b, MotionModelKind kind);
 
 /// conf = (sum exp(affinity) / L) * exp(-beta * W / L), in [0, 1] (paper eq. 2).
 double tracklet_confidence(double sum_exp_affinity, int L, int W, double beta);
+/// The same over the tracklet's last `window` associations once it has more (window > 0):
+/// the mean of their exp(affinity), times exp(-beta * W / L).
+double tracklet_confidence(const Tracklet& t, int W, double beta, int window);
 
 }  // namespace mot3d

@@ -63,6 +63,28 @@ TEST(Confidence, PaperEquationTwo) {
   EXPECT_LE(tracklet_confidence(10, 4, 0, 1), 1.0);
 }
 
+TEST(Confidence, AWindowForgetsEarlyPoorAssociations) {
+  ClassConfig cfg;
+  cfg.confidence_window = 10;
+  Detection d;
+  d.box = {0, 0, 0, 4, 2, 1.5, 0};
+  Tracklet t(1, Category::Car, d, 0, 0.0, cfg, MotionModelKind::CV, 8);
+  auto associate = [&t](double exp_affinity) {
+    t.sum_exp_affinity += exp_affinity;
+    t.recent_exp_affinity.push(exp_affinity);
+    ++t.num_associated;
+  };
+  for (int i = 0; i < 3; ++i) associate(0.2);  // a car turning out of its space
+  for (int i = 0; i < 6; ++i) associate(0.9);
+  // L = 10 <= window: the paper's lifetime mean, birth counted.
+  EXPECT_DOUBLE_EQ(tracklet_confidence(t, 0, 5.35, 10), tracklet_confidence(t.sum_exp_affinity, 10, 0, 5.35));
+  for (int i = 0; i < 4; ++i) associate(0.9);
+  const double lifetime = tracklet_confidence(t.sum_exp_affinity, t.num_associated, 2, 5.35);
+  EXPECT_NEAR(lifetime, (3 * 0.2 + 10 * 0.9) / 14 * std::exp(-5.35 * 2 / 14.0), 1e-12);
+  EXPECT_NEAR(tracklet_confidence(t, 2, 5.35, 10), 0.9 * std::exp(-5.35 * 2 / 14.0), 1e-12);
+  EXPECT_DOUBLE_EQ(tracklet_confidence(t, 2, 5.35, 0), lifetime);  // 0: the whole life
+}
+
 TEST(Termination, PaperAndSeedCosts) {
   ClassConfig cfg;
   cfg.termination_constant = 0.6;

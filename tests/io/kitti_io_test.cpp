@@ -246,11 +246,12 @@ TEST(ConfigYaml, ShippedExamplesLoad) {
             tracker_config_to_yaml(nuscenes_preset()));
   EXPECT_EQ(tracker_config_to_yaml(load_tracker_config(std::string(MOT3D_SOURCE_DIR) + "/examples/config/lidar.yaml")),
             tracker_config_to_yaml(lidar_preset()));
-  // lidar is ground with every class reporting detection score x confidence and the class
-  // handover on, nothing else.
+  // lidar is ground with every class reporting detection score x confidence, the class
+  // handover on and Car's confidence over its last 10 associations, nothing else.
   TrackerConfig ground_with_product = ground_preset();
   for (auto& c : ground_with_product.classes) c.score = ReportScore::Product;
   ground_with_product.class_handover_m = 1.0;
+  ground_with_product.of(Category::Car).confidence_window = 10;
   EXPECT_EQ(tracker_config_to_yaml(lidar_preset()), tracker_config_to_yaml(ground_with_product));
   EXPECT_NE(tracker_config_to_yaml(lidar_preset()), tracker_config_to_yaml(ground_preset()));
 }

@@ -120,6 +120,10 @@ struct ClassConfig {
   /// Without ego poses the apparent motion includes the ego's own, and the gate is not applied.
   double footprint_gate_speed = 0.0;
   int size_window = 15;                ///< size = mean of the last N associated sizes
+  /// Associations whose mean exp(affinity) is the confidence (paper eq. 2 with a window): a
+  /// tracklet that associated badly once (a car turning out of its space) is trusted again
+  /// after this many good ones. 0: its whole life, as the paper.
+  int confidence_window = 0;
   double termination_constant = 0.6;   ///< c of TerminationCost::SeedCode
   double birth_confidence_factor = 0.9;///< a newborn tracklet starts at this * tau_c (low)
   double min_report_confidence = 0.0;  ///< OutputPolicy: per-class minimum confidence
