@@ -5,6 +5,12 @@
 
 namespace mot3d {
 
+FootprintTest::FootprintTest(const Box3D& b, double margin_m)
+    : x_(b.x), y_(b.y), c_(std::cos(b.yaw)), s_(std::sin(b.yaw)), half_l_(0.5 * b.l + margin_m),
+      half_w_(0.5 * b.w + margin_m), reach2_(half_l_ * half_l_ + half_w_ * half_w_) {
+  if (half_l_ <= 0 || half_w_ <= 0) reach2_ = -1;  // nothing left: no point is within
+}
+
 namespace {
 
 // Clipping of a convex polygon against one half-plane (left of a->b). Points on the line

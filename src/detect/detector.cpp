@@ -1,5 +1,7 @@
 #include "mot3d/detect/detector.hpp"
 
+#include "mot3d/footprint.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -29,17 +31,10 @@ namespace {
 // `shrink_m` on every side (the completed size is a prior, real cars differ), at its heights.
 int foreign_points_inside(const Box3D& b, double shrink_m, const pointcloud::PointCloud& obstacles,
                           const std::vector<int>& owner, int self) {
-  const double c = std::cos(b.yaw), s = std::sin(b.yaw);
-  const double hl = 0.5 * b.l - shrink_m, hw = 0.5 * b.w - shrink_m, hh = 0.5 * b.h;
-  if (hl <= 0 || hw <= 0) return 0;
-  const double reach2 = hl * hl + hw * hw;
+  const FootprintTest inside(b, -shrink_m);
   int n = 0;
-  for (std::size_t i = 0; i < obstacles.size(); ++i) {
-    if (owner[i] == self) continue;
-    const double dx = obstacles.x[i] - b.x, dy = obstacles.y[i] - b.y;
-    if (dx * dx + dy * dy > reach2 || std::abs(obstacles.z[i] - b.z) > hh) continue;
-    if (std::abs(c * dx + s * dy) <= hl && std::abs(-s * dx + c * dy) <= hw) ++n;
-  }
+  for (std::size_t i = 0; i < obstacles.size(); ++i)
+    if (owner[i] != self && std::abs(obstacles.z[i] - b.z) <= 0.5 * b.h && inside.contains(obstacles.x[i], obstacles.y[i])) ++n;
   return n;
 }
 

@@ -5,6 +5,7 @@
 
 #include "mot3d/angles.hpp"
 #include "mot3d/detect/detector.hpp"
+#include "mot3d/footprint.hpp"
 #include "pcl_cloud.hpp"
 
 #include <pcl/registration/gicp.h>
@@ -19,29 +20,20 @@ namespace mot3d::detect {
 
 namespace {
 
-// Appends to `out` the points of `in` outside every object's footprint grown by margin_m
-// (a column: any height). Before the voxel grid: cells cut by a footprint's edge keep the
-// centroid of their outside points (dropping whole centroids let a standing ego creep 0.1 m).
-void append_off_objects(const pointcloud::PointCloud& in, const std::vector<Box3D>& objects, double margin_m,
-                        pointcloud::PointCloud& out) {
-  struct Footprint {
-    double x, y, c, s, half_l, half_w, reach2;
-  };
-  std::vector<Footprint> f;
-  if (margin_m >= 0)
-    for (const Box3D& b : objects) {
-      const double hl = 0.5 * b.l + margin_m, hw = 0.5 * b.w + margin_m;
-      f.push_back({b.x, b.y, std::cos(b.yaw), std::sin(b.yaw), hl, hw, hl * hl + hw * hw});
-    }
+// `in` without the points on any of `objects` (a column: any height), in `scratch`; `in`
+// itself when there is nothing to leave out. Before the voxel grid: cells cut by a
+// footprint's edge keep the centroid of their outside points (dropping whole centroids let a
+// standing ego creep 0.1 m).
+const pointcloud::PointCloud& off_objects(const pointcloud::PointCloud& in, const std::vector<FootprintTest>& objects,
+                                          pointcloud::PointCloud& scratch) {
+  if (objects.empty()) return in;
+  scratch = {};
   for (std::size_t i = 0; i < in.size(); ++i) {
     const double px = in.x[i], py = in.y[i];
-    const bool on_object = std::any_of(f.begin(), f.end(), [&](const Footprint& o) {
-      const double dx = px - o.x, dy = py - o.y;
-      if (dx * dx + dy * dy > o.reach2) return false;
-      return std::abs(o.c * dx + o.s * dy) <= o.half_l && std::abs(-o.s * dx + o.c * dy) <= o.half_w;
-    });
-    if (!on_object) out.push_back(in.x[i], in.y[i], in.z[i], in.intensity[i]);
+    if (std::none_of(objects.begin(), objects.end(), [&](const FootprintTest& o) { return o.contains(px, py); }))
+      scratch.push_back(in.x[i], in.y[i], in.z[i], in.intensity[i]);
   }
+  return scratch;
 }
 
 pcl::PointCloud<pcl::PointXYZ>::Ptr prepare(const pointcloud::PointCloud& scan, const std::vector<Box3D>& objects,
@@ -49,11 +41,13 @@ pcl::PointCloud<pcl::PointXYZ>::Ptr prepare(const pointcloud::PointCloud& scan, 
   pointcloud::CropBox box;
   box.min_range_m = static_cast<float>(cfg.min_range_m);
   box.max_range_m = static_cast<float>(cfg.max_range_m);
-  pointcloud::PointCloud kept;
-  if (cfg.method == OdometryMethod::Ndt) {  // its cells average the rings
-    append_off_objects(pointcloud::crop(scan, box), objects, cfg.object_margin_m, kept);
-    return to_pcl(pointcloud::voxel_downsample(kept, static_cast<float>(cfg.ndt_voxel_leaf_m)));
-  }
+  std::vector<FootprintTest> footprints;
+  if (cfg.object_margin_m >= 0)
+    for (const Box3D& b : objects) footprints.emplace_back(b, cfg.object_margin_m);
+  pointcloud::PointCloud scratch;
+  if (cfg.method == OdometryMethod::Ndt)  // its cells average the rings
+    return to_pcl(pointcloud::voxel_downsample(off_objects(pointcloud::crop(scan, box), footprints, scratch),
+                                               static_cast<float>(cfg.ndt_voxel_leaf_m)));
   // GICP: above the ground height at the fine leaf; the ground below it at the coarse one,
   // whose cells span several scan rings, so that it fixes height, roll and pitch without the
   // rings (which travel with the sensor) holding the registration still.
@@ -62,13 +56,11 @@ pcl::PointCloud<pcl::PointXYZ>::Ptr prepare(const pointcloud::PointCloud& scan, 
   const float ground_cut_m =
       height ? static_cast<float>(cfg.gicp_ground_margin_m - *height) : -std::numeric_limits<float>::infinity();
   const pointcloud::HeightSplit split = pointcloud::crop_split(scan, box, ground_cut_m);
-  pointcloud::PointCloud part;
-  append_off_objects(split.above, objects, cfg.object_margin_m, part);
-  kept = pointcloud::voxel_downsample(part, static_cast<float>(cfg.gicp_voxel_leaf_m));
+  pointcloud::PointCloud kept =
+      pointcloud::voxel_downsample(off_objects(split.above, footprints, scratch), static_cast<float>(cfg.gicp_voxel_leaf_m));
   if (cfg.gicp_ground_voxel_leaf_m > 0) {
-    part = {};
-    append_off_objects(split.below, objects, cfg.object_margin_m, part);
-    const pointcloud::PointCloud ground = pointcloud::voxel_downsample(part, static_cast<float>(cfg.gicp_ground_voxel_leaf_m));
+    const pointcloud::PointCloud ground = pointcloud::voxel_downsample(off_objects(split.below, footprints, scratch),
+                                                                       static_cast<float>(cfg.gicp_ground_voxel_leaf_m));
     for (std::size_t i = 0; i < ground.size(); ++i) kept.push_back(ground.x[i], ground.y[i], ground.z[i], ground.intensity[i]);
   }
   return to_pcl(kept);

@@ -1,6 +1,7 @@
 #include "mot3d/eval/detection_score.hpp"
 
 #include "mot3d/angles.hpp"
+#include "mot3d/footprint.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -19,13 +20,6 @@ int band_of(double range_m, const std::vector<double>& edges) {
 }
 
 double ground_distance(const Box3D& a, const Box3D& b) { return std::hypot(a.x - b.x, a.y - b.y); }
-
-// Whether (x, y) lies within `margin` of the footprint of `b`.
-bool near_footprint(const Box3D& b, double x, double y, double margin) {
-  const double c = std::cos(b.yaw), s = std::sin(b.yaw), dx = x - b.x, dy = y - b.y;
-  const double u = c * dx + s * dy, v = -s * dx + c * dy;
-  return std::abs(u) <= 0.5 * b.l + margin && std::abs(v) <= 0.5 * b.w + margin;
-}
 
 std::size_t idx(Category c) { return static_cast<std::size_t>(c); }
 
@@ -182,7 +176,7 @@ void score_frame(const std::vector<DetTruth>& truth, const std::vector<Detection
     }
     bool on_clutter = false;
     for (const DetTruth& t : truth)
-      if (t.category == Category::Unknown && near_footprint(t.box, det.box.x, det.box.y, cfg.clutter_margin_m)) on_clutter = true;
+      if (t.category == Category::Unknown && FootprintTest(t.box, cfg.clutter_margin_m).contains(det.box.x, det.box.y)) on_clutter = true;
     score.confusion[on_clutter ? kConfusionClutter : kConfusionBackground][c] += 1;
   }
   for (std::size_t i = 0; i < truth.size(); ++i) {

@@ -71,6 +71,16 @@ TEST(Footprint, DuplicateDetectionsAreSuppressedBeforeAssociation) {
   EXPECT_THROW(validate(bad), std::invalid_argument);
 }
 
+TEST(Footprint, PointTestFollowsTheRotationAndTheMargin) {
+  const Box3D b{10, 5, 0, 4, 2, 1.5, kPi / 2};  // its length along +y
+  EXPECT_TRUE(FootprintTest(b, 0).contains(10, 6.9));
+  EXPECT_FALSE(FootprintTest(b, 0).contains(11.5, 5));     // 1.5 m across: beyond its half width
+  EXPECT_TRUE(FootprintTest(b, 0.6).contains(11.5, 5));    // within 0.6 m of it
+  EXPECT_FALSE(FootprintTest(b, -0.4).contains(10, 6.9));  // shrunk: 1.6 m half length
+  EXPECT_TRUE(FootprintTest(b, -0.4).contains(10, 6.5));
+  EXPECT_FALSE(FootprintTest(b, -1.0).contains(10, 5));    // no width left: empty, even at the centre
+}
+
 TEST(Footprint, ConvexHullDropsInnerAndCollinearPoints) {
   std::vector<Eigen::Vector2d> pts{{0, 0}, {2, 0}, {1, 0}, {2, 2}, {0, 2}, {1, 1}, {0, 0}, {1, 2}};
   const auto hull = convex_hull(pts);

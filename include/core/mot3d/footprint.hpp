@@ -7,9 +7,26 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cmath>
 #include <vector>
 
 namespace mot3d {
+
+/// Whether planar points lie within `margin_m` metres of the footprint of `b` (a column: any
+/// height); a negative margin shrinks the footprint, which is empty once a side is gone. The
+/// box's rotation is taken once, for testing many points.
+class FootprintTest {
+ public:
+  FootprintTest(const Box3D& b, double margin_m);
+  bool contains(double x, double y) const {
+    const double dx = x - x_, dy = y - y_;
+    if (dx * dx + dy * dy > reach2_) return false;  // beyond the corners: exact, and cheap
+    return std::abs(c_ * dx + s_ * dy) <= half_l_ && std::abs(-s_ * dx + c_ * dy) <= half_w_;
+  }
+
+ private:
+  double x_, y_, c_, s_, half_l_, half_w_, reach2_;
+};
 
 /// Corners of the footprint of `b`, counter-clockwise about +z (x, y in metres).
 void footprint_corners(const Box3D& b, std::array<double, 4>& xs, std::array<double, 4>& ys);
