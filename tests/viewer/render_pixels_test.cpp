@@ -202,6 +202,41 @@ TEST(RenderPixels, ResizesBetweenFrames) {
   EXPECT_EQ(big.at(299, 99), s.background);
 }
 
+// The colour bar sits at the right edge of a view, often over a wall of points: its tick
+// labels and title are drawn on the HUD's dark backdrop, so light text stays readable over a
+// light scene. Measured: the label column of the bar's box over a white wall.
+TEST(RenderPixels, ColorBarLabelsStayReadableOverALightScene) {
+  FrameDrawing d;
+  d.width = 400;
+  d.height = 300;
+  Layer wall;  // white, filling the whole view
+  wall.kind = Layer::Kind::Triangles;
+  wall.add_triangle({-100, -100, 0}, {100, -100, 0}, {100, 100, 0}, Rgb{255, 255, 255});
+  wall.add_triangle({-100, -100, 0}, {100, 100, 0}, {-100, 100, 0}, Rgb{255, 255, 255});
+  d.scene.layers = {wall};
+  View v;
+  v.camera.position = {0, 0, 50};
+  v.camera.view_up = {1, 0, 0};
+  d.views = {v};
+  ColorBar bar;
+  bar.title = "confidence";
+  bar.font_px = 14;
+  bar.x = 0.8;
+  d.color_bar = bar;
+  static Renderer renderer(d.width, d.height);
+  const Image img = renderer.render(d);
+  // The bar's box spans x 0.8-0.89 and y 0.25-0.75 of the view (VTK's scalar bar); its colour
+  // ramp takes the left part, the tick labels the right. Backdrop pixels blend the background
+  // (18, 18, 24) at 0.7 over the white: about 89 each channel.
+  int dark = 0, all = 0;
+  for (int y = static_cast<int>(0.27 * d.height); y < static_cast<int>(0.73 * d.height); ++y)
+    for (int x = static_cast<int>(0.85 * d.width); x < static_cast<int>(0.89 * d.width); ++x, ++all) {
+      const Rgb c = img.at(x, y);
+      if (c.r < 150 && c.g < 150 && c.b < 150) ++dark;
+    }
+  EXPECT_GT(dark, all / 10) << dark << " of " << all << " pixels beside the ramp are dark";
+}
+
 TEST(RenderPixels, OversizedBufferGivesAClearError) {
   try {
     Renderer r(20000, 64);  // beyond every software renderer's 16384 limit

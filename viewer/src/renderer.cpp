@@ -234,7 +234,7 @@ struct FrameSlot {
     }
   }
 
-  void set_color_bar(const std::optional<ColorBar>& cb, const Rgb& text_color) {
+  void set_color_bar(const std::optional<ColorBar>& cb, const Rgb& text_color, const Rgb& background) {
     for (auto& r : renderers) r->RemoveActor2D(bar);
     bar_spec = cb;
     bar_text = text_color;
@@ -250,6 +250,9 @@ struct FrameSlot {
     bar->SetTitle(cb->title.c_str());
     set_text_style(bar->GetTitleTextProperty(), text_color, cb->font_px, true);
     set_text_style(bar->GetLabelTextProperty(), text_color, cb->font_px, false);
+    // On the HUD's backdrop: the bar sits at the right edge, where walls and trees often are.
+    set_backdrop(bar->GetTitleTextProperty(), background);
+    set_backdrop(bar->GetLabelTextProperty(), background);
     bar->GetPositionCoordinate()->SetValue(cb->x, 0.25);
     bar->SetWidth(0.09);
     bar->SetHeight(0.5);
@@ -324,7 +327,7 @@ struct FrameSlot {
       for (std::size_t i = used; i < label_pool[v].size(); ++i) label_pool[v][i]->VisibilityOff();
       for (std::size_t i = used_hud; i < hud_pool[v].size(); ++i) hud_pool[v][i]->VisibilityOff();
     }
-    set_color_bar(d.color_bar, d.hud.empty() ? Rgb{235, 235, 235} : d.hud.front().color);
+    set_color_bar(d.color_bar, d.hud.empty() ? Rgb{235, 235, 235} : d.hud.front().color, d.background);
   }
 };
 
